@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.18)
+project(wvbi VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 17)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(WVBI_WERROR "Treat warnings as errors (CI)" OFF)
+option(WVBI_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(WVBI_BUILD_TESTS "Build the tests" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(WVBI_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(WVBI_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+add_compile_definitions(_XOPEN_SOURCE=700 WVBI_VERSION="${PROJECT_VERSION}")
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(WvbiDeps)
+
+# One static library per module would be overkill here: the modules are folders
+# of one library, each with its public header in include/wvbi/.
+file(GLOB WVBI_CORE_SRC     src/core/*.c)
+file(GLOB WVBI_SCENARIO_SRC src/scenario/*.c)
+file(GLOB WVBI_BRIDGE_SRC   src/bridge/*.c)
+file(GLOB WVBI_OUTPUT_SRC   src/output/*.c)
+add_library(wvbi_lib STATIC
+  ${WVBI_CORE_SRC} ${WVBI_SCENARIO_SRC} ${WVBI_BRIDGE_SRC} ${WVBI_OUTPUT_SRC})
+set_target_properties(wvbi_lib PROPERTIES OUTPUT_NAME wvbi)
+target_include_directories(wvbi_lib PUBLIC include PRIVATE src)
+target_link_libraries(wvbi_lib PUBLIC
+  wvbi::lapacke wvbi::openblas wvbi::fftw3 wvbi::cyaml wvbi::yaml wvbi::csv m)
+
+file(GLOB WVBI_CLI_SRC src/cli/*.c)
+add_executable(wvbi ${WVBI_CLI_SRC})
+target_include_directories(wvbi PRIVATE src)
+target_link_libraries(wvbi PRIVATE wvbi_lib)
+
+if(WVBI_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,38 @@
+# wvbi: two commands on a fresh machine.
+#   make demo   install what is missing, build, run the default scenario
+#   make test   the same set-up, then every test
+BUILD    ?= build
+SCENARIO ?= scenarios/queensferry-convoy.yaml
+JOBS     ?= $(shell nproc 2>/dev/null || echo 2)
+# Under CI warnings are errors and the unit tests also run with ASan+UBSan.
+CMAKE_FLAGS ?= $(if $(CI),-DWVBI_WERROR=ON,)
+
+.PHONY: all deps build demo test validate clean
+
+all: build
+
+deps:
+	@bash scripts/install-deps.sh
+
+build: deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+	cmake --build $(BUILD) -j $(JOBS)
+
+demo: build
+	$(BUILD)/wvbi check $(SCENARIO)
+	$(BUILD)/wvbi modes $(SCENARIO) --out results/demo/modes
+	@echo "demo results in results/demo (open results/demo/modes/modes.png)"
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+ifneq ($(CI),)
+	cmake -S . -B $(BUILD)-asan -DCMAKE_BUILD_TYPE=Debug -DWVBI_SANITIZE=ON $(CMAKE_FLAGS)
+	cmake --build $(BUILD)-asan -j $(JOBS)
+	cd $(BUILD)-asan && ctest --output-on-failure -L unit -j $(JOBS)
+endif
+
+validate: build
+	cd $(BUILD) && ctest --output-on-failure -L validate
+
+clean:
+	rm -rf $(BUILD) $(BUILD)-asan

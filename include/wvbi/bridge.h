@@ -1,0 +1,129 @@
+/* wvbi bridge: the modal model of the deck (paper Stage 1, Fig. 1a) and its
+ * cross-section. Mode shapes are mass-normalised, sampled at deck nodes for
+ * lateral p, vertical h and torsion alpha, and evaluated at any x by linear
+ * interpolation between nodes. x runs from abutment A1 (x = 0) to A2. */
+#ifndef WVBI_BRIDGE_H
+#define WVBI_BRIDGE_H
+
+#include <stddef.h>
+
+#include "wvbi/core.h"
+
+typedef enum wvbi_mode_kind {
+  WVBI_MODE_VERTICAL = 0,
+  WVBI_MODE_LATERAL,
+  WVBI_MODE_TORSIONAL,
+  WVBI_MODE_COUPLED
+} wvbi_mode_kind;
+
+const char *wvbi_mode_kind_str(wvbi_mode_kind kind);
+
+typedef struct wvbi_modes {
+  size_t n_nodes;        /* Deck nodes. */
+  double *x;             /* Node positions [m], strictly increasing. */
+  size_t n_modes;        /* Modes kept. */
+  double *freq_hz;       /* Natural frequencies [Hz], ascending. */
+  double *damping;       /* Modal damping ratios [-]. */
+  wvbi_mode_kind *kind;  /* Dominant motion of each mode. */
+  double *phi;           /* Shapes: phi[(j*n_nodes + i)*3 + c], c = 0 p, 1 h, 2 alpha
+                            [m/sqrt(kg), rad/sqrt(kg m^2)]: mass-normalised. */
+} wvbi_modes;
+
+wvbi_modes *wvbi_modes_alloc(size_t n_nodes, size_t n_modes);
+void wvbi_modes_free(wvbi_modes *m);
+
+/* Mode shapes at x (deck only): out_p/out_h/out_a[j] for every mode j.
+ * Returns 1 on the deck, 0 off it (then all zeros: approach platforms are rigid ground). */
+int wvbi_modes_shape_at(const wvbi_modes *m, double x, double *out_p, double *out_h,
+                        double *out_a);
+
+/* Keeps only the modes listed (1-based numbers, any order, no repeats). */
+int wvbi_modes_select(wvbi_modes *m, const size_t *numbers, size_t n, wvbi_error *err);
+/* Keeps the modes with frequency <= fmax_hz. */
+void wvbi_modes_cutoff(wvbi_modes *m, double fmax_hz);
+
+/* Classifies a mode from the share of its kinetic energy in each motion:
+ * the share above 0.8 names it, otherwise it is coupled. */
+wvbi_mode_kind wvbi_modes_classify(double share_p, double share_h, double share_a);
+
+/* ---- Import / export (docs/formats.md) ---------------------------------- */
+
+/* frequencies.csv: mode,frequency_hz[,damping_ratio[,kind]]
+ * shapes.csv:      x_m,p_1,h_1,alpha_1,p_2,h_2,alpha_2,...
+ * A missing damping column takes default_damping. */
+int wvbi_modes_import(const char *freq_csv, const char *shapes_csv, double default_damping,
+                      wvbi_modes **out, wvbi_error *err);
+int wvbi_modes_export(const wvbi_modes *m, const char *freq_csv, const char *shapes_csv,
+                      wvbi_error *err);
+
+/* ---- Built-in finite-element deck generator ----------------------------- */
+
+typedef enum wvbi_restraint_type {
+  WVBI_RESTRAINT_FREE = 0,
+  WVBI_RESTRAINT_FIXED,
+  WVBI_RESTRAINT_SPRING
+} wvbi_restraint_type;
+
+typedef struct wvbi_restraint {
+  wvbi_restraint_type type;
+  double k; /* Spring stiffness [N/m or N m/rad] when type is SPRING. */
+} wvbi_restraint;
+
+/* Restrained directions of a support, in wvbi_fe_dof order. */
+enum wvbi_fe_dof {
+  WVBI_DOF_P = 0,    /* lateral displacement */
+  WVBI_DOF_RZ,       /* lateral bending slope dp/dx */
+  WVBI_DOF_H,        /* vertical displacement */
+  WVBI_DOF_RY,       /* vertical bending slope dh/dx */
+  WVBI_DOF_ALPHA,    /* torsion */
+  WVBI_FE_NDOF
+};
+
+typedef struct wvbi_support {
+  char name[16];
+  double x;                              /* Position from A1 [m]. */
+  wvbi_restraint dof[WVBI_FE_NDOF];      /* Per-direction restraint. Default free. */
+} wvbi_support;
+
+/* A fan of stays in a central plane (no torsional stiffness), anchored every
+ * `spacing` in [from, to]. Each stay is a vertical spring at its anchorage:
+ * k = EA sin^2(theta) / L_c with L_c and theta from the anchorage to the
+ * tower top (tower_x, tower_height above the deck); or k_vertical when ea = 0. */
+typedef struct wvbi_cable_set {
+  double from, to;     /* Anchorage range along the deck [m]. */
+  double spacing;      /* Anchorage spacing [m]. */
+  double k_vertical;   /* Vertical stiffness of one stay [N/m] when ea = 0. */
+  double ea;           /* Axial stiffness of one stay [N] (0: use k_vertical). */
+  double tower_x;      /* Tower position along the deck [m]. */
+  double tower_height; /* Height of the stay anchorage on the tower above the deck [m]. */
+} wvbi_cable_set;
+
+/* Vertical stiffness [N/m] of the stay of set `cs` anchored at x. */
+double wvbi_cable_vertical_stiffness(const wvbi_cable_set *cs, double x);
+
+typedef struct wvbi_fe_deck {
+  double length;          /* Deck length A1-A2 [m]. */
+  double element_length;  /* Target element length [m]. Default: 10. */
+  double mass;            /* Mass per length [kg/m]. */
+  double mass_moment;     /* Torsional mass moment of inertia per length [kg m^2/m]. */
+  double ei_vertical;     /* Vertical bending stiffness [N m^2]. */
+  double ei_lateral;      /* Lateral bending stiffness [N m^2]. */
+  double gj;              /* Torsional stiffness [N m^2]. */
+  size_t n_supports;
+  wvbi_support *supports;
+  size_t n_cables;
+  wvbi_cable_set *cables;
+} wvbi_fe_deck;
+
+/* Builds the beam-line model (Hermitian bending elements in two planes, linear
+ * torsion elements, consistent mass), applies supports and stays, and solves
+ * K phi = w^2 M phi (LAPACK dsygvx) for the modes with f <= fmax_hz.
+ * Every mode gets the damping ratio `damping`. */
+int wvbi_fe_deck_solve(const wvbi_fe_deck *deck, double fmax_hz, double damping,
+                       wvbi_modes **out, wvbi_error *err);
+
+/* Parameters of the built-in `queensferry-like` deck (docs/model.md).
+ * Returns static storage describing the supports and stays: do not free. */
+const wvbi_fe_deck *wvbi_fe_deck_queensferry(void);
+
+#endif

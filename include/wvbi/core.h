@@ -1,0 +1,56 @@
+/* wvbi core: status codes, error messages with context, small numerics.
+ * Conventions follow SUNDIALS (X-macro status list) and GSL (no hidden state). */
+#ifndef WVBI_CORE_H
+#define WVBI_CORE_H
+
+#include <stddef.h>
+
+/* Status codes: 0 success, negative errors. WVBI_EINPUT is bad user input
+ * (the CLI exits 2), every other error is a failure while running (exit 1). */
+#define WVBI_STATUS_LIST(X)                                   \
+  X(WVBI_OK, 0, "success")                                    \
+  X(WVBI_EINPUT, -1, "invalid input")                         \
+  X(WVBI_ENOMEM, -2, "out of memory")                         \
+  X(WVBI_EIO, -3, "input/output error")                       \
+  X(WVBI_ENUMERIC, -4, "numerical failure")                   \
+  X(WVBI_EINTERNAL, -5, "internal error")
+
+enum wvbi_status {
+#define WVBI_X_ENUM(name, code, text) name = code,
+  WVBI_STATUS_LIST(WVBI_X_ENUM)
+#undef WVBI_X_ENUM
+};
+
+const char *wvbi_status_str(int status);
+
+/* An error: the status and a message with context (file:line:col: key: ...).
+ * Fallible functions take a `wvbi_error *` (may be NULL) as last argument. */
+typedef struct wvbi_error {
+  int status;
+  char msg[4096];
+} wvbi_error;
+
+/* Sets err (if not NULL) and returns status. printf-style. */
+int wvbi_error_set(wvbi_error *err, int status, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+/* Index i of the segment [x[i], x[i+1]] holding xq in a strictly increasing
+ * grid of n >= 2 points, clamped to [0, n-2]. Bisection, O(log n). */
+size_t wvbi_core_find_segment(const double *x, size_t n, double xq);
+
+/* Linear interpolation of y(x) at xq; constant extrapolation outside. */
+double wvbi_core_interp_linear(const double *x, const double *y, size_t n, double xq);
+
+/* Reads a whole text file; caller frees. NULL on failure with err set. */
+char *wvbi_core_read_file(const char *path, size_t *len, wvbi_error *err);
+
+/* Joins dir and a relative path (absolute paths are returned copied). Caller frees. */
+char *wvbi_core_path_join(const char *dir, const char *path);
+
+/* Directory part of a path ("." when none). Caller frees. */
+char *wvbi_core_dirname(const char *path);
+
+/* Creates a directory and its parents (mkdir -p). */
+int wvbi_core_mkdir_p(const char *path, wvbi_error *err);
+
+#endif

@@ -1,0 +1,143 @@
+/* wvbi scenario: YAML scenario files (libcyaml) -> validated, resolved structs.
+ * Every key, its unit and default: docs/scenario.md. Errors name
+ * file:line:column and the key path. */
+#ifndef WVBI_SCENARIO_H
+#define WVBI_SCENARIO_H
+
+#include <stdint.h>
+
+#include "wvbi/bridge.h"
+#include "wvbi/core.h"
+
+#define WVBI_MAX_LANES 16
+#define WVBI_MAX_SIDEWALKS 8
+
+typedef enum wvbi_bridge_model {
+  WVBI_BRIDGE_QUEENSFERRY = 0, /* built-in queensferry-like deck */
+  WVBI_BRIDGE_FE,              /* built-in FE generator with user properties */
+  WVBI_BRIDGE_IMPORT           /* modes imported from CSV */
+} wvbi_bridge_model;
+
+typedef enum wvbi_traffic_kind {
+  WVBI_TRAFFIC_CONVOY = 0,
+  WVBI_TRAFFIC_SUMO,
+  WVBI_TRAFFIC_REPLAY,
+  WVBI_TRAFFIC_NONE
+} wvbi_traffic_kind;
+
+/* Direction of travel along the deck. */
+typedef enum wvbi_direction { WVBI_FORWARD = 1, WVBI_BACKWARD = -1 } wvbi_direction;
+
+typedef enum wvbi_correlation {
+  WVBI_CORR_ISOTROPIC = 0,
+  WVBI_CORR_FULL,
+  WVBI_CORR_NONE
+} wvbi_correlation;
+
+typedef struct wvbi_lane {
+  wvbi_direction direction; /* FORWARD drives towards +x (A1 -> A2). */
+  int index;                /* 0 = kerb-side lane (SUMO lane index). */
+  double e;                 /* Eccentricity of the lane centre from the deck centreline, +y [m]. */
+} wvbi_lane;
+
+typedef struct wvbi_deck_geometry {
+  double length;              /* Deck length A1-A2 [m] (from the bridge model). */
+  double width;               /* Deck width B [m]. Default: 39.8. */
+  double platform_upstream;   /* Approach platform before A1 [m]. Default: 340. */
+  double platform_downstream; /* Approach platform after A2 [m]. Default: 340. */
+  double joint_length;        /* Flat joint segments at A1, A2 [m]. Default: 1.92. */
+  int left_hand;              /* 1 when traffic keeps left. Default: 1. */
+  size_t lanes_per_direction; /* Default: 3. */
+  double lane_width;          /* [m]. Default: 3.65. */
+  size_t n_lanes;             /* 2 * lanes_per_direction */
+  wvbi_lane lanes[WVBI_MAX_LANES]; /* forward lanes 0..n-1, then backward 0..n-1 */
+  size_t n_sidewalks;
+  double sidewalk_e[WVBI_MAX_SIDEWALKS]; /* Sidewalk lines, +y [m]. Default: +18.5, -18.5. */
+} wvbi_deck_geometry;
+
+typedef struct wvbi_scenario {
+  char *path;  /* Scenario file as given. */
+  char *dir;   /* Its folder: relative paths resolve against it. */
+  char *name;  /* Default: file name. */
+
+  struct {
+    wvbi_bridge_model model;
+    double damping;         /* Modal damping ratio for every mode. Default: 0.005. */
+    int damping_given;      /* 1 when the scenario sets damping (overrides imported values). */
+    double max_frequency_hz;/* Modes kept up to this frequency. Default: 2.7. */
+    size_t n_select;        /* When > 0: only these modes (1-based, after the cut-off). */
+    size_t *select;
+    char *frequencies_csv;  /* import: resolved path */
+    char *shapes_csv;       /* import: resolved path */
+    wvbi_fe_deck fe;        /* fe / queensferry-like: deck properties (owned copies) */
+  } bridge;
+
+  wvbi_deck_geometry deck;
+
+  struct {
+    double mean_speed;      /* U [m/s]. Default: 20. */
+    double intensity[3];    /* I_u, I_v, I_w. Default: 0.11, 0.08, 0.06. */
+    double length[3];       /* L_u, L_v, L_w [m]. Default: 108, 54, 30. */
+    double coherence[3];    /* C_u, C_v, C_w decay. Default: 10, 6.5, 6.5. */
+    double duration;        /* [s]. Default: 600. */
+    double air_density;     /* rho [kg/m^3]. Default: 1.25. */
+    double point_spacing;   /* Along the platforms [m]. Default: deck element length. */
+    double cutoff_hz;       /* Highest frequency synthesised [Hz]. Default: 5. */
+  } wind;
+
+  struct {
+    char road[16];          /* A..H, perfect or custom. Default: A. */
+    double gd0;             /* G_d(n0) [m^3]. From the class, or given (custom). */
+    double waviness;        /* w. Default: 2. */
+    double n0, n1, nN;      /* [cycles/m]. Defaults: 0.1, 0.01, 30. */
+    double dr;              /* Spacing [m]. Default: 0.01. */
+    wvbi_correlation correlation; /* Default: isotropic. */
+    double misalignment;    /* Step at the joints [m]. Default: 0. */
+  } pavement;
+
+  struct {
+    wvbi_traffic_kind kind;
+    struct {
+      size_t count;         /* Default: 9. */
+      double spacing;       /* [m]. Default: 70. */
+      double speed_kmh;     /* Default: 100. */
+      size_t lane;          /* Lane index in its direction. Default: 0 (kerb side). */
+      wvbi_direction direction; /* Default: backward (its kerb lane is nearest the upwind parapet). */
+      char model[32];       /* Vehicle model. Default: truck12. */
+    } convoy;
+    char *sumocfg;          /* sumo: resolved path */
+    char *replay;           /* replay: resolved path */
+  } traffic;
+
+  struct {
+    double dt;              /* [s]. Default: 0.01. */
+    double duration;        /* [s]; 0 = until the last vehicle leaves. Default: 0. */
+    size_t records;         /* N_r. Default: 10. */
+    int records_auto;       /* 1 when records: auto. */
+    size_t max_records;     /* Cap for auto. Default: 100. */
+    uint64_t seed;          /* Master seed. Default: 1. */
+    double newmark_beta;    /* Default: 0.25. */
+    double newmark_gamma;   /* Default: 0.5. */
+  } analysis;
+
+  struct {
+    double friction;        /* mu_c. Default: 0.9. */
+    double a_adm_vehicle;   /* [m/s^2]. Default: 1.2. */
+    double target_w95;      /* Default: 0.1. */
+  } assessment;
+
+  struct {
+    char *dir;              /* Results folder (resolved). Default: results/<name>. */
+  } output;
+} wvbi_scenario;
+
+/* Loads and validates a scenario. On bad input returns WVBI_EINPUT with every
+ * problem found in err->msg, one per line, as `file:line:col: key: message`. */
+int wvbi_scenario_load(const char *path, wvbi_scenario **out, wvbi_error *err);
+void wvbi_scenario_free(wvbi_scenario *s);
+
+/* Builds the modal model the scenario asks for (built-in, FE or import), with
+ * the cut-off, selection and damping applied. */
+int wvbi_scenario_build_modes(wvbi_scenario *s, wvbi_modes **out, wvbi_error *err);
+
+#endif

@@ -1,0 +1,21 @@
+/* The wvbi command: shared helpers of the subcommands. */
+#ifndef WVBI_CLI_H
+#define WVBI_CLI_H
+
+#include "wvbi/core.h"
+#include "wvbi/scenario.h"
+
+/* Exit codes: 0 success, 1 failure while running, 2 bad usage or bad input. */
+enum { CLI_OK = 0, CLI_FAIL = 1, CLI_USAGE = 2 };
+
+int cli_check(int argc, char **argv);
+int cli_modes(int argc, char **argv);
+
+/* Exit code of a library status. */
+int cli_exit_code(int status);
+/* Prints err to stderr prefixed with "wvbi <cmd>: " (multi-line messages kept). */
+void cli_report(const char *cmd, const wvbi_error *err);
+/* 1 when argv[i] is -h or --help. */
+int cli_is_help(const char *arg);
+
+#endif

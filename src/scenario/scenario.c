@@ -1,0 +1,516 @@
+/* Scenario loading: schema check with positions (yaml_check.c), libcyaml load
+ * into raw structs (schema.c), then defaults and physical validation into the
+ * resolved wvbi_scenario. Defaults and units: docs/scenario.md. */
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <unistd.h>
+
+#include "scenario/scenario_impl.h"
+
+#define GET(ptr, def) ((ptr) ? *(ptr) : (def))
+
+typedef struct resolve_ctx {
+  yaml_index *ix;
+  wvbi_scenario *s;
+} resolve_ctx;
+
+/* Records an error at `path` unless ok. Returns ok. */
+static int need(resolve_ctx *c, int ok, const char *path, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
+static int need(resolve_ctx *c, int ok, const char *path, const char *fmt, ...) {
+  if (ok) return 1;
+  char msg[800];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(msg, sizeof msg, fmt, ap);
+  va_end(ap);
+  wvbi_yaml_error(c->ix, path, "%s", msg);
+  return 0;
+}
+
+static char *resolve_path(resolve_ctx *c, const char *p) {
+  return wvbi_core_path_join(c->s->dir, p);
+}
+
+static void need_file(resolve_ctx *c, const char *resolved, const char *path) {
+  need(c, access(resolved, R_OK) == 0, path, "expected a readable file, found none at %s (%s)",
+       resolved, strerror(errno));
+}
+
+/* "fixed", "free" or a spring stiffness > 0. */
+static void resolve_restraint(resolve_ctx *c, const char *text, const char *path, wvbi_restraint *r,
+                              wvbi_restraint_type def) {
+  r->type = def;
+  r->k = 0.0;
+  if (!text) return;
+  if (strcmp(text, "fixed") == 0) { r->type = WVBI_RESTRAINT_FIXED; return; }
+  if (strcmp(text, "free") == 0) { r->type = WVBI_RESTRAINT_FREE; return; }
+  char *end = NULL;
+  double k = strtod(text, &end);
+  if (need(c, end != text && *end == '\0' && isfinite(k) && k > 0, path,
+           "expected fixed, free or a spring stiffness > 0, found '%s'", text)) {
+    r->type = WVBI_RESTRAINT_SPRING;
+    r->k = k;
+  }
+}
+
+static void resolve_fe(resolve_ctx *c, const raw_fe *f) {
+  wvbi_fe_deck *d = &c->s->bridge.fe;
+  d->length = f->length_m;
+  d->element_length = GET(f->element_length_m, 10.0);
+  d->mass = f->mass_kg_m;
+  d->mass_moment = f->mass_moment_kgm2_m;
+  d->ei_vertical = f->ei_vertical_nm2;
+  d->ei_lateral = f->ei_lateral_nm2;
+  d->gj = f->gj_nm2;
+  need(c, d->length > 0, "bridge.fe.length_m", "expected a length > 0 m, found %g", d->length);
+  need(c, d->element_length > 0 && d->element_length <= fmax(d->length, 0), "bridge.fe.element_length_m",
+       "expected a length in (0, deck length], found %g", d->element_length);
+  need(c, d->mass > 0, "bridge.fe.mass_kg_m", "expected a mass > 0 kg/m, found %g", d->mass);
+  need(c, d->mass_moment > 0, "bridge.fe.mass_moment_kgm2_m", "expected a mass moment > 0, found %g", d->mass_moment);
+  need(c, d->ei_vertical > 0, "bridge.fe.ei_vertical_nm2", "expected a stiffness > 0, found %g", d->ei_vertical);
+  need(c, d->ei_lateral > 0, "bridge.fe.ei_lateral_nm2", "expected a stiffness > 0, found %g", d->ei_lateral);
+  need(c, d->gj > 0, "bridge.fe.gj_nm2", "expected a stiffness > 0, found %g", d->gj);
+  d->n_supports = f->supports_count;
+  d->supports = calloc(f->supports_count + 1, sizeof *d->supports);
+  for (unsigned i = 0; d->supports && i < f->supports_count; i++) {
+    const raw_support *rs = &f->supports[i];
+    wvbi_support *sp = &d->supports[i];
+    char p[128];
+    snprintf(sp->name, sizeof sp->name, "%s", rs->name);
+    sp->x = rs->x_m;
+    snprintf(p, sizeof p, "bridge.fe.supports[%u].x_m", i);
+    need(c, sp->x >= 0 && sp->x <= d->length, p, "expected a position on the deck [0, %g] m, found %g", d->length, sp->x);
+    const char *texts[WVBI_FE_NDOF] = {rs->lateral, rs->rotation_lateral, rs->vertical, rs->rotation_vertical, rs->torsion};
+    const char *keys[WVBI_FE_NDOF] = {"lateral", "rotation_lateral", "vertical", "rotation_vertical", "torsion"};
+    for (int k = 0; k < WVBI_FE_NDOF; k++) {
+      snprintf(p, sizeof p, "bridge.fe.supports[%u].%s", i, keys[k]);
+      resolve_restraint(c, texts[k], p, &sp->dof[k], WVBI_RESTRAINT_FREE);
+    }
+  }
+  d->n_cables = f->cables_count;
+  d->cables = calloc(f->cables_count + 1, sizeof *d->cables);
+  for (unsigned i = 0; d->cables && i < f->cables_count; i++) {
+    const raw_cable *rc = &f->cables[i];
+    wvbi_cable_set *cs = &d->cables[i];
+    char p[128];
+    cs->from = rc->from_m;
+    cs->to = rc->to_m;
+    cs->spacing = rc->spacing_m;
+    cs->k_vertical = GET(rc->stiffness_n_m, 0.0);
+    cs->ea = GET(rc->ea_n, 0.0);
+    cs->tower_x = GET(rc->tower_x_m, 0.0);
+    cs->tower_height = GET(rc->tower_height_m, 0.0);
+    snprintf(p, sizeof p, "bridge.fe.cables[%u]", i);
+    need(c, cs->from >= 0 && cs->to <= d->length && cs->from <= cs->to, p,
+         "expected 0 <= from_m <= to_m <= %g, found from_m %g, to_m %g", d->length, cs->from, cs->to);
+    snprintf(p, sizeof p, "bridge.fe.cables[%u].spacing_m", i);
+    need(c, cs->spacing > 0, p, "expected a spacing > 0 m, found %g", cs->spacing);
+    snprintf(p, sizeof p, "bridge.fe.cables[%u]", i);
+    if (need(c, (rc->stiffness_n_m != NULL) != (rc->ea_n != NULL), p,
+             "expected exactly one of stiffness_n_m or ea_n (with tower_x_m, tower_height_m)")) {
+      if (rc->stiffness_n_m) {
+        snprintf(p, sizeof p, "bridge.fe.cables[%u].stiffness_n_m", i);
+        need(c, cs->k_vertical > 0, p, "expected a stiffness > 0 N/m, found %g", cs->k_vertical);
+      } else {
+        snprintf(p, sizeof p, "bridge.fe.cables[%u].ea_n", i);
+        need(c, cs->ea > 0, p, "expected an axial stiffness > 0 N, found %g", cs->ea);
+        snprintf(p, sizeof p, "bridge.fe.cables[%u].tower_height_m", i);
+        need(c, cs->tower_height > 0, p, "expected a height > 0 m (required with ea_n), found %g", cs->tower_height);
+        snprintf(p, sizeof p, "bridge.fe.cables[%u]", i);
+        need(c, rc->tower_x_m != NULL, p, "tower_x_m is required with ea_n");
+      }
+    }
+  }
+}
+
+static void copy_fe(wvbi_fe_deck *dst, const wvbi_fe_deck *src) {
+  *dst = *src;
+  dst->supports = calloc(src->n_supports + 1, sizeof *dst->supports);
+  dst->cables = calloc(src->n_cables + 1, sizeof *dst->cables);
+  if (dst->supports) memcpy(dst->supports, src->supports, src->n_supports * sizeof *src->supports);
+  if (dst->cables) memcpy(dst->cables, src->cables, src->n_cables * sizeof *src->cables);
+}
+
+static void resolve_deck(resolve_ctx *c, const raw_deck *r) {
+  static const raw_deck none = {0};
+  if (!r) r = &none;
+  wvbi_deck_geometry *g = &c->s->deck;
+  g->width = GET(r->width_m, 39.8);
+  g->platform_upstream = GET(r->platform_upstream_m, 340.0);
+  g->platform_downstream = GET(r->platform_downstream_m, 340.0);
+  g->joint_length = GET(r->joint_length_m, 1.92);
+  g->left_hand = r->traffic_side == 0;
+  g->lanes_per_direction = GET(r->lanes_per_direction, 3u);
+  g->lane_width = GET(r->lane_width_m, 3.65);
+  double median = GET(r->median_width_m, 6.0);
+  need(c, g->width > 0, "bridge.deck.width_m", "expected a width > 0 m, found %g", g->width);
+  need(c, g->platform_upstream >= 0, "bridge.deck.platform_upstream_m", "expected a length >= 0 m, found %g", g->platform_upstream);
+  need(c, g->platform_downstream >= 0, "bridge.deck.platform_downstream_m", "expected a length >= 0 m, found %g", g->platform_downstream);
+  need(c, g->joint_length >= 0, "bridge.deck.joint_length_m", "expected a length >= 0 m, found %g", g->joint_length);
+  need(c, g->lane_width > 0, "bridge.deck.lane_width_m", "expected a width > 0 m, found %g", g->lane_width);
+  need(c, median >= 0, "bridge.deck.median_width_m", "expected a width >= 0 m, found %g", median);
+  if (!need(c, g->lanes_per_direction >= 1 && 2 * g->lanes_per_direction <= WVBI_MAX_LANES,
+            "bridge.deck.lanes_per_direction", "expected 1 to %d lanes per direction, found %zu",
+            WVBI_MAX_LANES / 2, g->lanes_per_direction))
+    return;
+  const size_t n = g->lanes_per_direction;
+  g->n_lanes = 2 * n;
+  if (r->lane_eccentricities_m &&
+      !need(c, r->lane_eccentricities_m_count == 2 * n, "bridge.deck.lane_eccentricities_m",
+            "expected %zu values (forward lanes 0..%zu then backward lanes 0..%zu), found %u", 2 * n,
+            n - 1, n - 1, r->lane_eccentricities_m_count))
+    return;
+  /* Kerb lane 0 is the outermost; forward traffic (+x) keeps to +y when driving on the left. */
+  const double side = g->left_hand ? 1.0 : -1.0;
+  for (size_t d = 0; d < 2; d++)
+    for (size_t i = 0; i < n; i++) {
+      wvbi_lane *l = &g->lanes[d * n + i];
+      l->direction = d == 0 ? WVBI_FORWARD : WVBI_BACKWARD;
+      l->index = (int)i;
+      double e = median / 2 + ((double)(n - i) - 0.5) * g->lane_width;
+      l->e = r->lane_eccentricities_m ? r->lane_eccentricities_m[d * n + i] : (d == 0 ? side : -side) * e;
+      char p[96];
+      snprintf(p, sizeof p, r->lane_eccentricities_m ? "bridge.deck.lane_eccentricities_m[%zu]" : "bridge.deck", d * n + i);
+      need(c, fabs(l->e) + g->lane_width / 2 <= g->width / 2 + 1e-9, p,
+           "lane %s %zu (centre at %g m, width %g m) does not fit on a deck %g m wide",
+           d == 0 ? "forward" : "backward", i, l->e, g->lane_width, g->width);
+    }
+  if (r->sidewalk_eccentricities_m) {
+    g->n_sidewalks = r->sidewalk_eccentricities_m_count;
+    for (size_t i = 0; i < g->n_sidewalks; i++) {
+      g->sidewalk_e[i] = r->sidewalk_eccentricities_m[i];
+      char p[96];
+      snprintf(p, sizeof p, "bridge.deck.sidewalk_eccentricities_m[%zu]", i);
+      need(c, fabs(g->sidewalk_e[i]) <= g->width / 2, p, "expected |e| <= half the deck width (%g m), found %g",
+           g->width / 2, g->sidewalk_e[i]);
+    }
+  } else {
+    g->n_sidewalks = 2;
+    g->sidewalk_e[0] = 18.5;
+    g->sidewalk_e[1] = -18.5;
+    need(c, 18.5 <= g->width / 2, "bridge.deck.width_m",
+         "the default sidewalk lines at +-18.5 m do not fit on a deck %g m wide: set sidewalk_eccentricities_m", g->width);
+  }
+}
+
+static void resolve_bridge(resolve_ctx *c, const raw_bridge *b) {
+  wvbi_scenario *s = c->s;
+  s->bridge.model = (wvbi_bridge_model)b->model;
+  s->bridge.damping = GET(b->damping_ratio, 0.005);
+  s->bridge.damping_given = b->damping_ratio != NULL;
+  s->bridge.max_frequency_hz = GET(b->max_frequency_hz, 2.7);
+  need(c, s->bridge.damping >= 0 && s->bridge.damping < 1, "bridge.damping_ratio",
+       "expected a damping ratio in [0, 1), found %g", s->bridge.damping);
+  need(c, s->bridge.max_frequency_hz > 0, "bridge.max_frequency_hz", "expected a frequency > 0 Hz, found %g",
+       s->bridge.max_frequency_hz);
+  if (b->modes_count) {
+    s->bridge.n_select = b->modes_count;
+    s->bridge.select = calloc(b->modes_count, sizeof *s->bridge.select);
+    for (unsigned i = 0; s->bridge.select && i < b->modes_count; i++) {
+      char p[64];
+      snprintf(p, sizeof p, "bridge.modes[%u]", i);
+      need(c, b->modes[i] >= 1, p, "expected a mode number >= 1, found %u", b->modes[i]);
+      s->bridge.select[i] = b->modes[i];
+    }
+  }
+  switch (s->bridge.model) {
+  case WVBI_BRIDGE_QUEENSFERRY:
+    need(c, !b->fe, "bridge.fe", "fe properties are for model: fe (queensferry-like has its own)");
+    need(c, !b->import, "bridge.import", "import files are for model: import");
+    copy_fe(&s->bridge.fe, wvbi_fe_deck_queensferry());
+    s->deck.length = s->bridge.fe.length;
+    break;
+  case WVBI_BRIDGE_FE:
+    need(c, !b->import, "bridge.import", "import files are for model: import");
+    if (need(c, b->fe != NULL, "bridge.model", "model: fe needs a bridge.fe section")) resolve_fe(c, b->fe);
+    s->deck.length = s->bridge.fe.length;
+    break;
+  case WVBI_BRIDGE_IMPORT:
+    need(c, !b->fe, "bridge.fe", "fe properties are for model: fe");
+    if (need(c, b->import != NULL, "bridge.model", "model: import needs a bridge.import section")) {
+      s->bridge.frequencies_csv = resolve_path(c, b->import->frequencies);
+      s->bridge.shapes_csv = resolve_path(c, b->import->shapes);
+      need_file(c, s->bridge.frequencies_csv, "bridge.import.frequencies");
+      need_file(c, s->bridge.shapes_csv, "bridge.import.shapes");
+    }
+    break;
+  }
+  resolve_deck(c, b->deck);
+}
+
+static void resolve_wind(resolve_ctx *c, const raw_wind *w) {
+  static const raw_wind none = {0};
+  if (!w) w = &none;
+  wvbi_scenario *s = c->s;
+  s->wind.mean_speed = GET(w->mean_speed_ms, 20.0);
+  const double *in[3] = {w->intensity_u, w->intensity_v, w->intensity_w};
+  const double *len[3] = {w->length_u_m, w->length_v_m, w->length_w_m};
+  const double *coh[3] = {w->coherence_u, w->coherence_v, w->coherence_w};
+  static const double din[3] = {0.11, 0.08, 0.06}, dlen[3] = {108, 54, 30}, dcoh[3] = {10, 6.5, 6.5};
+  static const char comp[3] = {'u', 'v', 'w'};
+  for (int k = 0; k < 3; k++) {
+    char p[64];
+    s->wind.intensity[k] = GET(in[k], din[k]);
+    s->wind.length[k] = GET(len[k], dlen[k]);
+    s->wind.coherence[k] = GET(coh[k], dcoh[k]);
+    snprintf(p, sizeof p, "wind.intensity_%c", comp[k]);
+    need(c, s->wind.intensity[k] > 0 && s->wind.intensity[k] < 1, p, "expected an intensity in (0, 1), found %g", s->wind.intensity[k]);
+    snprintf(p, sizeof p, "wind.length_%c_m", comp[k]);
+    need(c, s->wind.length[k] > 0, p, "expected an integral length > 0 m, found %g", s->wind.length[k]);
+    snprintf(p, sizeof p, "wind.coherence_%c", comp[k]);
+    need(c, s->wind.coherence[k] > 0, p, "expected a decay coefficient > 0, found %g", s->wind.coherence[k]);
+  }
+  s->wind.duration = GET(w->duration_s, 600.0);
+  s->wind.air_density = GET(w->air_density_kg_m3, 1.25);
+  s->wind.point_spacing = GET(w->point_spacing_m, 10.0);
+  s->wind.cutoff_hz = GET(w->cutoff_hz, 5.0);
+  need(c, s->wind.mean_speed >= 0, "wind.mean_speed_ms", "expected a mean speed >= 0 m/s, found %g", s->wind.mean_speed);
+  need(c, s->wind.duration > 0, "wind.duration_s", "expected a duration > 0 s, found %g", s->wind.duration);
+  need(c, s->wind.air_density > 0, "wind.air_density_kg_m3", "expected a density > 0, found %g", s->wind.air_density);
+  need(c, s->wind.point_spacing > 0, "wind.point_spacing_m", "expected a spacing > 0 m, found %g", s->wind.point_spacing);
+  need(c, s->wind.cutoff_hz > 0, "wind.cutoff_hz", "expected a frequency > 0 Hz, found %g", s->wind.cutoff_hz);
+}
+
+/* ISO 8608 classes: G_d(n0) = 4^(k+1) 1e-6 m^3 for class k = 1 (A) .. 8 (H). */
+static double iso8608_gd0(char cls) { return pow(4.0, (double)(cls - 'A' + 2)) * 1e-6; }
+
+static void resolve_pavement(resolve_ctx *c, const raw_pavement *r) {
+  static const raw_pavement none = {0};
+  if (!r) r = &none;
+  wvbi_scenario *s = c->s;
+  const char *road = r->road ? r->road : (r->gd0_m3 ? "custom" : "A");
+  snprintf(s->pavement.road, sizeof s->pavement.road, "%s", road);
+  int is_class = strlen(road) == 1 && road[0] >= 'A' && road[0] <= 'H';
+  int ok = need(c, is_class || strcmp(road, "perfect") == 0 || strcmp(road, "custom") == 0,
+                "pavement.road", "expected an ISO 8608 class A..H, perfect or custom, found '%s'", road);
+  if (ok && is_class) {
+    need(c, !r->gd0_m3, "pavement.gd0_m3", "gd0_m3 is for road: custom (class %s sets it)", road);
+    s->pavement.gd0 = iso8608_gd0(road[0]);
+  } else if (ok && strcmp(road, "custom") == 0) {
+    s->pavement.gd0 = GET(r->gd0_m3, 0.0);
+    need(c, s->pavement.gd0 > 0, r->gd0_m3 ? "pavement.gd0_m3" : "pavement.road",
+         "expected G_d(n0) > 0 m^3 (road: custom needs gd0_m3), found %g", s->pavement.gd0);
+  }
+  s->pavement.waviness = GET(r->waviness, 2.0);
+  s->pavement.n0 = GET(r->n0_cycles_m, 0.1);
+  s->pavement.n1 = GET(r->n1_cycles_m, 0.01);
+  s->pavement.nN = GET(r->nN_cycles_m, 30.0);
+  s->pavement.dr = GET(r->dr_m, 0.01);
+  s->pavement.correlation = (wvbi_correlation)r->correlation;
+  s->pavement.misalignment = GET(r->misalignment_m, 0.0);
+  need(c, s->pavement.waviness > 0, "pavement.waviness", "expected a waviness > 0, found %g", s->pavement.waviness);
+  need(c, s->pavement.n0 > 0, "pavement.n0_cycles_m", "expected a frequency > 0, found %g", s->pavement.n0);
+  need(c, s->pavement.n1 > 0 && s->pavement.n1 < s->pavement.nN, "pavement.n1_cycles_m",
+       "expected 0 < n1 < nN (%g), found %g", s->pavement.nN, s->pavement.n1);
+  if (need(c, s->pavement.dr > 0, "pavement.dr_m", "expected a spacing > 0 m, found %g", s->pavement.dr))
+    need(c, s->pavement.dr <= 1.0 / (2.0 * s->pavement.nN) + 1e-12, "pavement.dr_m",
+         "expected a spacing <= 1/(2 nN) = %g m to resolve nN = %g cycles/m, found %g",
+         1.0 / (2.0 * s->pavement.nN), s->pavement.nN, s->pavement.dr);
+  need(c, isfinite(s->pavement.misalignment) && fabs(s->pavement.misalignment) < 0.5, "pavement.misalignment_m",
+       "expected a joint step below 0.5 m, found %g", s->pavement.misalignment);
+}
+
+static void resolve_traffic(resolve_ctx *c, const raw_traffic *t) {
+  wvbi_scenario *s = c->s;
+  s->traffic.kind = t ? (wvbi_traffic_kind)t->kind : WVBI_TRAFFIC_NONE;
+  static const raw_convoy none = {0};
+  const raw_convoy *cv = (t && t->convoy) ? t->convoy : &none;
+  s->traffic.convoy.count = GET(cv->count, 9u);
+  s->traffic.convoy.spacing = GET(cv->spacing_m, 70.0);
+  s->traffic.convoy.speed_kmh = GET(cv->speed_kmh, 100.0);
+  s->traffic.convoy.lane = GET(cv->lane, 0u);
+  s->traffic.convoy.direction = cv->direction == WVBI_FORWARD ? WVBI_FORWARD : WVBI_BACKWARD;
+  snprintf(s->traffic.convoy.model, sizeof s->traffic.convoy.model, "%s", cv->model ? cv->model : "truck12");
+  if (!t) return;
+  if (s->traffic.kind == WVBI_TRAFFIC_CONVOY) {
+    need(c, s->traffic.convoy.count >= 1, "traffic.convoy.count", "expected at least 1 vehicle, found %zu", s->traffic.convoy.count);
+    need(c, s->traffic.convoy.spacing > 0, "traffic.convoy.spacing_m", "expected a spacing > 0 m, found %g", s->traffic.convoy.spacing);
+    need(c, s->traffic.convoy.speed_kmh > 0 && s->traffic.convoy.speed_kmh <= 300, "traffic.convoy.speed_kmh",
+         "expected a speed in (0, 300] km/h, found %g", s->traffic.convoy.speed_kmh);
+    need(c, s->traffic.convoy.lane < s->deck.lanes_per_direction, "traffic.convoy.lane",
+         "expected a lane index 0..%zu (the deck has %zu lanes per direction), found %zu",
+         s->deck.lanes_per_direction ? s->deck.lanes_per_direction - 1 : 0, s->deck.lanes_per_direction,
+         s->traffic.convoy.lane);
+  } else if (s->traffic.kind == WVBI_TRAFFIC_SUMO) {
+    if (need(c, t->sumocfg != NULL, "traffic.kind", "kind: sumo needs traffic.sumocfg")) {
+      s->traffic.sumocfg = resolve_path(c, t->sumocfg);
+      need_file(c, s->traffic.sumocfg, "traffic.sumocfg");
+    }
+  } else if (s->traffic.kind == WVBI_TRAFFIC_REPLAY) {
+    if (need(c, t->replay != NULL, "traffic.kind", "kind: replay needs traffic.replay")) {
+      s->traffic.replay = resolve_path(c, t->replay);
+      need_file(c, s->traffic.replay, "traffic.replay");
+    }
+  }
+}
+
+static void resolve_analysis(resolve_ctx *c, const raw_analysis *a) {
+  static const raw_analysis none = {0};
+  if (!a) a = &none;
+  wvbi_scenario *s = c->s;
+  s->analysis.dt = GET(a->dt_s, 0.01);
+  s->analysis.duration = GET(a->duration_s, 0.0);
+  s->analysis.max_records = GET(a->max_records, 100u);
+  s->analysis.seed = GET(a->seed, (uint64_t)1);
+  s->analysis.newmark_beta = GET(a->newmark_beta, 0.25);
+  s->analysis.newmark_gamma = GET(a->newmark_gamma, 0.5);
+  s->analysis.records = 10;
+  if (a->records) {
+    if (strcmp(a->records, "auto") == 0) {
+      s->analysis.records_auto = 1;
+      s->analysis.records = 0;
+    } else {
+      char *end = NULL;
+      long v = strtol(a->records, &end, 10);
+      if (need(c, end != a->records && *end == '\0' && v >= 1 && v <= 100000, "analysis.records",
+               "expected a number of records >= 1 or auto, found '%s'", a->records))
+        s->analysis.records = (size_t)v;
+    }
+  }
+  need(c, s->analysis.dt > 0, "analysis.dt_s", "expected a time step > 0 s, found %g", s->analysis.dt);
+  need(c, s->analysis.duration >= 0, "analysis.duration_s", "expected a duration >= 0 s (0: until the last vehicle leaves), found %g", s->analysis.duration);
+  need(c, s->analysis.max_records >= 1, "analysis.max_records", "expected at least 1, found %zu", s->analysis.max_records);
+  need(c, s->analysis.newmark_gamma >= 0.5 && s->analysis.newmark_gamma <= 1, "analysis.newmark_gamma",
+       "expected gamma in [0.5, 1] (unconditional stability needs gamma >= 0.5), found %g", s->analysis.newmark_gamma);
+  need(c, s->analysis.newmark_beta >= 0.25 * s->analysis.newmark_gamma && s->analysis.newmark_beta <= 0.5, "analysis.newmark_beta",
+       "expected beta in [gamma/4, 0.5] (unconditionally stable Newmark), found %g", s->analysis.newmark_beta);
+}
+
+static void resolve_rest(resolve_ctx *c, const raw_scenario *r) {
+  wvbi_scenario *s = c->s;
+  static const raw_assessment none = {0};
+  const raw_assessment *as = r->assessment ? r->assessment : &none;
+  s->assessment.friction = GET(as->friction, 0.9);
+  s->assessment.a_adm_vehicle = GET(as->a_adm_vehicle_ms2, 1.2);
+  s->assessment.target_w95 = GET(as->target_w95, 0.1);
+  need(c, s->assessment.friction > 0, "assessment.friction", "expected a friction coefficient > 0, found %g", s->assessment.friction);
+  need(c, s->assessment.a_adm_vehicle > 0, "assessment.a_adm_vehicle_ms2", "expected an acceleration > 0 m/s^2, found %g", s->assessment.a_adm_vehicle);
+  need(c, s->assessment.target_w95 > 0, "assessment.target_w95", "expected a target > 0, found %g", s->assessment.target_w95);
+  if (r->output && r->output->dir) {
+    s->output.dir = resolve_path(c, r->output->dir);
+  } else {
+    size_t n = strlen(s->name) + 16;
+    s->output.dir = malloc(n);
+    if (s->output.dir) snprintf(s->output.dir, n, "results/%s", s->name);
+  }
+}
+
+static char *name_from_path(const char *path) {
+  const char *base = strrchr(path, '/');
+  base = base ? base + 1 : path;
+  char *n = strdup(base);
+  if (n) {
+    char *dot = strrchr(n, '.');
+    if (dot && (strcmp(dot, ".yaml") == 0 || strcmp(dot, ".yml") == 0)) *dot = '\0';
+  }
+  return n;
+}
+
+int wvbi_scenario_load(const char *path, wvbi_scenario **out, wvbi_error *err) {
+  *out = NULL;
+  size_t len = 0;
+  char *text = wvbi_core_read_file(path, &len, err);
+  if (!text) return WVBI_EINPUT;
+  yaml_index ix;
+  if (wvbi_yaml_check(&ix, path, text, len, &wvbi_scenario_schema) > 0) {
+    wvbi_error_set(err, WVBI_EINPUT, "%s", ix.errors ? ix.errors : "invalid scenario\n");
+    wvbi_yaml_index_free(&ix);
+    free(text);
+    return WVBI_EINPUT;
+  }
+  raw_scenario *raw = NULL;
+  cyaml_err_t ce = cyaml_load_data((const uint8_t *)text, len, &wvbi_scenario_cyaml_config,
+                                   &wvbi_scenario_schema, (cyaml_data_t **)&raw, NULL);
+  free(text);
+  if (ce != CYAML_OK) {
+    wvbi_yaml_index_free(&ix);
+    return wvbi_error_set(err, WVBI_EINPUT, "%s: %s", path, cyaml_strerror(ce));
+  }
+  wvbi_scenario *s = calloc(1, sizeof *s);
+  if (!s) {
+    cyaml_free(&wvbi_scenario_cyaml_config, &wvbi_scenario_schema, raw, 0);
+    wvbi_yaml_index_free(&ix);
+    return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+  }
+  s->path = strdup(path);
+  s->dir = wvbi_core_dirname(path);
+  s->name = raw->name ? strdup(raw->name) : name_from_path(path);
+  resolve_ctx c = {&ix, s};
+  resolve_bridge(&c, raw->bridge);
+  resolve_wind(&c, raw->wind);
+  resolve_pavement(&c, raw->pavement);
+  resolve_traffic(&c, raw->traffic);
+  resolve_analysis(&c, raw->analysis);
+  resolve_rest(&c, raw);
+  for (unsigned i = 0; i < raw->vehicles_count; i++) (void)raw->vehicles[i]; /* mapped by the traffic issue */
+  cyaml_free(&wvbi_scenario_cyaml_config, &wvbi_scenario_schema, raw, 0);
+  int rc = WVBI_OK;
+  if (ix.n_errors > 0) {
+    rc = wvbi_error_set(err, WVBI_EINPUT, "%s", ix.errors);
+    wvbi_scenario_free(s);
+    s = NULL;
+  }
+  wvbi_yaml_index_free(&ix);
+  *out = s;
+  return rc;
+}
+
+void wvbi_scenario_free(wvbi_scenario *s) {
+  if (!s) return;
+  free(s->path);
+  free(s->dir);
+  free(s->name);
+  free(s->bridge.select);
+  free(s->bridge.frequencies_csv);
+  free(s->bridge.shapes_csv);
+  free(s->bridge.fe.supports);
+  free(s->bridge.fe.cables);
+  free(s->traffic.sumocfg);
+  free(s->traffic.replay);
+  free(s->output.dir);
+  free(s);
+}
+
+int wvbi_scenario_build_modes(wvbi_scenario *s, wvbi_modes **out, wvbi_error *err) {
+  *out = NULL;
+  wvbi_modes *m = NULL;
+  int rc;
+  if (s->bridge.model == WVBI_BRIDGE_IMPORT) {
+    rc = wvbi_modes_import(s->bridge.frequencies_csv, s->bridge.shapes_csv, s->bridge.damping, &m, err);
+    if (rc) return rc;
+    if (fabs(m->x[0]) > 1e-9) {
+      rc = wvbi_error_set(err, WVBI_EINPUT, "%s:2: x_m must start at 0 (abutment A1), found %g",
+                          s->bridge.shapes_csv, m->x[0]);
+      wvbi_modes_free(m);
+      return rc;
+    }
+    if (s->bridge.damping_given)
+      for (size_t j = 0; j < m->n_modes; j++) m->damping[j] = s->bridge.damping;
+    wvbi_modes_cutoff(m, s->bridge.max_frequency_hz);
+  } else {
+    rc = wvbi_fe_deck_solve(&s->bridge.fe, s->bridge.max_frequency_hz, s->bridge.damping, &m, err);
+    if (rc) return rc;
+  }
+  s->deck.length = m->x[m->n_nodes - 1];
+  if (s->bridge.n_select && (rc = wvbi_modes_select(m, s->bridge.select, s->bridge.n_select, err))) {
+    char msg[sizeof err->msg];
+    snprintf(msg, sizeof msg, "%s", err ? err->msg : "");
+    wvbi_error_set(err, rc, "%s: bridge.modes: %s (after the %g Hz cut-off)", s->path, msg,
+                   s->bridge.max_frequency_hz);
+    wvbi_modes_free(m);
+    return rc;
+  }
+  if (m->n_modes == 0) {
+    wvbi_modes_free(m);
+    return wvbi_error_set(err, WVBI_EINPUT, "%s: bridge.max_frequency_hz: no mode below %g Hz", s->path,
+                          s->bridge.max_frequency_hz);
+  }
+  *out = m;
+  return WVBI_OK;
+}

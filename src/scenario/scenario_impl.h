@@ -1,0 +1,152 @@
+/* Private to the scenario module: the raw libcyaml structures, the schema,
+ * and the position index / schema checker built on libyaml. */
+#ifndef WVBI_SCENARIO_IMPL_H
+#define WVBI_SCENARIO_IMPL_H
+
+#include <cyaml/cyaml.h>
+#include <stdint.h>
+
+#include "wvbi/scenario.h"
+
+/* ---- raw structures loaded by libcyaml (pointers: optional values) ---- */
+typedef struct raw_support {
+  char *name;
+  double x_m;
+  char *lateral, *vertical, *torsion, *rotation_lateral, *rotation_vertical;
+} raw_support;
+
+typedef struct raw_cable {
+  double from_m, to_m, spacing_m;
+  double *stiffness_n_m, *ea_n, *tower_x_m, *tower_height_m;
+} raw_cable;
+
+typedef struct raw_fe {
+  double length_m;
+  double *element_length_m;
+  double mass_kg_m, mass_moment_kgm2_m, ei_vertical_nm2, ei_lateral_nm2, gj_nm2;
+  raw_support *supports;
+  unsigned supports_count;
+  raw_cable *cables;
+  unsigned cables_count;
+} raw_fe;
+
+typedef struct raw_import {
+  char *frequencies;
+  char *shapes;
+} raw_import;
+
+typedef struct raw_deck {
+  double *width_m, *platform_upstream_m, *platform_downstream_m, *joint_length_m;
+  int traffic_side;
+  unsigned *lanes_per_direction;
+  double *lane_width_m, *median_width_m;
+  double *lane_eccentricities_m;
+  unsigned lane_eccentricities_m_count;
+  double *sidewalk_eccentricities_m;
+  unsigned sidewalk_eccentricities_m_count;
+} raw_deck;
+
+typedef struct raw_bridge {
+  int model;
+  double *damping_ratio, *max_frequency_hz;
+  unsigned *modes;
+  unsigned modes_count;
+  raw_import *import;
+  raw_fe *fe;
+  raw_deck *deck;
+} raw_bridge;
+
+typedef struct raw_wind {
+  double *mean_speed_ms;
+  double *intensity_u, *intensity_v, *intensity_w;
+  double *length_u_m, *length_v_m, *length_w_m;
+  double *coherence_u, *coherence_v, *coherence_w;
+  double *duration_s, *air_density_kg_m3, *point_spacing_m, *cutoff_hz;
+} raw_wind;
+
+typedef struct raw_pavement {
+  char *road;
+  double *gd0_m3, *waviness, *n0_cycles_m, *n1_cycles_m, *nN_cycles_m, *dr_m;
+  int correlation;
+  double *misalignment_m;
+} raw_pavement;
+
+typedef struct raw_convoy {
+  unsigned *count;
+  double *spacing_m, *speed_kmh;
+  unsigned *lane;
+  int direction;
+  char *model;
+} raw_convoy;
+
+typedef struct raw_traffic {
+  int kind;
+  raw_convoy *convoy;
+  char *sumocfg;
+  char *replay;
+} raw_traffic;
+
+typedef struct raw_vehicle_map {
+  char *match;
+  char *model;
+} raw_vehicle_map;
+
+typedef struct raw_analysis {
+  double *dt_s, *duration_s;
+  char *records;
+  unsigned *max_records;
+  uint64_t *seed;
+  double *newmark_beta, *newmark_gamma;
+} raw_analysis;
+
+typedef struct raw_assessment {
+  double *friction, *a_adm_vehicle_ms2, *target_w95;
+} raw_assessment;
+
+typedef struct raw_output {
+  char *dir;
+} raw_output;
+
+typedef struct raw_scenario {
+  char *name;
+  raw_bridge *bridge;
+  raw_wind *wind;
+  raw_pavement *pavement;
+  raw_traffic *traffic;
+  raw_vehicle_map *vehicles;
+  unsigned vehicles_count;
+  raw_analysis *analysis;
+  raw_assessment *assessment;
+  raw_output *output;
+} raw_scenario;
+
+extern const cyaml_schema_value_t wvbi_scenario_schema;
+extern const cyaml_config_t wvbi_scenario_cyaml_config;
+
+/* ---- position index and schema check (libyaml) ---- */
+typedef struct yaml_index_entry {
+  char *path;
+  int line, col; /* 1-based position of the value */
+} yaml_index_entry;
+
+typedef struct yaml_index {
+  const char *file;
+  yaml_index_entry *e;
+  size_t n, cap;
+  char *errors;    /* accumulated messages, one per line */
+  size_t n_errors;
+} yaml_index;
+
+/* Parses text, records the position of every key path and checks it against
+ * the schema: syntax, unknown keys, types, required keys, list lengths.
+ * Returns the number of errors (messages in idx->errors). */
+size_t wvbi_yaml_check(yaml_index *idx, const char *file, const char *text, size_t len,
+                       const cyaml_schema_value_t *schema);
+void wvbi_yaml_index_free(yaml_index *idx);
+/* Position of a key path; falls back to the nearest parent present, then 1:1. */
+void wvbi_yaml_index_pos(const yaml_index *idx, const char *path, int *line, int *col);
+/* Appends "file:line:col: path: message" for a path. */
+void wvbi_yaml_error(yaml_index *idx, const char *path, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+#endif

@@ -1,0 +1,286 @@
+/* Schema check of a YAML document against the libcyaml schema, with the
+ * position of every key path, so that each error names file:line:column and
+ * the key (libcyaml itself reports neither the file nor the full key path). */
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <yaml.h>
+
+#include "scenario/scenario_impl.h"
+
+#define MAX_REPORTED 12
+
+static void index_add(yaml_index *idx, const char *path, const yaml_node_t *node) {
+  if (idx->n == idx->cap) {
+    size_t cap = idx->cap ? idx->cap * 2 : 128;
+    yaml_index_entry *ne = realloc(idx->e, cap * sizeof *ne);
+    if (!ne) return;
+    idx->e = ne;
+    idx->cap = cap;
+  }
+  idx->e[idx->n].path = strdup(path);
+  idx->e[idx->n].line = (int)node->start_mark.line + 1;
+  idx->e[idx->n].col = (int)node->start_mark.column + 1;
+  idx->n++;
+}
+
+static void append_error(yaml_index *idx, int line, int col, const char *path, const char *msg) {
+  idx->n_errors++;
+  if (idx->n_errors > MAX_REPORTED) return;
+  char buf[1024];
+  int n;
+  if (idx->n_errors == MAX_REPORTED)
+    n = snprintf(buf, sizeof buf, "%s: more errors not shown\n", idx->file);
+  else
+    n = snprintf(buf, sizeof buf, "%s:%d:%d: %s%s%s\n", idx->file, line, col, path,
+                 path[0] ? ": " : "", msg);
+  if (n < 0) return;
+  size_t old = idx->errors ? strlen(idx->errors) : 0;
+  char *ne = realloc(idx->errors, old + (size_t)n + 1);
+  if (!ne) return;
+  memcpy(ne + old, buf, (size_t)n + 1);
+  idx->errors = ne;
+}
+
+void wvbi_yaml_index_pos(const yaml_index *idx, const char *path, int *line, int *col) {
+  char *p = strdup(path);
+  *line = *col = 1;
+  while (p) {
+    for (size_t i = 0; i < idx->n; i++)
+      if (strcmp(idx->e[i].path, p) == 0) {
+        *line = idx->e[i].line;
+        *col = idx->e[i].col;
+        free(p);
+        return;
+      }
+    char *cut = strrchr(p, '.');
+    char *br = strrchr(p, '[');
+    if (br && (!cut || br > cut)) cut = br;
+    if (!cut) break;
+    *cut = '\0';
+  }
+  free(p);
+}
+
+void wvbi_yaml_error(yaml_index *idx, const char *path, const char *fmt, ...) {
+  char msg[900];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(msg, sizeof msg, fmt, ap);
+  va_end(ap);
+  int line, col;
+  wvbi_yaml_index_pos(idx, path, &line, &col);
+  append_error(idx, line, col, path, msg);
+}
+
+static void node_error(yaml_index *idx, const yaml_node_t *node, const char *path,
+                       const char *fmt, ...) __attribute__((format(printf, 4, 5)));
+static void node_error(yaml_index *idx, const yaml_node_t *node, const char *path,
+                       const char *fmt, ...) {
+  char msg[900];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(msg, sizeof msg, fmt, ap);
+  va_end(ap);
+  append_error(idx, (int)node->start_mark.line + 1, (int)node->start_mark.column + 1, path, msg);
+}
+
+/* "'text'", "a mapping", "a list" or "nothing" for messages. */
+static void describe(const yaml_node_t *n, char *buf, size_t size) {
+  if (n->type == YAML_MAPPING_NODE) snprintf(buf, size, "a mapping");
+  else if (n->type == YAML_SEQUENCE_NODE) snprintf(buf, size, "a list");
+  else if (n->data.scalar.length == 0) snprintf(buf, size, "nothing");
+  else snprintf(buf, size, "'%.*s'", (int)(n->data.scalar.length > 60 ? 60 : n->data.scalar.length),
+                (const char *)n->data.scalar.value);
+}
+
+static int scalar_is_int(const char *s, int allow_neg) {
+  if (*s == '+' || (allow_neg && *s == '-')) s++;
+  if (!isdigit((unsigned char)*s)) return 0;
+  while (isdigit((unsigned char)*s)) s++;
+  return *s == '\0';
+}
+
+static int scalar_is_float(const char *s) {
+  char *end = NULL;
+  errno = 0;
+  double v = strtod(s, &end);
+  return end != s && *end == '\0' && errno != ERANGE && isfinite(v);
+}
+
+static int scalar_is_bool(const char *s) {
+  static const char *ok[] = {"true", "false", "yes", "no", "on", "off", "1", "0"};
+  for (size_t i = 0; i < sizeof ok / sizeof ok[0]; i++)
+    if (strcasecmp(s, ok[i]) == 0) return 1;
+  return 0;
+}
+
+static void walk(yaml_index *idx, yaml_document_t *doc, yaml_node_t *node,
+                 const cyaml_schema_value_t *schema, const char *path);
+
+static void walk_mapping(yaml_index *idx, yaml_document_t *doc, yaml_node_t *node,
+                         const cyaml_schema_value_t *schema, const char *path) {
+  const cyaml_schema_field_t *fields = schema->mapping.fields;
+  size_t nf = 0;
+  while (fields[nf].key) nf++;
+  char *seen = calloc(nf + 1, 1);
+  if (!seen) return;
+  for (yaml_node_pair_t *pair = node->data.mapping.pairs.start; pair < node->data.mapping.pairs.top; pair++) {
+    yaml_node_t *k = yaml_document_get_node(doc, pair->key);
+    yaml_node_t *v = yaml_document_get_node(doc, pair->value);
+    if (!k || !v) continue;
+    if (k->type != YAML_SCALAR_NODE) {
+      node_error(idx, k, path, "expected a key name, found a %s", k->type == YAML_MAPPING_NODE ? "mapping" : "list");
+      continue;
+    }
+    const char *key = (const char *)k->data.scalar.value;
+    char sub[512];
+    snprintf(sub, sizeof sub, "%s%s%s", path, path[0] ? "." : "", key);
+    size_t f = 0;
+    while (f < nf && strcmp(fields[f].key, key) != 0) f++;
+    if (f == nf) {
+      char allowed[600] = "";
+      for (size_t i = 0; i < nf; i++) {
+        strncat(allowed, fields[i].key, sizeof allowed - strlen(allowed) - 3);
+        if (i + 1 < nf) strncat(allowed, ", ", sizeof allowed - strlen(allowed) - 1);
+      }
+      node_error(idx, k, sub, "unknown key (expected one of: %s)", allowed);
+      continue;
+    }
+    if (seen[f]) {
+      node_error(idx, k, sub, "key given twice");
+      continue;
+    }
+    seen[f] = 1;
+    index_add(idx, sub, v);
+    walk(idx, doc, v, &fields[f].value, sub);
+  }
+  for (size_t f = 0; f < nf; f++)
+    if (!seen[f] && !(fields[f].value.flags & CYAML_FLAG_OPTIONAL)) {
+      char sub[512];
+      snprintf(sub, sizeof sub, "%s%s%s", path, path[0] ? "." : "", fields[f].key);
+      node_error(idx, node, sub, "required key is missing");
+    }
+  free(seen);
+}
+
+static void walk(yaml_index *idx, yaml_document_t *doc, yaml_node_t *node,
+                 const cyaml_schema_value_t *schema, const char *path) {
+  char found[96];
+  describe(node, found, sizeof found);
+  const char *where = path[0] ? path : "(top level)";
+  switch (schema->type) {
+  case CYAML_MAPPING:
+    if (node->type != YAML_MAPPING_NODE) {
+      node_error(idx, node, where, "expected a mapping of keys, found %s", found);
+      return;
+    }
+    walk_mapping(idx, doc, node, schema, path);
+    return;
+  case CYAML_SEQUENCE:
+  case CYAML_SEQUENCE_FIXED: {
+    if (node->type != YAML_SEQUENCE_NODE) {
+      node_error(idx, node, where, "expected a list, found %s", found);
+      return;
+    }
+    size_t n = (size_t)(node->data.sequence.items.top - node->data.sequence.items.start);
+    if (n < schema->sequence.min || n > schema->sequence.max) {
+      if (schema->sequence.max == CYAML_UNLIMITED)
+        node_error(idx, node, where, "expected a list of at least %u entries, found %zu",
+                   schema->sequence.min, n);
+      else
+        node_error(idx, node, where, "expected a list of %u to %u entries, found %zu",
+                   schema->sequence.min, schema->sequence.max, n);
+    }
+    size_t i = 0;
+    for (yaml_node_item_t *it = node->data.sequence.items.start; it < node->data.sequence.items.top; it++, i++) {
+      yaml_node_t *v = yaml_document_get_node(doc, *it);
+      if (!v) continue;
+      char sub[512];
+      snprintf(sub, sizeof sub, "%s[%zu]", path, i);
+      index_add(idx, sub, v);
+      walk(idx, doc, v, schema->sequence.entry, sub);
+    }
+    return;
+  }
+  default:
+    break;
+  }
+  if (node->type != YAML_SCALAR_NODE) {
+    node_error(idx, node, where, "expected a single value, found %s", found);
+    return;
+  }
+  const char *s = (const char *)node->data.scalar.value;
+  switch (schema->type) {
+  case CYAML_INT:
+    if (!scalar_is_int(s, 1)) node_error(idx, node, where, "expected an integer, found %s", found);
+    break;
+  case CYAML_UINT:
+    if (!scalar_is_int(s, 0)) node_error(idx, node, where, "expected a non-negative integer, found %s", found);
+    break;
+  case CYAML_FLOAT:
+    if (!scalar_is_float(s)) node_error(idx, node, where, "expected a number, found %s", found);
+    break;
+  case CYAML_BOOL:
+    if (!scalar_is_bool(s)) node_error(idx, node, where, "expected true or false, found %s", found);
+    break;
+  case CYAML_ENUM: {
+    char allowed[400] = "";
+    int ok = 0;
+    for (uint32_t i = 0; i < schema->enumeration.count; i++) {
+      if (strcmp(s, schema->enumeration.strings[i].str) == 0) ok = 1;
+      strncat(allowed, schema->enumeration.strings[i].str, sizeof allowed - strlen(allowed) - 3);
+      if (i + 1 < schema->enumeration.count) strncat(allowed, ", ", sizeof allowed - strlen(allowed) - 1);
+    }
+    if (!ok) node_error(idx, node, where, "expected one of %s, found %s", allowed, found);
+    break;
+  }
+  case CYAML_STRING:
+    if (node->data.scalar.length < schema->string.min)
+      node_error(idx, node, where, "expected a text of at least %u characters, found %s", schema->string.min, found);
+    else if (node->data.scalar.length > schema->string.max)
+      node_error(idx, node, where, "expected a text of at most %u characters, found %s", schema->string.max, found);
+    break;
+  default:
+    break;
+  }
+}
+
+size_t wvbi_yaml_check(yaml_index *idx, const char *file, const char *text, size_t len,
+                       const cyaml_schema_value_t *schema) {
+  memset(idx, 0, sizeof *idx);
+  idx->file = file;
+  yaml_parser_t parser;
+  yaml_document_t doc;
+  if (!yaml_parser_initialize(&parser)) {
+    append_error(idx, 1, 1, "", "cannot initialise the YAML parser");
+    return idx->n_errors;
+  }
+  yaml_parser_set_input_string(&parser, (const unsigned char *)text, len);
+  if (!yaml_parser_load(&parser, &doc)) {
+    char msg[600];
+    snprintf(msg, sizeof msg, "malformed YAML: %s%s%s", parser.problem ? parser.problem : "syntax error",
+             parser.context ? " " : "", parser.context ? parser.context : "");
+    append_error(idx, (int)parser.problem_mark.line + 1, (int)parser.problem_mark.column + 1, "", msg);
+    yaml_parser_delete(&parser);
+    return idx->n_errors;
+  }
+  yaml_node_t *root = yaml_document_get_root_node(&doc);
+  if (!root) append_error(idx, 1, 1, "", "empty scenario file, expected a mapping with a 'bridge' section");
+  else walk(idx, &doc, root, schema, "");
+  yaml_document_delete(&doc);
+  yaml_parser_delete(&parser);
+  return idx->n_errors;
+}
+
+void wvbi_yaml_index_free(yaml_index *idx) {
+  for (size_t i = 0; i < idx->n; i++) free(idx->e[i].path);
+  free(idx->e);
+  free(idx->errors);
+  memset(idx, 0, sizeof *idx);
+}

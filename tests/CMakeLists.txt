@@ -1,0 +1,19 @@
+# Unit tests (cmocka, label unit), CLI tests (label cli).
+function(wvbi_unit_test name)
+  add_executable(${name} unit/${name}.c)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(${name} PRIVATE wvbi_lib wvbi::cmocka)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS unit)
+endfunction()
+
+wvbi_unit_test(test_bridge_fe)
+wvbi_unit_test(test_bridge_modes)
+wvbi_unit_test(test_scenario)
+
+add_test(NAME cli_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_errors.sh $<TARGET_FILE:wvbi>
+         ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME cli_modes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_modes.sh $<TARGET_FILE:wvbi>
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_errors cli_modes PROPERTIES LABELS cli)
+target_compile_definitions(test_scenario PRIVATE WVBI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# wvbi check and wvbi modes on the default scenario, then the import round
+# trip: the written modes re-imported give the same model (same bytes).
+set -eu
+wvbi=$1; src=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+"$wvbi" check "$src/scenarios/queensferry-convoy.yaml" | tee "$tmp/check.txt"
+grep -q "^ok$" "$tmp/check.txt"
+"$wvbi" modes "$src/scenarios/queensferry-convoy.yaml" --out "$tmp/a" --no-plot
+head -2 "$tmp/a/frequencies.csv" | grep -q "^mode,frequency_hz,damping_ratio,kind$"
+head -1 "$tmp/a/shapes.csv" | grep -q "^x_m,p_1,h_1,alpha_1,p_2"
+cat > "$tmp/import.yaml" <<YAML
+bridge:
+  model: import
+  import:
+    frequencies: a/frequencies.csv
+    shapes: a/shapes.csv
+YAML
+"$wvbi" modes "$tmp/import.yaml" --out "$tmp/b" --no-plot
+cmp "$tmp/a/frequencies.csv" "$tmp/b/frequencies.csv"
+cmp "$tmp/a/shapes.csv" "$tmp/b/shapes.csv"
+echo "round trip: identical"
