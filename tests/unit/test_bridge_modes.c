@@ -14,21 +14,6 @@
 
 #include "wvbi/bridge.h"
 
-static char tmpdir[64];
-
-static int setup(void **state) {
-  (void)state;
-  snprintf(tmpdir, sizeof tmpdir, "/tmp/wvbi_modes_XXXXXX");
-  return mkdtemp(tmpdir) ? 0 : -1;
-}
-
-static int teardown(void **state) {
-  (void)state;
-  char cmd[128];
-  snprintf(cmd, sizeof cmd, "rm -rf %s", tmpdir);
-  return system(cmd);
-}
-
 static wvbi_modes *two_mode_model(void) {
   wvbi_modes *m = wvbi_modes_alloc(3, 2);
   const double x[3] = {0.0, 12.5, 31.7};
@@ -90,7 +75,7 @@ static void test_select_and_cutoff(void **state) {
   wvbi_modes_free(m);
 }
 
-static void path_in(char *buf, size_t n, const char *name) { snprintf(buf, n, "%s/%s", tmpdir, name); }
+static void path_in(char *buf, size_t n, const char *name) { snprintf(buf, n, "%s/%s", test_tmpdir, name); }
 
 static void test_round_trip(void **state) {
   (void)state;
@@ -176,5 +161,5 @@ int main(void) {
       cmocka_unit_test(test_round_trip), cmocka_unit_test(test_import_errors),
       cmocka_unit_test(test_classify),
   };
-  return cmocka_run_group_tests(tests, setup, teardown);
+  return cmocka_run_group_tests(tests, tmpdir_setup, tmpdir_teardown);
 }

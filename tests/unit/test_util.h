@@ -3,6 +3,25 @@
 #define WVBI_TEST_UTIL_H
 
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+/* A scratch folder per test program: test_tmpdir, made by tmpdir_setup and
+ * removed by tmpdir_teardown (cmocka group fixtures). */
+static char test_tmpdir[64] __attribute__((unused));
+
+__attribute__((unused)) static int tmpdir_setup(void **state) {
+  (void)state;
+  snprintf(test_tmpdir, sizeof test_tmpdir, "/tmp/wvbi_test_XXXXXX");
+  return mkdtemp(test_tmpdir) ? 0 : -1;
+}
+
+__attribute__((unused)) static int tmpdir_teardown(void **state) {
+  (void)state;
+  char cmd[128];
+  snprintf(cmd, sizeof cmd, "rm -rf '%s'", test_tmpdir);
+  return system(cmd);
+}
 
 /* |a - b| <= tol, with both values in the failure message. */
 #define assert_near(a, b, tol)                                                            \
