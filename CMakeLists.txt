@@ -31,8 +31,10 @@ file(GLOB WVBI_CORE_SRC     src/core/*.c)
 file(GLOB WVBI_SCENARIO_SRC src/scenario/*.c)
 file(GLOB WVBI_BRIDGE_SRC   src/bridge/*.c)
 file(GLOB WVBI_OUTPUT_SRC   src/output/*.c)
+file(GLOB WVBI_PAVEMENT_SRC src/pavement/*.c)
 add_library(wvbi_lib STATIC
-  ${WVBI_CORE_SRC} ${WVBI_SCENARIO_SRC} ${WVBI_BRIDGE_SRC} ${WVBI_OUTPUT_SRC})
+  ${WVBI_CORE_SRC} ${WVBI_SCENARIO_SRC} ${WVBI_BRIDGE_SRC} ${WVBI_OUTPUT_SRC}
+  ${WVBI_PAVEMENT_SRC})
 set_target_properties(wvbi_lib PROPERTIES OUTPUT_NAME wvbi)
 target_include_directories(wvbi_lib PUBLIC include PRIVATE src)
 target_link_libraries(wvbi_lib PUBLIC
@@ -47,3 +49,11 @@ if(WVBI_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Benchmarks (not tests): build/bench_<name>.
+file(GLOB WVBI_BENCH_SRC bench/bench_*.c)
+foreach(src ${WVBI_BENCH_SRC})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE wvbi_lib)
+endforeach()

@@ -7,6 +7,7 @@ function(wvbi_unit_test name)
   set_tests_properties(${name} PROPERTIES LABELS unit)
 endfunction()
 
+wvbi_unit_test(test_core)
 wvbi_unit_test(test_bridge_fe)
 wvbi_unit_test(test_bridge_modes)
 wvbi_unit_test(test_scenario)

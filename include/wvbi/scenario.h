@@ -93,6 +93,7 @@ typedef struct wvbi_scenario {
     double dr;              /* Spacing [m]. Default: 0.01. */
     wvbi_correlation correlation; /* Default: isotropic. */
     double misalignment;    /* Step at the joints [m]. Default: 0. */
+    double wheel_radius;    /* Disk-model wheel radius R_W [m]; 0 = no filter. Default: 0. */
   } pavement;
 
   struct {

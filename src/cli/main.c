@@ -1,5 +1,6 @@
 /* wvbi: wind-vehicle-bridge interaction on long-span bridges. */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli/cli.h"
@@ -13,6 +14,7 @@ typedef struct cli_command {
 static const cli_command commands[] = {
     {"check", cli_check, "validate a scenario and print what would run"},
     {"modes", cli_modes, "write the bridge modes (frequencies, shapes, plot)"},
+    {"pavement", cli_pavement, "write one record of the random road surface"},
 };
 
 static void usage(FILE *f) {
@@ -35,6 +37,16 @@ static void usage(FILE *f) {
 }
 
 int cli_is_help(const char *arg) { return strcmp(arg, "-h") == 0 || strcmp(arg, "--help") == 0; }
+
+long cli_parse_long(const char *text, const char *option) {
+  char *end = NULL;
+  long v = strtol(text, &end, 10);
+  if (end == text || *end != '\0') {
+    fprintf(stderr, "wvbi: %s: expected an integer, found '%s'\n", option, text);
+    exit(CLI_USAGE);
+  }
+  return v;
+}
 
 int cli_exit_code(int status) {
   if (status == WVBI_OK) return CLI_OK;

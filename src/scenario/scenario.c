@@ -304,6 +304,9 @@ static void resolve_pavement(resolve_ctx *c, const raw_pavement *r) {
   s->pavement.dr = GET(r->dr_m, 0.01);
   s->pavement.correlation = (wvbi_correlation)r->correlation;
   s->pavement.misalignment = GET(r->misalignment_m, 0.0);
+  s->pavement.wheel_radius = GET(r->wheel_radius_m, 0.0);
+  need(c, s->pavement.wheel_radius >= 0 && s->pavement.wheel_radius < 1.5, "pavement.wheel_radius_m",
+       "expected a wheel radius in [0, 1.5) m (0: no tyre filter), found %g", s->pavement.wheel_radius);
   need(c, s->pavement.waviness > 0, "pavement.waviness", "expected a waviness > 0, found %g", s->pavement.waviness);
   need(c, s->pavement.n0 > 0, "pavement.n0_cycles_m", "expected a frequency > 0, found %g", s->pavement.n0);
   need(c, s->pavement.n1 > 0 && s->pavement.n1 < s->pavement.nN, "pavement.n1_cycles_m",

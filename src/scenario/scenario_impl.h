@@ -69,6 +69,7 @@ typedef struct raw_pavement {
   double *gd0_m3, *waviness, *n0_cycles_m, *n1_cycles_m, *nN_cycles_m, *dr_m;
   int correlation;
   double *misalignment_m;
+  double *wheel_radius_m;
 } raw_pavement;
 
 typedef struct raw_convoy {

@@ -108,6 +108,7 @@ static const cyaml_schema_field_t pavement_fields[] = {
     CYAML_FIELD_FLOAT_PTR("dr_m", OPTP, raw_pavement, dr_m),
     CYAML_FIELD_ENUM("correlation", OPT, raw_pavement, correlation, corr_strings, 3),
     CYAML_FIELD_FLOAT_PTR("misalignment_m", OPTP, raw_pavement, misalignment_m),
+    CYAML_FIELD_FLOAT_PTR("wheel_radius_m", OPTP, raw_pavement, wheel_radius_m),
     CYAML_FIELD_END};
 
 static const cyaml_strval_t dir_strings[] = {{"backward", WVBI_BACKWARD}, {"forward", WVBI_FORWARD}};

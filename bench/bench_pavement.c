@@ -1,0 +1,59 @@
+/* Benchmark: one record of the road surface for the whole carriageway of the
+ * default bridge (6 lanes, truck wheel lines, both platforms, dr = 1 cm).
+ * Prints the median of 5 runs, and the time per line-frequency (machine-
+ * independent ratio against one FFT of the same length). */
+#include <fftw3.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+#include "wvbi/pavement.h"
+
+static double now(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static int cmp(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+int main(int argc, char **argv) {
+  const char *path = argc > 1 ? argv[1] : "scenarios/queensferry-convoy.yaml";
+  wvbi_error err;
+  wvbi_scenario *s = NULL;
+  if (wvbi_scenario_load(path, &s, &err)) { fprintf(stderr, "%s\n", err.msg); return 2; }
+  const double b = 1.1, radius = argc > 2 ? atof(argv[2]) : 0.0;
+  wvbi_surface_spec sp;
+  if (wvbi_surface_spec_from_scenario(s, &b, 1, &radius, 1, &sp, &err)) { fprintf(stderr, "%s\n", err.msg); return 2; }
+  double t[5];
+  for (int i = 0; i < 5; i++) {
+    wvbi_surface *surf = NULL;
+    double t0 = now();
+    if (wvbi_surface_generate(&sp, (uint64_t)(i + 1), &surf, &err)) { fprintf(stderr, "%s\n", err.msg); return 1; }
+    t[i] = now() - t0;
+    wvbi_surface_free(surf);
+  }
+  qsort(t, 5, sizeof t[0], cmp);
+  /* Reference: one complex-to-real FFT of the same length. */
+  const size_t np = (size_t)((sp.x_end - sp.x_start) / sp.dr + 1.5);
+  double *buf = fftw_malloc(np * sizeof *buf);
+  fftw_complex *in = fftw_malloc((np / 2 + 1) * sizeof *in);
+  for (size_t i = 0; i < np / 2 + 1; i++) in[i][0] = in[i][1] = 1e-3 * (double)(i % 7);
+  fftw_plan p = fftw_plan_dft_c2r_1d((int)np, in, buf, FFTW_ESTIMATE);
+  double f0 = now();
+  for (int i = 0; i < 10; i++) fftw_execute(p);
+  const double tfft = (now() - f0) / 10;
+  printf("pavement record: %zu lines x %zu points (%.1f MB as float), R_W = %g m\n", sp.n_lines, np,
+         wvbi_surface_bytes(&sp) / 1e6, radius);
+  printf("  median of 5: %.3f s (min %.3f, max %.3f); one FFT of that length: %.4f s; ratio %.0f FFTs\n", t[2], t[0],
+         t[4], tfft, t[2] / tfft);
+  fftw_destroy_plan(p);
+  fftw_free(buf);
+  fftw_free(in);
+  wvbi_surface_spec_free(&sp);
+  wvbi_scenario_free(s);
+  return 0;
+}
