@@ -11,6 +11,7 @@ wvbi_unit_test(test_core)
 wvbi_unit_test(test_bridge_fe)
 wvbi_unit_test(test_bridge_modes)
 wvbi_unit_test(test_scenario)
+wvbi_unit_test(test_pavement)
 
 add_test(NAME cli_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_errors.sh $<TARGET_FILE:wvbi>
          ${CMAKE_CURRENT_SOURCE_DIR})
@@ -18,3 +19,6 @@ add_test(NAME cli_modes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_modes.sh $<
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_errors cli_modes PROPERTIES LABELS cli)
 target_compile_definitions(test_scenario PRIVATE WVBI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME cli_pavement COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_pavement.sh $<TARGET_FILE:wvbi>
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_pavement PROPERTIES LABELS cli)

@@ -103,14 +103,14 @@ static int synthesise(const wvbi_surface_spec *sp, uint64_t record, size_t nfft,
     rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
     goto done;
   }
-  /* Factorised lines: leeward first, then (isotropic only) windward. */
+  /* Factorised lines: leeward first, then windward. The same matrix is
+   * factorised under every option, so the leeward rows (and lines) are the
+   * same bits; full and none then replace the windward lines. */
   size_t nf = 0;
   for (size_t i = 0; i < nl; i++)
     if (!sp->lines[i].windward) order[nf++] = i;
-  const size_t n_lee = nf;
-  if (sp->correlation == WVBI_CORR_ISOTROPIC)
-    for (size_t i = 0; i < nl; i++)
-      if (sp->lines[i].windward) order[nf++] = i;
+  for (size_t i = 0; i < nl; i++)
+    if (sp->lines[i].windward) order[nf++] = i;
   const wvbi_rng_key key = wvbi_rng_key_make(sp->seed, WVBI_RNG_PAVEMENT, record, wvbi_rng_hash_str(sp->road));
   memset(Y, 0, nl * nh * sizeof *Y);
   size_t k1 = (size_t)ceil(sp->n1 / dn - 1e-9), kN = (size_t)floor(sp->nN / dn + 1e-9);
@@ -132,18 +132,18 @@ static int synthesise(const wvbi_surface_spec *sp, uint64_t record, size_t nfft,
     if (coupled) {
       /* Close lines make the matrix nearly singular at low n: a tiny diagonal
        * jitter keeps dpotrf positive (documented in docs/model.md). */
-      double jitter = 1e-12;
+      double jitter = 0.0;
       lapack_int info;
       double *Gc = G;
       for (;;) {
         for (size_t a = 0; a < nf; a++) Gc[a + a * nf] = 1.0 + jitter;
         info = LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'L', (lapack_int)nf, Gc, (lapack_int)nf);
         if (info == 0 || jitter > 1e-3) break;
+        jitter = jitter > 0 ? jitter * 1000.0 : 1e-12;
         /* dpotrf overwrote the lower part: rebuild it before retrying. */
         for (size_t b = 0; b < nf; b++)
           for (size_t a = b + 1; a < nf; a++)
             Gc[a + b * nf] = gamma_lookup(&gt, 2.0 * M_PI * n * fabs(sp->lines[order[a]].y - sp->lines[order[b]].y));
-        jitter *= 1000.0;
       }
       if (info != 0) {
         rc = wvbi_error_set(err, WVBI_ENUMERIC, "pavement: cross-spectral matrix not positive at n = %g cycles/m", n);
@@ -159,7 +159,7 @@ static int synthesise(const wvbi_surface_spec *sp, uint64_t record, size_t nfft,
       Y[order[a] * nh + k] = amp * s;
     }
     /* full: windward = its leeward line; none: an independent line. */
-    for (size_t i = 0; i < nl && nf == n_lee; i++) {
+    for (size_t i = 0; i < nl && sp->correlation != WVBI_CORR_ISOTROPIC; i++) {
       if (!sp->lines[i].windward) continue;
       if (sp->correlation == WVBI_CORR_FULL && sp->lines[i].partner >= 0)
         Y[i * nh + k] = Y[(size_t)sp->lines[i].partner * nh + k];
