@@ -11,6 +11,7 @@ enum { CLI_OK = 0, CLI_FAIL = 1, CLI_USAGE = 2 };
 int cli_check(int argc, char **argv);
 int cli_modes(int argc, char **argv);
 int cli_pavement(int argc, char **argv);
+int cli_wind(int argc, char **argv);
 
 /* Exit code of a library status. */
 int cli_exit_code(int status);
@@ -18,6 +19,7 @@ int cli_exit_code(int status);
 void cli_report(const char *cmd, const wvbi_error *err);
 /* Parses an integer option value; exits 2 with a message when it is not one. */
 long cli_parse_long(const char *text, const char *option);
+double cli_parse_double(const char *text, const char *option);
 /* 1 when argv[i] is -h or --help. */
 int cli_is_help(const char *arg);
 

@@ -1,4 +1,5 @@
 /* wvbi: wind-vehicle-bridge interaction on long-span bridges. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,6 +16,7 @@ static const cli_command commands[] = {
     {"check", cli_check, "validate a scenario and print what would run"},
     {"modes", cli_modes, "write the bridge modes (frequencies, shapes, plot)"},
     {"pavement", cli_pavement, "write one record of the random road surface"},
+    {"wind", cli_wind, "write one record of the turbulent wind field"},
 };
 
 static void usage(FILE *f) {
@@ -43,6 +45,16 @@ long cli_parse_long(const char *text, const char *option) {
   long v = strtol(text, &end, 10);
   if (end == text || *end != '\0') {
     fprintf(stderr, "wvbi: %s: expected an integer, found '%s'\n", option, text);
+    exit(CLI_USAGE);
+  }
+  return v;
+}
+
+double cli_parse_double(const char *text, const char *option) {
+  char *end = NULL;
+  double v = strtod(text, &end);
+  if (end == text || *end != '\0' || !isfinite(v)) {
+    fprintf(stderr, "wvbi: %s: expected a number, found '%s'\n", option, text);
     exit(CLI_USAGE);
   }
   return v;
