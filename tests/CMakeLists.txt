@@ -12,6 +12,7 @@ wvbi_unit_test(test_bridge_fe)
 wvbi_unit_test(test_bridge_modes)
 wvbi_unit_test(test_scenario)
 wvbi_unit_test(test_pavement)
+wvbi_unit_test(test_wind)
 
 add_test(NAME cli_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_errors.sh $<TARGET_FILE:wvbi>
          ${CMAKE_CURRENT_SOURCE_DIR})
@@ -22,3 +23,5 @@ target_compile_definitions(test_scenario PRIVATE WVBI_SOURCE_DIR="${PROJECT_SOUR
 add_test(NAME cli_pavement COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_pavement.sh $<TARGET_FILE:wvbi>
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_pavement PROPERTIES LABELS cli)
+add_test(NAME cli_wind COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_wind.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_wind PROPERTIES LABELS cli)
