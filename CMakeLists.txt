@@ -20,7 +20,8 @@ if(WVBI_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
-add_compile_definitions(_XOPEN_SOURCE=700 WVBI_VERSION="${PROJECT_VERSION}")
+add_compile_definitions(_XOPEN_SOURCE=700 WVBI_VERSION="${PROJECT_VERSION}"
+                        WVBI_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(WvbiDeps)
@@ -33,9 +34,10 @@ file(GLOB WVBI_BRIDGE_SRC   src/bridge/*.c)
 file(GLOB WVBI_OUTPUT_SRC   src/output/*.c)
 file(GLOB WVBI_PAVEMENT_SRC src/pavement/*.c)
 file(GLOB WVBI_WIND_SRC     src/wind/*.c)
+file(GLOB WVBI_VEHICLE_SRC  src/vehicle/*.c)
 add_library(wvbi_lib STATIC
   ${WVBI_CORE_SRC} ${WVBI_SCENARIO_SRC} ${WVBI_BRIDGE_SRC} ${WVBI_OUTPUT_SRC}
-  ${WVBI_PAVEMENT_SRC} ${WVBI_WIND_SRC})
+  ${WVBI_PAVEMENT_SRC} ${WVBI_WIND_SRC} ${WVBI_VEHICLE_SRC})
 set_target_properties(wvbi_lib PROPERTIES OUTPUT_NAME wvbi)
 target_include_directories(wvbi_lib PUBLIC include PRIVATE src)
 target_link_libraries(wvbi_lib PUBLIC

@@ -1,0 +1,89 @@
+/* wvbi vehicle: vehicle models behind one interface (paper Fig. 1b, Table 2,
+ * Eq. 6-8). Every model is a linear spring-mass system whose wheels touch the
+ * road through contacts (tyre springs and dampers); parameters come from files
+ * in data/vehicles/ so users add vehicle types without code. */
+#ifndef WVBI_VEHICLE_H
+#define WVBI_VEHICLE_H
+
+#include <stddef.h>
+
+#include "wvbi/core.h"
+
+#define WVBI_VEHICLE_MAX_DOF 16
+#define WVBI_VEHICLE_MAX_CONTACTS 4
+#define WVBI_G 9.81 /* gravity [m/s^2] */
+
+/* Aerodynamic coefficients of a vehicle against the incidence angle psi
+ * (Eq. 6-8): table psi_deg,C_D,C_S,C_L,C_R,C_P,C_Y for psi in [0, 90] deg. */
+typedef struct wvbi_vehicle_aero {
+  size_t n;
+  double psi_deg[64];
+  double c[6][64]; /* C_D, C_S, C_L, C_R, C_P, C_Y */
+} wvbi_vehicle_aero;
+
+enum { WVBI_AERO_D = 0, WVBI_AERO_S, WVBI_AERO_L, WVBI_AERO_R, WVBI_AERO_P, WVBI_AERO_Y };
+
+int wvbi_vehicle_aero_load(const char *csv, wvbi_vehicle_aero *a, wvbi_error *err);
+/* Coefficients at psi (rad), linear in the table; psi beyond 90 deg mirrors. */
+void wvbi_vehicle_aero_coefficients(const wvbi_vehicle_aero *a, double psi, double c[6]);
+
+/* A wheel contact: where it is on the vehicle and how it touches the road. */
+typedef struct wvbi_contact_def {
+  double xi;        /* Ahead of the centroid along the driving direction [m]. */
+  double eta;       /* Across, + towards leeward (+y) [m]. */
+  int leeward;      /* 1 on the leeward wheel line, 0 windward. */
+  int dof_z;        /* Wheel vertical DOF (-1: a force only). */
+  double k_z, c_z;  /* Tyre vertical stiffness [N/m] and damping [N s/m]. */
+  int dof_y;        /* Wheel lateral DOF (-1: no lateral contact). */
+  double k_y, c_y;
+  double static_load; /* Vertical contact force at rest [N]. */
+} wvbi_contact_def;
+
+/* A built vehicle model: matrices of the vehicle with its tyres held on a
+ * rigid, fixed road (K includes the tyre springs), and its contacts. */
+typedef struct wvbi_vehicle_model {
+  char name[32];
+  char topology[16];         /* twelve-dof, quarter-car, moving-force */
+  size_t n_dof;
+  double M[WVBI_VEHICLE_MAX_DOF * WVBI_VEHICLE_MAX_DOF]; /* column-major n x n */
+  double C[WVBI_VEHICLE_MAX_DOF * WVBI_VEHICLE_MAX_DOF];
+  double K[WVBI_VEHICLE_MAX_DOF * WVBI_VEHICLE_MAX_DOF];
+  size_t n_contacts;
+  wvbi_contact_def contact[WVBI_VEHICLE_MAX_CONTACTS];
+  double mass;               /* Total mass [kg]. */
+  double half_track;         /* b [m] (0: one wheel line). */
+  double wheel_radius;       /* R_W [m] for the disk filter. */
+  double length;             /* Overall length [m]. */
+  /* Body DOFs for wind loads and observers (-1 when absent). */
+  int dof_y, dof_z, dof_roll, dof_pitch;
+  double area;               /* Reference area A_v [m^2]. */
+  double ref_height;         /* Reference length of the moment coefficients [m]. */
+  double driver_ahead;       /* L_c [m]. */
+  double driver_across;      /* b_d [m], on the vehicle's right (left-hand traffic). */
+  int has_aero;
+  wvbi_vehicle_aero aero;
+} wvbi_vehicle_model;
+
+/* Loads data/vehicles/<name>.yaml (or a path ending in .yaml) and builds it. */
+int wvbi_vehicle_model_load(const char *name_or_path, wvbi_vehicle_model *m, wvbi_error *err);
+
+/* The folder of built-in tables (WVBI_DATA environment variable, else the
+ * data/ folder of the source tree). */
+const char *wvbi_data_dir(void);
+
+/* Undamped natural frequencies [Hz] of the vehicle on a rigid road, ascending. */
+int wvbi_vehicle_frequencies(const wvbi_vehicle_model *m, double *f, wvbi_error *err);
+
+/* Wind loads on the vehicle body (Eq. 6-8) as generalised forces (added to
+ * out[n_dof]). u: wind along +y, v: along +x, at the vehicle; V: driving
+ * speed [m/s]; dir: +1 or -1. Returns the side force [N]. */
+double wvbi_vehicle_wind_load(const wvbi_vehicle_model *m, double rho, double u, double v, double V,
+                              int dir, double *out);
+
+/* A topology: a const table of functions that build a model from its file. */
+typedef struct wvbi_vehicle_topology {
+  const char *name;
+  int (*build)(const void *params, const char *path, wvbi_vehicle_model *m, wvbi_error *err);
+} wvbi_vehicle_topology;
+
+#endif

@@ -1,0 +1,198 @@
+/* Vehicle topologies (paper Fig. 1b, Table 2): the 12-DOF two-axle vehicle
+ * (truck, bus, car), the quarter car and the moving force, each a const
+ * table entry building the matrices from its parameter file. Equations:
+ * docs/model.md, "Vehicles". */
+#include <lapacke.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "vehicle/vehicle_impl.h"
+
+typedef struct build_ctx {
+  const wvbi_vehicle_params *p;
+  const char *path;
+  wvbi_error *err;
+  int failed;
+} build_ctx;
+
+/* A required parameter; records a missing or non-positive one. */
+static double need(build_ctx *c, const double *v, const char *key, int allow_zero) {
+  if (c->failed) return 0.0;
+  if (!v) {
+    c->failed = wvbi_error_set(c->err, WVBI_EINPUT, "%s: %s: required key is missing", c->path, key);
+    return 0.0;
+  }
+  if (!isfinite(*v) || *v < 0 || (!allow_zero && *v == 0)) {
+    c->failed = wvbi_error_set(c->err, WVBI_EINPUT, "%s: %s: expected a value %s 0, found %g", c->path, key,
+                               allow_zero ? ">=" : ">", *v);
+    return 0.0;
+  }
+  return *v;
+}
+
+/* K += k u u^T for a spring whose elongation is u . q (u sparse: n_u entries). */
+static void add_spring(double *K, size_t n, double k, const int *idx, const double *u, int n_u) {
+  for (int a = 0; a < n_u; a++)
+    for (int b = 0; b < n_u; b++) K[(size_t)idx[a] + (size_t)idx[b] * n] += k * u[a] * u[b];
+}
+
+static void common(build_ctx *c, wvbi_vehicle_model *m) {
+  const wvbi_vehicle_params *p = c->p;
+  m->area = p->area ? *p->area : 0.0;
+  m->ref_height = p->ref_height ? *p->ref_height : 1.0;
+  m->driver_ahead = p->driver_ahead ? *p->driver_ahead : 0.0;
+  m->driver_across = p->driver_across ? *p->driver_across : 0.0;
+  m->wheel_radius = p->wheel_radius ? *p->wheel_radius : 0.0;
+  m->length = p->length ? *p->length : 0.0;
+}
+
+/* 12 DOF: body lateral y, vertical z, roll (about +x), pitch (nose up), then the
+ * lateral and vertical DOFs of wheels 1 front-leeward, 2 front-windward,
+ * 3 rear-leeward, 4 rear-windward. */
+static int build_twelve(const void *params, const char *path, wvbi_vehicle_model *m, wvbi_error *err) {
+  const wvbi_vehicle_params *p = params;
+  build_ctx c = {p, path, err, 0};
+  const double mb = need(&c, p->body_mass, "body_mass_kg", 0), Ip = need(&c, p->pitch_inertia, "pitch_inertia_kgm2", 0);
+  const double Ir = need(&c, p->roll_inertia, "roll_inertia_kgm2", 0);
+  const double mwf = need(&c, p->front_wheel_mass, "front_wheel_mass_kg", 0), mwr = need(&c, p->rear_wheel_mass, "rear_wheel_mass_kg", 0);
+  const double a1 = need(&c, p->front_axle, "front_axle_m", 0), a2 = need(&c, p->rear_axle, "rear_axle_m", 0);
+  const double b = need(&c, p->half_track, "half_track_m", 0), h1 = need(&c, p->suspension_height, "suspension_height_m", 1);
+  const double kuz = need(&c, p->k_uz, "upper_vertical_stiffness_n_m", 0), kuy = need(&c, p->k_uy, "upper_lateral_stiffness_n_m", 0);
+  const double cuf = need(&c, p->c_u_front, "front_upper_damping_ns_m", 1), cur = need(&c, p->c_u_rear, "rear_upper_damping_ns_m", 1);
+  const double klz = need(&c, p->k_lz, "tyre_vertical_stiffness_n_m", 0), kly = need(&c, p->k_ly, "tyre_lateral_stiffness_n_m", 0);
+  const double cl = need(&c, p->c_l, "tyre_damping_ns_m", 1);
+  if (c.failed) return c.failed;
+  common(&c, m);
+  const size_t n = 12;
+  m->n_dof = n;
+  m->dof_y = 0; m->dof_z = 1; m->dof_roll = 2; m->dof_pitch = 3;
+  m->M[0] = mb; m->M[1 + n] = mb; m->M[2 + 2 * n] = Ir; m->M[3 + 3 * n] = Ip;
+  const double xi[4] = {a1, a1, -a2, -a2}, eta[4] = {b, -b, b, -b}, mw[4] = {mwf, mwf, mwr, mwr};
+  const double cu[4] = {cuf, cuf, cur, cur};
+  const double axle_share[4] = {a2 / (a1 + a2), a2 / (a1 + a2), a1 / (a1 + a2), a1 / (a1 + a2)};
+  m->n_contacts = 4;
+  m->mass = mb;
+  for (int w = 0; w < 4; w++) {
+    const int iy = 4 + w, iz = 8 + w;
+    m->M[iy + iy * n] = mw[w];
+    m->M[iz + iz * n] = mw[w];
+    m->mass += mw[w];
+    /* upper vertical: elongation z + xi pitch + eta roll - z_w */
+    const int vi[4] = {1, 3, 2, iz};
+    const double vu[4] = {1.0, xi[w], eta[w], -1.0};
+    add_spring(m->K, n, kuz, vi, vu, 4);
+    add_spring(m->C, n, cu[w], vi, vu, 4);
+    /* upper lateral at h1 below the centroid: y + h1 roll - y_w */
+    const int li[3] = {0, 2, iy};
+    const double lu[3] = {1.0, h1, -1.0};
+    add_spring(m->K, n, kuy, li, lu, 3);
+    add_spring(m->C, n, cu[w], li, lu, 3);
+    /* tyres to the road */
+    m->K[iz + iz * n] += klz;
+    m->C[iz + iz * n] += cl;
+    m->K[iy + iy * n] += kly;
+    m->C[iy + iy * n] += cl;
+    m->contact[w] = (wvbi_contact_def){xi[w], eta[w], eta[w] > 0, iz, klz, cl, iy, kly, cl,
+                                       (mb * axle_share[w] / 2.0 + mw[w]) * WVBI_G};
+  }
+  m->half_track = b;
+  return WVBI_OK;
+}
+
+static int build_quarter(const void *params, const char *path, wvbi_vehicle_model *m, wvbi_error *err) {
+  const wvbi_vehicle_params *p = params;
+  build_ctx c = {p, path, err, 0};
+  const double mass = need(&c, p->mass, "mass_kg", 0), k = need(&c, p->stiffness, "stiffness_n_m", 0);
+  const double cc = need(&c, p->damping, "damping_ns_m", 1);
+  if (c.failed) return c.failed;
+  common(&c, m);
+  m->n_dof = 1;
+  m->dof_y = -1; m->dof_z = 0; m->dof_roll = -1; m->dof_pitch = -1;
+  m->M[0] = mass;
+  m->K[0] = k;
+  m->C[0] = cc;
+  m->mass = mass;
+  m->n_contacts = 1;
+  m->contact[0] = (wvbi_contact_def){0.0, 0.0, 1, 0, k, cc, -1, 0.0, 0.0, mass * WVBI_G};
+  return WVBI_OK;
+}
+
+static int build_force(const void *params, const char *path, wvbi_vehicle_model *m, wvbi_error *err) {
+  const wvbi_vehicle_params *p = params;
+  build_ctx c = {p, path, err, 0};
+  double force = 0.0;
+  if (p->force) force = need(&c, p->force, "force_n", 0);
+  else force = need(&c, p->mass, "mass_kg", 0) * WVBI_G;
+  if (c.failed) return c.failed;
+  common(&c, m);
+  m->n_dof = 0;
+  m->dof_y = m->dof_z = m->dof_roll = m->dof_pitch = -1;
+  m->mass = force / WVBI_G;
+  m->n_contacts = 1;
+  m->contact[0] = (wvbi_contact_def){0.0, 0.0, 1, -1, 0.0, 0.0, -1, 0.0, 0.0, force};
+  return WVBI_OK;
+}
+
+static const wvbi_vehicle_topology topologies[] = {
+    {"twelve-dof", build_twelve},
+    {"quarter-car", build_quarter},
+    {"moving-force", build_force},
+};
+
+int wvbi_vehicle_model_load(const char *name_or_path, wvbi_vehicle_model *m, wvbi_error *err) {
+  memset(m, 0, sizeof *m);
+  char path[4096];
+  const size_t len = strlen(name_or_path);
+  if (len > 5 && strcmp(name_or_path + len - 5, ".yaml") == 0) snprintf(path, sizeof path, "%s", name_or_path);
+  else snprintf(path, sizeof path, "%s/vehicles/%s.yaml", wvbi_data_dir(), name_or_path);
+  const char *base = strrchr(path, '/');
+  snprintf(m->name, sizeof m->name, "%.*s", (int)(strlen(base ? base + 1 : path) - 5), base ? base + 1 : path);
+  wvbi_vehicle_params *p = NULL;
+  int rc = wvbi_vehicle_params_load(path, &p, err);
+  if (rc) {
+    if (access(path, R_OK) != 0)
+      wvbi_error_set(err, WVBI_EINPUT, "unknown vehicle model '%s': no file %s", name_or_path, path);
+    return rc;
+  }
+  const wvbi_vehicle_topology *t = NULL;
+  for (size_t i = 0; i < sizeof topologies / sizeof topologies[0]; i++)
+    if (strcmp(p->topology, topologies[i].name) == 0) t = &topologies[i];
+  if (!t) {
+    rc = wvbi_error_set(err, WVBI_EINPUT, "%s: topology: expected twelve-dof, quarter-car or moving-force, found '%s'", path, p->topology);
+    goto done;
+  }
+  snprintf(m->topology, sizeof m->topology, "%s", t->name);
+  rc = t->build(p, path, m, err);
+  if (rc) goto done;
+  if (p->aero) {
+    char *dir = wvbi_core_dirname(path);
+    char *apath = wvbi_core_path_join(dir, p->aero);
+    rc = wvbi_vehicle_aero_load(apath, &m->aero, err);
+    m->has_aero = rc == 0;
+    free(dir);
+    free(apath);
+    if (!rc && !(m->area > 0)) rc = wvbi_error_set(err, WVBI_EINPUT, "%s: reference_area_m2: required with aero", path);
+  }
+done:
+  wvbi_vehicle_params_free(p);
+  return rc;
+}
+
+int wvbi_vehicle_frequencies(const wvbi_vehicle_model *m, double *f, wvbi_error *err) {
+  const size_t n = m->n_dof;
+  if (n == 0) return WVBI_OK;
+  double K[WVBI_VEHICLE_MAX_DOF * WVBI_VEHICLE_MAX_DOF], M[WVBI_VEHICLE_MAX_DOF * WVBI_VEHICLE_MAX_DOF];
+  double w[WVBI_VEHICLE_MAX_DOF];
+  for (size_t j = 0; j < n; j++)
+    for (size_t i = 0; i < n; i++) {
+      K[i + j * n] = m->K[i + j * n];
+      M[i + j * n] = m->M[i + j * n];
+    }
+  lapack_int info = LAPACKE_dsygv(LAPACK_COL_MAJOR, 1, 'N', 'U', (lapack_int)n, K, (lapack_int)n, M, (lapack_int)n, w);
+  if (info) return wvbi_error_set(err, WVBI_ENUMERIC, "vehicle %s: eigen-solution failed (%d)", m->name, (int)info);
+  for (size_t i = 0; i < n; i++) f[i] = sqrt(fmax(w[i], 0.0)) / (2 * M_PI);
+  return WVBI_OK;
+}

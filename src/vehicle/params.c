@@ -1,0 +1,79 @@
+/* Vehicle parameter files (data/vehicles/NAME.yaml): schema and loading. The
+ * keys are documented in docs/vehicles.md. */
+#include <cyaml/cyaml.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "vehicle/vehicle_impl.h"
+
+#define OPTP (CYAML_FLAG_OPTIONAL | CYAML_FLAG_POINTER)
+#define F(key, member) CYAML_FIELD_FLOAT_PTR(key, OPTP, wvbi_vehicle_params, member)
+
+static const cyaml_schema_field_t param_fields[] = {
+    CYAML_FIELD_STRING_PTR("topology", CYAML_FLAG_POINTER, wvbi_vehicle_params, topology, 1, 15),
+    CYAML_FIELD_STRING_PTR("description", CYAML_FLAG_OPTIONAL | CYAML_FLAG_POINTER, wvbi_vehicle_params, description, 0, 1000),
+    CYAML_FIELD_STRING_PTR("aero", CYAML_FLAG_OPTIONAL | CYAML_FLAG_POINTER, wvbi_vehicle_params, aero, 1, 4096),
+    F("body_mass_kg", body_mass),
+    F("pitch_inertia_kgm2", pitch_inertia),
+    F("roll_inertia_kgm2", roll_inertia),
+    F("front_wheel_mass_kg", front_wheel_mass),
+    F("rear_wheel_mass_kg", rear_wheel_mass),
+    F("front_axle_m", front_axle),
+    F("rear_axle_m", rear_axle),
+    F("half_track_m", half_track),
+    F("suspension_height_m", suspension_height),
+    F("wheel_height_m", wheel_height),
+    F("upper_vertical_stiffness_n_m", k_uz),
+    F("upper_lateral_stiffness_n_m", k_uy),
+    F("front_upper_damping_ns_m", c_u_front),
+    F("rear_upper_damping_ns_m", c_u_rear),
+    F("tyre_vertical_stiffness_n_m", k_lz),
+    F("tyre_lateral_stiffness_n_m", k_ly),
+    F("tyre_damping_ns_m", c_l),
+    F("mass_kg", mass),
+    F("stiffness_n_m", stiffness),
+    F("damping_ns_m", damping),
+    F("force_n", force),
+    F("reference_area_m2", area),
+    F("reference_height_m", ref_height),
+    F("driver_ahead_m", driver_ahead),
+    F("driver_across_m", driver_across),
+    F("wheel_radius_m", wheel_radius),
+    F("length_m", length),
+    CYAML_FIELD_END};
+
+static const cyaml_schema_value_t param_schema = {
+    CYAML_VALUE_MAPPING(CYAML_FLAG_POINTER, wvbi_vehicle_params, param_fields)};
+
+static void log_to_buffer(cyaml_log_t level, void *ctx, const char *fmt, va_list args) {
+  (void)level;
+  char *buf = ctx;
+  size_t n = strlen(buf);
+  if (n < 900) vsnprintf(buf + n, 1000 - n, fmt, args);
+}
+
+const char *wvbi_data_dir(void) {
+  const char *env = getenv("WVBI_DATA");
+  return (env && env[0]) ? env : WVBI_DATA_DIR;
+}
+
+int wvbi_vehicle_params_load(const char *path, wvbi_vehicle_params **out, wvbi_error *err) {
+  *out = NULL;
+  if (access(path, R_OK) != 0) return wvbi_error_set(err, WVBI_EINPUT, "%s: vehicle file not found", path);
+  char log[1000] = "";
+  cyaml_config_t cfg = {.log_fn = log_to_buffer, .log_ctx = log, .mem_fn = cyaml_mem,
+                        .log_level = CYAML_LOG_ERROR, .flags = CYAML_CFG_DEFAULT};
+  cyaml_err_t ce = cyaml_load_file(path, &cfg, &param_schema, (cyaml_data_t **)out, NULL);
+  if (ce != CYAML_OK) {
+    for (char *p = log; *p; p++) if (*p == '\n') *p = ' ';
+    return wvbi_error_set(err, WVBI_EINPUT, "%s: %s (%s)", path, cyaml_strerror(ce), log);
+  }
+  return WVBI_OK;
+}
+
+void wvbi_vehicle_params_free(wvbi_vehicle_params *p) {
+  cyaml_config_t cfg = {.mem_fn = cyaml_mem, .log_level = CYAML_LOG_ERROR};
+  if (p) cyaml_free(&cfg, &param_schema, p, 0);
+}

@@ -1,0 +1,19 @@
+/* Private to the vehicle module: raw parameters of a vehicle file. */
+#ifndef WVBI_VEHICLE_IMPL_H
+#define WVBI_VEHICLE_IMPL_H
+
+#include "wvbi/vehicle.h"
+
+typedef struct wvbi_vehicle_params {
+  char *topology, *description, *aero;
+  double *body_mass, *pitch_inertia, *roll_inertia, *front_wheel_mass, *rear_wheel_mass;
+  double *front_axle, *rear_axle, *half_track, *suspension_height, *wheel_height;
+  double *k_uz, *k_uy, *c_u_front, *c_u_rear, *k_lz, *k_ly, *c_l;
+  double *mass, *stiffness, *damping, *force;
+  double *area, *ref_height, *driver_ahead, *driver_across, *wheel_radius, *length;
+} wvbi_vehicle_params;
+
+int wvbi_vehicle_params_load(const char *path, wvbi_vehicle_params **out, wvbi_error *err);
+void wvbi_vehicle_params_free(wvbi_vehicle_params *p);
+
+#endif
