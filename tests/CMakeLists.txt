@@ -13,6 +13,7 @@ wvbi_unit_test(test_bridge_modes)
 wvbi_unit_test(test_scenario)
 wvbi_unit_test(test_pavement)
 wvbi_unit_test(test_wind)
+wvbi_unit_test(test_engine)
 
 add_test(NAME cli_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_errors.sh $<TARGET_FILE:wvbi>
          ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,91 @@
+/* wvbi engine: the coupled wind-vehicle-bridge system (paper Eq. 5) solved
+ * with Newmark-beta. The bridge is modal; each vehicle is coupled to it only
+ * through its wheel contacts, and the two are solved by a partitioned
+ * (Gauss-Seidel) iteration per step whose cost is linear in the number of
+ * vehicles (docs/design.md, "Coupled solve"). No allocation in the step loop. */
+#ifndef WVBI_ENGINE_H
+#define WVBI_ENGINE_H
+
+#include <stddef.h>
+
+#include "wvbi/aero.h"
+#include "wvbi/bridge.h"
+#include "wvbi/core.h"
+#include "wvbi/pavement.h"
+#include "wvbi/vehicle.h"
+#include "wvbi/wind.h"
+
+typedef struct wvbi_engine_config {
+  const wvbi_modes *modes;          /* NULL: rigid ground everywhere. */
+  const wvbi_deck_aero *aero;       /* Deck wind forces (NULL: none). */
+  const float *buffeting;           /* n_modes x buffeting_steps modal buffeting forces (NULL: none). */
+  size_t buffeting_steps;
+  const wvbi_wind_record *wind;     /* Wind on the vehicles (NULL: still air). */
+  const wvbi_surface *surface;      /* Road surface (NULL: flat). */
+  const wvbi_surface_spec *surface_spec; /* Its lines (for the wheel lines of each vehicle). */
+  double dt;                        /* [s]. Default: 0.01. */
+  double beta, gamma;               /* Newmark. Default: 0.25, 0.5. */
+  double rho;                       /* Air density [kg/m^3]. Default: 1.25. */
+  size_t max_vehicles;              /* Slots. Default: 64. */
+  double tol;                       /* Coupling iteration tolerance (relative). Default: 1e-10. */
+  int max_iter;                     /* Default: 20. */
+} wvbi_engine_config;
+
+/* A vehicle in the engine and what the observers read after each step. */
+typedef struct wvbi_engine_vehicle {
+  int active;
+  long id;
+  const wvbi_vehicle_model *model;
+  int dir;            /* +1 towards +x, -1 towards -x */
+  double e;           /* lane centre eccentricity [m] */
+  double x, V;        /* centroid position [m] and speed [m/s] at the current time */
+  double q[WVBI_VEHICLE_MAX_DOF], qd[WVBI_VEHICLE_MAX_DOF], qdd[WVBI_VEHICLE_MAX_DOF]; /* from static equilibrium */
+  double Fz[WVBI_VEHICLE_MAX_CONTACTS];   /* vertical contact force, compression > 0 [N] */
+  double Fy[WVBI_VEHICLE_MAX_CONTACTS];   /* lateral contact force on the wheel, +y [N] */
+  double road[WVBI_VEHICLE_MAX_CONTACTS]; /* road elevation under each wheel [m] */
+  double side_force;                      /* wind side force on the body [N] */
+  double a_centroid[2];                   /* lateral, vertical acceleration at the centroid [m/s^2] */
+  double a_driver[2];                     /* ... at the driver's seat */
+  int lost_contact;                       /* a vertical contact force became tensile */
+  /* private: */
+  int cache;
+  long line[WVBI_VEHICLE_MAX_CONTACTS];
+  int radius_index;
+  double *phi_v, *phi_l;  /* contact shapes n_contacts x n_modes */
+  int on_deck[WVBI_VEHICLE_MAX_CONTACTS];
+  double rhs[WVBI_VEHICLE_MAX_DOF];
+  double rdot[WVBI_VEHICLE_MAX_CONTACTS];
+} wvbi_engine_vehicle;
+
+typedef struct wvbi_engine wvbi_engine;
+
+int wvbi_engine_create(const wvbi_engine_config *cfg, wvbi_engine **out, wvbi_error *err);
+void wvbi_engine_free(wvbi_engine *e);
+
+/* Starts at time t0 with the bridge at rest in its static equilibrium under the
+ * mean wind (q0, qd0 NULL) or at the given modal state. */
+int wvbi_engine_init(wvbi_engine *e, double t0, const double *q0, const double *qd0);
+
+/* Adds a vehicle at x, driving at V in direction dir on the lane centred at e,
+ * in static equilibrium under its weight and the wind at (x, t). Returns its
+ * slot (>= 0) or a negative status. */
+long wvbi_engine_add_vehicle(wvbi_engine *e, const wvbi_vehicle_model *m, long id, double lane_e, int dir,
+                             double x, double V, wvbi_error *err);
+void wvbi_engine_remove_vehicle(wvbi_engine *e, long slot);
+/* Moves a vehicle to where it is at the end of the next step (traffic sync). */
+void wvbi_engine_move_vehicle(wvbi_engine *e, long slot, double x, double V, double lane_e);
+
+/* One step t -> t + dt: forces, coupled solve, observers' values. */
+int wvbi_engine_step(wvbi_engine *e, wvbi_error *err);
+
+double wvbi_engine_time(const wvbi_engine *e);
+size_t wvbi_engine_capacity(const wvbi_engine *e);
+const wvbi_engine_vehicle *wvbi_engine_vehicle_at(const wvbi_engine *e, long slot);
+/* Bridge modal state (n_modes each). */
+const double *wvbi_engine_bridge_q(const wvbi_engine *e);
+const double *wvbi_engine_bridge_qd(const wvbi_engine *e);
+const double *wvbi_engine_bridge_qdd(const wvbi_engine *e);
+/* Iterations of the coupled solve in the last step. */
+int wvbi_engine_last_iterations(const wvbi_engine *e);
+
+#endif

@@ -1,0 +1,454 @@
+/* Coupled wind-vehicle-bridge dynamics (paper Eq. 5) with Newmark-beta.
+ *
+ * Bridge: modal coordinates q (mass-normalised: M = I, K = diag(w^2),
+ * C = diag(2 xi w)), deck wind forces Q_mean + Q_b(t) + K_ae q + C_ae q' +
+ * sum_i E_i z_i with aeroelastic states z_i' = -r_i z_i + q' (Eq. 9-11).
+ * Vehicles: M_v q_v'' + C_v q_v' + K_v q_v = f_wind + tyre inputs, where the
+ * tyres connect wheel DOFs to the contact points, whose vertical motion is
+ * r(x) + (h + e alpha)(x) . q and lateral motion p(x) . q (the time-varying
+ * coupling of Han et al. 2014 in the paper's sign convention: z up, y along
+ * the wind). The contact forces act back on the bridge modes.
+ *
+ * Per step the coupled implicit system is solved by a partitioned
+ * Gauss-Seidel iteration: vehicles given the bridge, then the bridge given the
+ * contact forces, until the bridge state changes by less than tol. The tyre
+ * coupling is weak against the bridge's effective modal stiffness
+ * (k phi^2 ~ 1e-2 vs 4/dt^2 = 4e4 for the default bridge), so it converges in
+ * 2-3 iterations; each costs O(vehicles x modes). */
+#include <lapacke.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "wvbi/engine.h"
+
+#define MAX_MODELS 16
+
+typedef struct model_cache {
+  const wvbi_vehicle_model *model;
+  double Kinv[WVBI_VEHICLE_MAX_DOF * WVBI_VEHICLE_MAX_DOF]; /* (K + a0 M + a1 C)^-1 */
+} model_cache;
+
+struct wvbi_engine {
+  wvbi_engine_config cfg;
+  size_t nm;           /* modes */
+  double L;            /* deck length */
+  double a0, a1, a2, a3, a4, a5;
+  double t;
+  long step;
+  int last_iter;
+  double *q, *qd, *qdd, *qn, *qprev_iter, *rhs, *force, *tmp;
+  double *Khat;        /* LU of the bridge effective matrix */
+  lapack_int *piv;
+  double *Ctot;        /* C_b - C_ae */
+  double *z[WVBI_AERO_MAX_POLES];
+  double zb[WVBI_AERO_MAX_POLES], zg[WVBI_AERO_MAX_POLES]; /* trapezoid: z+ = zb z + zg (q+ - q) */
+  wvbi_engine_vehicle *veh;
+  size_t cap;
+  model_cache models[MAX_MODELS];
+  size_t n_models;
+  double *phi_store;
+};
+
+double wvbi_engine_time(const wvbi_engine *e) { return e->t; }
+size_t wvbi_engine_capacity(const wvbi_engine *e) { return e->cap; }
+const wvbi_engine_vehicle *wvbi_engine_vehicle_at(const wvbi_engine *e, long slot) { return &e->veh[slot]; }
+const double *wvbi_engine_bridge_q(const wvbi_engine *e) { return e->q; }
+const double *wvbi_engine_bridge_qd(const wvbi_engine *e) { return e->qd; }
+const double *wvbi_engine_bridge_qdd(const wvbi_engine *e) { return e->qdd; }
+int wvbi_engine_last_iterations(const wvbi_engine *e) { return e->last_iter; }
+
+void wvbi_engine_free(wvbi_engine *e) {
+  if (!e) return;
+  free(e->q); free(e->qd); free(e->qdd); free(e->qn); free(e->qprev_iter);
+  free(e->rhs); free(e->force); free(e->tmp);
+  free(e->Khat); free(e->piv); free(e->Ctot);
+  for (int i = 0; i < WVBI_AERO_MAX_POLES; i++) free(e->z[i]);
+  free(e->veh);
+  free(e->phi_store);
+  free(e);
+}
+
+int wvbi_engine_create(const wvbi_engine_config *cfg, wvbi_engine **out, wvbi_error *err) {
+  *out = NULL;
+  wvbi_engine *e = calloc(1, sizeof *e);
+  if (!e) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+  e->cfg = *cfg;
+  wvbi_engine_config *c = &e->cfg;
+  if (!(c->dt > 0)) c->dt = 0.01;
+  if (!(c->beta > 0)) c->beta = 0.25;
+  if (!(c->gamma > 0)) c->gamma = 0.5;
+  if (!(c->rho > 0)) c->rho = 1.25;
+  if (!c->max_vehicles) c->max_vehicles = 64;
+  if (!(c->tol > 0)) c->tol = 1e-10;
+  if (c->max_iter <= 0) c->max_iter = 20;
+  const double dt = c->dt, b = c->beta, g = c->gamma;
+  e->a0 = 1.0 / (b * dt * dt);
+  e->a1 = g / (b * dt);
+  e->a2 = 1.0 / (b * dt);
+  e->a3 = 1.0 / (2.0 * b) - 1.0;
+  e->a4 = g / b - 1.0;
+  e->a5 = dt * (g / (2.0 * b) - 1.0);
+  const size_t n = c->modes ? c->modes->n_modes : 0;
+  e->nm = n;
+  e->L = c->modes ? c->modes->x[c->modes->n_nodes - 1] : 0.0;
+  e->cap = c->max_vehicles;
+  const size_t nn = n ? n : 1;
+  e->q = calloc(nn, sizeof(double)); e->qd = calloc(nn, sizeof(double)); e->qdd = calloc(nn, sizeof(double));
+  e->qn = calloc(nn, sizeof(double)); e->qprev_iter = calloc(nn, sizeof(double));
+  e->rhs = calloc(nn, sizeof(double)); e->force = calloc(nn, sizeof(double)); e->tmp = calloc(nn, sizeof(double));
+  e->Khat = calloc(nn * nn, sizeof(double)); e->Ctot = calloc(nn * nn, sizeof(double));
+  e->piv = calloc(nn, sizeof(lapack_int));
+  e->veh = calloc(e->cap, sizeof *e->veh);
+  e->phi_store = calloc(e->cap * 2 * WVBI_VEHICLE_MAX_CONTACTS * nn, sizeof(double));
+  if (!e->q || !e->qd || !e->qdd || !e->qn || !e->qprev_iter || !e->rhs || !e->force || !e->tmp || !e->Khat ||
+      !e->Ctot || !e->piv || !e->veh || !e->phi_store) {
+    wvbi_engine_free(e);
+    return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+  }
+  for (size_t s = 0; s < e->cap; s++) {
+    e->veh[s].phi_v = e->phi_store + s * 2 * WVBI_VEHICLE_MAX_CONTACTS * nn;
+    e->veh[s].phi_l = e->veh[s].phi_v + WVBI_VEHICLE_MAX_CONTACTS * nn;
+  }
+  if (n) {
+    const wvbi_deck_aero *a = c->aero;
+    for (size_t j = 0; j < n; j++) {
+      const double w = 2 * M_PI * c->modes->freq_hz[j];
+      e->Ctot[j + j * n] = 2.0 * c->modes->damping[j] * w;
+      e->Khat[j + j * n] = w * w + e->a0;
+    }
+    if (a) {
+      for (size_t i = 0; i < a->n_poles; i++) {
+        const double h = 0.5 * a->rate[i] * dt;
+        e->zg[i] = 1.0 / (1.0 + h);
+        e->zb[i] = (1.0 - h) * e->zg[i];
+        e->z[i] = calloc(n, sizeof(double));
+        if (!e->z[i]) { wvbi_engine_free(e); return wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); }
+      }
+      for (size_t k = 0; k < n * n; k++) {
+        e->Ctot[k] -= a->C_ae[k];
+        e->Khat[k] -= a->K_ae[k];
+        for (size_t i = 0; i < a->n_poles; i++) e->Khat[k] -= e->zg[i] * a->E[i][k];
+      }
+    }
+    for (size_t k = 0; k < n * n; k++) e->Khat[k] += e->a1 * e->Ctot[k];
+    lapack_int info = LAPACKE_dgetrf(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)n, e->Khat, (lapack_int)n, e->piv);
+    if (info) {
+      wvbi_engine_free(e);
+      return wvbi_error_set(err, WVBI_ENUMERIC, "engine: singular bridge effective matrix (info %d)", (int)info);
+    }
+  }
+  *out = e;
+  return WVBI_OK;
+}
+
+int wvbi_engine_init(wvbi_engine *e, double t0, const double *q0, const double *qd0) {
+  e->t = t0;
+  e->step = 0;
+  const size_t n = e->nm;
+  for (size_t j = 0; j < n; j++) {
+    e->q[j] = q0 ? q0[j] : (e->cfg.aero ? e->cfg.aero->q_static[j] : 0.0);
+    e->qd[j] = qd0 ? qd0[j] : 0.0;
+  }
+  /* Initial accelerations from the equation of motion without vehicles. */
+  if (n) {
+    for (size_t j = 0; j < n; j++) e->force[j] = 0.0;
+    const wvbi_deck_aero *a = e->cfg.aero;
+    for (size_t j = 0; j < n; j++) {
+      const double w = 2 * M_PI * e->cfg.modes->freq_hz[j];
+      double f = -w * w * e->q[j];
+      for (size_t k = 0; k < n; k++) f -= e->Ctot[j + k * n] * e->qd[k];
+      if (a) {
+        f += a->Q_mean[j];
+        for (size_t k = 0; k < n; k++) f += a->K_ae[j + k * n] * e->q[k];
+        if (e->cfg.buffeting) f += e->cfg.buffeting[j * e->cfg.buffeting_steps + 0];
+      }
+      e->qdd[j] = f;
+    }
+    if (a)
+      for (size_t i = 0; i < a->n_poles; i++) memset(e->z[i], 0, n * sizeof(double));
+    /* States of a structure at rest in the static equilibrium: z_i = q / r_i * r_i... steady z = q'(filtered) = 0. */
+  }
+  for (size_t s = 0; s < e->cap; s++) e->veh[s].active = 0;
+  return WVBI_OK;
+}
+
+static int model_cache_get(wvbi_engine *e, const wvbi_vehicle_model *m, wvbi_error *err) {
+  for (size_t i = 0; i < e->n_models; i++)
+    if (e->models[i].model == m) return (int)i;
+  if (e->n_models == MAX_MODELS) return wvbi_error_set(err, WVBI_EINPUT, "engine: more than %d vehicle models", MAX_MODELS);
+  model_cache *c = &e->models[e->n_models];
+  const size_t n = m->n_dof;
+  c->model = m;
+  if (n) {
+    for (size_t k = 0; k < n * n; k++) c->Kinv[k] = m->K[k] + e->a0 * m->M[k] + e->a1 * m->C[k];
+    lapack_int info = LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'L', (lapack_int)n, c->Kinv, (lapack_int)n);
+    if (!info) info = LAPACKE_dpotri(LAPACK_COL_MAJOR, 'L', (lapack_int)n, c->Kinv, (lapack_int)n);
+    if (info) return wvbi_error_set(err, WVBI_ENUMERIC, "vehicle %s: effective matrix not positive", m->name);
+    for (size_t j = 0; j < n; j++)
+      for (size_t i = 0; i < j; i++) c->Kinv[i + j * n] = c->Kinv[j + i * n];
+  }
+  return (int)e->n_models++;
+}
+
+/* Wind on the vehicle body at its position and the current time. */
+static double vehicle_wind(const wvbi_engine *e, const wvbi_engine_vehicle *v, double t, double *f) {
+  for (size_t i = 0; i < v->model->n_dof; i++) f[i] = 0.0;
+  if (!e->cfg.wind) return 0.0;
+  double w[3];
+  wvbi_wind_sample(e->cfg.wind, v->x, t, w);
+  return wvbi_vehicle_wind_load(v->model, e->cfg.rho, w[0], w[1], v->V, v->dir, f);
+}
+
+long wvbi_engine_add_vehicle(wvbi_engine *e, const wvbi_vehicle_model *m, long id, double lane_e, int dir, double x,
+                             double V, wvbi_error *err) {
+  size_t s = 0;
+  while (s < e->cap && e->veh[s].active) s++;
+  if (s == e->cap) return wvbi_error_set(err, WVBI_EINPUT, "engine: more than %zu vehicles at once", e->cap);
+  int cache = model_cache_get(e, m, err);
+  if (cache < 0) return cache;
+  wvbi_engine_vehicle *v = &e->veh[s];
+  double *pv = v->phi_v, *pl = v->phi_l;
+  memset(v, 0, sizeof *v);
+  v->phi_v = pv;
+  v->phi_l = pl;
+  v->model = m;
+  v->id = id;
+  v->dir = dir >= 0 ? 1 : -1;
+  v->e = lane_e;
+  v->x = x;
+  v->V = V;
+  v->cache = cache;
+  v->radius_index = (e->cfg.surface && e->cfg.surface->n_radii > 0) ? 0 : -1;
+  for (size_t c = 0; c < m->n_contacts; c++) {
+    v->line[c] = -1;
+    if (e->cfg.surface && e->cfg.surface_spec) {
+      v->line[c] = wvbi_surface_spec_find_line(e->cfg.surface_spec, lane_e + m->contact[c].eta);
+      if (v->line[c] < 0)
+        return wvbi_error_set(err, WVBI_EINPUT, "engine: the road surface has no wheel line at y = %+.3f m (vehicle %s)",
+                              lane_e + m->contact[c].eta, m->name);
+    }
+    v->Fz[c] = m->contact[c].static_load;
+  }
+  /* Static equilibrium under the wind at entry: K_v q = f_wind. */
+  const size_t n = m->n_dof;
+  if (n) {
+    double K[WVBI_VEHICLE_MAX_DOF * WVBI_VEHICLE_MAX_DOF], f[WVBI_VEHICLE_MAX_DOF];
+    v->side_force = vehicle_wind(e, v, e->t, f);
+    memcpy(K, m->K, n * n * sizeof *K);
+    if (LAPACKE_dposv(LAPACK_COL_MAJOR, 'L', (lapack_int)n, 1, K, (lapack_int)n, f, (lapack_int)n) == 0)
+      memcpy(v->q, f, n * sizeof *f);
+  }
+  v->active = 1;
+  return (long)s;
+}
+
+void wvbi_engine_remove_vehicle(wvbi_engine *e, long slot) { e->veh[slot].active = 0; }
+
+void wvbi_engine_move_vehicle(wvbi_engine *e, long slot, double x, double V, double lane_e) {
+  wvbi_engine_vehicle *v = &e->veh[slot];
+  v->x = x;
+  v->V = V;
+  if (lane_e != v->e && e->cfg.surface_spec) {
+    /* Lane change: the wheels move to the lines of the new lane (nearest line). */
+    v->e = lane_e;
+    for (size_t c = 0; c < v->model->n_contacts; c++) {
+      long l = wvbi_surface_spec_find_line(e->cfg.surface_spec, lane_e + v->model->contact[c].eta);
+      if (l >= 0) v->line[c] = l;
+    }
+  } else {
+    v->e = lane_e;
+  }
+}
+
+static double dot(const double *a, const double *b, size_t n) {
+  double s = 0.0;
+  for (size_t i = 0; i < n; i++) s += a[i] * b[i];
+  return s;
+}
+
+/* Contact geometry of a vehicle at the new time: shapes and road. */
+static void contacts_prepare(wvbi_engine *e, wvbi_engine_vehicle *v) {
+  const wvbi_vehicle_model *m = v->model;
+  const size_t n = e->nm;
+  for (size_t c = 0; c < m->n_contacts; c++) {
+    const double xc = v->x + v->dir * m->contact[c].xi, ec = v->e + m->contact[c].eta;
+    double *pv = v->phi_v + c * (n ? n : 1), *pl = v->phi_l + c * (n ? n : 1);
+    v->on_deck[c] = n && xc >= 0.0 && xc <= e->L;
+    if (v->on_deck[c]) {
+      /* h + e alpha and p at the contact */
+      wvbi_modes_shape_at(e->cfg.modes, xc, pl, pv, e->tmp);
+      for (size_t j = 0; j < n; j++) pv[j] += ec * e->tmp[j];
+    }
+    double r = 0.0, rd = 0.0;
+    if (e->cfg.surface && v->line[c] >= 0) {
+      const double h = e->cfg.surface->dr;
+      r = wvbi_surface_elevation(e->cfg.surface, (size_t)v->line[c], v->radius_index, xc);
+      const double slope = (wvbi_surface_elevation(e->cfg.surface, (size_t)v->line[c], v->radius_index, xc + h) -
+                            wvbi_surface_elevation(e->cfg.surface, (size_t)v->line[c], v->radius_index, xc - h)) / (2 * h);
+      rd = slope * v->dir * v->V;
+    }
+    v->road[c] = r;
+    v->rdot[c] = rd;
+  }
+}
+
+/* Vehicle solve given the bridge state (q, qd at the new time); fills the
+ * vehicle's new state into q/qd/qdd scratch (vehicle fields are updated at
+ * the end of the step) and the contact forces. */
+static void vehicle_solve(wvbi_engine *e, wvbi_engine_vehicle *v, const double *qb, const double *qbd, double *qn,
+                          int final) {
+  const wvbi_vehicle_model *m = v->model;
+  const size_t n = m->n_dof, nm = e->nm;
+  double r[WVBI_VEHICLE_MAX_DOF];
+  memcpy(r, v->rhs, n * sizeof *r);
+  double uz[WVBI_VEHICLE_MAX_CONTACTS], uzd[WVBI_VEHICLE_MAX_CONTACTS], uy[WVBI_VEHICLE_MAX_CONTACTS], uyd[WVBI_VEHICLE_MAX_CONTACTS];
+  for (size_t c = 0; c < m->n_contacts; c++) {
+    const wvbi_contact_def *cd = &m->contact[c];
+    const double *pv = v->phi_v + c * (nm ? nm : 1), *pl = v->phi_l + c * (nm ? nm : 1);
+    uz[c] = v->road[c];
+    uzd[c] = v->rdot[c];
+    uy[c] = uyd[c] = 0.0;
+    if (v->on_deck[c]) {
+      uz[c] += dot(pv, qb, nm);
+      uzd[c] += dot(pv, qbd, nm);
+      uy[c] = dot(pl, qb, nm);
+      uyd[c] = dot(pl, qbd, nm);
+    }
+    if (cd->dof_z >= 0) r[cd->dof_z] += cd->k_z * uz[c] + cd->c_z * uzd[c];
+    if (cd->dof_y >= 0) r[cd->dof_y] += cd->k_y * uy[c] + cd->c_y * uyd[c];
+  }
+  const double *Ki = e->models[v->cache].Kinv;
+  for (size_t i = 0; i < n; i++) {
+    double s = 0.0;
+    for (size_t k = 0; k < n; k++) s += Ki[i + k * n] * r[k];
+    qn[i] = s;
+  }
+  for (size_t c = 0; c < m->n_contacts; c++) {
+    const wvbi_contact_def *cd = &m->contact[c];
+    double fz = cd->static_load, fy = 0.0;
+    if (cd->dof_z >= 0) {
+      const int d = cd->dof_z;
+      const double vel = e->a1 * (qn[d] - v->q[d]) - e->a4 * v->qd[d] - e->a5 * v->qdd[d];
+      fz += cd->k_z * (uz[c] - qn[d]) + cd->c_z * (uzd[c] - vel);
+    }
+    if (cd->dof_y >= 0) {
+      const int d = cd->dof_y;
+      const double vel = e->a1 * (qn[d] - v->q[d]) - e->a4 * v->qd[d] - e->a5 * v->qdd[d];
+      fy = cd->k_y * (uy[c] - qn[d]) + cd->c_y * (uyd[c] - vel);
+    }
+    v->Fz[c] = fz;
+    v->Fy[c] = fy;
+  }
+  (void)final;
+}
+
+int wvbi_engine_step(wvbi_engine *e, wvbi_error *err) {
+  const size_t n = e->nm;
+  const double t1 = e->t + e->cfg.dt;
+  const wvbi_deck_aero *a = e->cfg.aero;
+  double qv_new[WVBI_VEHICLE_MAX_DOF];
+  /* 1. traffic is already synced; contact geometry and vehicle right-hand sides */
+  for (size_t s = 0; s < e->cap; s++) {
+    wvbi_engine_vehicle *v = &e->veh[s];
+    if (!v->active) continue;
+    contacts_prepare(e, v);
+    const wvbi_vehicle_model *m = v->model;
+    const size_t nv = m->n_dof;
+    v->side_force = vehicle_wind(e, v, t1, v->rhs);
+    for (size_t i = 0; i < nv; i++) {
+      double mi = 0.0, ci = 0.0;
+      for (size_t k = 0; k < nv; k++) {
+        mi += m->M[i + k * nv] * (e->a0 * v->q[k] + e->a2 * v->qd[k] + e->a3 * v->qdd[k]);
+        ci += m->C[i + k * nv] * (e->a1 * v->q[k] + e->a4 * v->qd[k] + e->a5 * v->qdd[k]);
+      }
+      v->rhs[i] += mi + ci;
+    }
+  }
+  /* 2. bridge right-hand side without the contact forces */
+  if (n) {
+    const size_t ib = e->cfg.buffeting_steps ? (size_t)((e->step + 1) % (long)e->cfg.buffeting_steps) : 0;
+    for (size_t j = 0; j < n; j++) {
+      double f = e->a0 * e->q[j] + e->a2 * e->qd[j] + e->a3 * e->qdd[j];
+      for (size_t k = 0; k < n; k++) f += e->Ctot[j + k * n] * (e->a1 * e->q[k] + e->a4 * e->qd[k] + e->a5 * e->qdd[k]);
+      if (a) {
+        f += a->Q_mean[j];
+        if (e->cfg.buffeting) f += e->cfg.buffeting[j * e->cfg.buffeting_steps + ib];
+        for (size_t i = 0; i < a->n_poles; i++)
+          for (size_t k = 0; k < n; k++)
+            f += a->E[i][j + k * n] * (e->zb[i] * e->z[i][k] - e->zg[i] * e->q[k]);
+      }
+      e->rhs[j] = f;
+      e->qn[j] = e->q[j] + e->cfg.dt * e->qd[j] + 0.5 * e->cfg.dt * e->cfg.dt * e->qdd[j]; /* predictor */
+    }
+  }
+  /* 3. partitioned iteration */
+  int it = 0;
+  for (;;) {
+    it++;
+    /* bridge velocity consistent with the candidate displacement */
+    for (size_t j = 0; j < n; j++) e->tmp[j] = e->a1 * (e->qn[j] - e->q[j]) - e->a4 * e->qd[j] - e->a5 * e->qdd[j];
+    double *qbd = e->force; /* reuse as velocity buffer until the force pass */
+    memcpy(qbd, e->tmp, n * sizeof *qbd);
+    for (size_t s = 0; s < e->cap; s++)
+      if (e->veh[s].active) vehicle_solve(e, &e->veh[s], e->qn, qbd, qv_new, 0);
+    if (!n) break;
+    /* bridge solve with the contact forces */
+    for (size_t j = 0; j < n; j++) e->force[j] = e->rhs[j];
+    for (size_t s = 0; s < e->cap; s++) {
+      const wvbi_engine_vehicle *v = &e->veh[s];
+      if (!v->active) continue;
+      for (size_t c = 0; c < v->model->n_contacts; c++) {
+        if (!v->on_deck[c]) continue;
+        const double *pv = v->phi_v + c * n, *pl = v->phi_l + c * n;
+        for (size_t j = 0; j < n; j++) e->force[j] -= v->Fz[c] * pv[j] + v->Fy[c] * pl[j];
+      }
+    }
+    memcpy(e->qprev_iter, e->qn, n * sizeof *e->qn);
+    memcpy(e->qn, e->force, n * sizeof *e->qn);
+    LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', (lapack_int)n, 1, e->Khat, (lapack_int)n, e->piv, e->qn, (lapack_int)n);
+    double dq = 0.0, qmax = 1e-300;
+    for (size_t j = 0; j < n; j++) {
+      dq = fmax(dq, fabs(e->qn[j] - e->qprev_iter[j]));
+      qmax = fmax(qmax, fabs(e->qn[j]));
+    }
+    if (!isfinite(dq)) return wvbi_error_set(err, WVBI_ENUMERIC, "engine: the solution diverged at t = %g s", t1);
+    if (dq <= e->cfg.tol * qmax || it >= e->cfg.max_iter) break;
+  }
+  e->last_iter = it;
+  /* 4. final vehicle pass with the converged bridge, and Newmark updates */
+  for (size_t j = 0; j < n; j++) e->force[j] = e->a1 * (e->qn[j] - e->q[j]) - e->a4 * e->qd[j] - e->a5 * e->qdd[j];
+  for (size_t s = 0; s < e->cap; s++) {
+    wvbi_engine_vehicle *v = &e->veh[s];
+    if (!v->active) continue;
+    vehicle_solve(e, v, e->qn, e->force, qv_new, 1);
+    const wvbi_vehicle_model *m = v->model;
+    for (size_t i = 0; i < m->n_dof; i++) {
+      const double acc = e->a0 * (qv_new[i] - v->q[i]) - e->a2 * v->qd[i] - e->a3 * v->qdd[i];
+      v->qd[i] += e->cfg.dt * ((1.0 - e->cfg.gamma) * v->qdd[i] + e->cfg.gamma * acc);
+      v->qdd[i] = acc;
+      v->q[i] = qv_new[i];
+    }
+    for (size_t c = 0; c < m->n_contacts; c++)
+      if (v->Fz[c] < 0) v->lost_contact = 1;
+    /* observers: centroid and driver's seat (L_c ahead, b_d on the vehicle's right) */
+    const double ay = m->dof_y >= 0 ? v->qdd[m->dof_y] : 0.0, az = m->dof_z >= 0 ? v->qdd[m->dof_z] : 0.0;
+    const double ar = m->dof_roll >= 0 ? v->qdd[m->dof_roll] : 0.0, ap = m->dof_pitch >= 0 ? v->qdd[m->dof_pitch] : 0.0;
+    v->a_centroid[0] = ay;
+    v->a_centroid[1] = az;
+    v->a_driver[0] = ay;
+    v->a_driver[1] = az + m->driver_ahead * ap + (-v->dir * m->driver_across) * ar;
+  }
+  for (size_t j = 0; j < n; j++) {
+    const double acc = e->a0 * (e->qn[j] - e->q[j]) - e->a2 * e->qd[j] - e->a3 * e->qdd[j];
+    e->qd[j] += e->cfg.dt * ((1.0 - e->cfg.gamma) * e->qdd[j] + e->cfg.gamma * acc);
+    e->qdd[j] = acc;
+  }
+  if (a)
+    for (size_t i = 0; i < a->n_poles; i++)
+      for (size_t k = 0; k < n; k++) e->z[i][k] = e->zb[i] * e->z[i][k] + e->zg[i] * (e->qn[k] - e->q[k]);
+  memcpy(e->q, e->qn, n * sizeof *e->q);
+  e->t = t1;
+  e->step++;
+  return WVBI_OK;
+}
