@@ -37,9 +37,11 @@ file(GLOB WVBI_WIND_SRC     src/wind/*.c)
 file(GLOB WVBI_VEHICLE_SRC  src/vehicle/*.c)
 file(GLOB WVBI_AERO_SRC     src/aero/*.c)
 file(GLOB WVBI_ENGINE_SRC   src/engine/*.c)
+file(GLOB WVBI_TRAFFIC_SRC  src/traffic/*.c)
 add_library(wvbi_lib STATIC
   ${WVBI_CORE_SRC} ${WVBI_SCENARIO_SRC} ${WVBI_BRIDGE_SRC} ${WVBI_OUTPUT_SRC}
-  ${WVBI_PAVEMENT_SRC} ${WVBI_WIND_SRC} ${WVBI_VEHICLE_SRC} ${WVBI_AERO_SRC} ${WVBI_ENGINE_SRC})
+  ${WVBI_PAVEMENT_SRC} ${WVBI_WIND_SRC} ${WVBI_VEHICLE_SRC} ${WVBI_AERO_SRC} ${WVBI_ENGINE_SRC}
+  ${WVBI_TRAFFIC_SRC})
 set_target_properties(wvbi_lib PROPERTIES OUTPUT_NAME wvbi)
 target_include_directories(wvbi_lib PUBLIC include PRIVATE src)
 target_link_libraries(wvbi_lib PUBLIC

@@ -79,6 +79,7 @@ void wvbi_engine_move_vehicle(wvbi_engine *e, long slot, double x, double V, dou
 int wvbi_engine_step(wvbi_engine *e, wvbi_error *err);
 
 double wvbi_engine_time(const wvbi_engine *e);
+double wvbi_engine_dt(const wvbi_engine *e); /* the time step [s] */
 size_t wvbi_engine_capacity(const wvbi_engine *e);
 const wvbi_engine_vehicle *wvbi_engine_vehicle_at(const wvbi_engine *e, long slot);
 /* Bridge modal state (n_modes each). */
@@ -89,3 +90,35 @@ const double *wvbi_engine_bridge_qdd(const wvbi_engine *e);
 int wvbi_engine_last_iterations(const wvbi_engine *e);
 
 #endif
+
+/* ---- Running a record with a traffic source -------------------------------- */
+#include "wvbi/traffic.h"
+
+/* Vehicle models loaded once and looked up by name. */
+typedef struct wvbi_vehicle_registry {
+  size_t n;
+  wvbi_vehicle_model models[16];
+} wvbi_vehicle_registry;
+
+/* The model called name, loaded from data/vehicles/ on first use. */
+const wvbi_vehicle_model *wvbi_vehicle_registry_get(wvbi_vehicle_registry *r, const char *name, wvbi_error *err);
+
+/* Called by wvbi_engine_run: when a vehicle enters, after every step, and
+ * when a vehicle leaves (removed = 1 when the source lost it before the end
+ * of the road, e.g. SUMO teleported it). Any may be NULL; non-zero stops. */
+typedef struct wvbi_engine_observer {
+  void *ctx;
+  int (*on_enter)(void *ctx, const wvbi_engine *e, long slot, const wvbi_traffic_vehicle *tv);
+  int (*on_step)(void *ctx, const wvbi_engine *e);
+  int (*on_exit)(void *ctx, const wvbi_engine *e, long slot, int removed);
+} wvbi_engine_observer;
+
+/* Steps the engine from its current time until t_end (or the source's end),
+ * syncing the vehicles with the source before every step. */
+int wvbi_engine_run(wvbi_engine *e, const wvbi_traffic_source *src, wvbi_vehicle_registry *reg, double t_end,
+                    const wvbi_engine_observer *obs, size_t n_obs, wvbi_error *err);
+
+/* Deck displacement (p, h, alpha) and acceleration (lateral, vertical at
+ * eccentricity ecc) at x from the modal state. */
+void wvbi_engine_deck_response(const wvbi_engine *e, double x, double ecc, double out_disp[3], double out_acc[2],
+                               double *work);

@@ -70,6 +70,8 @@ typedef struct wvbi_scenario {
     char *frequencies_csv;  /* import: resolved path */
     char *shapes_csv;       /* import: resolved path */
     wvbi_fe_deck fe;        /* fe / queensferry-like: deck properties (owned copies) */
+    double aero[6];         /* C_D, C_L, C_M (by B, B^2) and slopes per rad. Default: 0.12, 0, 0, 0, 2 pi, pi/2. */
+    char flutter[4096];     /* flat-plate (default) */
   } bridge;
 
   wvbi_deck_geometry deck;
@@ -119,18 +121,41 @@ typedef struct wvbi_scenario {
     uint64_t seed;          /* Master seed. Default: 1. */
     double newmark_beta;    /* Default: 0.25. */
     double newmark_gamma;   /* Default: 0.5. */
+    size_t n_speeds;        /* Driving speeds of the cases. Default: the convoy's speed. */
+    double speeds_kmh[64];
   } analysis;
 
   struct {
     double friction;        /* mu_c. Default: 0.9. */
     double a_adm_vehicle;   /* [m/s^2]. Default: 1.2. */
     double target_w95;      /* Default: 0.1. */
+    char pedestrian_curves[4096]; /* Admissible curves table (resolved). Default: data/comfort/pedestrian.csv. */
+    double ped_factor[2];   /* Multipliers of the base curves: frequent, storm. Default: 60, 180. */
+    unsigned auto_mask;     /* Ratios that stop records: auto (bit per wvbi_ratio). Default: accident, comfort_driver. */
   } assessment;
 
   struct {
     char *dir;              /* Results folder (resolved). Default: results/<name>. */
+    size_t n_vehicle_history; /* Vehicle ids whose time histories are written. */
+    long vehicle_history[64];
+    size_t n_deck_history;  /* Deck points whose time histories are written [m]. */
+    double deck_history[64];
+    size_t history_every;   /* Write every n-th step. Default: 1. */
   } output;
 } wvbi_scenario;
+
+/* The performance ratios of the assessment (paper Stage 3). */
+typedef enum wvbi_ratio {
+  WVBI_RATIO_ACCIDENT = 0,
+  WVBI_RATIO_OVERTURNING,
+  WVBI_RATIO_SIDESLIP,
+  WVBI_RATIO_COMFORT_CENTROID,
+  WVBI_RATIO_COMFORT_DRIVER,
+  WVBI_RATIO_PED_LATERAL,
+  WVBI_RATIO_PED_VERTICAL,
+  WVBI_N_RATIOS
+} wvbi_ratio;
+const char *wvbi_ratio_name(wvbi_ratio r);
 
 /* Loads and validates a scenario. On bad input returns WVBI_EINPUT with every
  * problem found in err->msg, one per line, as `file:line:col: key: message`. */

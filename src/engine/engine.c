@@ -51,6 +51,22 @@ struct wvbi_engine {
 };
 
 double wvbi_engine_time(const wvbi_engine *e) { return e->t; }
+double wvbi_engine_dt(const wvbi_engine *e) { return e->cfg.dt; }
+
+void wvbi_engine_deck_response(const wvbi_engine *e, double x, double ecc, double d[3], double acc[2], double *work) {
+  const size_t n = e->nm;
+  d[0] = d[1] = d[2] = acc[0] = acc[1] = 0.0;
+  if (!n) return;
+  double *p = work, *h = work + n, *a = work + 2 * n;
+  if (!wvbi_modes_shape_at(e->cfg.modes, x, p, h, a)) return;
+  for (size_t j = 0; j < n; j++) {
+    d[0] += p[j] * e->q[j];
+    d[1] += h[j] * e->q[j];
+    d[2] += a[j] * e->q[j];
+    acc[0] += p[j] * e->qdd[j];
+    acc[1] += (h[j] + ecc * a[j]) * e->qdd[j];
+  }
+}
 size_t wvbi_engine_capacity(const wvbi_engine *e) { return e->cap; }
 const wvbi_engine_vehicle *wvbi_engine_vehicle_at(const wvbi_engine *e, long slot) { return &e->veh[slot]; }
 const double *wvbi_engine_bridge_q(const wvbi_engine *e) { return e->q; }

@@ -242,6 +242,21 @@ static void resolve_bridge(resolve_ctx *c, const raw_bridge *b) {
     break;
   }
   resolve_deck(c, b->deck);
+  static const raw_aero none = {0};
+  const raw_aero *ae = b->aero ? b->aero : &none;
+  const double def[6] = {0.12, 0.0, 0.0, 0.0, 2.0 * M_PI, M_PI / 2.0};
+  double *const src[6] = {ae->drag, ae->lift, ae->moment, ae->drag_slope, ae->lift_slope, ae->moment_slope};
+  for (int k = 0; k < 6; k++) s->bridge.aero[k] = src[k] ? *src[k] : def[k];
+  need(c, s->bridge.aero[0] >= 0, "bridge.aero.drag_coefficient", "expected a drag coefficient >= 0, found %g", s->bridge.aero[0]);
+  snprintf(s->bridge.flutter, sizeof s->bridge.flutter, "%s", ae->flutter ? ae->flutter : "flat-plate");
+  need(c, strcmp(s->bridge.flutter, "flat-plate") == 0, "bridge.aero.flutter",
+       "expected flat-plate (fitting measured flutter derivatives is not available yet), found '%s'", s->bridge.flutter);
+}
+
+const char *wvbi_ratio_name(wvbi_ratio r) {
+  static const char *names[WVBI_N_RATIOS] = {"accident", "overturning", "sideslip", "comfort_centroid",
+                                             "comfort_driver", "ped_lateral", "ped_vertical"};
+  return (r >= 0 && r < WVBI_N_RATIOS) ? names[r] : "?";
 }
 
 static void resolve_wind(resolve_ctx *c, const raw_wind *w) {
@@ -378,6 +393,13 @@ static void resolve_analysis(resolve_ctx *c, const raw_analysis *a) {
   }
   need(c, s->analysis.dt > 0, "analysis.dt_s", "expected a time step > 0 s, found %g", s->analysis.dt);
   need(c, s->analysis.duration >= 0, "analysis.duration_s", "expected a duration >= 0 s (0: until the last vehicle leaves), found %g", s->analysis.duration);
+  s->analysis.n_speeds = a->speeds_kmh_count;
+  for (unsigned i = 0; i < a->speeds_kmh_count; i++) {
+    char p[64];
+    snprintf(p, sizeof p, "analysis.speeds_kmh[%u]", i);
+    s->analysis.speeds_kmh[i] = a->speeds_kmh[i];
+    need(c, a->speeds_kmh[i] > 0 && a->speeds_kmh[i] <= 300, p, "expected a speed in (0, 300] km/h, found %g", a->speeds_kmh[i]);
+  }
   need(c, s->analysis.max_records >= 1, "analysis.max_records", "expected at least 1, found %zu", s->analysis.max_records);
   need(c, s->analysis.newmark_gamma >= 0.5 && s->analysis.newmark_gamma <= 1, "analysis.newmark_gamma",
        "expected gamma in [0.5, 1] (unconditional stability needs gamma >= 0.5), found %g", s->analysis.newmark_gamma);
@@ -395,6 +417,38 @@ static void resolve_rest(resolve_ctx *c, const raw_scenario *r) {
   need(c, s->assessment.friction > 0, "assessment.friction", "expected a friction coefficient > 0, found %g", s->assessment.friction);
   need(c, s->assessment.a_adm_vehicle > 0, "assessment.a_adm_vehicle_ms2", "expected an acceleration > 0 m/s^2, found %g", s->assessment.a_adm_vehicle);
   need(c, s->assessment.target_w95 > 0, "assessment.target_w95", "expected a target > 0, found %g", s->assessment.target_w95);
+  s->assessment.ped_factor[0] = GET(as->pedestrian_factor_frequent, 60.0);
+  s->assessment.ped_factor[1] = GET(as->pedestrian_factor_storm, 180.0);
+  need(c, s->assessment.ped_factor[0] > 0, "assessment.pedestrian_factor_frequent", "expected a factor > 0, found %g", s->assessment.ped_factor[0]);
+  need(c, s->assessment.ped_factor[1] > 0, "assessment.pedestrian_factor_storm", "expected a factor > 0, found %g", s->assessment.ped_factor[1]);
+  if (as->pedestrian_curves) {
+    char *p = resolve_path(c, as->pedestrian_curves);
+    snprintf(s->assessment.pedestrian_curves, sizeof s->assessment.pedestrian_curves, "%s", p ? p : "");
+    need_file(c, s->assessment.pedestrian_curves, "assessment.pedestrian_curves");
+    free(p);
+  }
+  s->assessment.auto_mask = (1u << WVBI_RATIO_ACCIDENT) | (1u << WVBI_RATIO_COMFORT_DRIVER);
+  if (as->auto_ratios) {
+    s->assessment.auto_mask = 0;
+    for (unsigned i = 0; i < as->auto_ratios_count; i++) {
+      int found = -1;
+      for (int r = 0; r < WVBI_N_RATIOS; r++)
+        if (strcmp(as->auto_ratios[i], wvbi_ratio_name((wvbi_ratio)r)) == 0) found = r;
+      char p[64];
+      snprintf(p, sizeof p, "assessment.auto_ratios[%u]", i);
+      if (need(c, found >= 0, p, "expected one of accident, overturning, sideslip, comfort_centroid, comfort_driver, ped_lateral, ped_vertical, found '%s'", as->auto_ratios[i]))
+        s->assessment.auto_mask |= 1u << found;
+    }
+  }
+  s->output.history_every = 1;
+  if (r->output) {
+    s->output.n_vehicle_history = r->output->vehicle_history_count;
+    for (unsigned i = 0; i < r->output->vehicle_history_count; i++) s->output.vehicle_history[i] = r->output->vehicle_history[i];
+    s->output.n_deck_history = r->output->deck_history_m_count;
+    for (unsigned i = 0; i < r->output->deck_history_m_count; i++) s->output.deck_history[i] = r->output->deck_history_m[i];
+    if (r->output->history_every) s->output.history_every = *r->output->history_every;
+    need(c, s->output.history_every >= 1, "output.history_every", "expected at least 1, found %zu", s->output.history_every);
+  }
   if (r->output && r->output->dir) {
     s->output.dir = resolve_path(c, r->output->dir);
   } else {

@@ -46,6 +46,11 @@ typedef struct raw_deck {
   unsigned sidewalk_eccentricities_m_count;
 } raw_deck;
 
+typedef struct raw_aero {
+  double *drag, *lift, *moment, *drag_slope, *lift_slope, *moment_slope;
+  char *flutter;
+} raw_aero;
+
 typedef struct raw_bridge {
   int model;
   double *damping_ratio, *max_frequency_hz;
@@ -54,6 +59,7 @@ typedef struct raw_bridge {
   raw_import *import;
   raw_fe *fe;
   raw_deck *deck;
+  raw_aero *aero;
 } raw_bridge;
 
 typedef struct raw_wind {
@@ -98,14 +104,25 @@ typedef struct raw_analysis {
   unsigned *max_records;
   uint64_t *seed;
   double *newmark_beta, *newmark_gamma;
+  double *speeds_kmh;
+  unsigned speeds_kmh_count;
 } raw_analysis;
 
 typedef struct raw_assessment {
   double *friction, *a_adm_vehicle_ms2, *target_w95;
+  char *pedestrian_curves;
+  double *pedestrian_factor_frequent, *pedestrian_factor_storm;
+  char **auto_ratios;
+  unsigned auto_ratios_count;
 } raw_assessment;
 
 typedef struct raw_output {
   char *dir;
+  long *vehicle_history;
+  unsigned vehicle_history_count;
+  double *deck_history_m;
+  unsigned deck_history_m_count;
+  unsigned *history_every;
 } raw_output;
 
 typedef struct raw_scenario {

@@ -7,6 +7,7 @@
 #define REQ CYAML_FLAG_DEFAULT
 
 static const cyaml_schema_value_t float_entry = {CYAML_VALUE_FLOAT(CYAML_FLAG_DEFAULT, double)};
+static const cyaml_schema_value_t long_entry = {CYAML_VALUE_INT(CYAML_FLAG_DEFAULT, long)};
 static const cyaml_schema_value_t uint_entry = {CYAML_VALUE_UINT(CYAML_FLAG_DEFAULT, unsigned)};
 
 static const cyaml_schema_field_t support_fields[] = {
@@ -65,6 +66,16 @@ static const cyaml_schema_field_t deck_fields[] = {
     CYAML_FIELD_SEQUENCE("sidewalk_eccentricities_m", OPTP, raw_deck, sidewalk_eccentricities_m, &float_entry, 0, WVBI_MAX_SIDEWALKS),
     CYAML_FIELD_END};
 
+static const cyaml_schema_field_t aero_fields[] = {
+    CYAML_FIELD_FLOAT_PTR("drag_coefficient", OPTP, raw_aero, drag),
+    CYAML_FIELD_FLOAT_PTR("lift_coefficient", OPTP, raw_aero, lift),
+    CYAML_FIELD_FLOAT_PTR("moment_coefficient", OPTP, raw_aero, moment),
+    CYAML_FIELD_FLOAT_PTR("drag_slope_per_rad", OPTP, raw_aero, drag_slope),
+    CYAML_FIELD_FLOAT_PTR("lift_slope_per_rad", OPTP, raw_aero, lift_slope),
+    CYAML_FIELD_FLOAT_PTR("moment_slope_per_rad", OPTP, raw_aero, moment_slope),
+    CYAML_FIELD_STRING_PTR("flutter", OPT, raw_aero, flutter, 1, 4096),
+    CYAML_FIELD_END};
+
 static const cyaml_strval_t model_strings[] = {
     {"queensferry-like", WVBI_BRIDGE_QUEENSFERRY}, {"fe", WVBI_BRIDGE_FE}, {"import", WVBI_BRIDGE_IMPORT}};
 
@@ -76,6 +87,7 @@ static const cyaml_schema_field_t bridge_fields[] = {
     CYAML_FIELD_MAPPING_PTR("import", OPTP, raw_bridge, import, import_fields),
     CYAML_FIELD_MAPPING_PTR("fe", OPTP, raw_bridge, fe, fe_fields),
     CYAML_FIELD_MAPPING_PTR("deck", OPTP, raw_bridge, deck, deck_fields),
+    CYAML_FIELD_MAPPING_PTR("aero", OPTP, raw_bridge, aero, aero_fields),
     CYAML_FIELD_END};
 
 static const cyaml_schema_field_t wind_fields[] = {
@@ -148,16 +160,26 @@ static const cyaml_schema_field_t analysis_fields[] = {
     CYAML_FIELD_UINT_PTR("seed", OPTP, raw_analysis, seed),
     CYAML_FIELD_FLOAT_PTR("newmark_beta", OPTP, raw_analysis, newmark_beta),
     CYAML_FIELD_FLOAT_PTR("newmark_gamma", OPTP, raw_analysis, newmark_gamma),
+    CYAML_FIELD_SEQUENCE("speeds_kmh", OPTP, raw_analysis, speeds_kmh, &float_entry, 1, 64),
     CYAML_FIELD_END};
+
+static const cyaml_schema_value_t ratio_entry = {CYAML_VALUE_STRING(CYAML_FLAG_POINTER, char, 1, 32)};
 
 static const cyaml_schema_field_t assessment_fields[] = {
     CYAML_FIELD_FLOAT_PTR("friction", OPTP, raw_assessment, friction),
     CYAML_FIELD_FLOAT_PTR("a_adm_vehicle_ms2", OPTP, raw_assessment, a_adm_vehicle_ms2),
     CYAML_FIELD_FLOAT_PTR("target_w95", OPTP, raw_assessment, target_w95),
+    CYAML_FIELD_STRING_PTR("pedestrian_curves", OPT, raw_assessment, pedestrian_curves, 1, 4096),
+    CYAML_FIELD_FLOAT_PTR("pedestrian_factor_frequent", OPTP, raw_assessment, pedestrian_factor_frequent),
+    CYAML_FIELD_FLOAT_PTR("pedestrian_factor_storm", OPTP, raw_assessment, pedestrian_factor_storm),
+    CYAML_FIELD_SEQUENCE("auto_ratios", OPTP, raw_assessment, auto_ratios, &ratio_entry, 1, 7),
     CYAML_FIELD_END};
 
 static const cyaml_schema_field_t output_fields[] = {
     CYAML_FIELD_STRING_PTR("dir", OPT, raw_output, dir, 1, 4096),
+    CYAML_FIELD_SEQUENCE("vehicle_history", OPTP, raw_output, vehicle_history, &long_entry, 0, 64),
+    CYAML_FIELD_SEQUENCE("deck_history_m", OPTP, raw_output, deck_history_m, &float_entry, 0, 64),
+    CYAML_FIELD_UINT_PTR("history_every", OPTP, raw_output, history_every),
     CYAML_FIELD_END};
 
 static const cyaml_schema_field_t top_fields[] = {

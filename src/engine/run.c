@@ -1,0 +1,87 @@
+/* The step loop with a traffic source: traffic sync -> forces -> coupled
+ * solve -> observers (the named stages of wvbi_engine_step), for one record. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "wvbi/engine.h"
+
+const wvbi_vehicle_model *wvbi_vehicle_registry_get(wvbi_vehicle_registry *r, const char *name, wvbi_error *err) {
+  for (size_t i = 0; i < r->n; i++)
+    if (strcmp(r->models[i].name, name) == 0) return &r->models[i];
+  if (r->n == sizeof r->models / sizeof r->models[0]) {
+    wvbi_error_set(err, WVBI_EINPUT, "more than %zu vehicle models", r->n);
+    return NULL;
+  }
+  if (wvbi_vehicle_model_load(name, &r->models[r->n], err)) return NULL;
+  return &r->models[r->n++];
+}
+
+typedef struct id_slot {
+  long id;
+  long slot;
+  int seen;
+} id_slot;
+
+static int notify_exit(const wvbi_engine_observer *obs, size_t n_obs, const wvbi_engine *e, long slot, int removed) {
+  for (size_t o = 0; o < n_obs; o++)
+    if (obs[o].on_exit && obs[o].on_exit(obs[o].ctx, e, slot, removed)) return 1;
+  return 0;
+}
+
+int wvbi_engine_run(wvbi_engine *e, const wvbi_traffic_source *src, wvbi_vehicle_registry *reg, double t_end,
+                    const wvbi_engine_observer *obs, size_t n_obs, wvbi_error *err) {
+  const size_t cap = wvbi_engine_capacity(e);
+  wvbi_traffic_vehicle *buf = calloc(cap, sizeof *buf);
+  id_slot *map = calloc(cap, sizeof *map);
+  size_t n_map = 0;
+  int rc = WVBI_OK;
+  if (!buf || !map) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto done; }
+  const double src_end = src ? src->ops->end_time(src->state) : t_end;
+  if (src_end < t_end) t_end = src_end;
+  while (wvbi_engine_time(e) < t_end - 1e-9) {
+    const double t1 = wvbi_engine_time(e) + wvbi_engine_dt(e);
+    long n = src ? src->ops->at(src->state, t1, buf, cap, err) : 0;
+    if (n < 0) { rc = (int)n; goto done; }
+    for (size_t k = 0; k < n_map; k++) map[k].seen = 0;
+    for (long i = 0; i < n; i++) {
+      size_t k = 0;
+      while (k < n_map && map[k].id != buf[i].id) k++;
+      if (k < n_map) {
+        map[k].seen = 1;
+        wvbi_engine_move_vehicle(e, map[k].slot, buf[i].x, buf[i].speed, buf[i].e);
+        continue;
+      }
+      const wvbi_vehicle_model *m = wvbi_vehicle_registry_get(reg, buf[i].model, err);
+      if (!m) { rc = WVBI_EINPUT; goto done; }
+      long slot = wvbi_engine_add_vehicle(e, m, buf[i].id, buf[i].e, buf[i].direction, buf[i].x, buf[i].speed, err);
+      if (slot < 0) { rc = (int)slot; goto done; }
+      map[n_map++] = (id_slot){buf[i].id, slot, 1};
+      for (size_t o = 0; o < n_obs; o++)
+        if (obs[o].on_enter && obs[o].on_enter(obs[o].ctx, e, slot, &buf[i])) {
+          rc = wvbi_error_set(err, WVBI_EIO, "an observer stopped the run");
+          goto done;
+        }
+    }
+    /* Vehicles that left the road (or the source). */
+    for (size_t k = 0; k < n_map;) {
+      if (map[k].seen) { k++; continue; }
+      if (notify_exit(obs, n_obs, e, map[k].slot, 0)) { rc = wvbi_error_set(err, WVBI_EIO, "an observer stopped the run"); goto done; }
+      wvbi_engine_remove_vehicle(e, map[k].slot);
+      map[k] = map[--n_map];
+    }
+    if ((rc = wvbi_engine_step(e, err))) goto done;
+    for (size_t o = 0; o < n_obs; o++)
+      if (obs[o].on_step && obs[o].on_step(obs[o].ctx, e)) {
+        rc = wvbi_error_set(err, WVBI_EIO, "an observer stopped the run");
+        goto done;
+      }
+  }
+  for (size_t k = 0; k < n_map; k++) {
+    if (notify_exit(obs, n_obs, e, map[k].slot, 0)) { rc = wvbi_error_set(err, WVBI_EIO, "an observer stopped the run"); goto done; }
+    wvbi_engine_remove_vehicle(e, map[k].slot);
+  }
+done:
+  free(buf);
+  free(map);
+  return rc;
+}
