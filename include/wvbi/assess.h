@@ -1,0 +1,82 @@
+/* wvbi assess: the performance ratios of paper Stage 3 (Eq. 12-18): accident
+ * ratios per vehicle from its contact forces, vehicle users' comfort
+ * (ISO 2631-1 weighted acceleration at the centroid and the driver's seat),
+ * and pedestrians' comfort over the whole deck from the modal accelerations. */
+#ifndef WVBI_ASSESS_H
+#define WVBI_ASSESS_H
+
+#include <stddef.h>
+
+#include "wvbi/bridge.h"
+#include "wvbi/core.h"
+#include "wvbi/engine.h"
+
+/* |W(f)| of the ISO 2631-1 weightings (reference §7): kind 'k' (Wk, vertical)
+ * or 'd' (Wd, lateral). */
+double wvbi_assess_weighting(char kind, double f);
+
+/* Exact one-third-octave centre frequency of band n: 10^(n/10) Hz. */
+double wvbi_assess_band_centre(int n);
+
+/* Frequency-weighted RMS a_w of an acceleration record (Eq. 14, 16): band RMS
+ * from the PSD (FFT periodogram of the whole record, FFTW3) over the
+ * one-third-octave bands 0.5-80 Hz, each frequency weighted by |W(f)|.
+ * Returns a_w [m/s^2]. */
+int wvbi_assess_weighted_rms(const double *a, size_t n, double dt, char kind, double *aw, wvbi_error *err);
+
+/* Accident ratios at one instant (Eq. 12, 13): overturning by the load
+ * transfer ratio |F_ZL - F_ZW| / (F_ZL + F_ZW); side-slip
+ * max(0, (|F_YW + F_YL| - mu F_ZW) / (mu F_ZL)) (reference §10 reading). */
+void wvbi_assess_accident(const double *Fz, const double *Fy, const int *leeward, size_t n, double mu,
+                          double *eta_overturning, double *eta_sideslip);
+
+/* Pedestrian admissible base curves fc_hz,vertical_ms2,lateral_ms2. */
+typedef struct wvbi_ped_curves {
+  size_t n;
+  double fc[64], vertical[64], lateral[64];
+} wvbi_ped_curves;
+int wvbi_ped_curves_load(const char *csv, wvbi_ped_curves *c, wvbi_error *err);
+
+/* Result of one vehicle's trip. */
+typedef struct wvbi_vehicle_result {
+  long id;
+  char model[32], vclass[16];
+  int lane, direction;
+  double speed_kmh, t_enter, t_exit;
+  double eta_overturning, eta_sideslip, eta_accident, eta_comfort_centroid, eta_comfort_driver;
+  double t_peak, x_peak;
+  int lost_contact;
+  int removed;        /* finalised before the end of the road (the source lost it) */
+} wvbi_vehicle_result;
+
+typedef struct wvbi_assess_config {
+  double friction;          /* mu_c */
+  double a_adm;             /* admissible weighted acceleration in vehicles [m/s^2] */
+  double dt;
+  size_t max_vehicles;      /* slots of the engine */
+  size_t max_steps;         /* steps of the record (deck storage) */
+  const wvbi_modes *modes;  /* NULL: no deck assessment */
+  const wvbi_ped_curves *curves;
+  double factor[2];         /* frequent, storm */
+  size_t n_lines;           /* deck lines: centre, edge1, edge2 ... */
+  double line_e[8];
+  /* called when a vehicle's trip is assessed */
+  int (*on_vehicle)(void *ctx, const wvbi_vehicle_result *r);
+  void *ctx;
+} wvbi_assess_config;
+
+typedef struct wvbi_assess wvbi_assess;
+
+int wvbi_assess_create(const wvbi_assess_config *cfg, wvbi_assess **out, wvbi_error *err);
+void wvbi_assess_free(wvbi_assess *a);
+/* The observer to pass to wvbi_engine_run. */
+wvbi_engine_observer wvbi_assess_observer(wvbi_assess *a);
+/* Clears the deck record for a new analysis. */
+void wvbi_assess_reset(wvbi_assess *a);
+
+/* Pedestrian ratios along the deck (Eq. 15) from the modal accelerations of
+ * the record: out[(line * n_nodes + node) * 4 + k] with k = lateral storm,
+ * vertical storm, lateral frequent, vertical frequent. */
+int wvbi_assess_deck(wvbi_assess *a, double *out, wvbi_error *err);
+
+#endif

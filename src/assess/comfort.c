@@ -1,0 +1,101 @@
+/* Comfort and accident ratios (paper Eq. 12-18; reference §7, §10). */
+#include <complex.h>
+#include <fftw3.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "wvbi/assess.h"
+#include "wvbi/output.h"
+
+/* ISO 2631-1 weighting filters (reference §7), s = j 2 pi f. */
+double wvbi_assess_weighting(char kind, double f) {
+  const double complex s = I * 2.0 * M_PI * f;
+  const double w1 = 2 * M_PI * 0.4, w2 = 2 * M_PI * 100.0, q = 1.0 / sqrt(2.0);
+  const double complex hh = s * s / (s * s + w1 / q * s + w1 * w1);
+  const double complex hl = w2 * w2 / (s * s + w2 / q * s + w2 * w2);
+  double complex h = hh * hl;
+  if (kind == 'k') {
+    const double w3 = 2 * M_PI * 12.5, w4 = 2 * M_PI * 12.5, q4 = 0.63;
+    const double w5 = 2 * M_PI * 2.37, q5 = 0.91, w6 = 2 * M_PI * 3.35, q6 = 0.91;
+    h *= (1.0 + s / w3) / (1.0 + s / (q4 * w4) + s * s / (w4 * w4));
+    h *= (1.0 + s / (q5 * w5) + s * s / (w5 * w5)) / (1.0 + s / (q6 * w6) + s * s / (w6 * w6)) * (w5 / w6) * (w5 / w6);
+  } else {
+    const double w3 = 2 * M_PI * 2.0, w4 = 2 * M_PI * 2.0, q4 = 0.63;
+    h *= (1.0 + s / w3) / (1.0 + s / (q4 * w4) + s * s / (w4 * w4));
+  }
+  return cabs(h);
+}
+
+double wvbi_assess_band_centre(int n) { return pow(10.0, n / 10.0); }
+
+int wvbi_assess_weighted_rms(const double *a, size_t n, double dt, char kind, double *aw, wvbi_error *err) {
+  *aw = 0.0;
+  if (n < 4) return WVBI_OK;
+  double *in = fftw_malloc(n * sizeof *in);
+  fftw_complex *X = fftw_malloc((n / 2 + 1) * sizeof *X);
+  if (!in || !X) {
+    fftw_free(in);
+    fftw_free(X);
+    return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+  }
+  /* Plans are made on a scratch pair and executed once: a comfort record is
+   * assessed once per vehicle, outside the step loop. */
+  fftw_plan p = fftw_plan_dft_r2c_1d((int)n, in, X, FFTW_ESTIMATE);
+  double mean = 0.0;
+  for (size_t i = 0; i < n; i++) mean += a[i];
+  mean /= (double)n;
+  for (size_t i = 0; i < n; i++) in[i] = a[i] - mean;
+  fftw_execute(p);
+  /* One-sided PSD integral over a band = sum over its bins of 2 |X_k|^2 / n^2. */
+  const double df = 1.0 / ((double)n * dt), fmax = 0.5 / dt;
+  double sum = 0.0;
+  for (int band = -3; band <= 19; band++) { /* 0.5 .. 80 Hz */
+    const double fc = wvbi_assess_band_centre(band), lo = fc * pow(2.0, -1.0 / 6.0), hi = fc * pow(2.0, 1.0 / 6.0);
+    for (size_t k = (size_t)ceil(lo / df); k <= n / 2 && (double)k * df < hi && (double)k * df < fmax; k++) {
+      const double w = wvbi_assess_weighting(kind, (double)k * df);
+      const double mag2 = creal(X[k] * conj(X[k])) * ((k == n / 2 && n % 2 == 0) ? 1.0 : 2.0) / ((double)n * (double)n);
+      sum += w * w * mag2;
+    }
+  }
+  *aw = sqrt(sum);
+  fftw_destroy_plan(p);
+  fftw_free(in);
+  fftw_free(X);
+  return WVBI_OK;
+}
+
+void wvbi_assess_accident(const double *Fz, const double *Fy, const int *leeward, size_t n, double mu, double *eo,
+                          double *es) {
+  double zl = 0, zw = 0, y = 0;
+  for (size_t c = 0; c < n; c++) {
+    if (leeward[c]) zl += Fz[c]; else zw += Fz[c];
+    y += Fy[c];
+  }
+  const double sum = zl + zw;
+  *eo = sum > 0 ? fabs(zl - zw) / sum : 1.0; /* Eq. 12 */
+  /* Eq. 13 as read in reference §10: the windward wheels slide first; the rest
+   * of the lateral demand must be carried by the leeward ones. */
+  if (zl > 0) *es = fmax(0.0, (fabs(y) - mu * fmax(zw, 0.0)) / (mu * zl));
+  else *es = 10.0;
+}
+
+int wvbi_ped_curves_load(const char *csv, wvbi_ped_curves *c, wvbi_error *err) {
+  memset(c, 0, sizeof *c);
+  wvbi_csv_table t;
+  int rc = wvbi_csv_read(csv, &t, err);
+  if (rc) return rc;
+  long ci[3] = {wvbi_csv_column(&t, "fc_hz"), wvbi_csv_column(&t, "vertical_ms2"), wvbi_csv_column(&t, "lateral_ms2")};
+  if (ci[0] < 0 || ci[1] < 0 || ci[2] < 0) rc = wvbi_error_set(err, WVBI_EINPUT, "%s:1: expected columns fc_hz,vertical_ms2,lateral_ms2", csv);
+  else if (t.n_rows < 1 || t.n_rows > 64) rc = wvbi_error_set(err, WVBI_EINPUT, "%s: expected 1 to 64 rows", csv);
+  for (size_t r = 0; !rc && r < t.n_rows; r++) {
+    if ((rc = wvbi_csv_get_double(&t, r, (size_t)ci[0], &c->fc[r], err))) break;
+    if ((rc = wvbi_csv_get_double(&t, r, (size_t)ci[1], &c->vertical[r], err))) break;
+    if ((rc = wvbi_csv_get_double(&t, r, (size_t)ci[2], &c->lateral[r], err))) break;
+    if (!(c->vertical[r] > 0) || !(c->lateral[r] > 0) || (r > 0 && !(c->fc[r] > c->fc[r - 1])))
+      rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: expected increasing fc_hz and admissible accelerations > 0", csv, t.line[r]);
+  }
+  c->n = rc ? 0 : t.n_rows;
+  wvbi_csv_table_free(&t);
+  return rc;
+}

@@ -1,0 +1,229 @@
+/* The assessment observer: running accident ratios and acceleration records
+ * per vehicle while it is on the road (memory grows with the vehicles present
+ * and their trip length only), and the modal accelerations of the deck from
+ * which pedestrian comfort is computed over the whole deck (Eq. 15) as modal
+ * band cross-spectra projected on every point: memory ~ modes x steps, not
+ * points x steps. */
+#include <complex.h>
+#include <fftw3.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "wvbi/assess.h"
+
+typedef struct track {
+  int active;
+  wvbi_vehicle_result r;
+  float *acc[4];  /* centroid y, z; driver y, z */
+  size_t n, cap;
+} track;
+
+struct wvbi_assess {
+  wvbi_assess_config cfg;
+  track *tracks;
+  double *qdd;   /* modal accelerations: qdd[k * max_steps + i] */
+  size_t steps;
+};
+
+void wvbi_assess_free(wvbi_assess *a) {
+  if (!a) return;
+  for (size_t s = 0; a->tracks && s < a->cfg.max_vehicles; s++)
+    for (int c = 0; c < 4; c++) free(a->tracks[s].acc[c]);
+  free(a->tracks);
+  free(a->qdd);
+  free(a);
+}
+
+int wvbi_assess_create(const wvbi_assess_config *cfg, wvbi_assess **out, wvbi_error *err) {
+  *out = NULL;
+  wvbi_assess *a = calloc(1, sizeof *a);
+  if (!a) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+  a->cfg = *cfg;
+  a->tracks = calloc(cfg->max_vehicles, sizeof *a->tracks);
+  if (cfg->modes && cfg->max_steps) a->qdd = malloc(cfg->modes->n_modes * cfg->max_steps * sizeof *a->qdd);
+  if (!a->tracks || (cfg->modes && cfg->max_steps && !a->qdd)) {
+    wvbi_assess_free(a);
+    return wvbi_error_set(err, WVBI_ENOMEM, "out of memory for the assessment");
+  }
+  *out = a;
+  return WVBI_OK;
+}
+
+void wvbi_assess_reset(wvbi_assess *a) {
+  a->steps = 0;
+  for (size_t s = 0; s < a->cfg.max_vehicles; s++) a->tracks[s].active = 0;
+}
+
+static int on_enter(void *ctx, const wvbi_engine *e, long slot, const wvbi_traffic_vehicle *tv) {
+  wvbi_assess *a = ctx;
+  track *t = &a->tracks[slot];
+  t->active = 1;
+  t->n = 0;
+  memset(&t->r, 0, sizeof t->r);
+  t->r.id = tv->id;
+  snprintf(t->r.model, sizeof t->r.model, "%s", tv->model);
+  snprintf(t->r.vclass, sizeof t->r.vclass, "%s", tv->vclass);
+  t->r.lane = tv->lane;
+  t->r.direction = tv->direction;
+  t->r.speed_kmh = tv->speed * 3.6;
+  t->r.t_enter = wvbi_engine_time(e);
+  t->r.eta_overturning = t->r.eta_sideslip = t->r.eta_accident = -1.0;
+  return 0;
+}
+
+static int grow(track *t) {
+  size_t cap = t->cap ? 2 * t->cap : 8192;
+  for (int c = 0; c < 4; c++) {
+    float *p = realloc(t->acc[c], cap * sizeof *p);
+    if (!p) return -1;
+    t->acc[c] = p;
+  }
+  t->cap = cap;
+  return 0;
+}
+
+static int on_step(void *ctx, const wvbi_engine *e) {
+  wvbi_assess *a = ctx;
+  for (size_t s = 0; s < a->cfg.max_vehicles; s++) {
+    track *t = &a->tracks[s];
+    if (!t->active) continue;
+    const wvbi_engine_vehicle *v = wvbi_engine_vehicle_at(e, (long)s);
+    const wvbi_vehicle_model *m = v->model;
+    int lee[WVBI_VEHICLE_MAX_CONTACTS];
+    for (size_t c = 0; c < m->n_contacts; c++) lee[c] = m->contact[c].leeward;
+    if (m->n_contacts >= 2) {
+      double eo, es;
+      wvbi_assess_accident(v->Fz, v->Fy, lee, m->n_contacts, a->cfg.friction, &eo, &es);
+      if (eo > t->r.eta_overturning) t->r.eta_overturning = eo;
+      if (es > t->r.eta_sideslip) t->r.eta_sideslip = es;
+      const double g = fmax(eo, es);
+      if (g > t->r.eta_accident) {
+        t->r.eta_accident = g;
+        t->r.t_peak = wvbi_engine_time(e);
+        t->r.x_peak = v->x;
+      }
+    }
+    if (v->lost_contact) t->r.lost_contact = 1;
+    if (t->n == t->cap && grow(t)) return 1;
+    t->acc[0][t->n] = (float)v->a_centroid[0];
+    t->acc[1][t->n] = (float)v->a_centroid[1];
+    t->acc[2][t->n] = (float)v->a_driver[0];
+    t->acc[3][t->n] = (float)v->a_driver[1];
+    t->n++;
+  }
+  if (a->qdd && a->steps < a->cfg.max_steps) {
+    const double *qdd = wvbi_engine_bridge_qdd(e);
+    for (size_t k = 0; k < a->cfg.modes->n_modes; k++) a->qdd[k * a->cfg.max_steps + a->steps] = qdd[k];
+    a->steps++;
+  }
+  return 0;
+}
+
+/* Eq. 17-18: SRSS of the lateral (Wd) and vertical (Wk) weighted accelerations over a_adm. */
+static double comfort_ratio(const wvbi_assess *a, const float *ay, const float *az, size_t n) {
+  if (n < 16) return 0.0;
+  double *buf = calloc(n, sizeof *buf);
+  if (!buf) return NAN;
+  double wy = 0, wz = 0;
+  for (size_t i = 0; i < n; i++) buf[i] = ay[i];
+  wvbi_assess_weighted_rms(buf, n, a->cfg.dt, 'd', &wy, NULL);
+  for (size_t i = 0; i < n; i++) buf[i] = az[i];
+  wvbi_assess_weighted_rms(buf, n, a->cfg.dt, 'k', &wz, NULL);
+  free(buf);
+  return sqrt(wy * wy + wz * wz) / a->cfg.a_adm;
+}
+
+static int on_exit(void *ctx, const wvbi_engine *e, long slot, int removed) {
+  wvbi_assess *a = ctx;
+  track *t = &a->tracks[slot];
+  if (!t->active) return 0;
+  t->active = 0;
+  t->r.t_exit = wvbi_engine_time(e);
+  t->r.removed = removed;
+  if (t->r.eta_accident < 0) t->r.eta_overturning = t->r.eta_sideslip = t->r.eta_accident = 0.0;
+  t->r.eta_comfort_centroid = comfort_ratio(a, t->acc[0], t->acc[1], t->n);
+  t->r.eta_comfort_driver = comfort_ratio(a, t->acc[2], t->acc[3], t->n);
+  return a->cfg.on_vehicle ? a->cfg.on_vehicle(a->cfg.ctx, &t->r) : 0;
+}
+
+wvbi_engine_observer wvbi_assess_observer(wvbi_assess *a) {
+  wvbi_engine_observer o = {a, on_enter, on_step, on_exit};
+  return o;
+}
+
+/* Admissible base acceleration at a band centre: the table's value at the
+ * nearest centre (log scale), constant beyond its ends. */
+static void curve_at(const wvbi_ped_curves *c, double f, double *vert, double *lat) {
+  size_t best = 0;
+  for (size_t i = 1; i < c->n; i++)
+    if (fabs(log(c->fc[i] / f)) < fabs(log(c->fc[best] / f))) best = i;
+  *vert = c->vertical[best];
+  *lat = c->lateral[best];
+}
+
+int wvbi_assess_deck(wvbi_assess *a, double *out, wvbi_error *err) {
+  const wvbi_modes *m = a->cfg.modes;
+  const size_t nm = m->n_modes, nn = m->n_nodes, N = a->steps, nl = a->cfg.n_lines;
+  memset(out, 0, nl * nn * 4 * sizeof *out);
+  if (N < 16) return WVBI_OK;
+  const size_t nh = N / 2 + 1;
+  fftw_complex *X = fftw_malloc(nm * nh * sizeof *X);
+  double *in = fftw_malloc(N * sizeof *in);
+  double *S = malloc(nm * nm * sizeof *S), *phi = malloc(3 * nm * sizeof *phi);
+  int rc = WVBI_OK;
+  if (!X || !in || !S || !phi) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto done; }
+  fftw_plan p = fftw_plan_dft_r2c_1d((int)N, in, X, FFTW_ESTIMATE);
+  for (size_t k = 0; k < nm; k++) {
+    memcpy(in, a->qdd + k * a->cfg.max_steps, N * sizeof *in);
+    fftw_execute_dft_r2c(p, in, X + k * nh);
+  }
+  fftw_destroy_plan(p);
+  const double df = 1.0 / ((double)N * a->cfg.dt), fnyq = 0.5 / a->cfg.dt;
+  for (int band = -10; band <= 19; band++) { /* one-third octaves 0.1 .. 80 Hz */
+    const double fc = wvbi_assess_band_centre(band), lo = fc * pow(2.0, -1.0 / 6.0), hi = fc * pow(2.0, 1.0 / 6.0);
+    if (lo >= fnyq) break;
+    /* Band cross-spectrum of the modal accelerations: S_jk = sum 2 Re(X_j conj X_k) / N^2. */
+    memset(S, 0, nm * nm * sizeof *S);
+    int any = 0;
+    for (size_t f = (size_t)ceil(lo / df); f < nh && (double)f * df < hi; f++) {
+      if (f == 0) continue;
+      any = 1;
+      for (size_t j = 0; j < nm; j++)
+        for (size_t k = 0; k <= j; k++) S[j + k * nm] += 2.0 * creal(X[j * nh + f] * conj(X[k * nh + f])) / ((double)N * N);
+    }
+    if (!any) continue;
+    double bv, bl;
+    curve_at(a->cfg.curves, fc, &bv, &bl);
+    for (size_t i = 0; i < nn; i++) {
+      for (size_t l = 0; l < nl; l++) {
+        const double e = a->cfg.line_e[l];
+        for (size_t j = 0; j < nm; j++) {
+          const double *ph = m->phi + (j * nn + i) * 3;
+          phi[j] = ph[0];              /* lateral: p */
+          phi[nm + j] = ph[1] + e * ph[2]; /* vertical: h + e alpha */
+        }
+        double ms[2];
+        for (int d = 0; d < 2; d++) {
+          const double *v = phi + (size_t)d * nm;
+          double s = 0.0;
+          for (size_t j = 0; j < nm; j++) {
+            s += S[j + j * nm] * v[j] * v[j];
+            for (size_t k = 0; k < j; k++) s += 2.0 * S[j + k * nm] * v[j] * v[k];
+          }
+          ms[d] = sqrt(fmax(s, 0.0));
+        }
+        double *o = out + (l * nn + i) * 4;
+        const double r[4] = {ms[0] / (a->cfg.factor[1] * bl), ms[1] / (a->cfg.factor[1] * bv),
+                             ms[0] / (a->cfg.factor[0] * bl), ms[1] / (a->cfg.factor[0] * bv)};
+        for (int k = 0; k < 4; k++) o[k] = fmax(o[k], r[k]);
+      }
+    }
+  }
+done:
+  fftw_free(X);
+  fftw_free(in);
+  free(S);
+  free(phi);
+  return rc;
+}
