@@ -12,6 +12,7 @@
 #include "wvbi/bridge.h"
 #include "wvbi/core.h"
 #include "wvbi/pavement.h"
+#include "wvbi/traffic.h"
 #include "wvbi/vehicle.h"
 #include "wvbi/wind.h"
 
@@ -89,10 +90,8 @@ const double *wvbi_engine_bridge_qdd(const wvbi_engine *e);
 /* Iterations of the coupled solve in the last step. */
 int wvbi_engine_last_iterations(const wvbi_engine *e);
 
-#endif
 
 /* ---- Running a record with a traffic source -------------------------------- */
-#include "wvbi/traffic.h"
 
 /* Vehicle models loaded once and looked up by name. */
 typedef struct wvbi_vehicle_registry {
@@ -122,3 +121,5 @@ int wvbi_engine_run(wvbi_engine *e, const wvbi_traffic_source *src, wvbi_vehicle
  * eccentricity ecc) at x from the modal state. */
 void wvbi_engine_deck_response(const wvbi_engine *e, double x, double ecc, double out_disp[3], double out_acc[2],
                                double *work);
+
+#endif

@@ -17,6 +17,7 @@ static const cli_command commands[] = {
     {"modes", cli_modes, "write the bridge modes (frequencies, shapes, plot)"},
     {"pavement", cli_pavement, "write one record of the random road surface"},
     {"wind", cli_wind, "write one record of the turbulent wind field"},
+    {"run", cli_run, "run the analysis: safety and comfort ratios with record statistics"},
 };
 
 static void usage(FILE *f) {

@@ -1,0 +1,291 @@
+/* One study (scenario at a mean wind speed): set-up shared by its records,
+ * record inputs, and one analysis per (record, driving speed). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "wvbi/output.h"
+#include "wvbi/sweep.h"
+#include "wvbi/traffic.h"
+
+static double now(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+void wvbi_study_free(wvbi_study *st) {
+  if (!st) return;
+  wvbi_wind_factors_free(st->wind_factors);
+  wvbi_wind_spec_free(&st->wind_spec);
+  wvbi_deck_aero_free(st->aero);
+  wvbi_surface_spec_free(&st->surface_spec);
+  free(st);
+}
+
+int wvbi_study_create(wvbi_scenario *s, const wvbi_modes *m, double U, wvbi_study **out, wvbi_error *err) {
+  *out = NULL;
+  wvbi_study *st = calloc(1, sizeof *st);
+  if (!st) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+  st->s = s;
+  st->m = m;
+  st->U = U;
+  int rc;
+  double t0 = now();
+  /* Vehicle models of the traffic and their wheel lines. */
+  const wvbi_vehicle_model *vm = wvbi_vehicle_registry_get(&st->reg, s->traffic.convoy.model, err);
+  if (!vm) { rc = WVBI_EINPUT; goto fail; }
+  double b[16], radius = s->pavement.wheel_radius;
+  size_t nb = 0;
+  for (size_t i = 0; i < st->reg.n; i++) {
+    int seen = 0;
+    for (size_t k = 0; k < nb; k++) seen |= fabs(b[k] - st->reg.models[i].half_track) < 1e-9;
+    if (!seen && st->reg.models[i].half_track > 0) b[nb++] = st->reg.models[i].half_track;
+  }
+  if (!nb) b[nb++] = 1.1;
+  if ((rc = wvbi_surface_spec_from_scenario(s, b, nb, &radius, 1, &st->surface_spec, err))) goto fail;
+  /* Deck section and its wind forces at U. */
+  st->section = (wvbi_deck_section){s->deck.width, s->bridge.aero[0], s->bridge.aero[1], s->bridge.aero[2],
+                                    s->bridge.aero[3], s->bridge.aero[4], s->bridge.aero[5]};
+  wvbi_deck_rfa_flat_plate(&st->section, &st->rfa);
+  if ((rc = wvbi_deck_aero_create(m, &st->section, &st->rfa, s->wind.air_density, U, &st->aero, err))) goto fail;
+  if ((rc = wvbi_wind_spec_from_scenario(s, m, U, &st->wind_spec, err))) goto fail;
+  if ((rc = wvbi_wind_factors_create(&st->wind_spec, &st->wind_factors, err))) goto fail;
+  char curves[4096];
+  if (s->assessment.pedestrian_curves[0]) snprintf(curves, sizeof curves, "%s", s->assessment.pedestrian_curves);
+  else snprintf(curves, sizeof curves, "%s/comfort/pedestrian.csv", wvbi_data_dir());
+  if ((rc = wvbi_ped_curves_load(curves, &st->curves, err))) goto fail;
+  st->n_lines = 1;
+  st->line_e[0] = 0.0;
+  snprintf(st->line_name[0], sizeof st->line_name[0], "centre");
+  for (size_t k = 0; k < s->deck.n_sidewalks && st->n_lines < 8; k++, st->n_lines++) {
+    st->line_e[st->n_lines] = s->deck.sidewalk_e[k];
+    snprintf(st->line_name[st->n_lines], sizeof st->line_name[0], "edge%zu", k + 1);
+  }
+  st->seconds[0] = now() - t0;
+  *out = st;
+  return WVBI_OK;
+fail:
+  wvbi_study_free(st);
+  return rc;
+}
+
+void wvbi_record_free(wvbi_record *rec) {
+  wvbi_wind_record_free(rec->wind);
+  free(rec->buffeting);
+  wvbi_surface_free(rec->surface);
+  memset(rec, 0, sizeof *rec);
+}
+
+int wvbi_record_make(wvbi_study *st, uint64_t r, wvbi_record *rec, wvbi_error *err) {
+  memset(rec, 0, sizeof *rec);
+  rec->r = r;
+  double t0 = now();
+  int rc = wvbi_wind_record_generate(st->wind_factors, r, &rec->wind, err);
+  if (!rc) rc = wvbi_deck_aero_buffeting(st->aero, st->m, rec->wind, &rec->buffeting, err);
+  double t1 = now();
+  if (!rc) rc = wvbi_surface_generate(&st->surface_spec, r, &rec->surface, err);
+  st->seconds[1] += t1 - t0;
+  st->seconds[2] += now() - t1;
+  if (rc) wvbi_record_free(rec);
+  return rc;
+}
+
+void wvbi_analysis_result_free(wvbi_analysis_result *r) {
+  free(r->deck);
+  memset(r, 0, sizeof *r);
+}
+
+/* Time histories (output.vehicle_history, output.deck_history_m). */
+typedef struct history {
+  wvbi_csv_writer veh, deck;
+  int veh_open, deck_open;
+  const wvbi_scenario *s;
+  size_t step;
+  double work[3 * 512];
+} history;
+
+static int wants_vehicle(const wvbi_scenario *s, long id) {
+  for (size_t i = 0; i < s->output.n_vehicle_history; i++)
+    if (s->output.vehicle_history[i] == id) return 1;
+  return 0;
+}
+
+static int history_step(void *ctx, const wvbi_engine *e) {
+  history *h = ctx;
+  if (h->step++ % h->s->output.history_every) return 0;
+  const double t = wvbi_engine_time(e);
+  if (h->veh_open)
+    for (size_t sl = 0; sl < wvbi_engine_capacity(e); sl++) {
+      const wvbi_engine_vehicle *v = wvbi_engine_vehicle_at(e, (long)sl);
+      if (!v->active || !wants_vehicle(h->s, v->id)) continue;
+      wvbi_csv_writer *w = &h->veh;
+      wvbi_csv_field_double_prec(w, t, 10);
+      wvbi_csv_field_long(w, v->id);
+      wvbi_csv_field_double_prec(w, v->x, 10);
+      for (size_t i = 0; i < 12; i++) wvbi_csv_field_double_prec(w, i < v->model->n_dof ? v->q[i] : 0.0, 8);
+      for (size_t c = 0; c < 4; c++) wvbi_csv_field_double_prec(w, c < v->model->n_contacts ? v->Fz[c] : 0.0, 8);
+      for (size_t c = 0; c < 4; c++) wvbi_csv_field_double_prec(w, c < v->model->n_contacts ? v->Fy[c] : 0.0, 8);
+      wvbi_csv_field_double_prec(w, v->a_driver[0], 8);
+      wvbi_csv_field_double_prec(w, v->a_driver[1], 8);
+      wvbi_csv_field_double_prec(w, v->side_force, 8);
+      for (size_t c = 0; c < 4; c++) wvbi_csv_field_double_prec(w, c < v->model->n_contacts ? v->road[c] : 0.0, 8);
+      wvbi_csv_end_row(w);
+    }
+  if (h->deck_open)
+    for (size_t k = 0; k < h->s->output.n_deck_history; k++) {
+      double d[3], a[2];
+      wvbi_engine_deck_response(e, h->s->output.deck_history[k], 0.0, d, a, h->work);
+      wvbi_csv_writer *w = &h->deck;
+      wvbi_csv_field_double_prec(w, t, 10);
+      wvbi_csv_field_double_prec(w, h->s->output.deck_history[k], 10);
+      for (int c = 0; c < 3; c++) wvbi_csv_field_double_prec(w, d[c], 8);
+      for (int c = 0; c < 2; c++) wvbi_csv_field_double_prec(w, a[c], 8);
+      wvbi_csv_end_row(w);
+    }
+  return 0;
+}
+
+static int history_open(history *h, const wvbi_scenario *s, const char *prefix, size_t n_modes, wvbi_error *err) {
+  memset(h, 0, sizeof *h);
+  h->s = s;
+  if (3 * n_modes > sizeof h->work / sizeof h->work[0]) return wvbi_error_set(err, WVBI_EINPUT, "time histories: too many modes");
+  char path[4200];
+  if (s->output.n_vehicle_history) {
+    snprintf(path, sizeof path, "%svehicle_history.csv", prefix);
+    int rc = wvbi_csv_open(&h->veh, path, err);
+    if (rc) return rc;
+    h->veh_open = 1;
+    static const char *dof[12] = {"y", "z", "roll", "pitch", "yw1", "yw2", "yw3", "yw4", "zw1", "zw2", "zw3", "zw4"};
+    wvbi_csv_field_str(&h->veh, "t_s");
+    wvbi_csv_field_str(&h->veh, "vehicle_id");
+    wvbi_csv_field_str(&h->veh, "x_m");
+    for (int i = 0; i < 12; i++) wvbi_csv_field_str(&h->veh, dof[i]);
+    const char *rest[] = {"Fz_1", "Fz_2", "Fz_3", "Fz_4", "Fy_1", "Fy_2", "Fy_3", "Fy_4", "ay_driver", "az_driver",
+                          "side_force_n", "r_1", "r_2", "r_3", "r_4"};
+    for (size_t i = 0; i < sizeof rest / sizeof rest[0]; i++) wvbi_csv_field_str(&h->veh, rest[i]);
+    wvbi_csv_end_row(&h->veh);
+  }
+  if (s->output.n_deck_history) {
+    snprintf(path, sizeof path, "%sdeck_history.csv", prefix);
+    int rc = wvbi_csv_open(&h->deck, path, err);
+    if (rc) return rc;
+    h->deck_open = 1;
+    const char *cols[] = {"t_s", "x_m", "p_m", "h_m", "alpha_rad", "ay_ms2", "az_ms2"};
+    for (size_t i = 0; i < 7; i++) wvbi_csv_field_str(&h->deck, cols[i]);
+    wvbi_csv_end_row(&h->deck);
+  }
+  return WVBI_OK;
+}
+
+static int history_close(history *h, int ok, wvbi_error *err) {
+  int rc = WVBI_OK;
+  if (h->veh_open) {
+    if (ok) rc = wvbi_csv_close(&h->veh, err);
+    else wvbi_csv_abort(&h->veh);
+  }
+  if (h->deck_open) {
+    if (ok && !rc) rc = wvbi_csv_close(&h->deck, err);
+    else wvbi_csv_abort(&h->deck);
+  }
+  return rc;
+}
+
+typedef struct collect {
+  wvbi_analysis_result *res;
+  const wvbi_analysis_hooks *hooks;
+} collect;
+
+static int collect_vehicle(void *ctx, const wvbi_vehicle_result *r) {
+  collect *c = ctx;
+  double *pk = c->res->peak;
+  pk[WVBI_RATIO_ACCIDENT] = fmax(pk[WVBI_RATIO_ACCIDENT], r->eta_accident);
+  pk[WVBI_RATIO_OVERTURNING] = fmax(pk[WVBI_RATIO_OVERTURNING], r->eta_overturning);
+  pk[WVBI_RATIO_SIDESLIP] = fmax(pk[WVBI_RATIO_SIDESLIP], r->eta_sideslip);
+  pk[WVBI_RATIO_COMFORT_CENTROID] = fmax(pk[WVBI_RATIO_COMFORT_CENTROID], r->eta_comfort_centroid);
+  pk[WVBI_RATIO_COMFORT_DRIVER] = fmax(pk[WVBI_RATIO_COMFORT_DRIVER], r->eta_comfort_driver);
+  c->res->n_vehicles++;
+  c->res->lost_contact += r->lost_contact;
+  return c->hooks && c->hooks->on_vehicle ? c->hooks->on_vehicle(c->hooks->ctx, r) : 0;
+}
+
+static int stop_check(void *ctx, const wvbi_engine *e) {
+  (void)e;
+  const volatile int *stop = ctx;
+  return stop && *stop;
+}
+
+int wvbi_study_analyse(wvbi_study *st, const wvbi_record *rec, double speed_kmh, const wvbi_analysis_hooks *hooks,
+                       wvbi_analysis_result *out, wvbi_error *err) {
+  memset(out, 0, sizeof *out);
+  const wvbi_scenario *s = st->s;
+  wvbi_traffic_source src = {0};
+  wvbi_engine *e = NULL;
+  wvbi_assess *as = NULL;
+  history hist = {0};
+  int hist_open = 0;
+  int rc = WVBI_OK;
+  if (s->traffic.kind != WVBI_TRAFFIC_CONVOY)
+    return wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.kind: only convoy traffic can be run in this version", s->path);
+  if ((rc = wvbi_traffic_convoy_create(s, speed_kmh, &src, err))) return rc;
+  double t_end = src.ops->end_time(src.state);
+  if (s->analysis.duration > 0 && s->analysis.duration < t_end) t_end = s->analysis.duration;
+  if (t_end > s->wind.duration + 1e-9) {
+    rc = wvbi_error_set(err, WVBI_EINPUT,
+                        "%s: wind.duration_s: the traffic needs %.1f s at %g km/h but the wind record lasts %g s",
+                        s->path, t_end, speed_kmh, s->wind.duration);
+    goto done;
+  }
+  const size_t steps = (size_t)ceil(t_end / s->analysis.dt) + 2;
+  wvbi_engine_config cfg = {.modes = st->m, .aero = st->aero, .buffeting = rec->buffeting,
+                            .buffeting_steps = rec->wind->n_steps, .wind = rec->wind, .surface = rec->surface,
+                            .surface_spec = &st->surface_spec, .dt = s->analysis.dt, .beta = s->analysis.newmark_beta,
+                            .gamma = s->analysis.newmark_gamma, .rho = s->wind.air_density,
+                            .max_vehicles = src.ops->max_vehicles(src.state) + 1};
+  if ((rc = wvbi_engine_create(&cfg, &e, err))) goto done;
+  wvbi_engine_init(e, 0.0, NULL, NULL);
+  collect col = {out, hooks};
+  wvbi_assess_config acfg = {.friction = s->assessment.friction, .a_adm = s->assessment.a_adm_vehicle,
+                             .dt = s->analysis.dt, .max_vehicles = cfg.max_vehicles, .max_steps = steps,
+                             .modes = st->m, .curves = &st->curves,
+                             .factor = {s->assessment.ped_factor[0], s->assessment.ped_factor[1]},
+                             .n_lines = st->n_lines, .on_vehicle = collect_vehicle, .ctx = &col};
+  memcpy(acfg.line_e, st->line_e, sizeof acfg.line_e);
+  if ((rc = wvbi_assess_create(&acfg, &as, err))) goto done;
+  wvbi_engine_observer obs[3];
+  memset(obs, 0, sizeof obs);
+  obs[0] = wvbi_assess_observer(as);
+  size_t n_obs = 1;
+  if (hooks && hooks->history_prefix && (s->output.n_vehicle_history || s->output.n_deck_history)) {
+    if ((rc = history_open(&hist, s, hooks->history_prefix, st->m->n_modes, err))) goto done;
+    hist_open = 1;
+    obs[n_obs++] = (wvbi_engine_observer){&hist, NULL, history_step, NULL};
+  }
+  if (hooks && hooks->stop) obs[n_obs++] = (wvbi_engine_observer){(void *)hooks->stop, NULL, stop_check, NULL};
+  double t0 = now();
+  rc = wvbi_engine_run(e, &src, &st->reg, t_end, obs, n_obs, err);
+  st->seconds[3] += now() - t0;
+  if (rc) goto done;
+  t0 = now();
+  out->duration = t_end;
+  out->deck = calloc(st->n_lines * st->m->n_nodes * 4, sizeof *out->deck);
+  if (!out->deck) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto done; }
+  if ((rc = wvbi_assess_deck(as, out->deck, err))) goto done;
+  for (size_t i = 0; i < st->n_lines * st->m->n_nodes; i++) {
+    out->peak[WVBI_RATIO_PED_LATERAL] = fmax(out->peak[WVBI_RATIO_PED_LATERAL], out->deck[i * 4 + 0]);
+    out->peak[WVBI_RATIO_PED_VERTICAL] = fmax(out->peak[WVBI_RATIO_PED_VERTICAL], out->deck[i * 4 + 1]);
+  }
+  st->seconds[4] += now() - t0;
+done:
+  if (hist_open) {
+    int hrc = history_close(&hist, rc == WVBI_OK, rc ? NULL : err);
+    if (!rc) rc = hrc;
+  }
+  if (rc) wvbi_analysis_result_free(out);
+  wvbi_assess_free(as);
+  wvbi_engine_free(e);
+  wvbi_traffic_source_free(&src);
+  return rc;
+}
