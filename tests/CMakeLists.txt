@@ -14,6 +14,8 @@ wvbi_unit_test(test_scenario)
 wvbi_unit_test(test_pavement)
 wvbi_unit_test(test_wind)
 wvbi_unit_test(test_engine)
+wvbi_unit_test(test_assess)
+wvbi_unit_test(test_stats)
 
 add_test(NAME cli_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_errors.sh $<TARGET_FILE:wvbi>
          ${CMAKE_CURRENT_SOURCE_DIR})
@@ -26,3 +28,5 @@ add_test(NAME cli_pavement COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_pavement
 set_tests_properties(cli_pavement PROPERTIES LABELS cli)
 add_test(NAME cli_wind COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_wind.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_wind PROPERTIES LABELS cli)
+add_test(NAME cli_run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_run.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_run PROPERTIES LABELS cli)

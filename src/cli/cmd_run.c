@@ -126,7 +126,7 @@ static double now(void) {
   return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-static void write_plots(const char *dir, const wvbi_scenario *s) {
+static void write_plots(const char *dir, const double *speeds, size_t n_cases) {
   char path[4200];
   static const char *fig5 =
       "# Peak ratios against the driving speed, per record (thin) and their mean (thick): paper Fig. 5.\n"
@@ -163,10 +163,20 @@ static void write_plots(const char *dir, const wvbi_scenario *s) {
   const char *texts[3] = {fig5, fig8, fig12};
   for (int k = 0; k < 3; k++) {
     snprintf(path, sizeof path, "%s/%s", dir, names[k]);
+    char text[8192];
+    snprintf(text, sizeof text, "%s", texts[k]);
+    if (k == 0 && n_cases == 1) {
+      /* One driving speed: give the speed axis some room (before the plots). */
+      char *pos = strstr(text, "set multiplot");
+      if (pos) {
+        char tail[8192];
+        snprintf(tail, sizeof tail, "%s", pos);
+        snprintf(pos, sizeof text - (size_t)(pos - text), "set xrange [%g:%g]\n%s", speeds[0] - 10, speeds[0] + 10, tail);
+      }
+    }
     wvbi_error e = {0};
-    if (wvbi_output_write_text(path, texts[k], &e) || wvbi_output_run_gnuplot(dir, names[k], &e)) cli_report("run", &e);
+    if (wvbi_output_write_text(path, text, &e) || wvbi_output_run_gnuplot(dir, names[k], &e)) cli_report("run", &e);
   }
-  (void)s;
 }
 
 static void stats_of(const double *peaks, size_t max_rec, size_t c, int k, size_t n, size_t size, uint64_t seed,
@@ -512,7 +522,7 @@ int cli_run(int argc, char **argv) {
   rc = write_tables(dir, s, speeds, n_cases, U, peaks, max_rec, done_records, best_deck, st, m, &err);
   if (rc) goto done;
   write_manifest(dir, s, st, U, speeds, n_cases, done_records, stop_reason, now() - t_start);
-  write_plots(dir, s);
+  write_plots(dir, speeds, n_cases);
   printf("wrote %s: %zu record(s) x %zu case(s)%s%s\n", dir, done_records, n_cases, stop_reason ? "; stopped: " : "",
          stop_reason ? stop_reason : "");
   print_summary(U, speeds, n_cases, peaks, max_rec, done_records);

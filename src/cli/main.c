@@ -18,6 +18,7 @@ static const cli_command commands[] = {
     {"pavement", cli_pavement, "write one record of the random road surface"},
     {"wind", cli_wind, "write one record of the turbulent wind field"},
     {"run", cli_run, "run the analysis: safety and comfort ratios with record statistics"},
+    {"assess-accel", cli_assess_accel, "ISO 2631 weighted RMS of a measured acceleration record"},
 };
 
 static void usage(FILE *f) {
@@ -28,7 +29,7 @@ static void usage(FILE *f) {
           "\n"
           "commands:\n");
   for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
-    fprintf(f, "  %-8s %s\n", commands[i].name, commands[i].summary);
+    fprintf(f, "  %-13s %s\n", commands[i].name, commands[i].summary);
   fprintf(f,
           "\n"
           "options:\n"

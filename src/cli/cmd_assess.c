@@ -1,0 +1,78 @@
+/* wvbi assess-accel FILE.csv --weighting Wk|Wd: ISO 2631 weighted RMS of any record. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli/cli.h"
+#include "wvbi/assess.h"
+#include "wvbi/output.h"
+
+static const char *assess_help =
+    "usage: wvbi assess-accel FILE.csv --weighting Wk|Wd [--column NAME] [--dt S]\n"
+    "\n"
+    "Computes the frequency-weighted RMS acceleration a_w (paper Eq. 14, 16; ISO 2631-1\n"
+    "weighting Wk for vertical or Wd for lateral vibration) of an acceleration record\n"
+    "in a CSV file with a header, so measured data can be assessed with the criteria of\n"
+    "wvbi run. The column is the first one named like a_*, az*, ay* or acc* unless\n"
+    "--column is given; the time step comes from a t_s column or --dt.\n"
+    "Prints a_w in m/s^2 and the comfort reaction band of ISO 2631-1.\n";
+
+static const char *reaction(double aw) {
+  if (aw < 0.315) return "not uncomfortable";
+  if (aw < 0.63) return "a little uncomfortable";
+  if (aw < 1.0) return "fairly uncomfortable";
+  if (aw < 1.6) return "uncomfortable";
+  if (aw < 2.5) return "very uncomfortable";
+  return "extremely uncomfortable";
+}
+
+int cli_assess_accel(int argc, char **argv) {
+  const char *file = NULL, *weighting = NULL, *column = NULL;
+  double dt = 0;
+  for (int i = 1; i < argc; i++) {
+    if (cli_is_help(argv[i])) { fputs(assess_help, stdout); return CLI_OK; }
+    else if (strcmp(argv[i], "--weighting") == 0 && i + 1 < argc) weighting = argv[++i];
+    else if (strcmp(argv[i], "--column") == 0 && i + 1 < argc) column = argv[++i];
+    else if (strcmp(argv[i], "--dt") == 0 && i + 1 < argc) dt = cli_parse_double(argv[++i], "--dt");
+    else if (argv[i][0] != '-' && !file) file = argv[i];
+    else { fprintf(stderr, "wvbi assess-accel: unexpected argument '%s'\n\n%s", argv[i], assess_help); return CLI_USAGE; }
+  }
+  if (!file || !weighting || (strcmp(weighting, "Wk") && strcmp(weighting, "Wd"))) {
+    fprintf(stderr, "wvbi assess-accel: %s\n\n%s", !file ? "a CSV file is required" : "--weighting Wk or Wd is required", assess_help);
+    return CLI_USAGE;
+  }
+  wvbi_error err = {0};
+  wvbi_csv_table t;
+  int rc = wvbi_csv_read(file, &t, &err);
+  double *a = NULL;
+  if (rc) goto done;
+  long col = -1;
+  if (column) col = wvbi_csv_column(&t, column);
+  else
+    for (size_t c = 0; c < t.n_cols && col < 0; c++)
+      if (!strncmp(t.header[c], "a_", 2) || !strncmp(t.header[c], "az", 2) || !strncmp(t.header[c], "ay", 2) || !strncmp(t.header[c], "acc", 3))
+        col = (long)c;
+  if (col < 0) { rc = wvbi_error_set(&err, WVBI_EINPUT, "%s:1: no acceleration column%s%s", file, column ? " named " : " (use --column)", column ? column : ""); goto done; }
+  if (t.n_rows < 16) { rc = wvbi_error_set(&err, WVBI_EINPUT, "%s: expected at least 16 samples, found %zu", file, t.n_rows); goto done; }
+  long tc = wvbi_csv_column(&t, "t_s");
+  if (dt <= 0) {
+    if (tc < 0) { rc = wvbi_error_set(&err, WVBI_EINPUT, "%s:1: no t_s column: give the time step with --dt", file); goto done; }
+    double t0, t1;
+    if ((rc = wvbi_csv_get_double(&t, 0, (size_t)tc, &t0, &err)) || (rc = wvbi_csv_get_double(&t, t.n_rows - 1, (size_t)tc, &t1, &err))) goto done;
+    dt = (t1 - t0) / (double)(t.n_rows - 1);
+    if (!(dt > 0)) { rc = wvbi_error_set(&err, WVBI_EINPUT, "%s: t_s must increase", file); goto done; }
+  }
+  a = malloc(t.n_rows * sizeof *a);
+  if (!a) { rc = wvbi_error_set(&err, WVBI_ENOMEM, "out of memory"); goto done; }
+  for (size_t r = 0; r < t.n_rows; r++)
+    if ((rc = wvbi_csv_get_double(&t, r, (size_t)col, &a[r], &err))) goto done;
+  double aw;
+  if ((rc = wvbi_assess_weighted_rms(a, t.n_rows, dt, weighting[1] == 'k' ? 'k' : 'd', &aw, &err))) goto done;
+  printf("a_w = %.6g m/s^2 (%s, column %s, %zu samples at dt = %g s): %s\n", aw, weighting, t.header[col], t.n_rows, dt, reaction(aw));
+done:
+  if (rc) cli_report("assess-accel", &err);
+  free(a);
+  wvbi_csv_table_free(&t);
+  return cli_exit_code(rc);
+}

@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# wvbi run end to end: the default convoy scenario with 2 records; a run
+# interrupted part-way keeps its finished records and says so; bad input;
+# wvbi assess-accel on a sinusoid.
+set -u
+wvbi=$1; src=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail=0
+check() { if ! eval "$1"; then echo "FAIL: $2"; fail=1; fi; }
+
+"$wvbi" run "$src/scenarios/queensferry-convoy.yaml" --records 2 --out "$tmp/run" > "$tmp/run.log" 2>&1
+rc=$?
+cat "$tmp/run.log"
+check "[ $rc -eq 0 ]" "default scenario run exit $rc"
+for f in vehicles.csv deck.csv records.csv summary.csv w95.csv manifest.yaml ratios_vs_speed.png w95.png deck_profile.png; do
+  check "[ -s '$tmp/run/$f' ]" "missing $f"
+done
+check "[ \"\$(head -1 '$tmp/run/vehicles.csv')\" = 'case,record,wind_speed_ms,vehicle_id,vehicle_model,vclass,lane,direction,speed_kmh,t_enter_s,t_exit_s,eta_overturning,eta_sideslip,eta_accident,eta_comfort_centroid,eta_comfort_driver,t_peak_accident_s,x_peak_accident_m,lost_contact' ]" "vehicles.csv header"
+check "[ \$(tail -n +2 '$tmp/run/vehicles.csv' | wc -l) -eq 18 ]" "9 trucks x 2 records in vehicles.csv"
+check "[ \$(tail -n +2 '$tmp/run/deck.csv' | wc -l) -eq \$((263 * 3 * 2)) ]" "deck.csv: 263 nodes x 3 lines x 2 records"
+check "grep -q '^U20_V100,accident,2,' '$tmp/run/summary.csv'" "summary row"
+check "[ \$(tail -n +2 '$tmp/run/summary.csv' | wc -l) -eq 7 ]" "7 ratios in summary.csv"
+# Ratios are finite and in a physical range.
+check "awk -F, 'NR>1 && !(\$14 >= 0 && \$14 < 10 && \$16 > 0 && \$16 < 10) {bad=1} END {exit bad}' '$tmp/run/vehicles.csv'" "ratios out of range"
+
+# Interrupted run: SIGINT after the first record keeps it and says so.
+"$wvbi" run "$src/tests/data/short-deck.yaml" --records 400 --out "$tmp/int" > "$tmp/int.log" 2>&1 &
+pid=$!
+for i in $(seq 1 200); do [ -e "$tmp/int/records/r0002.vehicles.csv" ] && break; sleep 0.05; done
+kill -INT $pid; wait $pid; rc=$?
+check "[ $rc -eq 1 ]" "interrupted run exit $rc (want 1)"
+check "grep -q 'stopped: interrupted' '$tmp/int.log'" "interrupted run says so: $(cat "$tmp/int.log")"
+n=$(cut -d, -f2 "$tmp/int/vehicles.csv" | tail -n +2 | sort -u | wc -l)
+check "[ $n -ge 2 ] && [ $n -lt 400 ]" "interrupted run kept $n finished records"
+check "grep -q 'stopped: interrupted' '$tmp/int/manifest.yaml'" "manifest records the stop"
+
+# Bad input: exit 2, nothing written.
+out=$("$wvbi" run "$src/scenarios/queensferry-convoy.yaml" --speed-kmh fast --out "$tmp/bad" 2>&1); rc=$?
+check "[ $rc -eq 2 ] && grep -q 'speed-kmh' <<<\"\$out\" && [ ! -e '$tmp/bad' ]" "bad speed: $rc $out"
+sed 's/duration_s: 120/duration_s: 35/' "$src/tests/data/short-deck.yaml" > "$tmp/short.yaml"
+out=$("$wvbi" run "$tmp/short.yaml" --records 1 --speed-kmh 20 --out "$tmp/bad2" 2>&1); rc=$?
+check "[ $rc -eq 2 ] && grep -q 'the traffic needs' <<<\"\$out\"" "wind record too short: $rc $out"
+
+# assess-accel: 1.3 m/s2 at 2.385 Hz -> Wk 0.5543, Wd 0.7374 (|W(f)| A / sqrt 2).
+awk 'BEGIN {print "t_s,az_ms2"; for (i = 0; i < 30000; i++) {t = i * 0.01; printf "%.2f,%.9f\n", t, 1.3 * sin(2 * 3.14159265358979 * 2.385 * t)}}' > "$tmp/a.csv"
+out=$("$wvbi" assess-accel "$tmp/a.csv" --weighting Wk)
+check "awk '{v = \$3; exit !(v > 0.5432 && v < 0.5654)}' <<<\"\$out\"" "assess-accel Wk: $out"
+out=$("$wvbi" assess-accel "$tmp/a.csv" --weighting Wx 2>&1); rc=$?
+check "[ $rc -eq 2 ]" "bad weighting exit $rc"
+[ $fail -eq 0 ] && echo "run CLI: ok"
+exit $fail

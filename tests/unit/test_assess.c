@@ -1,0 +1,122 @@
+/* Assessment against analytic values: ISO 2631 weighted RMS of a sinusoid,
+ * accident ratios from prescribed contact forces, pedestrian RMS at deck
+ * points from a modal vibration. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+#include <cmocka.h>
+
+#include "test_util.h"
+#include "wvbi/assess.h"
+
+/* A sinusoid of 1.3 m/s^2 at 2.385 Hz: a_w = |W(f)| A / sqrt(2) within 2 %. */
+static void test_weighted_sinusoid(void **state) {
+  (void)state;
+  const size_t n = 60000;
+  const double dt = 0.01, A = 1.3, f = 2.385;
+  double *a = malloc(n * sizeof *a);
+  for (size_t i = 0; i < n; i++) a[i] = A * sin(2 * M_PI * f * (double)i * dt);
+  const char kinds[2] = {'k', 'd'};
+  for (int k = 0; k < 2; k++) {
+    double aw;
+    assert_int_equal(wvbi_assess_weighted_rms(a, n, dt, kinds[k], &aw, NULL), 0);
+    assert_rel(aw, wvbi_assess_weighting(kinds[k], f) * A / sqrt(2.0), 0.02);
+  }
+  free(a);
+}
+
+/* The filters reproduce the ISO 2631-1 band table (reference iso2631_band_weights.csv). */
+static void test_weighting_table(void **state) {
+  (void)state;
+  /* fc_exact, Wk, Wd from the table */
+  const double rows[][3] = {{0.5012, 0.4188, 0.8540}, {1.0, 0.4825, 1.0110}, {1.9953, 0.5308, 0.8913},
+                            {3.9811, 0.9648, 0.5143}, {7.9433, 1.0374, 0.2550}, {15.8489, 0.7743, 0.1266},
+                            {31.6228, 0.4031, 0.0630}, {63.0957, 0.1857, 0.0295}};
+  for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
+    assert_rel(wvbi_assess_weighting('k', rows[i][0]), rows[i][1], 0.01);
+    assert_rel(wvbi_assess_weighting('d', rows[i][0]), rows[i][2], 0.01);
+  }
+}
+
+static void test_accident_ratios(void **state) {
+  (void)state;
+  const int lee[4] = {1, 0, 1, 0};
+  double eo, es;
+  /* Symmetric loads, no lateral force: both 0. */
+  const double sym[4] = {20000, 20000, 15000, 15000}, none[4] = {0};
+  wvbi_assess_accident(sym, none, lee, 4, 0.9, &eo, &es);
+  assert_near(eo, 0.0, 1e-15);
+  assert_near(es, 0.0, 1e-15);
+  /* LTR (Eq. 12): leeward 50 kN, windward 20 kN -> 30/70. */
+  const double fz[4] = {28000, 11000, 22000, 9000};
+  const double fy[4] = {-4000, -4000, -3500, -3500};
+  wvbi_assess_accident(fz, fy, lee, 4, 0.9, &eo, &es);
+  assert_near(eo, 30.0 / 70.0, 1e-12);
+  /* Side-slip (Eq. 13, reference §10): (15000 - 0.9 * 20000) / (0.9 * 50000) < 0 -> 0 */
+  assert_near(es, 0.0, 1e-15);
+  const double fy2[4] = {-15000, -15000, -13000, -13000};
+  wvbi_assess_accident(fz, fy2, lee, 4, 0.9, &eo, &es);
+  assert_near(es, (56000 - 0.9 * 20000) / (0.9 * 50000), 1e-12);
+  /* Exactly 1 when the lateral demand equals mu (F_ZW + F_ZL). */
+  const double fy3[4] = {-0.9 * 70000 / 4, -0.9 * 70000 / 4, -0.9 * 70000 / 4, -0.9 * 70000 / 4};
+  wvbi_assess_accident(fz, fy3, lee, 4, 0.9, &eo, &es);
+  assert_near(es, 1.0, 1e-12);
+  /* A lifted windward line: LTR 1. */
+  const double lift[4] = {40000, 0, 30000, 0};
+  wvbi_assess_accident(lift, none, lee, 4, 0.9, &eo, &es);
+  assert_near(eo, 1.0, 1e-15);
+}
+
+/* One mode at 1.0 Hz vibrating freely: the deck RMS acceleration at a point is
+ * |phi(x)| w q0' / sqrt(2), all in the 1 Hz one-third-octave band. */
+static void test_deck_from_modes(void **state) {
+  (void)state;
+  wvbi_modes *m = wvbi_modes_alloc(11, 1);
+  for (size_t i = 0; i < 11; i++) {
+    m->x[i] = 10.0 * (double)i;
+    m->phi[i * 3 + 0] = 1e-4 * sin(M_PI * (double)i / 10); /* p */
+    m->phi[i * 3 + 1] = 3e-4 * sin(M_PI * (double)i / 10); /* h */
+    m->phi[i * 3 + 2] = 2e-5 * sin(M_PI * (double)i / 10); /* alpha */
+  }
+  m->freq_hz[0] = 1.0;
+  m->damping[0] = 0.0;
+  const double qd0 = 0.37, w = 2 * M_PI;
+  wvbi_engine_config cfg = {.modes = m, .dt = 0.01};
+  wvbi_engine *e = NULL;
+  assert_int_equal(wvbi_engine_create(&cfg, &e, NULL), 0);
+  wvbi_engine_init(e, 0.0, NULL, &qd0);
+  wvbi_ped_curves cv = {.n = 1, .fc = {1.0}, .vertical = {0.02}, .lateral = {0.01}};
+  wvbi_assess_config ac = {.friction = 0.9, .a_adm = 1.2, .dt = 0.01, .max_vehicles = 1, .max_steps = 20000,
+                           .modes = m, .curves = &cv, .factor = {2.0, 5.0}, .n_lines = 2, .line_e = {0.0, 18.5}};
+  wvbi_assess *as = NULL;
+  assert_int_equal(wvbi_assess_create(&ac, &as, NULL), 0);
+  wvbi_engine_observer o = wvbi_assess_observer(as);
+  for (int s = 0; s < 20000; s++) {
+    assert_int_equal(wvbi_engine_step(e, NULL), 0);
+    o.on_step(o.ctx, e);
+  }
+  double out[2 * 11 * 4];
+  assert_int_equal(wvbi_assess_deck(as, out, NULL), 0);
+  const size_t i = 5; /* midspan */
+  const double lat = 1e-4 * w * qd0 / sqrt(2.0), ver_c = 3e-4 * w * qd0 / sqrt(2.0), ver_e = (3e-4 + 18.5 * 2e-5) * w * qd0 / sqrt(2.0);
+  assert_rel(out[(0 * 11 + i) * 4 + 0], lat / (5.0 * 0.01), 0.02);   /* lateral, storm */
+  assert_rel(out[(0 * 11 + i) * 4 + 1], ver_c / (5.0 * 0.02), 0.02); /* vertical centre, storm */
+  assert_rel(out[(1 * 11 + i) * 4 + 3], ver_e / (2.0 * 0.02), 0.02); /* vertical edge, frequent */
+  assert_near(out[(1 * 11 + 0) * 4 + 1], 0.0, 1e-12);                /* at a support */
+  wvbi_assess_free(as);
+  wvbi_engine_free(e);
+  wvbi_modes_free(m);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_weighted_sinusoid),
+      cmocka_unit_test(test_weighting_table),
+      cmocka_unit_test(test_accident_ratios),
+      cmocka_unit_test(test_deck_from_modes),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
