@@ -1,0 +1,125 @@
+/* Benchmark of the coupled solve: the default bridge with all its modes,
+ * U = 20 m/s, road A, one record. Reports the time per step with 9 trucks and
+ * with 200 mixed vehicles on the deck, a whole convoy record, the coupling
+ * iterations, and the ratio against one dense LU solve of the full coupled
+ * matrix per step, with flop estimates (median of 3 runs). */
+#include <lapacke.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "wvbi/sweep.h"
+
+static double now(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static int cmp(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+/* Time per step with n vehicles placed on the deck, all lanes. */
+static double per_step(wvbi_study *st, const wvbi_record *rec, size_t nveh, int steps, double *iters) {
+  const char *models[3] = {"car", "truck12", "bus"};
+  wvbi_engine_config cfg = {.modes = st->m, .aero = st->aero, .buffeting = rec->buffeting,
+                            .buffeting_steps = rec->wind->n_steps, .wind = rec->wind, .surface = rec->surface,
+                            .surface_spec = &st->surface_spec, .dt = 0.01, .max_vehicles = nveh + 1};
+  wvbi_engine *e = NULL;
+  wvbi_error err;
+  if (wvbi_engine_create(&cfg, &e, &err)) { fprintf(stderr, "%s\n", err.msg); exit(1); }
+  wvbi_engine_init(e, 0.0, NULL, NULL);
+  const wvbi_deck_geometry *g = &st->s->deck;
+  long slots[256];
+  double x[256], V[256];
+  int dir[256];
+  for (size_t i = 0; i < nveh; i++) {
+    const wvbi_vehicle_model *m = wvbi_vehicle_registry_get(&st->reg, nveh <= 9 ? "truck12" : models[i % 3], &err);
+    if (!m) { fprintf(stderr, "%s\n", err.msg); exit(1); }
+    const size_t lane = nveh <= 9 ? g->lanes_per_direction : i % g->n_lanes;
+    dir[i] = g->lanes[lane].direction;
+    x[i] = 100.0 + (double)(i / g->n_lanes) * 2400.0 / (double)(nveh / g->n_lanes + 1);
+    if (nveh <= 9) x[i] = 1000.0 + 70.0 * (double)i;
+    V[i] = (80.0 + 10.0 * (double)(i % 5)) / 3.6;
+    slots[i] = wvbi_engine_add_vehicle(e, m, (long)i, g->lanes[lane].e, dir[i], x[i], V[i], &err);
+    if (slots[i] < 0) { fprintf(stderr, "%s\n", err.msg); exit(1); }
+  }
+  double it = 0, t0 = now();
+  for (int s = 1; s <= steps; s++) {
+    for (size_t i = 0; i < nveh; i++) wvbi_engine_move_vehicle(e, slots[i], x[i] + dir[i] * V[i] * s * 0.01, V[i], g->lanes[0].e * 0 + wvbi_engine_vehicle_at(e, slots[i])->e);
+    if (wvbi_engine_step(e, &err)) { fprintf(stderr, "%s\n", err.msg); exit(1); }
+    it += wvbi_engine_last_iterations(e);
+  }
+  const double t = (now() - t0) / steps;
+  *iters = it / steps;
+  wvbi_engine_free(e);
+  return t;
+}
+
+int main(int argc, char **argv) {
+  const char *path = argc > 1 ? argv[1] : "scenarios/queensferry-convoy.yaml";
+  wvbi_error err;
+  wvbi_scenario *s = NULL;
+  wvbi_modes *m = NULL;
+  wvbi_study *st = NULL;
+  if (wvbi_scenario_load(path, &s, &err) || wvbi_scenario_build_modes(s, &m, &err) ||
+      wvbi_study_create(s, m, 20.0, &st, &err)) {
+    fprintf(stderr, "%s\n", err.msg);
+    return 2;
+  }
+  /* car and bus lines too */
+  wvbi_vehicle_registry_get(&st->reg, "car", &err);
+  wvbi_vehicle_registry_get(&st->reg, "bus", &err);
+  double b[3] = {1.1, 0.75, 1.05}, r0 = 0;
+  wvbi_surface_spec_free(&st->surface_spec);
+  wvbi_surface_spec_from_scenario(s, b, 3, &r0, 1, &st->surface_spec, &err);
+  wvbi_record rec;
+  if (wvbi_record_make(st, 1, &rec, &err)) { fprintf(stderr, "%s\n", err.msg); return 1; }
+  const size_t nm = m->n_modes;
+  double t9[3], t200[3], it9 = 0, it200 = 0, trec[3];
+  for (int k = 0; k < 3; k++) {
+    t9[k] = per_step(st, &rec, 9, 2000, &it9);
+    t200[k] = per_step(st, &rec, 198, 300, &it200);
+    wvbi_analysis_result res;
+    double t0 = now();
+    if (wvbi_study_analyse(st, &rec, 100.0, NULL, &res, &err)) { fprintf(stderr, "%s\n", err.msg); return 1; }
+    trec[k] = now() - t0;
+    wvbi_analysis_result_free(&res);
+  }
+  qsort(t9, 3, sizeof *t9, cmp);
+  qsort(t200, 3, sizeof *t200, cmp);
+  qsort(trec, 3, sizeof *trec, cmp);
+  /* Dense reference: one LU solve of the full coupled matrix (modes + 12 DOF per vehicle). */
+  double tdense[2];
+  const size_t nv[2] = {9, 198};
+  for (int k = 0; k < 2; k++) {
+    const size_t n = nm + 12 * nv[k];
+    double *A = malloc(n * n * sizeof *A), *x = malloc(n * sizeof *x);
+    lapack_int *piv = malloc(n * sizeof *piv);
+    for (size_t i = 0; i < n * n; i++) A[i] = (i % (n + 1) == 0) ? 4.0 + (double)(i % 7) : 1e-3 * (double)((i * 7919) % 13);
+    for (size_t i = 0; i < n; i++) x[i] = 1.0;
+    double t0 = now();
+    LAPACKE_dgesv(LAPACK_COL_MAJOR, (lapack_int)n, 1, A, (lapack_int)n, piv, x, (lapack_int)n);
+    tdense[k] = now() - t0;
+    free(A); free(x); free(piv);
+  }
+  /* flop estimates per step: each coupling iteration costs ~ (contacts x 2 x 2 n_m) + 12^2 per vehicle + 2 n_m^2 for the bridge */
+  const double f9 = it9 * (9 * (8 * 2 * 2.0 * nm + 144) + 2.0 * nm * nm) + 6.0 * nm * nm;
+  const double f200 = it200 * (198 * (8 * 2 * 2.0 * nm + 144) + 2.0 * nm * nm) + 6.0 * nm * nm;
+  const double fd9 = 2.0 / 3.0 * pow((double)(nm + 108), 3), fd200 = 2.0 / 3.0 * pow((double)(nm + 12 * 198), 3);
+  printf("coupled solve, default bridge (%zu modes), U = 20 m/s, road A, record 1, dt 0.01 s\n", nm);
+  printf("  9 trucks on the deck:   %7.1f us/step (median of 3), %.2f iterations/step, ~%.0f kflop/step\n", 1e6 * t9[1], it9, f9 / 1e3);
+  printf("  198 mixed on the deck:  %7.1f us/step, %.2f iterations/step, ~%.0f kflop/step\n", 1e6 * t200[1], it200, f200 / 1e3);
+  printf("  dense LU of the full coupled matrix, one solve: 9 vehicles %.1f us (%.0f x), 198 vehicles %.1f ms (%.0f x); ~%.0f / %.0f Mflop\n",
+         1e6 * tdense[0], tdense[0] / t9[1], 1e3 * tdense[1], tdense[1] / t200[1], fd9 / 1e6, fd200 / 1e6);
+  printf("  whole convoy record (9 trucks, 100 km/h, %.0f s of traffic): %.2f s (median of 3)\n", 3883.0 / (100 / 3.6), trec[1]);
+  wvbi_record_free(&rec);
+  wvbi_study_free(st);
+  wvbi_modes_free(m);
+  wvbi_scenario_free(s);
+  return 0;
+}
