@@ -21,7 +21,9 @@ build: deps
 demo: build
 	$(BUILD)/wvbi check $(SCENARIO)
 	$(BUILD)/wvbi modes $(SCENARIO) --out results/demo/modes
-	@echo "demo results in results/demo (open results/demo/modes/modes.png)"
+	$(BUILD)/wvbi run $(SCENARIO) --records 3 --speed-kmh 60:140:20 --out results/demo
+	@echo "demo results in results/demo: summary.csv, vehicles.csv, deck.csv and the plots"
+	@echo "  ratios_vs_speed.png (paper Fig. 5), w95.png (Fig. 8), deck_profile.png (Fig. 12a), modes/modes.png"
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

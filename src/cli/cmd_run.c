@@ -151,7 +151,7 @@ static void write_plots(const char *dir, const double *speeds, size_t n_cases) {
   static const char *fig8 =
       "# Normalised width of the 95 % confidence interval of the mean against N_r: paper Fig. 8.\n"
       "set terminal pngcairo size 900,600 font ',10'\nset output 'w95.png'\n"
-      "set datafile separator ','\nset grid\nset logscale xy\nset xlabel 'N_r'\nset ylabel 'max over cases of W95 normalised'\n"
+      "set termoption noenhanced\nset datafile separator ','\nset grid\nset logscale xy\nset xlabel 'N_r'\nset ylabel 'max over cases of W95 normalised'\n"
       "plot for [c=2:8] 'w95_max.csv' using 1:c with linespoints title columnheader(c), 0.1 lc rgb 'black' dt 2 title 'target'\n";
   static const char *fig12 =
       "# Peak pedestrian vertical discomfort ratio (storm) along the deck: paper Fig. 12a.\n"
