@@ -14,6 +14,7 @@ wvbi_unit_test(test_scenario)
 wvbi_unit_test(test_pavement)
 wvbi_unit_test(test_wind)
 wvbi_unit_test(test_engine)
+wvbi_unit_test(test_aero)
 wvbi_unit_test(test_assess)
 wvbi_unit_test(test_stats)
 

@@ -41,6 +41,23 @@ void wvbi_deck_rfa_flat_plate(const wvbi_deck_section *s, wvbi_deck_rfa *rfa);
  * frequency K = B omega / U (Scanlan's form, h and lift positive up). */
 void wvbi_deck_rfa_flutter_derivatives(const wvbi_deck_rfa *rfa, double K, double H[4], double A[4]);
 
+/* Measured flutter derivatives: K = B omega / U and H1..H4*, A1..A4* in the
+ * form of wvbi_deck_rfa_flutter_derivatives (h and lift positive up, theta and
+ * moment nose-up for a wind along +y). CSV columns K,H1,H2,H3,H4,A1,A2,A3,A4. */
+typedef struct wvbi_flutter_table {
+  size_t n;
+  double K[64];
+  double H[4][64], A[4][64];
+} wvbi_flutter_table;
+
+int wvbi_deck_flutter_load(const char *csv, wvbi_flutter_table *t, wvbi_error *err);
+
+/* Fits the lift and moment terms of the rational model to a table (two poles
+ * shared by all pairs, least squares); drag and lateral-motion terms are the
+ * quasi-steady ones of the section. residual: mean relative squared residual. */
+int wvbi_deck_rfa_fit(const wvbi_deck_section *s, const wvbi_flutter_table *t, wvbi_deck_rfa *rfa, double *residual,
+                      wvbi_error *err);
+
 /* The deck's wind forces in modal coordinates for one mean speed U. */
 typedef struct wvbi_deck_aero {
   size_t n_modes;

@@ -249,8 +249,12 @@ static void resolve_bridge(resolve_ctx *c, const raw_bridge *b) {
   for (int k = 0; k < 6; k++) s->bridge.aero[k] = src[k] ? *src[k] : def[k];
   need(c, s->bridge.aero[0] >= 0, "bridge.aero.drag_coefficient", "expected a drag coefficient >= 0, found %g", s->bridge.aero[0]);
   snprintf(s->bridge.flutter, sizeof s->bridge.flutter, "%s", ae->flutter ? ae->flutter : "flat-plate");
-  need(c, strcmp(s->bridge.flutter, "flat-plate") == 0, "bridge.aero.flutter",
-       "expected flat-plate (fitting measured flutter derivatives is not available yet), found '%s'", s->bridge.flutter);
+  if (strcmp(s->bridge.flutter, "flat-plate") != 0) {
+    char *p = resolve_path(c, s->bridge.flutter);
+    snprintf(s->bridge.flutter, sizeof s->bridge.flutter, "%s", p ? p : "");
+    need_file(c, s->bridge.flutter, "bridge.aero.flutter");
+    free(p);
+  }
 }
 
 const char *wvbi_ratio_name(wvbi_ratio r) {

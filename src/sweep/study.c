@@ -49,7 +49,17 @@ int wvbi_study_create(wvbi_scenario *s, const wvbi_modes *m, double U, wvbi_stud
   /* Deck section and its wind forces at U. */
   st->section = (wvbi_deck_section){s->deck.width, s->bridge.aero[0], s->bridge.aero[1], s->bridge.aero[2],
                                     s->bridge.aero[3], s->bridge.aero[4], s->bridge.aero[5]};
-  wvbi_deck_rfa_flat_plate(&st->section, &st->rfa);
+  if (strcmp(s->bridge.flutter, "flat-plate") == 0) {
+    wvbi_deck_rfa_flat_plate(&st->section, &st->rfa);
+  } else {
+    wvbi_flutter_table ft;
+    double res = 0;
+    if ((rc = wvbi_deck_flutter_load(s->bridge.flutter, &ft, err))) goto fail;
+    if ((rc = wvbi_deck_rfa_fit(&st->section, &ft, &st->rfa, &res, err))) goto fail;
+    if (res > 0.05)
+      fprintf(stderr, "wvbi: warning: %s: the rational fit of the flutter derivatives leaves %.0f %% residual\n",
+              s->bridge.flutter, 100 * sqrt(res));
+  }
   if ((rc = wvbi_deck_aero_create(m, &st->section, &st->rfa, s->wind.air_density, U, &st->aero, err))) goto fail;
   if ((rc = wvbi_wind_spec_from_scenario(s, m, U, &st->wind_spec, err))) goto fail;
   if ((rc = wvbi_wind_factors_create(&st->wind_spec, &st->wind_factors, err))) goto fail;
