@@ -72,7 +72,7 @@ int wvbi_study_create(wvbi_scenario *s, const wvbi_modes *m, double U, wvbi_stud
   snprintf(st->line_name[0], sizeof st->line_name[0], "centre");
   for (size_t k = 0; k < s->deck.n_sidewalks && st->n_lines < 8; k++, st->n_lines++) {
     st->line_e[st->n_lines] = s->deck.sidewalk_e[k];
-    snprintf(st->line_name[st->n_lines], sizeof st->line_name[0], "edge%zu", k + 1);
+    snprintf(st->line_name[st->n_lines], sizeof st->line_name[0], "edge%u", (unsigned)(k + 1) % 100u);
   }
   st->seconds[0] = now() - t0;
   *out = st;
