@@ -12,7 +12,7 @@ option(WVBI_WERROR "Treat warnings as errors (CI)" OFF)
 option(WVBI_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(WVBI_BUILD_TESTS "Build the tests" ON)
 
-add_compile_options(-Wall -Wextra -Wpedantic)
+add_compile_options($<$<COMPILE_LANGUAGE:C>:-Wall> $<$<COMPILE_LANGUAGE:C>:-Wextra> $<$<COMPILE_LANGUAGE:C>:-Wpedantic>)
 if(WVBI_WERROR)
   add_compile_options(-Werror)
 endif()
@@ -49,6 +49,24 @@ set_target_properties(wvbi_lib PROPERTIES OUTPUT_NAME wvbi)
 target_include_directories(wvbi_lib PUBLIC include PRIVATE src)
 target_link_libraries(wvbi_lib PUBLIC
   wvbi::lapacke wvbi::openblas wvbi::fftw3 wvbi::cyaml wvbi::yaml wvbi::csv m)
+
+# SUMO (Debian package sumo): the extern "C" shim compiled against libsumo and libtraci.
+enable_language(CXX)
+set(CMAKE_CXX_STANDARD 17)
+find_package(SUMO CONFIG PATHS /usr/share/sumo/cmake)
+if(NOT SUMO_FOUND OR NOT TARGET SUMO::libsumocpp)
+  message(FATAL_ERROR "wvbi: SUMO's libsumocpp not found. Install the Debian package 'sumo' "
+                      "(scripts/install-deps.sh does it).")
+endif()
+add_library(wvbi_sumo_libsumo STATIC src/traffic/sumo_shim.cpp)
+target_link_libraries(wvbi_sumo_libsumo PUBLIC SUMO::libsumocpp)
+add_library(wvbi_sumo_libtraci STATIC src/traffic/sumo_shim.cpp)
+target_compile_definitions(wvbi_sumo_libtraci PRIVATE WVBI_TRACI)
+target_link_libraries(wvbi_sumo_libtraci PUBLIC SUMO::libtracicpp)
+foreach(t wvbi_sumo_libsumo wvbi_sumo_libtraci)
+  target_compile_options(${t} PRIVATE -Wall -Wextra)
+endforeach()
+target_link_libraries(wvbi_lib PUBLIC wvbi_sumo_libsumo wvbi_sumo_libtraci)
 
 file(GLOB WVBI_CLI_SRC src/cli/*.c)
 add_executable(wvbi ${WVBI_CLI_SRC})

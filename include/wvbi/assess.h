@@ -40,6 +40,7 @@ int wvbi_ped_curves_load(const char *csv, wvbi_ped_curves *c, wvbi_error *err);
 /* Result of one vehicle's trip. */
 typedef struct wvbi_vehicle_result {
   long id;
+  char name[64];      /* the traffic source's id (SUMO), or empty */
   char model[32], vclass[16];
   int lane, direction;
   double speed_kmh, t_enter, t_exit;

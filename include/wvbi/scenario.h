@@ -110,7 +110,22 @@ typedef struct wvbi_scenario {
     } convoy;
     char *sumocfg;          /* sumo: resolved path */
     char *replay;           /* replay: resolved path */
+    size_t max_vehicles;    /* Most vehicles on the road at once (sumo, replay). Default: 512. */
+    int sumo_port;          /* 0: libsumo in process; > 0: attach to sumo(-gui) on this port (libtraci). */
+    struct {
+      int active;           /* a policy is given */
+      double wind_threshold;/* applies when the mean wind U >= this [m/s]. Default: 0 */
+      double speed_limit_kmh; /* deck speed limit (0: none) */
+      size_t n_closed;      /* vClasses turned away from the deck */
+      char closed[8][32];
+    } policy;
   } traffic;
+
+  size_t n_vehicle_map;     /* SUMO vehicle type (type id or vClass) -> vehicle model */
+  struct {
+    char match[64];
+    char model[64];
+  } vehicle_map[32];
 
   struct {
     double dt;              /* [s]. Default: 0.01. */

@@ -51,6 +51,7 @@ typedef struct wvbi_analysis_result {
   double *deck;               /* n_lines x n_nodes x 4 pedestrian ratios (owned) */
   double duration;            /* [s] */
   int lost_contact;           /* vehicles that lost contact */
+  char traffic_report[256];   /* what the traffic source reported (SUMO: vehicles served, travel time) */
 } wvbi_analysis_result;
 
 typedef struct wvbi_analysis_hooks {

@@ -11,6 +11,7 @@
 
 typedef struct wvbi_traffic_vehicle {
   long id;
+  char name[64];      /* the source's id (SUMO id), or empty */
   char model[32];     /* vehicle model name (data/vehicles/<model>.yaml) */
   char vclass[16];    /* e.g. truck, passenger, bus */
   int direction;      /* +1 towards +x, -1 towards -x */
@@ -30,6 +31,10 @@ typedef struct wvbi_traffic_ops {
   double (*end_time)(const void *state);
   /* Most vehicles it can report at once. */
   size_t (*max_vehicles)(const void *state);
+  /* 1 when vehicle id left before the end of the road (removed, teleported). May be NULL. */
+  int (*was_removed)(void *state, long id);
+  /* What the source has to say at the end (vehicles served, travel time...). May be NULL. */
+  void (*report)(void *state, char *buf, size_t n);
   void (*free)(void *state);
 } wvbi_traffic_ops;
 
@@ -43,5 +48,18 @@ typedef struct wvbi_traffic_source {
  * at t = k spacing / V and leaves at the far end of the downstream platform. */
 int wvbi_traffic_convoy_create(const wvbi_scenario *s, double speed_kmh, wvbi_traffic_source *out, wvbi_error *err);
 void wvbi_traffic_source_free(wvbi_traffic_source *src);
+
+/* SUMO traffic over the bridge network (sumo-net/): live through libsumo (or
+ * libtraci when traffic.sumo_port > 0), positions and speeds interpolated
+ * linearly within a SUMO step. U is the mean wind speed (operator policy).
+ * record_csv: also writes every SUMO step's vehicles there (replay file). */
+int wvbi_traffic_sumo_create(const wvbi_scenario *s, double U, const char *record_csv, wvbi_traffic_source *out,
+                             wvbi_error *err);
+/* Replays a recorded file: the same vehicles and interpolation as live. */
+int wvbi_traffic_replay_create(const wvbi_scenario *s, const char *csv, wvbi_traffic_source *out, wvbi_error *err);
+
+/* Deck x [m] of a SUMO lane position on one of the network's edges, and the
+ * direction of travel; returns 0, or -1 for an edge of no interest. */
+int wvbi_traffic_sumo_position(const wvbi_scenario *s, const char *edge, double lane_pos, double *x, int *dir);
 
 #endif

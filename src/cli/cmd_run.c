@@ -68,7 +68,8 @@ static int write_vehicle(void *ctx, const wvbi_vehicle_result *r) {
   wvbi_csv_field_str(w, c->case_name);
   wvbi_csv_field_long(w, (long)c->record);
   wvbi_csv_field_double_prec(w, c->U, 10);
-  wvbi_csv_field_long(w, r->id);
+  if (r->name[0]) wvbi_csv_field_str(w, r->name);
+  else wvbi_csv_field_long(w, r->id);
   wvbi_csv_field_str(w, r->model);
   wvbi_csv_field_str(w, r->vclass);
   wvbi_csv_field_long(w, r->lane);
@@ -179,6 +180,12 @@ static void write_plots(const char *dir, const double *speeds, size_t n_cases) {
   }
 }
 
+/* The case name: U and the driving speed (convoy) or the traffic scenario. */
+static void case_name_of(const wvbi_scenario *s, double U, double speed, char *buf, size_t n) {
+  if (s->traffic.kind == WVBI_TRAFFIC_CONVOY) snprintf(buf, n, "U%g_V%g", U, speed);
+  else snprintf(buf, n, "U%g_%s", U, s->name);
+}
+
 static void stats_of(const double *peaks, size_t max_rec, size_t c, int k, size_t n, size_t size, uint64_t seed,
                      wvbi_stats *st) {
   double x[1024];
@@ -201,8 +208,8 @@ static int write_tables(const char *dir, const wvbi_scenario *s, const double *s
   wvbi_csv_end_row(&w);
   for (size_t c = 0; c < n_cases; c++)
     for (size_t r = 0; r < n_rec; r++) {
-      char cn[64];
-      snprintf(cn, sizeof cn, "U%g_V%g", U, speeds[c]);
+      char cn[200];
+      case_name_of(s, U, speeds[c], cn, sizeof cn);
       wvbi_csv_field_str(&w, cn);
       wvbi_csv_field_long(&w, (long)r + 1);
       wvbi_csv_field_double_prec(&w, U, 10);
@@ -221,8 +228,8 @@ static int write_tables(const char *dir, const wvbi_scenario *s, const double *s
     for (int k = 0; k < WVBI_N_RATIOS; k++) {
       wvbi_stats stt;
       stats_of(peaks, max_rec, c, k, n_rec, n_rec, s->analysis.seed, &stt);
-      char cn[64];
-      snprintf(cn, sizeof cn, "U%g_V%g", U, speeds[c]);
+      char cn[200];
+      case_name_of(s, U, speeds[c], cn, sizeof cn);
       wvbi_csv_field_str(&w, cn);
       wvbi_csv_field_str(&w, wvbi_ratio_name((wvbi_ratio)k));
       wvbi_csv_field_long(&w, (long)n_rec);
@@ -244,8 +251,8 @@ static int write_tables(const char *dir, const wvbi_scenario *s, const double *s
       for (size_t n = 1; n <= n_rec; n++) {
         wvbi_stats stt;
         stats_of(peaks, max_rec, c, k, n_rec, n, s->analysis.seed, &stt);
-        char cn[64];
-        snprintf(cn, sizeof cn, "U%g_V%g", U, speeds[c]);
+        char cn[200];
+        case_name_of(s, U, speeds[c], cn, sizeof cn);
         wvbi_csv_field_str(&w, cn);
         wvbi_csv_field_str(&w, wvbi_ratio_name((wvbi_ratio)k));
         wvbi_csv_field_long(&w, (long)n);
@@ -306,7 +313,8 @@ static int write_tables(const char *dir, const wvbi_scenario *s, const double *s
 }
 
 static void write_manifest(const char *dir, const wvbi_scenario *s, const wvbi_study *st, double U,
-                           const double *speeds, size_t n_cases, size_t n_rec, const char *stop_reason, double seconds) {
+                           const double *speeds, size_t n_cases, size_t n_rec, const char *stop_reason, double seconds,
+                           const char *report) {
   size_t cap = 16384, n = 0;
   char *b = malloc(cap);
   if (!b) return;
@@ -325,9 +333,15 @@ static void write_manifest(const char *dir, const wvbi_scenario *s, const wvbi_s
   P("  pavement: {road: %s, gd0_m3: %g, waviness: %g, n1: %g, nN: %g, dr_m: %g, correlation: %d, wheel_radius_m: %g}\n",
     s->pavement.road, s->pavement.gd0, s->pavement.waviness, s->pavement.n1, s->pavement.nN, s->pavement.dr,
     s->pavement.correlation, s->pavement.wheel_radius);
-  P("  traffic: {kind: convoy, count: %zu, spacing_m: %g, model: %s, lane: %zu, direction: %s}\n",
-    s->traffic.convoy.count, s->traffic.convoy.spacing, s->traffic.convoy.model, s->traffic.convoy.lane,
-    s->traffic.convoy.direction == WVBI_FORWARD ? "forward" : "backward");
+  if (s->traffic.kind == WVBI_TRAFFIC_CONVOY)
+    P("  traffic: {kind: convoy, count: %zu, spacing_m: %g, model: %s, lane: %zu, direction: %s}\n",
+      s->traffic.convoy.count, s->traffic.convoy.spacing, s->traffic.convoy.model, s->traffic.convoy.lane,
+      s->traffic.convoy.direction == WVBI_FORWARD ? "forward" : "backward");
+  else
+    P("  traffic: {kind: %s, file: \"%s\", policy: %s}\n", s->traffic.kind == WVBI_TRAFFIC_SUMO ? "sumo" : "replay",
+      s->traffic.kind == WVBI_TRAFFIC_SUMO ? s->traffic.sumocfg : s->traffic.replay,
+      s->traffic.policy.active ? (U >= s->traffic.policy.wind_threshold ? "applied" : "below its wind threshold") : "none");
+  if (report && report[0]) P("traffic_report: \"%s\"\n", report);
   P("  analysis: {dt_s: %g, newmark_beta: %g, newmark_gamma: %g}\n", s->analysis.dt, s->analysis.newmark_beta,
     s->analysis.newmark_gamma);
   P("  assessment: {friction: %g, a_adm_vehicle_ms2: %g, pedestrian_factors: [%g, %g]}\n", s->assessment.friction,
@@ -386,6 +400,7 @@ int cli_run(int argc, char **argv) {
   double *peaks = NULL; /* peaks[(case * max_rec + r) * N_RATIOS + k] */
   char *dir = NULL;
   double *best_deck = NULL, best_ped = -1.0;
+  char last_report[256] = "";
   size_t done_records = 0;
   int rc = wvbi_scenario_load(scenario, &s, &err);
   if (!rc) rc = wvbi_scenario_build_modes(s, &m, &err);
@@ -416,9 +431,14 @@ int cli_run(int argc, char **argv) {
     n_cases = 1;
     speeds[0] = s->traffic.convoy.speed_kmh;
   }
-  if (s->traffic.kind != WVBI_TRAFFIC_CONVOY) {
-    rc = wvbi_error_set(&err, WVBI_EINPUT, "%s: traffic.kind: wvbi run needs traffic (kind: convoy in this version)", s->path);
+  if (s->traffic.kind == WVBI_TRAFFIC_NONE) {
+    rc = wvbi_error_set(&err, WVBI_EINPUT, "%s: traffic: wvbi run needs traffic (a traffic section with kind convoy, sumo or replay)", s->path);
     goto done;
+  }
+  if (s->traffic.kind != WVBI_TRAFFIC_CONVOY) {
+    if (speeds_arg) { rc = wvbi_error_set(&err, WVBI_EINPUT, "--speed-kmh: driving speeds are SUMO's with traffic.kind %s", s->traffic.kind == WVBI_TRAFFIC_SUMO ? "sumo" : "replay"); goto done; }
+    n_cases = 1;
+    speeds[0] = 0.0; /* speeds come from the traffic */
   }
   const size_t max_rec = s->analysis.records_auto ? s->analysis.max_records : s->analysis.records;
   peaks = calloc(n_cases * max_rec * WVBI_N_RATIOS, sizeof *peaks);
@@ -451,8 +471,8 @@ int cli_run(int argc, char **argv) {
     header(&vw, vehicle_cols, sizeof vehicle_cols / sizeof vehicle_cols[0]);
     header(&dw, deck_cols, sizeof deck_cols / sizeof deck_cols[0]);
     for (size_t c = 0; c < n_cases && !rc && !stop_flag; c++) {
-      char case_name[64], prefix[4300];
-      snprintf(case_name, sizeof case_name, "U%g_V%g", U, speeds[c]);
+      char case_name[200], prefix[4300];
+      case_name_of(s, U, speeds[c], case_name, sizeof case_name);
       snprintf(prefix, sizeof prefix, "%s/histories/%s_r%zu_", dir, case_name, r);
       run_ctx ctx = {&vw, case_name, r, U};
       wvbi_analysis_hooks hooks = {write_vehicle, &ctx, prefix, &stop_int};
@@ -483,6 +503,11 @@ int cli_run(int argc, char **argv) {
           for (int k = 0; k < 4; k++) wvbi_csv_field_double_prec(&dw, o[k], 8);
           wvbi_csv_end_row(&dw);
         }
+      if (res.traffic_report[0]) {
+        if (tty) fprintf(stderr, "\n");
+        fprintf(stderr, "  record %zu: %s\n", r, res.traffic_report);
+        snprintf(last_report, sizeof last_report, "%s", res.traffic_report);
+      }
       wvbi_analysis_result_free(&res);
     }
     wvbi_record_free(&rec);
@@ -521,7 +546,7 @@ int cli_run(int argc, char **argv) {
   if ((rc = merge(dir, "deck", done_records, deck_cols, sizeof deck_cols / sizeof deck_cols[0], &err))) goto done;
   rc = write_tables(dir, s, speeds, n_cases, U, peaks, max_rec, done_records, best_deck, st, m, &err);
   if (rc) goto done;
-  write_manifest(dir, s, st, U, speeds, n_cases, done_records, stop_reason, now() - t_start);
+  write_manifest(dir, s, st, U, speeds, n_cases, done_records, stop_reason, now() - t_start, last_report);
   write_plots(dir, speeds, n_cases);
   printf("wrote %s: %zu record(s) x %zu case(s)%s%s\n", dir, done_records, n_cases, stop_reason ? "; stopped: " : "",
          stop_reason ? stop_reason : "");

@@ -65,7 +65,8 @@ int wvbi_engine_run(wvbi_engine *e, const wvbi_traffic_source *src, wvbi_vehicle
     /* Vehicles that left the road (or the source). */
     for (size_t k = 0; k < n_map;) {
       if (map[k].seen) { k++; continue; }
-      if (notify_exit(obs, n_obs, e, map[k].slot, 0)) { rc = wvbi_error_set(err, WVBI_EIO, "an observer stopped the run"); goto done; }
+      const int removed = src && src->ops->was_removed ? src->ops->was_removed(src->state, map[k].id) : 0;
+      if (notify_exit(obs, n_obs, e, map[k].slot, removed)) { rc = wvbi_error_set(err, WVBI_EIO, "an observer stopped the run"); goto done; }
       wvbi_engine_remove_vehicle(e, map[k].slot);
       map[k] = map[--n_map];
     }

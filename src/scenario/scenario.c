@@ -349,7 +349,23 @@ static void resolve_traffic(resolve_ctx *c, const raw_traffic *t) {
   s->traffic.convoy.lane = GET(cv->lane, 0u);
   s->traffic.convoy.direction = cv->direction == WVBI_FORWARD ? WVBI_FORWARD : WVBI_BACKWARD;
   snprintf(s->traffic.convoy.model, sizeof s->traffic.convoy.model, "%s", cv->model ? cv->model : "truck12");
+  s->traffic.max_vehicles = 512;
   if (!t) return;
+  if (t->max_vehicles) s->traffic.max_vehicles = *t->max_vehicles;
+  need(c, s->traffic.max_vehicles >= 1 && s->traffic.max_vehicles <= 100000, "traffic.max_vehicles",
+       "expected 1 to 100000, found %zu", s->traffic.max_vehicles);
+  if (t->sumo_port) s->traffic.sumo_port = (int)*t->sumo_port;
+  need(c, s->traffic.sumo_port >= 0 && s->traffic.sumo_port < 65536, "traffic.sumo_port", "expected a port 1..65535, found %d", s->traffic.sumo_port);
+  if (t->policy) {
+    s->traffic.policy.active = 1;
+    s->traffic.policy.wind_threshold = GET(t->policy->wind_threshold_ms, 0.0);
+    s->traffic.policy.speed_limit_kmh = GET(t->policy->deck_speed_limit_kmh, 0.0);
+    need(c, s->traffic.policy.wind_threshold >= 0, "traffic.policy.wind_threshold_ms", "expected a speed >= 0, found %g", s->traffic.policy.wind_threshold);
+    need(c, s->traffic.policy.speed_limit_kmh >= 0, "traffic.policy.deck_speed_limit_kmh", "expected a speed >= 0 km/h, found %g", s->traffic.policy.speed_limit_kmh);
+    s->traffic.policy.n_closed = t->policy->close_to_count;
+    for (unsigned i = 0; i < t->policy->close_to_count; i++)
+      snprintf(s->traffic.policy.closed[i], sizeof s->traffic.policy.closed[i], "%s", t->policy->close_to[i]);
+  }
   if (s->traffic.kind == WVBI_TRAFFIC_CONVOY) {
     need(c, s->traffic.convoy.count >= 1, "traffic.convoy.count", "expected at least 1 vehicle, found %zu", s->traffic.convoy.count);
     need(c, s->traffic.convoy.spacing > 0, "traffic.convoy.spacing_m", "expected a spacing > 0 m, found %g", s->traffic.convoy.spacing);
@@ -509,7 +525,15 @@ int wvbi_scenario_load(const char *path, wvbi_scenario **out, wvbi_error *err) {
   resolve_traffic(&c, raw->traffic);
   resolve_analysis(&c, raw->analysis);
   resolve_rest(&c, raw);
-  for (unsigned i = 0; i < raw->vehicles_count; i++) (void)raw->vehicles[i]; /* mapped by the traffic issue */
+  s->n_vehicle_map = 0;
+  for (unsigned i = 0; i < raw->vehicles_count; i++) {
+    char p[64];
+    snprintf(p, sizeof p, "vehicles[%u]", i);
+    if (!need(&c, i < 32, p, "expected at most 32 vehicle mappings")) break;
+    snprintf(s->vehicle_map[i].match, sizeof s->vehicle_map[i].match, "%s", raw->vehicles[i].match);
+    snprintf(s->vehicle_map[i].model, sizeof s->vehicle_map[i].model, "%s", raw->vehicles[i].model);
+    s->n_vehicle_map++;
+  }
   cyaml_free(&wvbi_scenario_cyaml_config, &wvbi_scenario_schema, raw, 0);
   int rc = WVBI_OK;
   if (ix.n_errors > 0) {

@@ -86,11 +86,20 @@ typedef struct raw_convoy {
   char *model;
 } raw_convoy;
 
+typedef struct raw_policy {
+  double *wind_threshold_ms, *deck_speed_limit_kmh;
+  char **close_to;
+  unsigned close_to_count;
+} raw_policy;
+
 typedef struct raw_traffic {
   int kind;
   raw_convoy *convoy;
   char *sumocfg;
   char *replay;
+  unsigned *max_vehicles;
+  unsigned *sumo_port;
+  raw_policy *policy;
 } raw_traffic;
 
 typedef struct raw_vehicle_map {

@@ -134,6 +134,14 @@ static const cyaml_schema_field_t convoy_fields[] = {
     CYAML_FIELD_STRING_PTR("model", OPT, raw_convoy, model, 1, 31),
     CYAML_FIELD_END};
 
+static const cyaml_schema_value_t class_entry = {CYAML_VALUE_STRING(CYAML_FLAG_POINTER, char, 1, 31)};
+
+static const cyaml_schema_field_t policy_fields[] = {
+    CYAML_FIELD_FLOAT_PTR("wind_threshold_ms", OPTP, raw_policy, wind_threshold_ms),
+    CYAML_FIELD_FLOAT_PTR("deck_speed_limit_kmh", OPTP, raw_policy, deck_speed_limit_kmh),
+    CYAML_FIELD_SEQUENCE("close_to", OPTP, raw_policy, close_to, &class_entry, 1, 8),
+    CYAML_FIELD_END};
+
 static const cyaml_strval_t kind_strings[] = {
     {"convoy", WVBI_TRAFFIC_CONVOY}, {"sumo", WVBI_TRAFFIC_SUMO},
     {"replay", WVBI_TRAFFIC_REPLAY}, {"none", WVBI_TRAFFIC_NONE}};
@@ -143,6 +151,9 @@ static const cyaml_schema_field_t traffic_fields[] = {
     CYAML_FIELD_MAPPING_PTR("convoy", OPTP, raw_traffic, convoy, convoy_fields),
     CYAML_FIELD_STRING_PTR("sumocfg", OPT, raw_traffic, sumocfg, 1, 4096),
     CYAML_FIELD_STRING_PTR("replay", OPT, raw_traffic, replay, 1, 4096),
+    CYAML_FIELD_UINT_PTR("max_vehicles", OPTP, raw_traffic, max_vehicles),
+    CYAML_FIELD_UINT_PTR("sumo_port", OPTP, raw_traffic, sumo_port),
+    CYAML_FIELD_MAPPING_PTR("policy", OPTP, raw_traffic, policy, policy_fields),
     CYAML_FIELD_END};
 
 static const cyaml_schema_field_t vehicle_map_fields[] = {

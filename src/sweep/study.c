@@ -35,8 +35,12 @@ int wvbi_study_create(wvbi_scenario *s, const wvbi_modes *m, double U, wvbi_stud
   int rc;
   double t0 = now();
   /* Vehicle models of the traffic and their wheel lines. */
-  const wvbi_vehicle_model *vm = wvbi_vehicle_registry_get(&st->reg, s->traffic.convoy.model, err);
-  if (!vm) { rc = WVBI_EINPUT; goto fail; }
+  if (s->traffic.kind == WVBI_TRAFFIC_CONVOY) {
+    if (!wvbi_vehicle_registry_get(&st->reg, s->traffic.convoy.model, err)) { rc = WVBI_EINPUT; goto fail; }
+  } else {
+    for (size_t i = 0; i < s->n_vehicle_map; i++)
+      if (!wvbi_vehicle_registry_get(&st->reg, s->vehicle_map[i].model, err)) { rc = WVBI_EINPUT; goto fail; }
+  }
   double b[16], radius = s->pavement.wheel_radius;
   size_t nb = 0;
   for (size_t i = 0; i < st->reg.n; i++) {
@@ -237,9 +241,13 @@ int wvbi_study_analyse(wvbi_study *st, const wvbi_record *rec, double speed_kmh,
   history hist = {0};
   int hist_open = 0;
   int rc = WVBI_OK;
-  if (s->traffic.kind != WVBI_TRAFFIC_CONVOY)
-    return wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.kind: only convoy traffic can be run in this version", s->path);
-  if ((rc = wvbi_traffic_convoy_create(s, speed_kmh, &src, err))) return rc;
+  switch (s->traffic.kind) {
+  case WVBI_TRAFFIC_CONVOY: rc = wvbi_traffic_convoy_create(s, speed_kmh, &src, err); break;
+  case WVBI_TRAFFIC_SUMO: rc = wvbi_traffic_sumo_create(s, st->U, NULL, &src, err); break;
+  case WVBI_TRAFFIC_REPLAY: rc = wvbi_traffic_replay_create(s, s->traffic.replay, &src, err); break;
+  default: rc = wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.kind: none: there is no traffic to analyse", s->path);
+  }
+  if (rc) return rc;
   double t_end = src.ops->end_time(src.state);
   if (s->analysis.duration > 0 && s->analysis.duration < t_end) t_end = s->analysis.duration;
   if (t_end > s->wind.duration + 1e-9) {
@@ -278,6 +286,7 @@ int wvbi_study_analyse(wvbi_study *st, const wvbi_record *rec, double speed_kmh,
   rc = wvbi_engine_run(e, &src, &st->reg, t_end, obs, n_obs, err);
   st->seconds[3] += now() - t0;
   if (rc) goto done;
+  if (src.ops->report) src.ops->report(src.state, out->traffic_report, sizeof out->traffic_report);
   t0 = now();
   out->duration = t_end;
   out->deck = calloc(st->n_lines * st->m->n_nodes * 4, sizeof *out->deck);

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "wvbi/traffic.h"
+#include "wvbi/vehicle.h"
 
 typedef struct convoy {
   size_t n;
@@ -15,6 +16,7 @@ typedef struct convoy {
   double e;
   double x_in, length;     /* entry end and road length */
   char model[32];
+  double vehicle_length;   /* of the model [m] */
 } convoy;
 
 static long convoy_at(void *state, double t, wvbi_traffic_vehicle *out, size_t cap, wvbi_error *err) {
@@ -22,7 +24,9 @@ static long convoy_at(void *state, double t, wvbi_traffic_vehicle *out, size_t c
   size_t k = 0;
   for (size_t i = 0; i < c->n; i++) {
     const double d = c->speed * t - (double)i * c->spacing; /* distance travelled on the road */
-    if (d < 0 || d > c->length) continue;
+    /* on the road from the start (centroid at the start of the entry platform)
+     * until its front reaches the end of the exit platform, as in SUMO */
+    if (d < -1e-9 || d > c->length - 0.5 * c->vehicle_length) continue;
     if (k == cap) return wvbi_error_set(err, WVBI_EINTERNAL, "convoy: more than %zu vehicles", cap);
     wvbi_traffic_vehicle *v = &out[k++];
     memset(v, 0, sizeof *v);
@@ -40,14 +44,14 @@ static long convoy_at(void *state, double t, wvbi_traffic_vehicle *out, size_t c
 
 static double convoy_end(const void *state) {
   const convoy *c = state;
-  return (c->length + (double)(c->n - 1) * c->spacing) / c->speed;
+  return (c->length - 0.5 * c->vehicle_length + (double)(c->n - 1) * c->spacing) / c->speed;
 }
 
 static size_t convoy_max(const void *state) { return ((const convoy *)state)->n; }
 
 static void convoy_free(void *state) { free(state); }
 
-static const wvbi_traffic_ops convoy_ops = {"convoy", convoy_at, convoy_end, convoy_max, convoy_free};
+static const wvbi_traffic_ops convoy_ops = {"convoy", convoy_at, convoy_end, convoy_max, NULL, NULL, convoy_free};
 
 int wvbi_traffic_convoy_create(const wvbi_scenario *s, double speed_kmh, wvbi_traffic_source *out, wvbi_error *err) {
   out->ops = NULL;
@@ -65,6 +69,10 @@ int wvbi_traffic_convoy_create(const wvbi_scenario *s, double speed_kmh, wvbi_tr
   c->length = g->platform_upstream + g->length + g->platform_downstream;
   c->x_in = c->dir > 0 ? -g->platform_upstream : g->length + g->platform_downstream;
   snprintf(c->model, sizeof c->model, "%s", s->traffic.convoy.model);
+  wvbi_vehicle_model vm;
+  int rc = wvbi_vehicle_model_load(c->model, &vm, err);
+  if (rc) { free(c); return rc; }
+  c->vehicle_length = vm.length;
   out->ops = &convoy_ops;
   out->state = c;
   return WVBI_OK;

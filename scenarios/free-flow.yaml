@@ -1,0 +1,21 @@
+# Free-flowing mixed traffic, 600 vehicles per hour in each direction (85 % cars, 10 % trucks, 5 % buses).
+# Queensferry-like bridge, U = 20 m/s, road A. Keys: docs/scenario.md; SUMO: docs/traffic.md.
+name: free-flow
+bridge:
+  model: queensferry-like
+wind:
+  mean_speed_ms: 20
+  duration_s: 600
+pavement:
+  road: A
+traffic:
+  kind: sumo
+  sumocfg: sumo/free-flow.sumocfg
+vehicles:
+  - {match: passenger, model: car}
+  - {match: truck, model: truck12}
+  - {match: bus, model: bus}
+analysis:
+  dt_s: 0.01
+  duration_s: 600
+  records: 2

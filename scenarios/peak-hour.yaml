@@ -1,0 +1,21 @@
+# Peak-hour mixed traffic, 1800 vehicles per hour in each direction.
+# Queensferry-like bridge, U = 20 m/s, road A. Keys: docs/scenario.md; SUMO: docs/traffic.md.
+name: peak-hour
+bridge:
+  model: queensferry-like
+wind:
+  mean_speed_ms: 20
+  duration_s: 600
+pavement:
+  road: A
+traffic:
+  kind: sumo
+  sumocfg: sumo/peak-hour.sumocfg
+vehicles:
+  - {match: passenger, model: car}
+  - {match: truck, model: truck12}
+  - {match: bus, model: bus}
+analysis:
+  dt_s: 0.01
+  duration_s: 600
+  records: 2

@@ -1,0 +1,50 @@
+/* The extern "C" face of the SUMO shim (sumo_shim.cpp), compiled twice: against
+ * libsumo (functions wvbi_sumo_*) and against libtraci (wvbi_traci_*), which
+ * attaches to a running sumo or sumo-gui over TraCI. Private to the traffic module. */
+#ifndef WVBI_SUMO_SHIM_H
+#define WVBI_SUMO_SHIM_H
+
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct wvbi_sumo_state {
+  char id[64];
+  char type[64];
+  char vclass[32];
+  int lane;          /* lane index on its edge */
+  double pos;        /* front bumper along the lane [m] */
+  double speed;      /* [m/s] */
+  double lat;        /* lateral offset from the lane centre [m] */
+  double length;     /* [m] */
+} wvbi_sumo_state;
+
+/* A backend: libsumo in process or libtraci over a port. All return 0 on
+ * success, -1 with a message in err. */
+typedef struct wvbi_sumo_api {
+  const char *name;
+  int (*start)(const char *const *argv, int argc, int port, char *err, size_t n);
+  int (*step_to)(double t, char *err, size_t n);
+  double (*time)(void);
+  double (*delta)(void);
+  /* vehicles on an edge (getLastStepVehicleIDs: exact membership) */
+  int (*edge_vehicles)(const char *edge, wvbi_sumo_state *out, int cap, char *err, size_t n);
+  /* number of vehicles that arrived / started teleporting in the last step, ids copied */
+  int (*arrived)(char (*ids)[64], int cap);
+  int (*teleported)(char (*ids)[64], int cap);
+  int (*set_edge_speed)(const char *edge, double v, char *err, size_t n);
+  int (*disallow)(const char *edge, const char *const *classes, int n_classes, char *err, size_t n);
+  int (*remove)(const char *id, char *err, size_t n);
+  void (*close)(void);
+} wvbi_sumo_api;
+
+extern const wvbi_sumo_api wvbi_sumo_libsumo;
+extern const wvbi_sumo_api wvbi_sumo_libtraci;
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
