@@ -24,6 +24,7 @@ static const char *run_help =
     "realisation) and each driving speed (a case), the coupled dynamics and the\n"
     "assessment, then the record statistics. Writes in DIR (default: output.dir):\n"
     "  vehicles.csv   one row per vehicle per record: accident and comfort ratios\n"
+    "                 (removed = 1: SUMO removed or teleported it before the end of the road)\n"
     "  deck.csv       pedestrian ratios at every deck node on the centre and edge lines\n"
     "  records.csv    peak ratios per case and record\n"
     "  summary.csv    per case and ratio: mean, std, bootstrap 95 % interval, W95 (Eq. 20)\n"
@@ -82,6 +83,7 @@ static int write_vehicle(void *ctx, const wvbi_vehicle_result *r) {
   wvbi_csv_field_double_prec(w, r->t_peak, 10);
   wvbi_csv_field_double_prec(w, r->x_peak, 10);
   wvbi_csv_field_long(w, r->lost_contact);
+  wvbi_csv_field_long(w, r->removed);
   wvbi_csv_end_row(w);
   return 0;
 }
@@ -89,7 +91,7 @@ static int write_vehicle(void *ctx, const wvbi_vehicle_result *r) {
 static const char *vehicle_cols[] = {"case", "record", "wind_speed_ms", "vehicle_id", "vehicle_model", "vclass", "lane",
                                      "direction", "speed_kmh", "t_enter_s", "t_exit_s", "eta_overturning",
                                      "eta_sideslip", "eta_accident", "eta_comfort_centroid", "eta_comfort_driver",
-                                     "t_peak_accident_s", "x_peak_accident_m", "lost_contact"};
+                                     "t_peak_accident_s", "x_peak_accident_m", "lost_contact", "removed"};
 static const char *deck_cols[] = {"case", "record", "wind_speed_ms", "x_m", "line", "eta_ped_lateral_storm",
                                   "eta_ped_vertical_storm", "eta_ped_lateral_frequent", "eta_ped_vertical_frequent"};
 

@@ -19,6 +19,7 @@ static const cli_command commands[] = {
     {"wind", cli_wind, "write one record of the turbulent wind field"},
     {"run", cli_run, "run the analysis: safety and comfort ratios with record statistics"},
     {"assess-accel", cli_assess_accel, "ISO 2631 weighted RMS of a measured acceleration record"},
+    {"traffic", cli_traffic, "record the trajectories of a SUMO run for replay"},
 };
 
 static void usage(FILE *f) {

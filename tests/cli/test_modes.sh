@@ -2,7 +2,7 @@
 # wvbi check and wvbi modes on the default scenario, then the import round
 # trip: the written modes re-imported give the same model (same bytes).
 set -eu
-wvbi=$1; src=$2
+wvbi=$1; src=$(cd "$2" && pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 "$wvbi" check "$src/scenarios/queensferry-convoy.yaml" | tee "$tmp/check.txt"

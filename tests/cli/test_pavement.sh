@@ -2,7 +2,7 @@
 # wvbi pavement: the two wheel lines of a lane, every line, correlation
 # options, the plot, and its bad input (exit 2, nothing written).
 set -u
-wvbi=$1; src=$2
+wvbi=$1; src=$(cd "$2" && pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail=0

@@ -2,7 +2,7 @@
 # wvbi wind: the long-format record at requested points, its plot, and bad
 # input (exit 2, nothing written).
 set -u
-wvbi=$1; src=$2
+wvbi=$1; src=$(cd "$2" && pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail=0
