@@ -29,6 +29,7 @@ typedef struct wvbi_engine_config {
   double rho;                       /* Air density [kg/m^3]. Default: 1.25. */
   size_t max_vehicles;              /* Slots. Default: 64. */
   double tol;                       /* Coupling iteration tolerance (relative). Default: 1e-10. */
+  double lane_change_s;             /* A lane change moves the wheels across over this time [s]. Default: 3. */
   int max_iter;                     /* Default: 20. */
 } wvbi_engine_config;
 
@@ -54,6 +55,9 @@ typedef struct wvbi_engine_vehicle {
   int radius_index;
   double *phi_v, *phi_l;  /* contact shapes n_contacts x n_modes */
   int on_deck[WVBI_VEHICLE_MAX_CONTACTS];
+  double e_from;          /* lane change: from this eccentricity ... */
+  long line_from[WVBI_VEHICLE_MAX_CONTACTS]; /* ... and these road lines */
+  double lc_time;         /* time since the lane change started [s]; < 0: none */
   double rhs[WVBI_VEHICLE_MAX_DOF];
   double rdot[WVBI_VEHICLE_MAX_CONTACTS];
 } wvbi_engine_vehicle;

@@ -98,6 +98,7 @@ int wvbi_engine_create(const wvbi_engine_config *cfg, wvbi_engine **out, wvbi_er
   if (!c->max_vehicles) c->max_vehicles = 64;
   if (!(c->tol > 0)) c->tol = 1e-10;
   if (c->max_iter <= 0) c->max_iter = 20;
+  if (!(c->lane_change_s > 0)) c->lane_change_s = 3.0;
   const double dt = c->dt, b = c->beta, g = c->gamma;
   e->a0 = 1.0 / (b * dt * dt);
   e->a1 = g / (b * dt);
@@ -235,6 +236,7 @@ long wvbi_engine_add_vehicle(wvbi_engine *e, const wvbi_vehicle_model *m, long i
   v->x = x;
   v->V = V;
   v->cache = cache;
+  v->lc_time = -1.0;
   v->radius_index = (e->cfg.surface && e->cfg.surface->n_radii > 0) ? 0 : -1;
   for (size_t c = 0; c < m->n_contacts; c++) {
     v->line[c] = -1;
@@ -265,16 +267,35 @@ void wvbi_engine_move_vehicle(wvbi_engine *e, long slot, double x, double V, dou
   wvbi_engine_vehicle *v = &e->veh[slot];
   v->x = x;
   v->V = V;
-  if (lane_e != v->e && e->cfg.surface_spec) {
-    /* Lane change: the wheels move to the lines of the new lane (nearest line). */
-    v->e = lane_e;
-    for (size_t c = 0; c < v->model->n_contacts; c++) {
+  if (lane_e == v->e) return;
+  /* Lane change (SUMO changes lanes in one step): the wheels cross to the new
+   * lane's lines over lane_change_s, the road under them blended between the
+   * old and the new lines, so that neither the contact eccentricity nor the
+   * road elevation jumps. */
+  v->e_from = v->e;
+  for (size_t c = 0; c < v->model->n_contacts; c++) {
+    v->line_from[c] = v->line[c];
+    if (e->cfg.surface_spec) {
       long l = wvbi_surface_spec_find_line(e->cfg.surface_spec, lane_e + v->model->contact[c].eta);
       if (l >= 0) v->line[c] = l;
     }
-  } else {
-    v->e = lane_e;
   }
+  v->e = lane_e;
+  v->lc_time = 0.0;
+}
+
+/* Weight of the new lane during a lane change: a cosine ramp from 0 to 1. */
+static double lane_weight(const wvbi_engine *e, const wvbi_engine_vehicle *v) {
+  if (v->lc_time < 0 || v->lc_time >= e->cfg.lane_change_s) return 1.0;
+  return 0.5 - 0.5 * cos(M_PI * v->lc_time / e->cfg.lane_change_s);
+}
+
+static double road_at(const wvbi_engine *e, const wvbi_engine_vehicle *v, long line, double x, double *slope) {
+  const double h = e->cfg.surface->dr;
+  const size_t l = (size_t)line;
+  *slope = (wvbi_surface_elevation(e->cfg.surface, l, v->radius_index, x + h) -
+            wvbi_surface_elevation(e->cfg.surface, l, v->radius_index, x - h)) / (2 * h);
+  return wvbi_surface_elevation(e->cfg.surface, l, v->radius_index, x);
 }
 
 static double dot(const double *a, const double *b, size_t n) {
@@ -287,8 +308,10 @@ static double dot(const double *a, const double *b, size_t n) {
 static void contacts_prepare(wvbi_engine *e, wvbi_engine_vehicle *v) {
   const wvbi_vehicle_model *m = v->model;
   const size_t n = e->nm;
+  const double w = lane_weight(e, v);
+  const double e_lane = w * v->e + (1.0 - w) * v->e_from;
   for (size_t c = 0; c < m->n_contacts; c++) {
-    const double xc = v->x + v->dir * m->contact[c].xi, ec = v->e + m->contact[c].eta;
+    const double xc = v->x + v->dir * m->contact[c].xi, ec = e_lane + m->contact[c].eta;
     double *pv = v->phi_v + c * (n ? n : 1), *pl = v->phi_l + c * (n ? n : 1);
     v->on_deck[c] = n && xc >= 0.0 && xc <= e->L;
     if (v->on_deck[c]) {
@@ -298,10 +321,14 @@ static void contacts_prepare(wvbi_engine *e, wvbi_engine_vehicle *v) {
     }
     double r = 0.0, rd = 0.0;
     if (e->cfg.surface && v->line[c] >= 0) {
-      const double h = e->cfg.surface->dr;
-      r = wvbi_surface_elevation(e->cfg.surface, (size_t)v->line[c], v->radius_index, xc);
-      const double slope = (wvbi_surface_elevation(e->cfg.surface, (size_t)v->line[c], v->radius_index, xc + h) -
-                            wvbi_surface_elevation(e->cfg.surface, (size_t)v->line[c], v->radius_index, xc - h)) / (2 * h);
+      double slope;
+      r = road_at(e, v, v->line[c], xc, &slope);
+      if (w < 1.0 && v->line_from[c] >= 0) {
+        double s0;
+        const double r0 = road_at(e, v, v->line_from[c], xc, &s0);
+        r = w * r + (1.0 - w) * r0;
+        slope = w * slope + (1.0 - w) * s0;
+      }
       rd = slope * v->dir * v->V;
     }
     v->road[c] = r;
@@ -447,6 +474,7 @@ int wvbi_engine_step(wvbi_engine *e, wvbi_error *err) {
     }
     for (size_t c = 0; c < m->n_contacts; c++)
       if (v->Fz[c] < 0) v->lost_contact = 1;
+    if (v->lc_time >= 0) v->lc_time += e->cfg.dt;
     /* observers: centroid and driver's seat (L_c ahead, b_d on the vehicle's right) */
     const double ay = m->dof_y >= 0 ? v->qdd[m->dof_y] : 0.0, az = m->dof_z >= 0 ? v->qdd[m->dof_z] : 0.0;
     const double ar = m->dof_roll >= 0 ? v->qdd[m->dof_roll] : 0.0, ap = m->dof_pitch >= 0 ? v->qdd[m->dof_pitch] : 0.0;

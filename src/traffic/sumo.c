@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "traffic/sumo_shim.h"
 #include "wvbi/output.h"
@@ -64,7 +65,16 @@ typedef struct sumo_src {
   int closing;               /* the policy turns classes away */
   wvbi_sumo_state *buf;
   char (*ev)[64];
+  double sumo_seconds;       /* time spent in SUMO */
+  double deck_sum;           /* vehicles on the deck, summed over snapshots */
+  size_t deck_max, n_snaps;
 } sumo_src;
+
+static double now(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
 
 static int snap_push(snapshot *s, const snap_vehicle *v) {
   if (s->n == s->cap) {
@@ -196,8 +206,10 @@ static int advance(sumo_src *c, wvbi_error *err) {
   c->cur.n = 0;
   if (c->api) {
     char msg[512] = "";
+    const double t0 = now();
     if (c->api->step_to(0.0, msg, sizeof msg)) return wvbi_error_set(err, WVBI_EINPUT, "SUMO: %s", msg);
     int rc = live_snapshot(c, &c->cur, err);
+    c->sumo_seconds += now() - t0;
     if (rc) return rc;
   } else {
     if (c->next >= c->n_all) {
@@ -209,6 +221,11 @@ static int advance(sumo_src *c, wvbi_error *err) {
     for (size_t i = 0; i < s->n; i++)
       if (snap_push(&c->cur, &s->v[i])) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
   }
+  size_t on_deck = 0;
+  for (size_t i = 0; i < c->cur.n; i++) on_deck += c->cur.v[i].edge == 1 || c->cur.v[i].edge == 4;
+  c->deck_sum += (double)on_deck;
+  c->n_snaps++;
+  if (on_deck > c->deck_max) c->deck_max = on_deck;
   return index_snapshot(c, &c->cur, &c->prev, err);
 }
 
@@ -277,8 +294,11 @@ static void sumo_report(void *state, char *buf, size_t n) {
     else if (k->done && !k->removed) { served++; tt += k->last - k->first; }
     else if (k->removed) removed++;
   }
-  snprintf(buf, n, "vehicles served %zu, mean travel time over the road %.1f s, removed by SUMO %zu, turned away by the policy %zu",
-           served, served ? tt / (double)served : 0.0, removed, turned);
+  snprintf(buf, n,
+           "vehicles served %zu, mean travel time over the road %.1f s, removed by SUMO %zu, turned away by the policy %zu; "
+           "on the deck %.1f on average, %zu at most; %.1f s in SUMO",
+           served, served ? tt / (double)served : 0.0, removed, turned, c->n_snaps ? c->deck_sum / (double)c->n_snaps : 0.0,
+           c->deck_max, c->sumo_seconds);
 }
 
 static void sumo_free(void *state) {
