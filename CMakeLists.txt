@@ -68,6 +68,19 @@ foreach(t wvbi_sumo_libsumo wvbi_sumo_libtraci)
 endforeach()
 target_link_libraries(wvbi_lib PUBLIC wvbi_sumo_libsumo wvbi_sumo_libtraci)
 
+# Sweeps: OpenMP threads and OpenMPI (Debian packages libopenmpi-dev openmpi-bin).
+find_package(OpenMP REQUIRED COMPONENTS C)
+find_package(MPI COMPONENTS C)
+if(NOT MPI_C_FOUND)
+  message(FATAL_ERROR "wvbi: MPI not found. Install the Debian packages 'libopenmpi-dev openmpi-bin' "
+                      "(scripts/install-deps.sh does it).")
+endif()
+find_library(FFTW3_THREADS_LIBRARY fftw3_threads)
+if(NOT FFTW3_THREADS_LIBRARY)
+  message(FATAL_ERROR "wvbi: libfftw3_threads not found. Install the Debian package 'libfftw3-dev'.")
+endif()
+target_link_libraries(wvbi_lib PUBLIC OpenMP::OpenMP_C MPI::MPI_C ${FFTW3_THREADS_LIBRARY})
+
 file(GLOB WVBI_CLI_SRC src/cli/*.c)
 add_executable(wvbi ${WVBI_CLI_SRC})
 target_include_directories(wvbi PRIVATE src)

@@ -15,6 +15,7 @@ int cli_wind(int argc, char **argv);
 int cli_run(int argc, char **argv);
 int cli_assess_accel(int argc, char **argv);
 int cli_traffic(int argc, char **argv);
+int cli_sweep(int argc, char **argv);
 
 /* Exit code of a library status. */
 int cli_exit_code(int status);

@@ -464,6 +464,8 @@ int cli_run(int argc, char **argv) {
   for (size_t r = 1; r <= max_rec && !stop_flag; r++) {
     wvbi_record rec;
     if ((rc = wvbi_record_make(st, r, &rec, &err))) goto done;
+    st->seconds[1] += rec.seconds[0];
+    st->seconds[2] += rec.seconds[1];
     char vpath[4200], dpath[4200];
     snprintf(vpath, sizeof vpath, "%s/records/r%04zu.vehicles.csv", dir, r);
     snprintf(dpath, sizeof dpath, "%s/records/r%04zu.deck.csv", dir, r);
@@ -487,6 +489,8 @@ int cli_run(int argc, char **argv) {
       }
       rc = wvbi_study_analyse(st, &rec, speeds[c], &hooks, &res, &err);
       if (rc) break;
+      st->seconds[3] += res.seconds[0];
+      st->seconds[4] += res.seconds[1];
       for (int k = 0; k < WVBI_N_RATIOS; k++) peaks[(c * max_rec + (r - 1)) * WVBI_N_RATIOS + k] = res.peak[k];
       if (res.peak[WVBI_RATIO_PED_VERTICAL] > best_ped) {
         const size_t nd = st->n_lines * m->n_nodes * 4;

@@ -20,6 +20,7 @@ static const cli_command commands[] = {
     {"run", cli_run, "run the analysis: safety and comfort ratios with record statistics"},
     {"assess-accel", cli_assess_accel, "ISO 2631 weighted RMS of a measured acceleration record"},
     {"traffic", cli_traffic, "record the trajectories of a SUMO run for replay"},
+    {"sweep", cli_sweep, "sweep scenarios over wind speeds, speeds, roads, ... (threads, MPI, resume)"},
 };
 
 static void usage(FILE *f) {

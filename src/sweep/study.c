@@ -86,6 +86,28 @@ fail:
   return rc;
 }
 
+static double iso8608(char cls) { return pow(4.0, (double)(cls - 'A' + 2)) * 1e-6; }
+
+int wvbi_study_surface_spec(const wvbi_study *st, const char *road, wvbi_correlation corr, double wheel_radius,
+                            wvbi_surface_spec *out, wvbi_error *err) {
+  wvbi_scenario s = *st->s; /* shallow: only the pavement fields change */
+  snprintf(s.pavement.road, sizeof s.pavement.road, "%s", road);
+  if (strlen(road) == 1 && road[0] >= 'A' && road[0] <= 'H') s.pavement.gd0 = iso8608(road[0]);
+  else if (strcmp(road, "perfect") != 0 && strcmp(road, "custom") != 0)
+    return wvbi_error_set(err, WVBI_EINPUT, "road '%s': expected A..H, perfect or custom", road);
+  s.pavement.correlation = corr;
+  s.pavement.wheel_radius = wheel_radius;
+  double b[16];
+  size_t nb = 0;
+  for (size_t i = 0; i < st->reg.n; i++) {
+    int seen = 0;
+    for (size_t k = 0; k < nb; k++) seen |= fabs(b[k] - st->reg.models[i].half_track) < 1e-9;
+    if (!seen && st->reg.models[i].half_track > 0) b[nb++] = st->reg.models[i].half_track;
+  }
+  if (!nb) b[nb++] = 1.1;
+  return wvbi_surface_spec_from_scenario(&s, b, nb, &wheel_radius, 1, out, err);
+}
+
 void wvbi_record_free(wvbi_record *rec) {
   wvbi_wind_record_free(rec->wind);
   free(rec->buffeting);
@@ -101,8 +123,8 @@ int wvbi_record_make(wvbi_study *st, uint64_t r, wvbi_record *rec, wvbi_error *e
   if (!rc) rc = wvbi_deck_aero_buffeting(st->aero, st->m, rec->wind, &rec->buffeting, err);
   double t1 = now();
   if (!rc) rc = wvbi_surface_generate(&st->surface_spec, r, &rec->surface, err);
-  st->seconds[1] += t1 - t0;
-  st->seconds[2] += now() - t1;
+  rec->seconds[0] = t1 - t0;
+  rec->seconds[1] = now() - t1;
   if (rc) wvbi_record_free(rec);
   return rc;
 }
@@ -259,7 +281,8 @@ int wvbi_study_analyse(wvbi_study *st, const wvbi_record *rec, double speed_kmh,
   const size_t steps = (size_t)ceil(t_end / s->analysis.dt) + 2;
   wvbi_engine_config cfg = {.modes = st->m, .aero = st->aero, .buffeting = rec->buffeting,
                             .buffeting_steps = rec->wind->n_steps, .wind = rec->wind, .surface = rec->surface,
-                            .surface_spec = &st->surface_spec, .dt = s->analysis.dt, .beta = s->analysis.newmark_beta,
+                            .surface_spec = rec->surface_spec ? rec->surface_spec : &st->surface_spec,
+                            .dt = s->analysis.dt, .beta = s->analysis.newmark_beta,
                             .gamma = s->analysis.newmark_gamma, .rho = s->wind.air_density,
                             .max_vehicles = src.ops->max_vehicles(src.state) + 1};
   if ((rc = wvbi_engine_create(&cfg, &e, err))) goto done;
@@ -284,7 +307,7 @@ int wvbi_study_analyse(wvbi_study *st, const wvbi_record *rec, double speed_kmh,
   if (hooks && hooks->stop) obs[n_obs++] = (wvbi_engine_observer){(void *)hooks->stop, NULL, stop_check, NULL};
   double t0 = now();
   rc = wvbi_engine_run(e, &src, &st->reg, t_end, obs, n_obs, err);
-  st->seconds[3] += now() - t0;
+  out->seconds[0] = now() - t0;
   if (rc) goto done;
   if (src.ops->report) src.ops->report(src.state, out->traffic_report, sizeof out->traffic_report);
   t0 = now();
@@ -296,7 +319,7 @@ int wvbi_study_analyse(wvbi_study *st, const wvbi_record *rec, double speed_kmh,
     out->peak[WVBI_RATIO_PED_LATERAL] = fmax(out->peak[WVBI_RATIO_PED_LATERAL], out->deck[i * 4 + 0]);
     out->peak[WVBI_RATIO_PED_VERTICAL] = fmax(out->peak[WVBI_RATIO_PED_VERTICAL], out->deck[i * 4 + 1]);
   }
-  st->seconds[4] += now() - t0;
+  out->seconds[1] = now() - t0;
 done:
   if (hist_open) {
     int hrc = history_close(&hist, rc == WVBI_OK, rc ? NULL : err);
