@@ -33,3 +33,5 @@ add_test(NAME cli_run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_run.sh $<TARG
 set_tests_properties(cli_run PROPERTIES LABELS cli)
 add_test(NAME cli_sumo COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_sumo.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_sumo PROPERTIES LABELS cli TIMEOUT 900)
+add_test(NAME cli_sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_sweep.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_sweep PROPERTIES LABELS cli TIMEOUT 900)

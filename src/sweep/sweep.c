@@ -487,7 +487,9 @@ int wvbi_sweep_run(const wvbi_sweep_options *o, size_t *n_failed, wvbi_error *er
   c.tty = rank == 0 && isatty(STDERR_FILENO);
   fftw_make_planner_thread_safe();
   const int threads = o->threads > 0 ? o->threads : 1;
-  if (threads > 1) openblas_set_num_threads(1);
+  /* One BLAS thread: the same summation order, hence the same bytes, for any
+   * thread or rank count (parallelism is over analyses). */
+  openblas_set_num_threads(1);
   c.scns = calloc(o->n_scenarios, sizeof *c.scns);
   int rc = c.scns ? WVBI_OK : WVBI_ENOMEM;
   c.n_scn = o->n_scenarios;

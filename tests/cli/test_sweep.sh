@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# wvbi sweep: the same bytes for 1 thread, 2 threads and 2 MPI ranks; a sweep
+# killed with SIGKILL and resumed gives the same cases.csv with no analysis
+# recomputed; a failing case is recorded and the others go on.
+set -u
+wvbi=$1; src=$(cd "$2" && pwd)
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail=0
+check() { if ! eval "$1"; then echo "FAIL: $2"; fail=1; fi; }
+scn="$src/tests/data/short-deck.yaml"
+args=(--wind-speeds 10:20:5 --speeds-kmh 60:100:20 --roads A,B --records 3)
+"$wvbi" sweep "$scn" "${args[@]}" --out "$tmp/t1" --threads 1 > /dev/null 2>&1 || { echo "FAIL: serial sweep"; fail=1; }
+"$wvbi" sweep "$scn" "${args[@]}" --out "$tmp/t2" --threads 2 > /dev/null 2>&1 || { echo "FAIL: threaded sweep"; fail=1; }
+check "[ \$(tail -n +2 '$tmp/t1/cases.csv' | wc -l) -eq 54 ]" "cases.csv: 3 U x 3 V x 2 roads x 3 records"
+for f in cases.csv summary.csv cwc.csv; do
+  check "cmp -s '$tmp/t1/$f' '$tmp/t2/$f'" "$f differs between 1 and 2 threads"
+done
+if command -v mpirun > /dev/null; then
+  mpirun --allow-run-as-root --oversubscribe -np 2 "$wvbi" sweep "$scn" "${args[@]}" --out "$tmp/m2" > "$tmp/m2.log" 2>&1 \
+    || { echo "FAIL: mpirun -np 2"; cat "$tmp/m2.log"; fail=1; }
+  for f in cases.csv summary.csv cwc.csv; do
+    check "cmp -s '$tmp/t1/$f' '$tmp/m2/$f'" "$f differs between the serial run and 2 MPI ranks"
+  done
+else
+  echo "FAIL: mpirun not found (openmpi-bin)"; fail=1
+fi
+
+# Kill a real sweep with SIGKILL part-way, resume it.
+big=(--wind-speeds 10:20:5 --speeds-kmh 60:100:10 --roads A,B --records 6)
+"$wvbi" sweep "$scn" "${big[@]}" --out "$tmp/ref" > /dev/null 2>&1
+"$wvbi" sweep "$scn" "${big[@]}" --out "$tmp/k" > /dev/null 2>&1 &
+pid=$!
+for i in $(seq 1 400); do
+  n=$(find "$tmp/k/cases" -name 'r*[0-9].csv' 2>/dev/null | wc -l)
+  [ "$n" -ge 40 ] && break
+  sleep 0.01
+done
+kill -KILL $pid 2>/dev/null; wait $pid 2>/dev/null
+before=$(find "$tmp/k/cases" -name 'r*[0-9].csv' | wc -l)
+check "[ $before -gt 0 ] && [ $before -lt 180 ]" "the kill came at a useful moment ($before of 180 analyses done)"
+find "$tmp/k/cases" -name 'r*[0-9].csv' -printf '%p %T@ %i\n' | sort > "$tmp/before.txt"
+"$wvbi" sweep "$scn" "${big[@]}" --out "$tmp/k" --resume > /dev/null 2>&1 || { echo "FAIL: resume"; fail=1; }
+check "cmp -s '$tmp/ref/cases.csv' '$tmp/k/cases.csv'" "resumed cases.csv differs from the uninterrupted run"
+find "$tmp/k/cases" -name 'r*[0-9].csv' -printf '%p %T@ %i\n' | sort > "$tmp/after.txt"
+check "[ -z \"\$(comm -23 '$tmp/before.txt' '$tmp/after.txt')\" ]" "an analysis finished before the kill was recomputed"
+check "[ \$(tail -n +2 '$tmp/k/cases.csv' | wc -l) -eq 180 ]" "no case lost or duplicated"
+
+# A case that fails is recorded with its reason; the sweep goes on and exits 1.
+sed 's/duration_s: 120/duration_s: 35/' "$scn" > "$tmp/short.yaml"
+"$wvbi" sweep "$tmp/short.yaml" --wind-speeds 15 --speeds-kmh 20,80 --records 1 --out "$tmp/f" > "$tmp/f.log" 2>&1; rc=$?
+check "[ $rc -eq 1 ]" "exit code with a failed case: $rc"
+check "grep -q 'the traffic needs' \"\$(ls '$tmp'/f/cases/*_V20/r0001.failed)\"" "failure reason recorded"
+check "[ -s '$tmp/f/cases/short-deck_U15_roadB_isotropic_rw0_V80/r0001.csv' ]" "the other case went on"
+[ $fail -eq 0 ] && echo "sweep CLI: ok"
+exit $fail
