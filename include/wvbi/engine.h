@@ -55,6 +55,7 @@ typedef struct wvbi_engine_vehicle {
   int radius_index;
   double *phi_v, *phi_l;  /* contact shapes n_contacts x n_modes */
   int on_deck[WVBI_VEHICLE_MAX_CONTACTS];
+  int touches_deck;       /* some contact is on the deck this step */
   double e_from;          /* lane change: from this eccentricity ... */
   long line_from[WVBI_VEHICLE_MAX_CONTACTS]; /* ... and these road lines */
   double lc_time;         /* time since the lane change started [s]; < 0: none */

@@ -334,6 +334,8 @@ static void contacts_prepare(wvbi_engine *e, wvbi_engine_vehicle *v) {
     v->road[c] = r;
     v->rdot[c] = rd;
   }
+  v->touches_deck = 0;
+  for (size_t c = 0; c < m->n_contacts; c++) v->touches_deck |= v->on_deck[c];
 }
 
 /* Vehicle solve given the bridge state (q, qd at the new time); fills the
@@ -433,14 +435,16 @@ int wvbi_engine_step(wvbi_engine *e, wvbi_error *err) {
     for (size_t j = 0; j < n; j++) e->tmp[j] = e->a1 * (e->qn[j] - e->q[j]) - e->a4 * e->qd[j] - e->a5 * e->qdd[j];
     double *qbd = e->force; /* reuse as velocity buffer until the force pass */
     memcpy(qbd, e->tmp, n * sizeof *qbd);
-    for (size_t s = 0; s < e->cap; s++)
-      if (e->veh[s].active) vehicle_solve(e, &e->veh[s], e->qn, qbd, qv_new, 0);
     if (!n) break;
+    /* Only vehicles touching the deck take part in the iteration; the others
+     * (on the platforms) are solved once in the final pass. */
+    for (size_t s = 0; s < e->cap; s++)
+      if (e->veh[s].active && e->veh[s].touches_deck) vehicle_solve(e, &e->veh[s], e->qn, qbd, qv_new, 0);
     /* bridge solve with the contact forces */
     for (size_t j = 0; j < n; j++) e->force[j] = e->rhs[j];
     for (size_t s = 0; s < e->cap; s++) {
       const wvbi_engine_vehicle *v = &e->veh[s];
-      if (!v->active) continue;
+      if (!v->active || !v->touches_deck) continue;
       for (size_t c = 0; c < v->model->n_contacts; c++) {
         if (!v->on_deck[c]) continue;
         const double *pv = v->phi_v + c * n, *pl = v->phi_l + c * n;
