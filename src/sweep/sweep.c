@@ -294,6 +294,7 @@ static int write_results(ctx *c, size_t n_rec, wvbi_error *err) {
   for (int i = 0; i < 13; i++) wvbi_csv_field_str(&ws, sh[i]);
   wvbi_csv_end_row(&ws);
   double *mean = calloc(c->n_cases * WVBI_N_RATIOS, sizeof *mean);
+  double *sd = calloc(c->n_cases * WVBI_N_RATIOS, sizeof *sd);
   for (size_t i = 0; i < c->n_cases; i++) {
     const sweep_case *cs = &c->cases[i];
     if (!nr[i]) continue;
@@ -303,6 +304,7 @@ static int write_results(ctx *c, size_t n_rec, wvbi_error *err) {
       wvbi_stats st;
       wvbi_stats_bootstrap(x, nr[i], nr[i], 1000, c->scns[cs->scn].s->analysis.seed, (uint64_t)(i * 16 + (size_t)k), &st);
       if (mean) mean[i * WVBI_N_RATIOS + (size_t)k] = st.mean;
+      if (sd) sd[i * WVBI_N_RATIOS + (size_t)k] = st.std;
       wvbi_csv_field_str(&ws, c->scns[cs->scn].s->name);
       wvbi_csv_field_double_prec(&ws, o->u[cs->iu], 10);
       wvbi_csv_field_str(&ws, c->roads[cs->iroad]);
@@ -352,8 +354,56 @@ static int write_results(ctx *c, size_t n_rec, wvbi_error *err) {
               wvbi_csv_end_row(&w);
             }
   }
+  if ((rc = wvbi_csv_close(&w, err))) { free(mean); free(sd); goto done; }
+  /* Plot data (Figs. 13-15): blocks separated by two blank lines, one per curve. */
+  snprintf(path, sizeof path, "%s/plot_options.dat", o->out);
+  FILE *pf = fopen(path, "w");
+  double umax = 0;
+  for (size_t i = 0; i < o->n_u; i++) umax = fmax(umax, o->u[i]);
+  const int pr[3] = {WVBI_RATIO_ACCIDENT, WVBI_RATIO_COMFORT_DRIVER, WVBI_RATIO_PED_VERTICAL};
+  for (int q = 0; pf && q < 3 && mean && sd; q++)
+    for (size_t k = 0; k < c->n_scn; k++)
+      for (size_t a = 0; a < c->n_roads; a++)
+        for (size_t b = 0; b < o->n_corr; b++)
+          for (size_t d = 0; d < o->n_rw; d++) {
+            fprintf(pf, "# %s %s road %s, %s, R_W %g\n", wvbi_ratio_name((wvbi_ratio)pr[q]), c->scns[k].s->name, c->roads[a],
+                    corr_name(o->corr[b]), o->rw[d]);
+            for (size_t i = 0; i < c->n_cases; i++) {
+              const sweep_case *cs = &c->cases[i];
+              if (cs->scn != k || cs->iroad != a || cs->icorr != b || cs->irw != d || o->u[cs->iu] != umax || !nr[i]) continue;
+              fprintf(pf, "%g %.10g %.10g\n", cs->V, mean[i * WVBI_N_RATIOS + (size_t)pr[q]], sd[i * WVBI_N_RATIOS + (size_t)pr[q]]);
+            }
+            fprintf(pf, "\n\n");
+          }
+  if (pf) fclose(pf);
+  snprintf(path, sizeof path, "%s/plot_cwc.dat", o->out);
+  pf = fopen(path, "w");
+  for (int q = 0; pf && q < 3 && mean; q++)
+    for (size_t k = 0; k < c->n_scn; k++) {
+      if (!c->scns[k].convoy) continue;
+      for (size_t a = 0; a < c->n_roads; a++)
+        for (size_t b = 0; b < o->n_corr; b++)
+          for (size_t d = 0; d < o->n_rw; d++) {
+            fprintf(pf, "# %s %s road %s, %s, R_W %g\n", wvbi_ratio_name((wvbi_ratio)cwc_ratios[q]), c->scns[k].s->name,
+                    c->roads[a], corr_name(o->corr[b]), o->rw[d]);
+            for (size_t iu = 0; iu < o->n_u; iu++) {
+              double V[64], eta[64];
+              size_t n = 0;
+              for (size_t i = 0; i < c->n_cases && n < 64; i++) {
+                const sweep_case *cs = &c->cases[i];
+                if (cs->scn != k || cs->iu != iu || cs->iroad != a || cs->icorr != b || cs->irw != d || !nr[i]) continue;
+                V[n] = cs->V;
+                eta[n++] = mean[i * WVBI_N_RATIOS + (size_t)cwc_ratios[q]];
+              }
+              const double vc = n ? wvbi_stats_critical_speed(V, eta, n) : NAN;
+              if (!isnan(vc)) fprintf(pf, "%g %.10g\n", o->u[iu], vc);
+            }
+            fprintf(pf, "\n\n");
+          }
+    }
+  if (pf) fclose(pf);
   free(mean);
-  if ((rc = wvbi_csv_close(&w, err))) goto done;
+  free(sd);
   /* comparison.csv: per-vehicle ratios by scenario, U and vehicle class (convoy and stochastic both swept) */
   int has_convoy = 0, has_stoch = 0;
   for (size_t k = 0; k < c->n_scn; k++) { if (c->scns[k].convoy) has_convoy = 1; else has_stoch = 1; }
@@ -424,53 +474,64 @@ done:
 
 static void write_plots(const ctx *c) {
   const wvbi_sweep_options *o = c->o;
-  char path[4400];
-  static const char *cwc =
-      "# Critical wind curves (paper Fig. 13): critical driving speed against the mean wind speed.\n"
-      "set terminal pngcairo size 1500,500 font ',10'\nset output 'cwc.png'\nset termoption noenhanced\n"
-      "set datafile separator ','\nset grid\nset xlabel 'U [m/s]'\nset ylabel 'V_C [km/h]'\nset yrange [0:150]\n"
-      "set multiplot layout 1,3\n"
-      "do for [r in 'accident comfort_centroid comfort_driver'] {\n"
-      "  set title r\n"
-      "  plot for [road in ROADS] 'cwc.csv' using ((strcol(4) eq r && strcol(2) eq road) ? $5 : 1/0):6 with linespoints lw 2 title 'road '.road\n"
-      "}\nunset multiplot\n";
-  static const char *band =
-      "# Mean ratios against the driving speed with 2-sigma bands (paper Figs. 14-15), per option, highest wind speed.\n"
-      "set terminal pngcairo size 1500,500 font ',10'\nset output 'ratios_options.png'\nset termoption noenhanced\n"
-      "set datafile separator ','\nset grid\nset xlabel 'V [km/h]'\nset style fill transparent solid 0.2 noborder\n"
-      "set multiplot layout 1,3\n"
-      "do for [r in 'accident comfort_driver ped_vertical'] {\n"
-      "  set title sprintf('%s (U = %g m/s)', r, UMAX)\n"
-      "  plot for [opt in OPTS] 'summary.csv' using ((strcol(7) eq r && $2 == UMAX && strcol(3).'/'.strcol(4).'/'.strcol(5) eq opt) ? $6 : 1/0):($9 - $10):($9 + $10) with filledcurves notitle, "
-      "for [opt in OPTS] '' using ((strcol(7) eq r && $2 == UMAX && strcol(3).'/'.strcol(4).'/'.strcol(5) eq opt) ? $6 : 1/0):9 with linespoints lw 2 title opt\n"
-      "}\nunset multiplot\n";
-  char roads[256] = "", opts[1024] = "";
-  for (size_t a = 0; a < c->n_roads; a++) { strcat(roads, c->roads[a]); if (a + 1 < c->n_roads) strcat(roads, " "); }
-  for (size_t a = 0; a < c->n_roads; a++)
-    for (size_t b = 0; b < o->n_corr; b++)
-      for (size_t d = 0; d < o->n_rw; d++) {
-        char one[96];
-        snprintf(one, sizeof one, "%s%s/%s/%g", opts[0] ? " " : "", c->roads[a], corr_name(o->corr[b]), o->rw[d]);
-        if (strlen(opts) + strlen(one) < sizeof opts) strcat(opts, one);
-      }
-  double umax = 0;
-  for (size_t i = 0; i < o->n_u; i++) umax = fmax(umax, o->u[i]);
-  char text[8192];
-  snprintf(text, sizeof text, "ROADS = '%s'\n%s", roads, cwc);
-  snprintf(path, sizeof path, "%s/cwc.gp", o->out);
+  char path[4400], text[16384];
+  size_t n_conv = 0;
+  for (size_t k = 0; k < c->n_scn; k++) n_conv += c->scns[k].convoy;
+  const size_t per = c->n_roads * o->n_corr * o->n_rw; /* curves per ratio and scenario */
   wvbi_error e = {0};
-  if (!wvbi_output_write_text(path, text, &e)) wvbi_output_run_gnuplot(o->out, "cwc.gp", &e);
-  snprintf(text, sizeof text, "OPTS = '%s'\nUMAX = %g\n%s", opts, umax, band);
+  /* curve titles, in the order of the blocks of the data files */
+  char titles_all[4096] = "", titles_conv[4096] = "";
+  for (size_t k = 0; k < c->n_scn; k++)
+    for (size_t a = 0; a < c->n_roads; a++)
+      for (size_t b = 0; b < o->n_corr; b++)
+        for (size_t d = 0; d < o->n_rw; d++) {
+          char one[160];
+          snprintf(one, sizeof one, "%s%s/road-%s/%s/RW%g", titles_all[0] ? " " : "", c->scns[k].s->name, c->roads[a],
+                   corr_name(o->corr[b]), o->rw[d]);
+          if (strlen(titles_all) + strlen(one) < sizeof titles_all) strcat(titles_all, one);
+          if (c->scns[k].convoy && strlen(titles_conv) + strlen(one) < sizeof titles_conv)
+            strcat(titles_conv, titles_conv[0] ? one : one + (one[0] == ' '));
+        }
+  if (n_conv) {
+    /* Fig. 13: one block per (ratio, convoy scenario, option) in plot_cwc.dat */
+    snprintf(text, sizeof text,
+             "# Critical wind curves (paper Fig. 13): the critical driving speed against the mean wind speed.\n"
+             "set terminal pngcairo size 1500,500 font ',10'\nset output 'cwc.png'\nset termoption noenhanced\n"
+             "set grid\nset xlabel 'U [m/s]'\nset ylabel 'V_C [km/h]'\nset yrange [0:150]\nset key bottom left\n"
+             "N = %zu\nTITLES = '%s'\nset multiplot layout 1,3\n"
+             "do for [q = 0:2] {\n"
+             "  set title word('accident comfort_centroid comfort_driver', q + 1)\n"
+             "  plot for [i = 0:N-1] 'plot_cwc.dat' index (q * N + i) using 1:2 with linespoints lw 2 title word(TITLES, i + 1)\n"
+             "}\nunset multiplot\n",
+             n_conv * per, titles_conv);
+    snprintf(path, sizeof path, "%s/cwc.gp", o->out);
+    if (!wvbi_output_write_text(path, text, &e)) wvbi_output_run_gnuplot(o->out, "cwc.gp", &e);
+  }
+  /* Figs. 14-15: mean with +-sigma bands against V, per option, at the highest U */
+  snprintf(text, sizeof text,
+           "# Mean ratios against the driving speed with +-sigma bands (paper Figs. 14-15), at the highest wind speed.\n"
+           "set terminal pngcairo size 1500,500 font ',10'\nset output 'ratios_options.png'\nset termoption noenhanced\n"
+           "set grid\nset xlabel 'V [km/h]'\nset style fill transparent solid 0.2 noborder\nset key top left\n"
+           "N = %zu\nTITLES = '%s'\nset multiplot layout 1,3\n"
+           "do for [q = 0:2] {\n"
+           "  set title word('accident comfort_driver ped_vertical', q + 1)\n"
+           "  plot for [i = 0:N-1] 'plot_options.dat' index (q * N + i) using 1:($2 - $3):($2 + $3) with filledcurves notitle, \\\n"
+           "       for [i = 0:N-1] 'plot_options.dat' index (q * N + i) using 1:2 with linespoints lw 2 title word(TITLES, i + 1)\n"
+           "}\nunset multiplot\n",
+           c->n_scn * per, titles_all);
   snprintf(path, sizeof path, "%s/ratios_options.gp", o->out);
   if (!wvbi_output_write_text(path, text, &e)) wvbi_output_run_gnuplot(o->out, "ratios_options.gp", &e);
   snprintf(path, sizeof path, "%s/comparison.csv", o->out);
   if (exists(path)) {
     static const char *cmp =
-        "# Convoy against stochastic traffic: mean and 95th percentile of the per-vehicle accident ratio per class.\n"
-        "set terminal pngcairo size 1000,600 font ',10'\nset output 'comparison.png'\nset termoption noenhanced\n"
+        "# Convoy against stochastic traffic: per-vehicle accident ratio by scenario and class (mean and 95th percentile).\n"
+        "set terminal pngcairo size 1100,600 font ',10'\nset output 'comparison.png'\nset termoption noenhanced\n"
         "set datafile separator ','\nset grid\nset xlabel 'U [m/s]'\nset ylabel 'per-vehicle accident ratio'\nset key outside right\n"
-        "plot for [i=0:*] 'comparison.csv' every ::1 using ((strcol(4) eq 'accident') ? $2 : 1/0):8 with points pt 7 ps 1.5 title 'p95', "
-        "'' every ::1 using ((strcol(4) eq 'accident') ? $2 : 1/0):6:(sprintf('%s %s', strcol(1), strcol(3))) with labels font ',8' offset 0,1 notitle, 1 lc rgb 'black' dt 2 notitle\n";
+        "set offsets 1, 1, 0, 0\n"
+        "plot 'comparison.csv' every ::1 using ((strcol(4) eq 'accident') ? $2 : 1/0):6 with points pt 7 ps 1.5 title 'mean', "
+        "'' every ::1 using ((strcol(4) eq 'accident') ? $2 : 1/0):8 with points pt 6 ps 1.5 title 'p95', "
+        "'' every ::1 using ((strcol(4) eq 'accident') ? $2 : 1/0):6:(strcol(1).' '.strcol(3)) with labels font ',8' offset 0,1 notitle, "
+        "1 lc rgb 'black' dt 2 notitle\n";
     snprintf(path, sizeof path, "%s/comparison.gp", o->out);
     if (!wvbi_output_write_text(path, cmp, &e)) wvbi_output_run_gnuplot(o->out, "comparison.gp", &e);
   }
