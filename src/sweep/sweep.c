@@ -577,7 +577,7 @@ int wvbi_sweep_run(const wvbi_sweep_options *o, size_t *n_failed, wvbi_error *er
           need |= (sc->s->traffic.policy.active && o->u[iu] >= sc->s->traffic.policy.wind_threshold) == p;
         if (!need || rank != 0 || (o->resume && exists(sc->replay[p]))) continue;
         fprintf(stderr, "wvbi sweep: recording the SUMO traffic of %s%s...\n", sc->s->name, p ? " (policy applied)" : "");
-        char tmp[4400];
+        char tmp[4700];
         snprintf(tmp, sizeof tmp, "%s.part", sc->replay[p]);
         wvbi_traffic_source src;
         rc = wvbi_traffic_sumo_create(sc->s, p ? 1e9 : -1.0, tmp, &src, err);
