@@ -121,6 +121,13 @@ typedef struct wvbi_scenario {
     } policy;
   } traffic;
 
+  struct {                  /* axes of wvbi sweep (command-line values win); 0 = not given */
+    size_t n_u, n_v, n_roads, n_corr, n_rw;
+    double u[64], v[64], rw[8];
+    char roads[8][16];
+    wvbi_correlation corr[3];
+  } sweep;
+
   size_t n_vehicle_map;     /* SUMO vehicle type (type id or vClass) -> vehicle model */
   struct {
     char match[64];

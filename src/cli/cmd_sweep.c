@@ -96,6 +96,19 @@ int cli_sweep(int argc, char **argv) {
     fprintf(stderr, "wvbi sweep: %s: bad value '%s'\n\n%s", a, val, sweep_help);
     return CLI_USAGE;
   }
+  /* Axes not given on the command line come from the first scenario's sweep section. */
+  if (o.n_scenarios) {
+    wvbi_error e0 = {0};
+    wvbi_scenario *s0 = NULL;
+    if (wvbi_scenario_load(o.scenarios[0], &s0, &e0) == 0) {
+      if (!o.n_u) { o.n_u = s0->sweep.n_u; memcpy(o.u, s0->sweep.u, sizeof o.u); }
+      if (!o.n_v) { o.n_v = s0->sweep.n_v; memcpy(o.v, s0->sweep.v, sizeof o.v); }
+      if (!o.n_rw) { o.n_rw = s0->sweep.n_rw; memcpy(o.rw, s0->sweep.rw, sizeof o.rw); }
+      if (!o.n_roads) { o.n_roads = s0->sweep.n_roads; memcpy(o.roads, s0->sweep.roads, sizeof o.roads); }
+      if (!o.n_corr) { o.n_corr = s0->sweep.n_corr; memcpy(o.corr, s0->sweep.corr, sizeof o.corr); }
+    }
+    wvbi_scenario_free(s0);
+  }
   if (!o.n_scenarios || !o.n_u || !records || !o.out) {
     fprintf(stderr, "wvbi sweep: scenarios, --wind-speeds, --records and --out are required\n\n%s", sweep_help);
     return CLI_USAGE;

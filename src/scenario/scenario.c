@@ -460,6 +460,48 @@ static void resolve_rest(resolve_ctx *c, const raw_scenario *r) {
         s->assessment.auto_mask |= 1u << found;
     }
   }
+  if (r->sweep) {
+    const raw_sweep *w = r->sweep;
+    s->sweep.n_u = w->wind_speeds_ms_count;
+    for (unsigned i = 0; i < w->wind_speeds_ms_count; i++) {
+      char p[64];
+      snprintf(p, sizeof p, "sweep.wind_speeds_ms[%u]", i);
+      need(c, w->wind_speeds_ms[i] >= 0, p, "expected a speed >= 0 m/s, found %g", w->wind_speeds_ms[i]);
+      s->sweep.u[i] = w->wind_speeds_ms[i];
+    }
+    s->sweep.n_v = w->speeds_kmh_count;
+    for (unsigned i = 0; i < w->speeds_kmh_count; i++) {
+      char p[64];
+      snprintf(p, sizeof p, "sweep.speeds_kmh[%u]", i);
+      need(c, w->speeds_kmh[i] > 0 && w->speeds_kmh[i] <= 300, p, "expected a speed in (0, 300] km/h, found %g", w->speeds_kmh[i]);
+      s->sweep.v[i] = w->speeds_kmh[i];
+    }
+    s->sweep.n_rw = w->wheel_radius_m_count;
+    for (unsigned i = 0; i < w->wheel_radius_m_count; i++) {
+      char p[64];
+      snprintf(p, sizeof p, "sweep.wheel_radius_m[%u]", i);
+      need(c, w->wheel_radius_m[i] >= 0 && w->wheel_radius_m[i] < 1.5, p, "expected a radius in [0, 1.5) m, found %g", w->wheel_radius_m[i]);
+      s->sweep.rw[i] = w->wheel_radius_m[i];
+    }
+    s->sweep.n_roads = w->roads_count;
+    for (unsigned i = 0; i < w->roads_count; i++) {
+      char p[64];
+      snprintf(p, sizeof p, "sweep.roads[%u]", i);
+      const char *t = w->roads[i];
+      need(c, (strlen(t) == 1 && t[0] >= 'A' && t[0] <= 'H') || !strcmp(t, "perfect"), p,
+           "expected an ISO 8608 class A..H or perfect, found '%s'", t);
+      snprintf(s->sweep.roads[i], sizeof s->sweep.roads[i], "%s", t);
+    }
+    s->sweep.n_corr = w->correlations_count;
+    for (unsigned i = 0; i < w->correlations_count; i++) {
+      char p[64];
+      snprintf(p, sizeof p, "sweep.correlations[%u]", i);
+      const char *t = w->correlations[i];
+      int ok = !strcmp(t, "isotropic") || !strcmp(t, "full") || !strcmp(t, "none");
+      need(c, ok, p, "expected isotropic, full or none, found '%s'", t);
+      s->sweep.corr[i] = !strcmp(t, "full") ? WVBI_CORR_FULL : !strcmp(t, "none") ? WVBI_CORR_NONE : WVBI_CORR_ISOTROPIC;
+    }
+  }
   s->output.history_every = 1;
   if (r->output) {
     s->output.n_vehicle_history = r->output->vehicle_history_count;

@@ -134,6 +134,19 @@ typedef struct raw_output {
   unsigned *history_every;
 } raw_output;
 
+typedef struct raw_sweep {
+  double *wind_speeds_ms;
+  unsigned wind_speeds_ms_count;
+  double *speeds_kmh;
+  unsigned speeds_kmh_count;
+  char **roads;
+  unsigned roads_count;
+  char **correlations;
+  unsigned correlations_count;
+  double *wheel_radius_m;
+  unsigned wheel_radius_m_count;
+} raw_sweep;
+
 typedef struct raw_scenario {
   char *name;
   raw_bridge *bridge;
@@ -145,6 +158,7 @@ typedef struct raw_scenario {
   raw_analysis *analysis;
   raw_assessment *assessment;
   raw_output *output;
+  raw_sweep *sweep;
 } raw_scenario;
 
 extern const cyaml_schema_value_t wvbi_scenario_schema;

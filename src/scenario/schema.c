@@ -193,6 +193,16 @@ static const cyaml_schema_field_t output_fields[] = {
     CYAML_FIELD_UINT_PTR("history_every", OPTP, raw_output, history_every),
     CYAML_FIELD_END};
 
+static const cyaml_schema_value_t name_entry = {CYAML_VALUE_STRING(CYAML_FLAG_POINTER, char, 1, 15)};
+
+static const cyaml_schema_field_t sweep_fields[] = {
+    CYAML_FIELD_SEQUENCE("wind_speeds_ms", OPTP, raw_sweep, wind_speeds_ms, &float_entry, 1, 64),
+    CYAML_FIELD_SEQUENCE("speeds_kmh", OPTP, raw_sweep, speeds_kmh, &float_entry, 1, 64),
+    CYAML_FIELD_SEQUENCE("roads", OPTP, raw_sweep, roads, &name_entry, 1, 8),
+    CYAML_FIELD_SEQUENCE("correlations", OPTP, raw_sweep, correlations, &name_entry, 1, 3),
+    CYAML_FIELD_SEQUENCE("wheel_radius_m", OPTP, raw_sweep, wheel_radius_m, &float_entry, 1, 8),
+    CYAML_FIELD_END};
+
 static const cyaml_schema_field_t top_fields[] = {
     CYAML_FIELD_STRING_PTR("name", OPT, raw_scenario, name, 1, 128),
     CYAML_FIELD_MAPPING_PTR("bridge", CYAML_FLAG_POINTER, raw_scenario, bridge, bridge_fields),
@@ -203,6 +213,7 @@ static const cyaml_schema_field_t top_fields[] = {
     CYAML_FIELD_MAPPING_PTR("analysis", OPTP, raw_scenario, analysis, analysis_fields),
     CYAML_FIELD_MAPPING_PTR("assessment", OPTP, raw_scenario, assessment, assessment_fields),
     CYAML_FIELD_MAPPING_PTR("output", OPTP, raw_scenario, output, output_fields),
+    CYAML_FIELD_MAPPING_PTR("sweep", OPTP, raw_scenario, sweep, sweep_fields),
     CYAML_FIELD_END};
 
 const cyaml_schema_value_t wvbi_scenario_schema = {

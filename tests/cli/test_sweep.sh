@@ -52,5 +52,9 @@ sed 's/duration_s: 120/duration_s: 35/' "$scn" > "$tmp/short.yaml"
 check "[ $rc -eq 1 ]" "exit code with a failed case: $rc"
 check "grep -q 'the traffic needs' \"\$(ls '$tmp'/f/cases/*_V20/r0001.failed)\"" "failure reason recorded"
 check "[ -s '$tmp/f/cases/short-deck_U15_roadB_isotropic_rw0_V80/r0001.csv' ]" "the other case went on"
+# Axes from the scenario's sweep section when the command line gives none.
+{ cat "$scn"; printf 'sweep:\n  wind_speeds_ms: [12]\n  speeds_kmh: [70, 90]\n  roads: [A]\n'; } > "$tmp/axes.yaml"
+"$wvbi" sweep "$tmp/axes.yaml" --records 1 --out "$tmp/ax" > /dev/null 2>&1 || { echo "FAIL: sweep section"; fail=1; }
+check "[ \$(tail -n +2 '$tmp/ax/cases.csv' | wc -l) -eq 2 ] && grep -q '^short-deck,12,A,isotropic,0,90,1,' '$tmp/ax/cases.csv'" "axes from the sweep section"
 [ $fail -eq 0 ] && echo "sweep CLI: ok"
 exit $fail
