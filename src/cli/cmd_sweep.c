@@ -24,6 +24,8 @@ static const char *sweep_help =
     "  cwc.csv         critical driving speeds of convoy scenarios (paper §5.1 rules)\n"
     "  comparison.csv  per-vehicle ratios by scenario, U and class (convoy and stochastic swept)\n"
     "  cwc.png, ratios_options.png, comparison.png and their gnuplot scripts\n"
+    "--records auto adds records in rounds until every case's ratios named in\n"
+    "assessment.auto_ratios meet assessment.target_w95 (at most analysis.max_records).\n"
     "Every finished analysis is kept in DIR/cases/ as it completes: --resume skips\n"
     "them after an interruption. Failed analyses are recorded (r####.failed) and the\n"
     "sweep goes on; the exit code is 1 when some failed. Under mpirun the records are\n"
@@ -114,12 +116,18 @@ int cli_sweep(int argc, char **argv) {
     return CLI_USAGE;
   }
   if (!strcmp(records, "auto")) {
-    fprintf(stderr, "wvbi sweep: --records auto is not available in sweeps yet: give N (wvbi run supports auto)\n");
-    return CLI_USAGE;
+    /* rounds of records until every case meets its scenario's W95 targets, at
+     * most analysis.max_records of the first scenario */
+    wvbi_error e0 = {0};
+    wvbi_scenario *s0 = NULL;
+    o.records_auto = 1;
+    o.records = wvbi_scenario_load(o.scenarios[0], &s0, &e0) == 0 ? s0->analysis.max_records : 100;
+    wvbi_scenario_free(s0);
+  } else {
+    long n = cli_parse_long(records, "--records");
+    if (n < 1) { fprintf(stderr, "wvbi sweep: --records: expected N or auto, N >= 1\n"); return CLI_USAGE; }
+    o.records = (size_t)n;
   }
-  long n = cli_parse_long(records, "--records");
-  if (n < 1) { fprintf(stderr, "wvbi sweep: --records: expected N >= 1\n"); return CLI_USAGE; }
-  o.records = (size_t)n;
   if (!o.n_corr) o.corr[o.n_corr++] = WVBI_CORR_ISOTROPIC;
   if (!o.n_rw) o.rw[o.n_rw++] = 0.0;
   if (o.threads < 1) o.threads = 1;

@@ -254,6 +254,31 @@ static double pct(const double *v, size_t n, double p) {
   return i + 1 >= n ? v[n - 1] : v[i] + (h - (double)i) * (v[i + 1] - v[i]);
 }
 
+/* records: auto: every case's ratios named in its scenario's assessment.auto_ratios
+ * have W95 <= assessment.target_w95 over the records done so far. */
+static int targets_met(const ctx *c, size_t n_rec) {
+  for (size_t i = 0; i < c->n_cases; i++) {
+    const sweep_case *cs = &c->cases[i];
+    const wvbi_scenario *s = c->scns[cs->scn].s;
+    double x[WVBI_N_RATIOS][1024];
+    size_t n = 0;
+    for (size_t r = 1; r <= n_rec && n < 1024; r++) {
+      double pk[WVBI_N_RATIOS];
+      if (read_peaks(c->o->out, cs, r, pk)) continue;
+      for (int k = 0; k < WVBI_N_RATIOS; k++) x[k][n] = pk[k];
+      n++;
+    }
+    if (n < 2) return 0;
+    for (int k = 0; k < WVBI_N_RATIOS; k++) {
+      if (!(s->assessment.auto_mask & (1u << k))) continue;
+      wvbi_stats st;
+      wvbi_stats_bootstrap(x[k], n, n, 1000, s->analysis.seed, (uint64_t)(i * 16 + (size_t)k), &st);
+      if (st.w95 > s->assessment.target_w95) return 0;
+    }
+  }
+  return 1;
+}
+
 static int write_results(ctx *c, size_t n_rec, wvbi_error *err) {
   const wvbi_sweep_options *o = c->o;
   char path[4400];
@@ -648,20 +673,24 @@ int wvbi_sweep_run(const wvbi_sweep_options *o, size_t *n_failed, wvbi_error *er
             }
           }
   MPI_Barrier(MPI_COMM_WORLD);
-  /* Units (scenario, record), handed out dynamically by a counter on rank 0. */
-  const size_t n_rec = o->records;
-  const size_t n_units = c.n_scn * n_rec;
-  c.total = c.n_cases * n_rec;
+  /* Units (scenario, record), handed out dynamically by a shared counter; with
+   * records: auto, in rounds of records until every case meets its targets. */
+  const size_t workers = (size_t)threads * (size_t)size;
+  size_t n_rec = o->records_auto ? (workers > 2 ? workers : 2) : o->records;
+  if (n_rec > o->records) n_rec = o->records;
+  size_t failed = 0;
   char counter[4400];
   snprintf(counter, sizeof counter, "%s/.next-unit", o->out);
+  for (size_t first = 1;;) {
+  const size_t n_units = c.n_scn * n_rec;
+  c.total = c.n_cases * n_rec;
   if (rank == 0) {
     FILE *f = fopen(counter, "w");
-    if (!f || fprintf(f, "0\n") < 0 || fclose(f)) { rc = wvbi_error_set(err, WVBI_EIO, "%s: cannot write", counter); }
+    if (!f || fprintf(f, "%zu\n", (first - 1) * c.n_scn) < 0 || fclose(f)) { rc = wvbi_error_set(err, WVBI_EIO, "%s: cannot write", counter); }
   }
   MPI_Bcast(&rc, 1, MPI_INT, 0, MPI_COMM_WORLD);
   if (rc) goto done;
   MPI_Barrier(MPI_COMM_WORLD);
-  size_t failed = 0;
 #pragma omp parallel num_threads(threads)
   for (;;) {
     long u = 0;
@@ -673,6 +702,15 @@ int wvbi_sweep_run(const wvbi_sweep_options *o, size_t *n_failed, wvbi_error *er
     run_unit(&c, k, r, &failed);
   }
   MPI_Barrier(MPI_COMM_WORLD);
+  if (!o->records_auto || n_rec >= o->records || (o->stop && *o->stop)) break;
+  /* records: auto: rank 0 checks the targets on the records done so far */
+  int more = 0;
+  if (rank == 0) more = !targets_met(&c, n_rec);
+  MPI_Bcast(&more, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  if (!more) break;
+  first = n_rec + 1;
+  n_rec = n_rec + workers > o->records ? o->records : n_rec + workers;
+  }
   if (c.tty) fprintf(stderr, "\n");
   unsigned long long fl = failed, total_failed = 0;
   MPI_Reduce(&fl, &total_failed, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, 0, MPI_COMM_WORLD);

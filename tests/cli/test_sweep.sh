@@ -56,5 +56,9 @@ check "[ -s '$tmp/f/cases/short-deck_U15_roadB_isotropic_rw0_V80/r0001.csv' ]" "
 { cat "$scn"; printf 'sweep:\n  wind_speeds_ms: [12]\n  speeds_kmh: [70, 90]\n  roads: [A]\n'; } > "$tmp/axes.yaml"
 "$wvbi" sweep "$tmp/axes.yaml" --records 1 --out "$tmp/ax" > /dev/null 2>&1 || { echo "FAIL: sweep section"; fail=1; }
 check "[ \$(tail -n +2 '$tmp/ax/cases.csv' | wc -l) -eq 2 ] && grep -q '^short-deck,12,A,isotropic,0,90,1,' '$tmp/ax/cases.csv'" "axes from the sweep section"
+# records: auto stops when the targets are met (a loose target: after the first round of 2).
+{ cat "$scn"; printf 'assessment:\n  target_w95: 5\n  auto_ratios: [accident]\n'; } > "$tmp/auto.yaml"
+"$wvbi" sweep "$tmp/auto.yaml" --wind-speeds 12 --speeds-kmh 70 --records auto --out "$tmp/au" --threads 1 > /dev/null 2>&1 || { echo "FAIL: records auto"; fail=1; }
+check "[ \$(tail -n +2 '$tmp/au/cases.csv' | wc -l) -eq 2 ]" "records auto with a loose target: $(tail -n +2 "$tmp/au/cases.csv" | wc -l) records (want 2)"
 [ $fail -eq 0 ] && echo "sweep CLI: ok"
 exit $fail
