@@ -10,18 +10,10 @@
 #include <string.h>
 #include <time.h>
 
+#include "bench_util.h"
+
 #include "wvbi/sweep.h"
 
-static double now(void) {
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-static int cmp(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
 
 /* Time per step with n vehicles placed on the deck, all lanes. */
 static double per_step(wvbi_study *st, const wvbi_record *rec, size_t nveh, int steps, double *iters) {
@@ -48,13 +40,13 @@ static double per_step(wvbi_study *st, const wvbi_record *rec, size_t nveh, int 
     slots[i] = wvbi_engine_add_vehicle(e, m, (long)i, g->lanes[lane].e, dir[i], x[i], V[i], &err);
     if (slots[i] < 0) { fprintf(stderr, "%s\n", err.msg); exit(1); }
   }
-  double it = 0, t0 = now();
+  double it = 0, t0 = bench_now();
   for (int s = 1; s <= steps; s++) {
     for (size_t i = 0; i < nveh; i++) wvbi_engine_move_vehicle(e, slots[i], x[i] + dir[i] * V[i] * s * 0.01, V[i], g->lanes[0].e * 0 + wvbi_engine_vehicle_at(e, slots[i])->e);
     if (wvbi_engine_step(e, &err)) { fprintf(stderr, "%s\n", err.msg); exit(1); }
     it += wvbi_engine_last_iterations(e);
   }
-  const double t = (now() - t0) / steps;
+  const double t = (bench_now() - t0) / steps;
   *iters = it / steps;
   wvbi_engine_free(e);
   return t;
@@ -85,14 +77,14 @@ int main(int argc, char **argv) {
     t9[k] = per_step(st, &rec, 9, 2000, &it9);
     t200[k] = per_step(st, &rec, 198, 300, &it200);
     wvbi_analysis_result res;
-    double t0 = now();
+    double t0 = bench_now();
     if (wvbi_study_analyse(st, &rec, 100.0, NULL, &res, &err)) { fprintf(stderr, "%s\n", err.msg); return 1; }
-    trec[k] = now() - t0;
+    trec[k] = bench_now() - t0;
     wvbi_analysis_result_free(&res);
   }
-  qsort(t9, 3, sizeof *t9, cmp);
-  qsort(t200, 3, sizeof *t200, cmp);
-  qsort(trec, 3, sizeof *trec, cmp);
+  qsort(t9, 3, sizeof *t9, bench_cmp);
+  qsort(t200, 3, sizeof *t200, bench_cmp);
+  qsort(trec, 3, sizeof *trec, bench_cmp);
   /* Dense reference: one LU solve of the full coupled matrix (modes + 12 DOF per vehicle). */
   double tdense[2];
   const size_t nv[2] = {9, 198};
@@ -102,9 +94,9 @@ int main(int argc, char **argv) {
     lapack_int *piv = malloc(n * sizeof *piv);
     for (size_t i = 0; i < n * n; i++) A[i] = (i % (n + 1) == 0) ? 4.0 + (double)(i % 7) : 1e-3 * (double)((i * 7919) % 13);
     for (size_t i = 0; i < n; i++) x[i] = 1.0;
-    double t0 = now();
+    double t0 = bench_now();
     LAPACKE_dgesv(LAPACK_COL_MAJOR, (lapack_int)n, 1, A, (lapack_int)n, piv, x, (lapack_int)n);
-    tdense[k] = now() - t0;
+    tdense[k] = bench_now() - t0;
     free(A); free(x); free(piv);
   }
   /* flop estimates per step: each coupling iteration costs ~ (contacts x 2 x 2 n_m) + 12^2 per vehicle + 2 n_m^2 for the bridge */

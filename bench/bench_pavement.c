@@ -7,18 +7,10 @@
 #include <stdlib.h>
 #include <time.h>
 
+#include "bench_util.h"
+
 #include "wvbi/pavement.h"
 
-static double now(void) {
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-static int cmp(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
 
 int main(int argc, char **argv) {
   const char *path = argc > 1 ? argv[1] : "scenarios/queensferry-convoy.yaml";
@@ -31,21 +23,21 @@ int main(int argc, char **argv) {
   double t[5];
   for (int i = 0; i < 5; i++) {
     wvbi_surface *surf = NULL;
-    double t0 = now();
+    double t0 = bench_now();
     if (wvbi_surface_generate(&sp, (uint64_t)(i + 1), &surf, &err)) { fprintf(stderr, "%s\n", err.msg); return 1; }
-    t[i] = now() - t0;
+    t[i] = bench_now() - t0;
     wvbi_surface_free(surf);
   }
-  qsort(t, 5, sizeof t[0], cmp);
+  qsort(t, 5, sizeof t[0], bench_cmp);
   /* Reference: one complex-to-real FFT of the same length. */
   const size_t np = (size_t)((sp.x_end - sp.x_start) / sp.dr + 1.5);
   double *buf = fftw_malloc(np * sizeof *buf);
   fftw_complex *in = fftw_malloc((np / 2 + 1) * sizeof *in);
   for (size_t i = 0; i < np / 2 + 1; i++) in[i][0] = in[i][1] = 1e-3 * (double)(i % 7);
   fftw_plan p = fftw_plan_dft_c2r_1d((int)np, in, buf, FFTW_ESTIMATE);
-  double f0 = now();
+  double f0 = bench_now();
   for (int i = 0; i < 10; i++) fftw_execute(p);
-  const double tfft = (now() - f0) / 10;
+  const double tfft = (bench_now() - f0) / 10;
   printf("pavement record: %zu lines x %zu points (%.1f MB as float), R_W = %g m\n", sp.n_lines, np,
          wvbi_surface_bytes(&sp) / 1e6, radius);
   printf("  median of 5: %.3f s (min %.3f, max %.3f); one FFT of that length: %.4f s; ratio %.0f FFTs\n", t[2], t[0],

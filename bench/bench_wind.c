@@ -6,18 +6,10 @@
 #include <sys/resource.h>
 #include <time.h>
 
+#include "bench_util.h"
+
 #include "wvbi/wind.h"
 
-static double now(void) {
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-static int cmp(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
 
 int main(int argc, char **argv) {
   const char *path = argc > 1 ? argv[1] : "scenarios/queensferry-convoy.yaml";
@@ -31,19 +23,19 @@ int main(int argc, char **argv) {
   }
   wvbi_wind_spec sp;
   if (wvbi_wind_spec_from_scenario(s, m, U, &sp, &err)) { fprintf(stderr, "%s\n", err.msg); return 2; }
-  double t0 = now();
+  double t0 = bench_now();
   wvbi_wind_factors *f = NULL;
   if (wvbi_wind_factors_create(&sp, &f, &err)) { fprintf(stderr, "%s\n", err.msg); return 1; }
-  const double tf = now() - t0;
+  const double tf = bench_now() - t0;
   double tr[3];
   for (int r = 0; r < 3; r++) {
     wvbi_wind_record *rec = NULL;
-    t0 = now();
+    t0 = bench_now();
     if (wvbi_wind_record_generate(f, (uint64_t)(r + 1), &rec, &err)) { fprintf(stderr, "%s\n", err.msg); return 1; }
-    tr[r] = now() - t0;
+    tr[r] = bench_now() - t0;
     wvbi_wind_record_free(rec);
   }
-  qsort(tr, 3, sizeof tr[0], cmp);
+  qsort(tr, 3, sizeof tr[0], bench_cmp);
   struct rusage ru;
   getrusage(RUSAGE_SELF, &ru);
   printf("wind, U = %g m/s: %zu points, %g s at %g s, cut-off %g Hz\n", U, sp.n_points, sp.duration, sp.dt, sp.cutoff_hz);

@@ -41,15 +41,9 @@ int wvbi_study_create(wvbi_scenario *s, const wvbi_modes *m, double U, wvbi_stud
     for (size_t i = 0; i < s->n_vehicle_map; i++)
       if (!wvbi_vehicle_registry_get(&st->reg, s->vehicle_map[i].model, err)) { rc = WVBI_EINPUT; goto fail; }
   }
-  double b[16], radius = s->pavement.wheel_radius;
-  size_t nb = 0;
-  for (size_t i = 0; i < st->reg.n; i++) {
-    int seen = 0;
-    for (size_t k = 0; k < nb; k++) seen |= fabs(b[k] - st->reg.models[i].half_track) < 1e-9;
-    if (!seen && st->reg.models[i].half_track > 0) b[nb++] = st->reg.models[i].half_track;
-  }
-  if (!nb) b[nb++] = 1.1;
-  if ((rc = wvbi_surface_spec_from_scenario(s, b, nb, &radius, 1, &st->surface_spec, err))) goto fail;
+  if ((rc = wvbi_study_surface_spec(st, s->pavement.road, s->pavement.correlation, s->pavement.wheel_radius,
+                                     &st->surface_spec, err)))
+    goto fail;
   /* Deck section and its wind forces at U. */
   st->section = (wvbi_deck_section){s->deck.width, s->bridge.aero[0], s->bridge.aero[1], s->bridge.aero[2],
                                     s->bridge.aero[3], s->bridge.aero[4], s->bridge.aero[5]};

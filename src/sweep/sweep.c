@@ -279,6 +279,21 @@ static int targets_met(const ctx *c, size_t n_rec) {
   return 1;
 }
 
+/* Critical driving speed of one (scenario, U, road, correlation, wheel radius)
+ * from the mean ratio against the driving speeds (§5.1); *n: speeds found. */
+static double critical_speed(const ctx *c, size_t k, size_t iu, size_t a, size_t b, size_t d, int ratio,
+                             const double *mean, const size_t *nr, size_t *n) {
+  double V[64], eta[64];
+  *n = 0;
+  for (size_t i = 0; i < c->n_cases && *n < 64; i++) {
+    const sweep_case *cs = &c->cases[i];
+    if (cs->scn != k || cs->iu != iu || cs->iroad != a || cs->icorr != b || cs->irw != d || !nr[i]) continue;
+    V[*n] = cs->V;
+    eta[(*n)++] = mean[i * WVBI_N_RATIOS + (size_t)ratio];
+  }
+  return *n ? wvbi_stats_critical_speed(V, eta, *n) : NAN;
+}
+
 static int write_results(ctx *c, size_t n_rec, wvbi_error *err) {
   const wvbi_sweep_options *o = c->o;
   char path[4400];
@@ -358,16 +373,9 @@ static int write_results(ctx *c, size_t n_rec, wvbi_error *err) {
         for (size_t d = 0; d < o->n_rw; d++)
           for (int q = 0; q < 3; q++)
             for (size_t iu = 0; iu < o->n_u; iu++) {
-              double V[64], eta[64];
               size_t n = 0;
-              for (size_t i = 0; i < c->n_cases && n < 64; i++) {
-                const sweep_case *cs = &c->cases[i];
-                if (cs->scn != k || cs->iu != iu || cs->iroad != a || cs->icorr != b || cs->irw != d || !nr[i]) continue;
-                V[n] = cs->V;
-                eta[n++] = mean[i * WVBI_N_RATIOS + (size_t)cwc_ratios[q]];
-              }
+              const double vc = critical_speed(c, k, iu, a, b, d, cwc_ratios[q], mean, nr, &n);
               if (!n) continue;
-              const double vc = wvbi_stats_critical_speed(V, eta, n);
               wvbi_csv_field_str(&w, c->scns[k].s->name);
               wvbi_csv_field_str(&w, c->roads[a]);
               wvbi_csv_field_str(&w, corr_name(o->corr[b]));
@@ -412,15 +420,8 @@ static int write_results(ctx *c, size_t n_rec, wvbi_error *err) {
             fprintf(pf, "# %s %s road %s, %s, R_W %g\n", wvbi_ratio_name((wvbi_ratio)cwc_ratios[q]), c->scns[k].s->name,
                     c->roads[a], corr_name(o->corr[b]), o->rw[d]);
             for (size_t iu = 0; iu < o->n_u; iu++) {
-              double V[64], eta[64];
               size_t n = 0;
-              for (size_t i = 0; i < c->n_cases && n < 64; i++) {
-                const sweep_case *cs = &c->cases[i];
-                if (cs->scn != k || cs->iu != iu || cs->iroad != a || cs->icorr != b || cs->irw != d || !nr[i]) continue;
-                V[n] = cs->V;
-                eta[n++] = mean[i * WVBI_N_RATIOS + (size_t)cwc_ratios[q]];
-              }
-              const double vc = n ? wvbi_stats_critical_speed(V, eta, n) : NAN;
+              const double vc = critical_speed(c, k, iu, a, b, d, cwc_ratios[q], mean, nr, &n);
               if (!isnan(vc)) fprintf(pf, "%g %.10g\n", o->u[iu], vc);
             }
             fprintf(pf, "\n\n");
