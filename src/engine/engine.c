@@ -298,12 +298,6 @@ static double road_at(const wvbi_engine *e, const wvbi_engine_vehicle *v, long l
   return wvbi_surface_elevation(e->cfg.surface, l, v->radius_index, x);
 }
 
-static double dot(const double *a, const double *b, size_t n) {
-  double s = 0.0;
-  for (size_t i = 0; i < n; i++) s += a[i] * b[i];
-  return s;
-}
-
 /* Contact geometry of a vehicle at the new time: shapes and road. */
 static void contacts_prepare(wvbi_engine *e, wvbi_engine_vehicle *v) {
   const wvbi_vehicle_model *m = v->model;
@@ -355,10 +349,18 @@ static void vehicle_solve(wvbi_engine *e, wvbi_engine_vehicle *v, const double *
     uzd[c] = v->rdot[c];
     uy[c] = uyd[c] = 0.0;
     if (v->on_deck[c]) {
-      uz[c] += dot(pv, qb, nm);
-      uzd[c] += dot(pv, qbd, nm);
-      uy[c] = dot(pl, qb, nm);
-      uyd[c] = dot(pl, qbd, nm);
+      /* the four projections in one pass over the modes */
+      double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0;
+      for (size_t j = 0; j < nm; j++) {
+        a0 += pv[j] * qb[j];
+        a1 += pv[j] * qbd[j];
+        a2 += pl[j] * qb[j];
+        a3 += pl[j] * qbd[j];
+      }
+      uz[c] += a0;
+      uzd[c] += a1;
+      uy[c] = a2;
+      uyd[c] = a3;
     }
     if (cd->dof_z >= 0) r[cd->dof_z] += cd->k_z * uz[c] + cd->c_z * uzd[c];
     if (cd->dof_y >= 0) r[cd->dof_y] += cd->k_y * uy[c] + cd->c_y * uyd[c];
@@ -401,21 +403,24 @@ int wvbi_engine_step(wvbi_engine *e, wvbi_error *err) {
     const wvbi_vehicle_model *m = v->model;
     const size_t nv = m->n_dof;
     v->side_force = vehicle_wind(e, v, t1, v->rhs);
+    double um[WVBI_VEHICLE_MAX_DOF], uc[WVBI_VEHICLE_MAX_DOF];
+    for (size_t k = 0; k < nv; k++) {
+      um[k] = e->a0 * v->q[k] + e->a2 * v->qd[k] + e->a3 * v->qdd[k];
+      uc[k] = e->a1 * v->q[k] + e->a4 * v->qd[k] + e->a5 * v->qdd[k];
+    }
     for (size_t i = 0; i < nv; i++) {
-      double mi = 0.0, ci = 0.0;
-      for (size_t k = 0; k < nv; k++) {
-        mi += m->M[i + k * nv] * (e->a0 * v->q[k] + e->a2 * v->qd[k] + e->a3 * v->qdd[k]);
-        ci += m->C[i + k * nv] * (e->a1 * v->q[k] + e->a4 * v->qd[k] + e->a5 * v->qdd[k]);
-      }
-      v->rhs[i] += mi + ci;
+      double s = 0.0;
+      for (size_t k = 0; k < nv; k++) s += m->M[i + k * nv] * um[k] + m->C[i + k * nv] * uc[k];
+      v->rhs[i] += s;
     }
   }
   /* 2. bridge right-hand side without the contact forces */
   if (n) {
     const size_t ib = e->cfg.buffeting_steps ? (size_t)((e->step + 1) % (long)e->cfg.buffeting_steps) : 0;
+    for (size_t k = 0; k < n; k++) e->tmp[k] = e->a1 * e->q[k] + e->a4 * e->qd[k] + e->a5 * e->qdd[k];
     for (size_t j = 0; j < n; j++) {
       double f = e->a0 * e->q[j] + e->a2 * e->qd[j] + e->a3 * e->qdd[j];
-      for (size_t k = 0; k < n; k++) f += e->Ctot[j + k * n] * (e->a1 * e->q[k] + e->a4 * e->qd[k] + e->a5 * e->qdd[k]);
+      for (size_t k = 0; k < n; k++) f += e->Ctot[j + k * n] * e->tmp[k];
       if (a) {
         f += a->Q_mean[j];
         if (e->cfg.buffeting) f += e->cfg.buffeting[j * e->cfg.buffeting_steps + ib];
@@ -453,7 +458,8 @@ int wvbi_engine_step(wvbi_engine *e, wvbi_error *err) {
     }
     memcpy(e->qprev_iter, e->qn, n * sizeof *e->qn);
     memcpy(e->qn, e->force, n * sizeof *e->qn);
-    LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', (lapack_int)n, 1, e->Khat, (lapack_int)n, e->piv, e->qn, (lapack_int)n);
+    /* _work: no NaN scan of the matrix on every call (it costs as much as the solve) */
+    LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', (lapack_int)n, 1, e->Khat, (lapack_int)n, e->piv, e->qn, (lapack_int)n);
     double dq = 0.0, qmax = 1e-300;
     for (size_t j = 0; j < n; j++) {
       dq = fmax(dq, fabs(e->qn[j] - e->qprev_iter[j]));
