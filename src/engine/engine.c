@@ -48,6 +48,8 @@ struct wvbi_engine {
   model_cache models[MAX_MODELS];
   size_t n_models;
   double *phi_store;
+  double rho;          /* measured contraction factor of the coupling iteration (0.5: unknown) */
+  double rho_floor;
 };
 
 double wvbi_engine_time(const wvbi_engine *e) { return e->t; }
@@ -109,6 +111,8 @@ int wvbi_engine_create(const wvbi_engine_config *cfg, wvbi_engine **out, wvbi_er
   const size_t n = c->modes ? c->modes->n_modes : 0;
   e->nm = n;
   e->L = c->modes ? c->modes->x[c->modes->n_nodes - 1] : 0.0;
+  e->rho = 0.5;
+  e->rho_floor = 1e-12;
   e->cap = c->max_vehicles;
   const size_t nn = n ? n : 1;
   e->q = calloc(nn, sizeof(double)); e->qd = calloc(nn, sizeof(double)); e->qdd = calloc(nn, sizeof(double));
@@ -434,6 +438,9 @@ int wvbi_engine_step(wvbi_engine *e, wvbi_error *err) {
   }
   /* 3. partitioned iteration */
   int it = 0;
+  double dq_prev = 0.0;
+  /* Every 50 steps at least two iterations refresh the contraction estimate. */
+  const int refresh = e->step % 50 == 0;
   for (;;) {
     it++;
     /* bridge velocity consistent with the candidate displacement */
@@ -466,7 +473,13 @@ int wvbi_engine_step(wvbi_engine *e, wvbi_error *err) {
       qmax = fmax(qmax, fabs(e->qn[j]));
     }
     if (!isfinite(dq)) return wvbi_error_set(err, WVBI_ENUMERIC, "engine: the solution diverged at t = %g s", t1);
+    /* Stop when the change, or the a-posteriori error estimate of a
+     * contraction with factor rho, rho/(1 - rho) dq, is below tol. */
+    if (it >= 2 && dq_prev > 0) e->rho = fmin(0.5, fmax(e->rho_floor, dq / dq_prev));
+    const double est = e->rho < 0.5 ? dq * e->rho / (1.0 - e->rho) : dq;
     if (dq <= e->cfg.tol * qmax || it >= e->cfg.max_iter) break;
+    if (est <= e->cfg.tol * qmax && !(refresh && it < 2)) break;
+    dq_prev = dq;
   }
   e->last_iter = it;
   /* 4. final vehicle pass with the converged bridge, and Newmark updates */
