@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 /* A scratch folder per test program: test_tmpdir, made by tmpdir_setup and
  * removed by tmpdir_teardown (cmocka group fixtures). */
@@ -12,13 +13,16 @@ static char test_tmpdir[64] __attribute__((unused));
 
 __attribute__((unused)) static int tmpdir_setup(void **state) {
   (void)state;
-  snprintf(test_tmpdir, sizeof test_tmpdir, "/tmp/wvbi_test_XXXXXX");
+  const char *base = getenv("TMPDIR");
+  /* TMPDIR when it is short enough for the fixed buffers of the tests */
+  snprintf(test_tmpdir, sizeof test_tmpdir, "%s/wvbi_test_XXXXXX",
+           base && base[0] && strlen(base) < 40 ? base : P_tmpdir);
   return mkdtemp(test_tmpdir) ? 0 : -1;
 }
 
 __attribute__((unused)) static int tmpdir_teardown(void **state) {
   (void)state;
-  char cmd[128];
+  char cmd[300];
   snprintf(cmd, sizeof cmd, "rm -rf '%s'", test_tmpdir);
   return system(cmd);
 }
