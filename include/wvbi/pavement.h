@@ -19,6 +19,9 @@ double wvbi_pavement_gamma(double x, double waviness);
 /* Modified Bessel function K_nu(x), x > 0, real nu >= 0 (numerical integral). */
 double wvbi_bessel_k(double nu, double x);
 
+/* G_d(n0) of ISO 8608 class 'A'..'H': 4^(k+1) 1e-6 m^3 for k = 1 (A) .. 8 (H). */
+double wvbi_pavement_class_gd0(char cls);
+
 /* ISO 8608 displacement PSD G_d(n) = G_d(n0) (n/n0)^-w [m^3]. */
 double wvbi_pavement_psd(double gd0, double n0, double waviness, double n);
 

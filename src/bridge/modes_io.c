@@ -14,7 +14,7 @@ static int parse_kind(const char *s, wvbi_mode_kind *k) {
   return 0;
 }
 
-static int import_frequencies(const char *path, double default_damping, wvbi_csv_table *t,
+static int import_frequencies(const char *path, wvbi_csv_table *t,
                               long cols[4], wvbi_error *err) {
   int rc = wvbi_csv_read(path, t, err);
   if (rc) return rc;
@@ -24,7 +24,6 @@ static int import_frequencies(const char *path, double default_damping, wvbi_csv
     return wvbi_error_set(err, WVBI_EINPUT, "%s:1: expected columns mode,frequency_hz[,damping_ratio[,kind]], found '%s%s'",
                           path, t->header[0], t->n_cols > 1 ? ",..." : "");
   if (t->n_rows == 0) return wvbi_error_set(err, WVBI_EINPUT, "%s: no modes", path);
-  (void)default_damping;
   return WVBI_OK;
 }
 
@@ -33,7 +32,7 @@ int wvbi_modes_import(const char *freq_csv, const char *shapes_csv, double defau
   *out = NULL;
   wvbi_csv_table ft, st;
   long fc[4];
-  int rc = import_frequencies(freq_csv, default_damping, &ft, fc, err);
+  int rc = import_frequencies(freq_csv, &ft, fc, err);
   if (rc) { wvbi_csv_table_free(&ft); return rc; }
   if ((rc = wvbi_csv_read(shapes_csv, &st, err))) { wvbi_csv_table_free(&ft); return rc; }
   const size_t nm = ft.n_rows, nn = st.n_rows;

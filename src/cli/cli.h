@@ -24,6 +24,8 @@ void cli_report(const char *cmd, const wvbi_error *err);
 /* Parses an integer option value; exits 2 with a message when it is not one. */
 long cli_parse_long(const char *text, const char *option);
 double cli_parse_double(const char *text, const char *option);
+/* A list of numbers >= 0: "A:B:STEP" or "x1,x2,...". Returns 0, or -1 when malformed or empty. */
+int cli_parse_list(const char *text, double *v, size_t *n, size_t max);
 /* 1 when argv[i] is -h or --help. */
 int cli_is_help(const char *arg);
 

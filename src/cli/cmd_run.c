@@ -33,27 +33,10 @@ static const char *run_help =
     "  plots: ratios_vs_speed.png (Fig. 5), w95.png (Fig. 8), deck_profile.png (Fig. 12a)\n"
     "Finished records are kept in DIR/records/; Ctrl-C stops after writing them.\n";
 
-static volatile sig_atomic_t stop_flag = 0;
-static volatile int stop_int = 0;
+static volatile int stop_flag = 0; /* set by SIGINT / SIGTERM */
 static void on_signal(int sig) {
   (void)sig;
   stop_flag = 1;
-  stop_int = 1;
-}
-
-static int parse_speeds(const char *t, double *v, size_t *n) {
-  double a, b, c;
-  *n = 0;
-  if (sscanf(t, "%lf:%lf:%lf", &a, &b, &c) == 3) {
-    if (!(a > 0) || !(b >= a) || !(c > 0)) return -1;
-    for (double x = a; x <= b + 1e-9 && *n < 64; x += c) v[(*n)++] = x;
-    return 0;
-  }
-  char *end = NULL;
-  a = strtod(t, &end);
-  if (end == t || *end || !(a > 0) || a > 300) return -1;
-  v[(*n)++] = a;
-  return 0;
 }
 
 typedef struct run_ctx {
@@ -422,7 +405,9 @@ int cli_run(int argc, char **argv) {
   double speeds[64];
   size_t n_cases = 0;
   if (speeds_arg) {
-    if (parse_speeds(speeds_arg, speeds, &n_cases)) {
+    int bad = cli_parse_list(speeds_arg, speeds, &n_cases, 64);
+    for (size_t c = 0; !bad && c < n_cases; c++) bad = !(speeds[c] > 0 && speeds[c] <= 300);
+    if (bad) {
       rc = wvbi_error_set(&err, WVBI_EINPUT, "--speed-kmh: expected V or A:B:STEP in km/h (0 < V <= 300), found '%s'", speeds_arg);
       goto done;
     }
@@ -479,7 +464,7 @@ int cli_run(int argc, char **argv) {
       case_name_of(s, U, speeds[c], case_name, sizeof case_name);
       snprintf(prefix, sizeof prefix, "%s/histories/%s_r%zu_", dir, case_name, r);
       run_ctx ctx = {&vw, case_name, r, U};
-      wvbi_analysis_hooks hooks = {write_vehicle, &ctx, prefix, &stop_int};
+      wvbi_analysis_hooks hooks = {write_vehicle, &ctx, prefix, &stop_flag};
       wvbi_analysis_result res;
       if (tty) {
         const double el = now() - t_start, frac = ((double)(r - 1) * (double)n_cases + (double)c) / ((double)max_rec * (double)n_cases);
@@ -531,10 +516,8 @@ int cli_run(int argc, char **argv) {
       for (size_t c = 0; c < n_cases; c++)
         for (int k = 0; k < WVBI_N_RATIOS; k++) {
           if (!(s->assessment.auto_mask & (1u << k))) continue;
-          double x[1024];
-          for (size_t q = 0; q < r; q++) x[q] = peaks[(c * max_rec + q) * WVBI_N_RATIOS + k];
           wvbi_stats stt;
-          wvbi_stats_bootstrap(x, r, r, 1000, s->analysis.seed, (uint64_t)(c * 16 + (size_t)k), &stt);
+          stats_of(peaks, max_rec, c, k, r, r, s->analysis.seed, &stt);
           if (stt.w95 > s->assessment.target_w95) met = 0;
         }
       if (met) { stop_reason = "every requested ratio met its W95 target"; break; }

@@ -37,27 +37,6 @@ static void on_signal(int sig) {
   stop_flag = 1;
 }
 
-static int parse_list(const char *t, double *v, size_t *n, size_t max) {
-  double a, b, c;
-  *n = 0;
-  if (strchr(t, ':') && sscanf(t, "%lf:%lf:%lf", &a, &b, &c) == 3) {
-    if (!(c > 0) || b < a) return -1;
-    for (double x = a; x <= b + 1e-9 && *n < max; x += c) v[(*n)++] = x;
-    return *n ? 0 : -1;
-  }
-  const char *p = t;
-  while (*p && *n < max) {
-    char *end;
-    double x = strtod(p, &end);
-    if (end == p || !isfinite(x) || x < 0) return -1;
-    v[(*n)++] = x;
-    if (*end == ',') p = end + 1;
-    else if (*end == '\0') break;
-    else return -1;
-  }
-  return *n ? 0 : -1;
-}
-
 int cli_sweep(int argc, char **argv) {
   wvbi_sweep_options o;
   memset(&o, 0, sizeof o);
@@ -66,9 +45,9 @@ int cli_sweep(int argc, char **argv) {
     const char *a = argv[i];
     const char *val = i + 1 < argc ? argv[i + 1] : NULL;
     if (cli_is_help(a)) { fputs(sweep_help, stdout); return CLI_OK; }
-    else if (!strcmp(a, "--wind-speeds") && val) { if (parse_list(val, o.u, &o.n_u, 64)) goto bad_value; i++; }
-    else if (!strcmp(a, "--speeds-kmh") && val) { if (parse_list(val, o.v, &o.n_v, 64)) goto bad_value; i++; }
-    else if (!strcmp(a, "--wheel-radius") && val) { if (parse_list(val, o.rw, &o.n_rw, 8)) goto bad_value; i++; }
+    else if (!strcmp(a, "--wind-speeds") && val) { if (cli_parse_list(val, o.u, &o.n_u, 64)) goto bad_value; i++; }
+    else if (!strcmp(a, "--speeds-kmh") && val) { if (cli_parse_list(val, o.v, &o.n_v, 64)) goto bad_value; i++; }
+    else if (!strcmp(a, "--wheel-radius") && val) { if (cli_parse_list(val, o.rw, &o.n_rw, 8)) goto bad_value; i++; }
     else if (!strcmp(a, "--roads") && val) {
       char buf[256];
       snprintf(buf, sizeof buf, "%s", val);

@@ -188,7 +188,7 @@ int wvbi_engine_init(wvbi_engine *e, double t0, const double *q0, const double *
     }
     if (a)
       for (size_t i = 0; i < a->n_poles; i++) memset(e->z[i], 0, n * sizeof(double));
-    /* States of a structure at rest in the static equilibrium: z_i = q / r_i * r_i... steady z = q'(filtered) = 0. */
+    /* a structure at rest: the aeroelastic states (filtered velocities) are zero */
   }
   for (size_t s = 0; s < e->cap; s++) e->veh[s].active = 0;
   return WVBI_OK;
@@ -339,8 +339,7 @@ static void contacts_prepare(wvbi_engine *e, wvbi_engine_vehicle *v) {
 /* Vehicle solve given the bridge state (q, qd at the new time); fills the
  * vehicle's new state into q/qd/qdd scratch (vehicle fields are updated at
  * the end of the step) and the contact forces. */
-static void vehicle_solve(wvbi_engine *e, wvbi_engine_vehicle *v, const double *qb, const double *qbd, double *qn,
-                          int final) {
+static void vehicle_solve(wvbi_engine *e, wvbi_engine_vehicle *v, const double *qb, const double *qbd, double *qn) {
   const wvbi_vehicle_model *m = v->model;
   const size_t n = m->n_dof, nm = e->nm;
   double r[WVBI_VEHICLE_MAX_DOF];
@@ -391,7 +390,6 @@ static void vehicle_solve(wvbi_engine *e, wvbi_engine_vehicle *v, const double *
     v->Fz[c] = fz;
     v->Fy[c] = fy;
   }
-  (void)final;
 }
 
 int wvbi_engine_step(wvbi_engine *e, wvbi_error *err) {
@@ -445,13 +443,12 @@ int wvbi_engine_step(wvbi_engine *e, wvbi_error *err) {
     it++;
     /* bridge velocity consistent with the candidate displacement */
     for (size_t j = 0; j < n; j++) e->tmp[j] = e->a1 * (e->qn[j] - e->q[j]) - e->a4 * e->qd[j] - e->a5 * e->qdd[j];
-    double *qbd = e->force; /* reuse as velocity buffer until the force pass */
-    memcpy(qbd, e->tmp, n * sizeof *qbd);
+    const double *qbd = e->tmp;
     if (!n) break;
     /* Only vehicles touching the deck take part in the iteration; the others
      * (on the platforms) are solved once in the final pass. */
     for (size_t s = 0; s < e->cap; s++)
-      if (e->veh[s].active && e->veh[s].touches_deck) vehicle_solve(e, &e->veh[s], e->qn, qbd, qv_new, 0);
+      if (e->veh[s].active && e->veh[s].touches_deck) vehicle_solve(e, &e->veh[s], e->qn, qbd, qv_new);
     /* bridge solve with the contact forces */
     for (size_t j = 0; j < n; j++) e->force[j] = e->rhs[j];
     for (size_t s = 0; s < e->cap; s++) {
@@ -487,7 +484,7 @@ int wvbi_engine_step(wvbi_engine *e, wvbi_error *err) {
   for (size_t s = 0; s < e->cap; s++) {
     wvbi_engine_vehicle *v = &e->veh[s];
     if (!v->active) continue;
-    vehicle_solve(e, v, e->qn, e->force, qv_new, 1);
+    vehicle_solve(e, v, e->qn, e->force, qv_new);
     const wvbi_vehicle_model *m = v->model;
     for (size_t i = 0; i < m->n_dof; i++) {
       const double acc = e->a0 * (qv_new[i] - v->q[i]) - e->a2 * v->qd[i] - e->a3 * v->qdd[i];

@@ -48,6 +48,8 @@ double wvbi_pavement_gamma(double x, double waviness) {
   return pow(2.0, 1.0 - nu) / tgamma(nu) * pow(x, nu) * wvbi_bessel_k(nu, x);
 }
 
+double wvbi_pavement_class_gd0(char cls) { return pow(4.0, (double)(cls - 'A' + 2)) * 1e-6; }
+
 double wvbi_pavement_psd(double gd0, double n0, double waviness, double n) {
   return gd0 * pow(n / n0, -waviness);
 }

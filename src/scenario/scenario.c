@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "scenario/scenario_impl.h"
+#include "wvbi/pavement.h"
 
 #define GET(ptr, def) ((ptr) ? *(ptr) : (def))
 
@@ -296,8 +297,6 @@ static void resolve_wind(resolve_ctx *c, const raw_wind *w) {
   need(c, s->wind.cutoff_hz > 0, "wind.cutoff_hz", "expected a frequency > 0 Hz, found %g", s->wind.cutoff_hz);
 }
 
-/* ISO 8608 classes: G_d(n0) = 4^(k+1) 1e-6 m^3 for class k = 1 (A) .. 8 (H). */
-static double iso8608_gd0(char cls) { return pow(4.0, (double)(cls - 'A' + 2)) * 1e-6; }
 
 static void resolve_pavement(resolve_ctx *c, const raw_pavement *r) {
   static const raw_pavement none = {0};
@@ -310,7 +309,7 @@ static void resolve_pavement(resolve_ctx *c, const raw_pavement *r) {
                 "pavement.road", "expected an ISO 8608 class A..H, perfect or custom, found '%s'", road);
   if (ok && is_class) {
     need(c, !r->gd0_m3, "pavement.gd0_m3", "gd0_m3 is for road: custom (class %s sets it)", road);
-    s->pavement.gd0 = iso8608_gd0(road[0]);
+    s->pavement.gd0 = wvbi_pavement_class_gd0(road[0]);
   } else if (ok && strcmp(road, "custom") == 0) {
     s->pavement.gd0 = GET(r->gd0_m3, 0.0);
     need(c, s->pavement.gd0 > 0, r->gd0_m3 ? "pavement.gd0_m3" : "pavement.road",

@@ -80,13 +80,11 @@ fail:
   return rc;
 }
 
-static double iso8608(char cls) { return pow(4.0, (double)(cls - 'A' + 2)) * 1e-6; }
-
 int wvbi_study_surface_spec(const wvbi_study *st, const char *road, wvbi_correlation corr, double wheel_radius,
                             wvbi_surface_spec *out, wvbi_error *err) {
   wvbi_scenario s = *st->s; /* shallow: only the pavement fields change */
   snprintf(s.pavement.road, sizeof s.pavement.road, "%s", road);
-  if (strlen(road) == 1 && road[0] >= 'A' && road[0] <= 'H') s.pavement.gd0 = iso8608(road[0]);
+  if (strlen(road) == 1 && road[0] >= 'A' && road[0] <= 'H') s.pavement.gd0 = wvbi_pavement_class_gd0(road[0]);
   else if (strcmp(road, "perfect") != 0 && strcmp(road, "custom") != 0)
     return wvbi_error_set(err, WVBI_EINPUT, "road '%s': expected A..H, perfect or custom", road);
   s.pavement.correlation = corr;

@@ -64,7 +64,6 @@ typedef struct sumo_src {
   size_t n_ids, cap_ids;
   int closing;               /* the policy turns classes away */
   wvbi_sumo_state *buf;
-  char (*ev)[64];
   double sumo_seconds;       /* time spent in SUMO */
   double deck_sum;           /* vehicles on the deck, summed over snapshots */
   size_t deck_max, n_snaps;
@@ -312,7 +311,6 @@ static void sumo_free(void *state) {
   free(c->cur.v);
   free(c->ids);
   free(c->buf);
-  free(c->ev);
   free(c);
 }
 

@@ -81,37 +81,9 @@ int edge_vehicles(const char *edge, wvbi_sumo_state *out, int cap, char *err, si
   }
 }
 
-int id_list(const std::vector<std::string> &ids, char (*out)[64], int cap) {
-  int k = 0;
-  for (const std::string &id : ids) {
-    if (k == cap) break;
-    copy(out[k++], 64, id);
-  }
-  return k;
-}
-
-int arrived(char (*ids)[64], int cap) {
-  try { return id_list(ns::Simulation::getArrivedIDList(), ids, cap); } catch (...) { return 0; }
-}
-
-int teleported(char (*ids)[64], int cap) {
-  try { return id_list(ns::Simulation::getStartingTeleportIDList(), ids, cap); } catch (...) { return 0; }
-}
-
 int set_edge_speed(const char *edge, double v, char *err, size_t n) {
   try {
     ns::Edge::setMaxSpeed(edge, v);
-    return 0;
-  } catch (const std::exception &e) {
-    put(err, n, edge, e);
-    return -1;
-  }
-}
-
-int disallow(const char *edge, const char *const *classes, int n_classes, char *err, size_t n) {
-  try {
-    std::vector<std::string> c(classes, classes + n_classes);
-    ns::Edge::setDisallowedVehicleClasses(edge, c);
     return 0;
   } catch (const std::exception &e) {
     put(err, n, edge, e);
@@ -138,5 +110,5 @@ void close_sim() {
 
 }  // namespace
 
-extern "C" const wvbi_sumo_api API_NAME = {BACKEND,    start,      step_to, sim_time,       delta,       edge_vehicles,
-                                           arrived,    teleported, set_edge_speed, disallow, remove_vehicle, close_sim};
+extern "C" const wvbi_sumo_api API_NAME = {BACKEND, start, step_to, sim_time, delta, edge_vehicles,
+                                           set_edge_speed, remove_vehicle, close_sim};

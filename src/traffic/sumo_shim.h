@@ -31,11 +31,7 @@ typedef struct wvbi_sumo_api {
   double (*delta)(void);
   /* vehicles on an edge (getLastStepVehicleIDs: exact membership) */
   int (*edge_vehicles)(const char *edge, wvbi_sumo_state *out, int cap, char *err, size_t n);
-  /* number of vehicles that arrived / started teleporting in the last step, ids copied */
-  int (*arrived)(char (*ids)[64], int cap);
-  int (*teleported)(char (*ids)[64], int cap);
   int (*set_edge_speed)(const char *edge, double v, char *err, size_t n);
-  int (*disallow)(const char *edge, const char *const *classes, int n_classes, char *err, size_t n);
   int (*remove)(const char *id, char *err, size_t n);
   void (*close)(void);
 } wvbi_sumo_api;
