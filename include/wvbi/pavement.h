@@ -94,6 +94,9 @@ WVBI_API void wvbi_pavement_surface_free(wvbi_surface *s);
 /* Road elevation on a line at x (linear between points; constant beyond the
  * ends). radius_index < 0: unfiltered; else the filtered profile of radii[k]. */
 WVBI_API double wvbi_pavement_surface_elevation(const wvbi_surface *s, size_t line, int radius_index, double x);
+/* The elevation at x and its slope, the central difference over x -/+ dr, in one lookup. */
+WVBI_API double wvbi_pavement_surface_elevation_slope(const wvbi_surface *s, size_t line, int radius_index, double x,
+                                                      double *slope);
 
 /* Bytes of one record. */
 WVBI_API size_t wvbi_pavement_surface_bytes(const wvbi_surface_spec *spec);

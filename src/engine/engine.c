@@ -31,6 +31,7 @@
  * path meets the road (penetration W/k_z + u_z - z_w > 0, the spring-damper
  * force compressive); a wheel lifted during a step does not land again
  * before the step ends, so each wheel switches at most twice per step. */
+#include <cblas.h>
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
@@ -49,6 +50,7 @@ typedef struct vslot {
   int radius_index;       /* filtered profile of the surface (-1: unfiltered) */
   double *phi_v, *phi_l;  /* contact shapes n_contacts x n_modes: h + e alpha, p */
   int on_deck[WVBI_VEHICLE_MAX_CONTACTS];
+  size_t seg[WVBI_VEHICLE_MAX_CONTACTS]; /* deck segment of each contact at the last step */
   int touches_deck;       /* some contact is on the deck this step */
   double e_from;          /* lane change: from this eccentricity ... */
   long line_from[WVBI_VEHICLE_MAX_CONTACTS]; /* ... and these road lines */
@@ -57,6 +59,7 @@ typedef struct vslot {
   double off_z[WVBI_VEHICLE_MAX_CONTACTS];   /* what a lifted tyre takes off rhs: c_z u_c + W ... */
   double off_y[WVBI_VEHICLE_MAX_CONTACTS];   /* ... and c_y u_c laterally (u_c: Newmark velocity terms) */
   double rdot[WVBI_VEHICLE_MAX_CONTACTS];
+  double uc_v[WVBI_VEHICLE_MAX_CONTACTS], uc_l[WVBI_VEHICLE_MAX_CONTACTS]; /* the contact shapes . u_c this step */
   double uy[WVBI_VEHICLE_MAX_CONTACTS];      /* lateral contact inputs of the last solve */
   double y_patch[WVBI_VEHICLE_MAX_CONTACTS]; /* lateral offset of each tyre's patch from the road point */
   unsigned cand;          /* contact state solved for this step (bit c: wheel c off the road) */
@@ -80,7 +83,7 @@ struct wvbi_engine {
   double t;
   long step;
   int last_iter;
-  double *q, *qd, *qdd, *qn, *qprev_iter, *rhs, *force, *tmp;
+  double *q, *qd, *qdd, *qn, *qprev_iter, *rhs, *force, *uc;
   double *Khat;        /* LU of the bridge effective matrix */
   int diagonal;        /* no deck wind forces: Khat and Ctot are diagonal (the modes decouple) */
   double *kdiag, *cdiag; /* their diagonals then */
@@ -88,6 +91,9 @@ struct wvbi_engine {
   int lateral;         /* some mode moves laterally (else the lateral projections are zero) */
   lapack_int *piv;
   double *Ctot;        /* C_b - C_ae */
+  double *G, *gw;      /* [Ctot | E_1 .. E_p] (n x (1 + p) n) and its vector [u_c; zb_i z_i - zg_i q]: the bridge's
+                          right-hand side's coupled terms as one product */
+  double *Kinv;        /* Khat^-1: the coupled solve's bridge step as one product */
   double *z[WVBI_AERO_MAX_POLES];
   double zb[WVBI_AERO_MAX_POLES], zg[WVBI_AERO_MAX_POLES]; /* trapezoid: z+ = zb z + zg (q+ - q) */
   vslot *veh;
@@ -126,8 +132,8 @@ int wvbi_engine_last_iterations(const wvbi_engine *e) { return e->last_iter; }
 void wvbi_engine_free(wvbi_engine *e) {
   if (!e) return;
   free(e->q); free(e->qd); free(e->qdd); free(e->qn); free(e->qprev_iter);
-  free(e->rhs); free(e->force); free(e->tmp);
-  free(e->Khat); free(e->piv); free(e->Ctot);
+  free(e->rhs); free(e->force); free(e->uc);
+  free(e->Khat); free(e->piv); free(e->Ctot); free(e->G); free(e->gw); free(e->Kinv);
   free(e->kdiag); free(e->cdiag); free(e->sh); free(e->sa); free(e->sp);
   for (int i = 0; i < WVBI_AERO_MAX_POLES; i++) free(e->z[i]);
   free(e->veh);
@@ -152,6 +158,23 @@ static int node_major_shapes(wvbi_engine *e, wvbi_error *err) {
       e->sa[i * n + j] = f[2];
       e->lateral |= f[0] != 0.0;
     }
+  return WVBI_OK;
+}
+
+/* With deck wind forces the modes couple: Khat^-1 from its LU (the solve of
+ * every coupling iteration becomes one matrix-vector product, 2 n^2 flop
+ * contiguous instead of two triangular sweeps), and [Ctot | E_1 .. E_p]. */
+static int coupled_products(wvbi_engine *e, wvbi_error *err) {
+  const size_t n = e->nm, p = e->cfg.aero->n_poles;
+  e->Kinv = malloc(n * n * sizeof *e->Kinv);
+  e->G = malloc(n * n * (1 + p) * sizeof *e->G);
+  e->gw = malloc(n * (1 + p) * sizeof *e->gw);
+  if (!e->Kinv || !e->G || !e->gw) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+  memcpy(e->Kinv, e->Khat, n * n * sizeof *e->Kinv);
+  lapack_int info = LAPACKE_dgetri(LAPACK_COL_MAJOR, (lapack_int)n, e->Kinv, (lapack_int)n, e->piv);
+  if (info) return wvbi_error_set(err, WVBI_ENUMERIC, "engine: singular bridge effective matrix (info %d)", (int)info);
+  memcpy(e->G, e->Ctot, n * n * sizeof *e->G);
+  for (size_t i = 0; i < p; i++) memcpy(e->G + (1 + i) * n * n, e->cfg.aero->E[i], n * n * sizeof *e->G);
   return WVBI_OK;
 }
 
@@ -186,12 +209,12 @@ int wvbi_engine_create(const wvbi_engine_config *cfg, wvbi_engine **out, wvbi_er
   const size_t nn = n ? n : 1;
   e->q = calloc(nn, sizeof(double)); e->qd = calloc(nn, sizeof(double)); e->qdd = calloc(nn, sizeof(double));
   e->qn = calloc(nn, sizeof(double)); e->qprev_iter = calloc(nn, sizeof(double));
-  e->rhs = calloc(nn, sizeof(double)); e->force = calloc(nn, sizeof(double)); e->tmp = calloc(nn, sizeof(double));
+  e->rhs = calloc(nn, sizeof(double)); e->force = calloc(nn, sizeof(double)); e->uc = calloc(nn, sizeof(double));
   e->Khat = calloc(nn * nn, sizeof(double)); e->Ctot = calloc(nn * nn, sizeof(double));
   e->piv = calloc(nn, sizeof(lapack_int));
   e->veh = calloc(e->cap, sizeof *e->veh);
   e->phi_store = calloc(e->cap * 2 * WVBI_VEHICLE_MAX_CONTACTS * nn, sizeof(double));
-  if (!e->q || !e->qd || !e->qdd || !e->qn || !e->qprev_iter || !e->rhs || !e->force || !e->tmp || !e->Khat ||
+  if (!e->q || !e->qd || !e->qdd || !e->qn || !e->qprev_iter || !e->rhs || !e->force || !e->uc || !e->Khat ||
       !e->Ctot || !e->piv || !e->veh || !e->phi_store) {
     wvbi_engine_free(e);
     return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
@@ -236,6 +259,10 @@ int wvbi_engine_create(const wvbi_engine_config *cfg, wvbi_engine **out, wvbi_er
     if (info) {
       wvbi_engine_free(e);
       return wvbi_error_set(err, WVBI_ENUMERIC, "engine: singular bridge effective matrix (info %d)", (int)info);
+    }
+    if (!e->diagonal && (rc = coupled_products(e, err))) {
+      wvbi_engine_free(e);
+      return rc;
     }
     if ((rc = node_major_shapes(e, err))) {
       wvbi_engine_free(e);
@@ -389,11 +416,31 @@ static double lane_weight(const wvbi_engine *e, const vslot *v) {
 }
 
 static double road_at(const wvbi_engine *e, const vslot *v, long line, double x, double *slope) {
-  const double h = e->cfg.surface->dr;
-  const size_t l = (size_t)line;
-  *slope = (wvbi_pavement_surface_elevation(e->cfg.surface, l, v->radius_index, x + h) -
-            wvbi_pavement_surface_elevation(e->cfg.surface, l, v->radius_index, x - h)) / (2 * h);
-  return wvbi_pavement_surface_elevation(e->cfg.surface, l, v->radius_index, x);
+  return wvbi_pavement_surface_elevation_slope(e->cfg.surface, (size_t)line, v->radius_index, x, slope);
+}
+
+/* The deck segment [x_i, x_i+1] holding x: the vehicle's previous segment
+ * or a neighbour (vehicles move by much less than a segment per step), else
+ * a search. */
+static size_t node_segment(const wvbi_modes *md, size_t hint, double x) {
+  if (md->n_nodes < 3) return wvbi_core_find_segment(md->x, md->n_nodes, x);
+  const size_t last = md->n_nodes - 2;
+  for (size_t i = hint > 0 ? hint - 1 : 0; i <= hint + 1 && i <= last; i++)
+    if ((i == 0 || x >= md->x[i]) && (i == last || x < md->x[i + 1])) return i; /* as wvbi_core_find_segment */
+  return wvbi_core_find_segment(md->x, md->n_nodes, x);
+}
+
+/* out = row0 + t (row1 - row0) + ec (arow0 + t (arow1 - arow0)), row1 = row0 + n
+ * (node-major shapes: the two nodes' rows are contiguous). */
+static void interp_rows(const double *restrict r0, const double *restrict a0, size_t n, double t, double ec,
+                        double *restrict out) {
+  const double *r1 = r0 + n;
+  if (!a0) {
+    for (size_t j = 0; j < n; j++) out[j] = r0[j] + t * (r1[j] - r0[j]);
+    return;
+  }
+  const double *a1 = a0 + n;
+  for (size_t j = 0; j < n; j++) out[j] = (r0[j] + t * (r1[j] - r0[j])) + ec * (a0[j] + t * (a1[j] - a0[j]));
 }
 
 /* Contact geometry of a vehicle at the new time: shapes and road. */
@@ -410,16 +457,12 @@ static void contacts_prepare(wvbi_engine *e, vslot *v) {
       /* h + e alpha and p at the contact */
       /* h + e alpha and p at the contact: the two nodes' rows interpolated */
       const wvbi_modes *md = e->cfg.modes;
-      const size_t i = wvbi_core_find_segment(md->x, md->n_nodes, xc);
+      const size_t i = node_segment(md, v->seg[c], xc);
+      v->seg[c] = i;
       const double t = (xc - md->x[i]) / (md->x[i + 1] - md->x[i]);
-      const double *h0 = e->sh + i * n, *h1 = h0 + n, *a0 = e->sa + i * n, *a1 = a0 + n;
-      for (size_t j = 0; j < n; j++) pv[j] = (h0[j] + t * (h1[j] - h0[j])) + ec * (a0[j] + t * (a1[j] - a0[j]));
-      if (e->lateral) {
-        const double *p0 = e->sp + i * n, *p1 = p0 + n;
-        for (size_t j = 0; j < n; j++) pl[j] = p0[j] + t * (p1[j] - p0[j]);
-      } else {
-        memset(pl, 0, n * sizeof *pl);
-      }
+      interp_rows(e->sh + i * n, e->sa + i * n, n, t, ec, pv);
+      if (e->lateral) interp_rows(e->sp + i * n, NULL, n, t, 0.0, pl);
+      else memset(pl, 0, n * sizeof *pl);
     }
     double r = 0.0, rd = 0.0;
     if (e->cfg.surface && v->line[c] >= 0) {
@@ -455,12 +498,12 @@ static void vehicle_state_solve(const wvbi_engine *e, const vslot *v, unsigned s
     if (cd->dof_y >= 0)
       r[cd->dof_y] += off ? -v->off_y[c] : cd->k_y * (uy[c] + v->y_patch[c]) + cd->c_y * uyd[c];
   }
+  /* qn = Ki r by columns (each qn_i still summed over k in order) */
   const double *Ki = e->models[v->cache].Kinv[st];
-  for (size_t i = 0; i < n; i++) {
-    double s = 0.0;
-    for (size_t k = 0; k < n; k++) s += Ki[i + k * n] * r[k];
-    qn[i] = s;
-  }
+  double s[WVBI_VEHICLE_MAX_DOF] = {0};
+  for (size_t k = 0; k < n; k++)
+    for (size_t i = 0; i < n; i++) s[i] += Ki[i + k * n] * r[k];
+  memcpy(qn, s, n * sizeof *qn);
 }
 
 /* Newmark velocity of DOF d at the new time for the candidate qn. */
@@ -503,11 +546,38 @@ static void contact_forces(const wvbi_engine *e, vslot *v, const double *uz, con
   }
 }
 
+/* The two projections of a contact on the modal vector x, (h + e alpha) . x
+ * and p . x, in one pass, each summed in 4 interleaved partial sums (modes
+ * j, j + 4, ...) so that the loop vectorises without reassociation: the
+ * result is the same for every compiler and flag. */
+static void projections(const double *restrict pv, const double *restrict pl, const double *restrict x, size_t n,
+                        int lateral, double out[2]) {
+  double s0[4] = {0}, s1[4] = {0};
+  size_t j = 0;
+  if (lateral) {
+    for (; j + 4 <= n; j += 4)
+      for (size_t k = 0; k < 4; k++) {
+        s0[k] += pv[j + k] * x[j + k];
+        s1[k] += pl[j + k] * x[j + k];
+      }
+    for (size_t k = 0; j + k < n; k++) {
+      s0[k] += pv[j + k] * x[j + k];
+      s1[k] += pl[j + k] * x[j + k];
+    }
+  } else {
+    for (; j + 4 <= n; j += 4)
+      for (size_t k = 0; k < 4; k++) s0[k] += pv[j + k] * x[j + k];
+    for (size_t k = 0; j + k < n; k++) s0[k] += pv[j + k] * x[j + k];
+  }
+  out[0] = (s0[0] + s0[1]) + (s0[2] + s0[3]);
+  out[1] = (s1[0] + s1[1]) + (s1[2] + s1[3]);
+}
+
 /* Vehicle solve given the bridge state (q, qd at the new time); fills the
  * vehicle's new state into qn (vehicle fields are updated at the end of the
  * step) and the contact forces, resolving the contact state by the active-set
  * rule. Returns 1 when the contact state changed. */
-static int vehicle_solve(wvbi_engine *e, vslot *v, const double *qb, const double *qbd, double *qn) {
+static int vehicle_solve(wvbi_engine *e, vslot *v, const double *qb, double *qn) {
   const wvbi_vehicle_model *m = v->pub.model;
   const size_t nm = e->nm;
   double uz[WVBI_VEHICLE_MAX_CONTACTS], uzd[WVBI_VEHICLE_MAX_CONTACTS];
@@ -518,18 +588,14 @@ static int vehicle_solve(wvbi_engine *e, vslot *v, const double *qb, const doubl
     uzd[c] = v->rdot[c];
     uy[c] = uyd[c] = 0.0;
     if (v->on_deck[c]) {
-      /* the four projections in one pass over the modes */
-      double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0;
-      for (size_t j = 0; j < nm; j++) {
-        a0 += pv[j] * qb[j];
-        a1 += pv[j] * qbd[j];
-        a2 += pl[j] * qb[j];
-        a3 += pl[j] * qbd[j];
-      }
-      uz[c] += a0;
-      uzd[c] += a1;
-      uy[c] = a2;
-      uyd[c] = a3;
+      /* displacements phi . q; velocities phi . q' = a1 phi . q - phi . u_c,
+       * linear in q (Newmark), phi . u_c made once per step */
+      double d[2];
+      projections(pv, pl, qb, nm, e->lateral, d);
+      uz[c] += d[0];
+      uzd[c] += e->a1 * d[0] - v->uc_v[c];
+      uy[c] = d[1];
+      uyd[c] = e->a1 * d[1] - v->uc_l[c];
     }
     v->uy[c] = uy[c];
   }
@@ -564,11 +630,11 @@ static void vehicles_rhs(wvbi_engine *e, double t1) {
       um[k] = e->a0 * v->pub.q[k] + e->a2 * v->pub.qd[k] + e->a3 * v->pub.qdd[k];
       uc[k] = e->a1 * v->pub.q[k] + e->a4 * v->pub.qd[k] + e->a5 * v->pub.qdd[k];
     }
-    for (size_t i = 0; i < nv; i++) {
-      double acc = 0.0;
-      for (size_t k = 0; k < nv; k++) acc += m->M[i + k * nv] * um[k] + m->C[i + k * nv] * uc[k];
-      v->rhs[i] += acc;
-    }
+    /* M u_m + C u_c by columns (each row still summed over k in order) */
+    double acc[WVBI_VEHICLE_MAX_DOF] = {0};
+    for (size_t k = 0; k < nv; k++)
+      for (size_t i = 0; i < nv; i++) acc[i] += m->M[i + k * nv] * um[k] + m->C[i + k * nv] * uc[k];
+    for (size_t i = 0; i < nv; i++) v->rhs[i] += acc[i];
     /* Off the road a tyre's damper leaves C u_c and its static load W is no
      * longer balanced (DOFs are measured from static equilibrium). */
     for (size_t c = 0; c < m->n_contacts; c++) {
@@ -587,21 +653,33 @@ static void bridge_rhs(wvbi_engine *e) {
   const size_t n = e->nm;
   const wvbi_deck_aero *a = e->cfg.aero;
   const size_t ib = e->cfg.buffeting_steps ? (size_t)((e->step + 1) % (long)e->cfg.buffeting_steps) : 0;
-  for (size_t k = 0; k < n; k++) e->tmp[k] = e->a1 * e->q[k] + e->a4 * e->qd[k] + e->a5 * e->qdd[k];
+  /* u_c = a1 q + a4 q' + a5 q'': the new velocity is a1 q+ - u_c */
+  double *uc = e->uc;
+  for (size_t k = 0; k < n; k++) uc[k] = e->a1 * e->q[k] + e->a4 * e->qd[k] + e->a5 * e->qdd[k];
+  if (!e->diagonal) memcpy(e->gw, uc, n * sizeof *uc);
   for (size_t j = 0; j < n; j++) {
     double f = e->a0 * e->q[j] + e->a2 * e->qd[j] + e->a3 * e->qdd[j];
-    if (e->diagonal) f += e->cdiag[j] * e->tmp[j];
-    else
-      for (size_t k = 0; k < n; k++) f += e->Ctot[j + k * n] * e->tmp[k];
+    if (e->diagonal) f += e->cdiag[j] * uc[j];
     if (a) {
       f += a->Q_mean[j];
       if (e->cfg.buffeting) f += e->cfg.buffeting[j * e->cfg.buffeting_steps + ib];
-      for (size_t i = 0; i < a->n_poles; i++)
-        for (size_t k = 0; k < n; k++) f += a->E[i][j + k * n] * (e->zb[i] * e->z[i][k] - e->zg[i] * e->q[k]);
     }
     e->rhs[j] = f;
     e->qn[j] = e->q[j] + e->cfg.dt * e->qd[j] + 0.5 * e->cfg.dt * e->cfg.dt * e->qdd[j]; /* predictor */
   }
+  if (!e->diagonal) {
+    /* Ctot u_c + sum_i E_i (zb_i z_i - zg_i q): one product over [Ctot | E_1 .. E_p] */
+    for (size_t i = 0; a && i < a->n_poles; i++)
+      for (size_t k = 0; k < n; k++) e->gw[(1 + i) * n + k] = e->zb[i] * e->z[i][k] - e->zg[i] * e->q[k];
+    const size_t cols = n * (1 + (a ? a->n_poles : 0));
+    cblas_dgemv(CblasColMajor, CblasNoTrans, (int)n, (int)cols, 1.0, e->G, (int)n, e->gw, 1, 1.0, e->rhs, 1);
+  }
+}
+
+/* A contact's forces on the modes: f -= F_z (h + e alpha) + F_y p. */
+static void contact_load(const double *restrict pv, const double *restrict pl, double fz, double fy, size_t n,
+                         double *restrict f) {
+  for (size_t j = 0; j < n; j++) f[j] -= fz * pv[j] + fy * pl[j];
 }
 
 /* Stage 3: the partitioned iteration, vehicles on the deck given the bridge,
@@ -616,34 +694,37 @@ static int couple(wvbi_engine *e, double t1, wvbi_error *err) {
   double dq_prev = 0.0;
   /* Every 50 steps at least two iterations refresh the contraction estimate. */
   const int refresh = e->step % 50 == 0;
+  if (!n) return 1;
+  for (size_t s = 0; s < e->cap; s++) {
+    vslot *v = &e->veh[s];
+    if (!v->pub.active || !v->touches_deck) continue;
+    for (size_t c = 0; c < v->pub.model->n_contacts; c++) {
+      double d[2] = {0.0, 0.0};
+      if (v->on_deck[c]) projections(v->phi_v + c * n, v->phi_l + c * n, e->uc, n, e->lateral, d);
+      v->uc_v[c] = d[0];
+      v->uc_l[c] = d[1];
+    }
+  }
   for (;;) {
     it++;
-    /* bridge velocity consistent with the candidate displacement */
-    for (size_t j = 0; j < n; j++) e->tmp[j] = e->a1 * (e->qn[j] - e->q[j]) - e->a4 * e->qd[j] - e->a5 * e->qdd[j];
-    if (!n) break;
     /* Only vehicles touching the deck take part in the iteration; the others
      * (on the platforms) are solved once in the final pass. */
     int switched = 0;
     for (size_t s = 0; s < e->cap; s++)
       if (e->veh[s].pub.active && e->veh[s].touches_deck)
-        switched |= vehicle_solve(e, &e->veh[s], e->qn, e->tmp, qv_new);
+        switched |= vehicle_solve(e, &e->veh[s], e->qn, qv_new);
     for (size_t j = 0; j < n; j++) e->force[j] = e->rhs[j];
     for (size_t s = 0; s < e->cap; s++) {
       const vslot *v = &e->veh[s];
       if (!v->pub.active || !v->touches_deck) continue;
-      for (size_t c = 0; c < v->pub.model->n_contacts; c++) {
-        if (!v->on_deck[c]) continue;
-        const double *pv = v->phi_v + c * n, *pl = v->phi_l + c * n;
-        for (size_t j = 0; j < n; j++) e->force[j] -= v->pub.Fz[c] * pv[j] + v->pub.Fy[c] * pl[j];
-      }
+      for (size_t c = 0; c < v->pub.model->n_contacts; c++)
+        if (v->on_deck[c]) contact_load(v->phi_v + c * n, v->phi_l + c * n, v->pub.Fz[c], v->pub.Fy[c], n, e->force);
     }
     memcpy(e->qprev_iter, e->qn, n * sizeof *e->qn);
-    memcpy(e->qn, e->force, n * sizeof *e->qn);
-    /* _work: no NaN scan of the matrix on every call (it costs as much as the solve) */
     if (e->diagonal)
-      for (size_t j = 0; j < n; j++) e->qn[j] /= e->kdiag[j];
+      for (size_t j = 0; j < n; j++) e->qn[j] = e->force[j] / e->kdiag[j];
     else
-      LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', (lapack_int)n, 1, e->Khat, (lapack_int)n, e->piv, e->qn, (lapack_int)n);
+      cblas_dgemv(CblasColMajor, CblasNoTrans, (int)n, (int)n, 1.0, e->Kinv, (int)n, e->force, 1, 0.0, e->qn, 1);
     double dq = 0.0, qmax = 1e-300;
     for (size_t j = 0; j < n; j++) {
       dq = fmax(dq, fabs(e->qn[j] - e->qprev_iter[j]));
@@ -671,11 +752,10 @@ static void finish(wvbi_engine *e, double t1) {
   const size_t n = e->nm;
   const wvbi_deck_aero *a = e->cfg.aero;
   double qv_new[WVBI_VEHICLE_MAX_DOF];
-  for (size_t j = 0; j < n; j++) e->force[j] = e->a1 * (e->qn[j] - e->q[j]) - e->a4 * e->qd[j] - e->a5 * e->qdd[j];
   for (size_t s = 0; s < e->cap; s++) {
     vslot *v = &e->veh[s];
     if (!v->pub.active) continue;
-    vehicle_solve(e, v, e->qn, e->force, qv_new);
+    vehicle_solve(e, v, e->qn, qv_new);
     const wvbi_vehicle_model *m = v->pub.model;
     for (size_t i = 0; i < m->n_dof; i++) {
       const double acc = e->a0 * (qv_new[i] - v->pub.q[i]) - e->a2 * v->pub.qd[i] - e->a3 * v->pub.qdd[i];

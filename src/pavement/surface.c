@@ -235,15 +235,30 @@ int wvbi_pavement_surface_generate(const wvbi_surface_spec *sp, uint64_t record,
   return WVBI_OK;
 }
 
-double wvbi_pavement_surface_elevation(const wvbi_surface *s, size_t line, int radius_index, double x) {
-  const float *r = radius_index < 0 ? s->r + line * s->n_points
-                                    : s->r_filtered + ((size_t)radius_index * s->n_lines + line) * s->n_points;
-  double u = (x - s->x0) / s->dr;
+/* Linear interpolation at u = (x - x0) / dr, constant beyond the ends. */
+static inline double elevation_at(const float *r, size_t n, double u) {
   if (u <= 0) return r[0];
-  if (u >= (double)(s->n_points - 1)) return r[s->n_points - 1];
-  size_t i = (size_t)u;
-  double f = u - (double)i;
+  if (u >= (double)(n - 1)) return r[n - 1];
+  const size_t i = (size_t)u;
+  const double f = u - (double)i;
   return (1.0 - f) * r[i] + f * r[i + 1];
+}
+
+static const float *line_profile(const wvbi_surface *s, size_t line, int radius_index) {
+  return radius_index < 0 ? s->r + line * s->n_points
+                          : s->r_filtered + ((size_t)radius_index * s->n_lines + line) * s->n_points;
+}
+
+double wvbi_pavement_surface_elevation(const wvbi_surface *s, size_t line, int radius_index, double x) {
+  return elevation_at(line_profile(s, line, radius_index), s->n_points, (x - s->x0) / s->dr);
+}
+
+double wvbi_pavement_surface_elevation_slope(const wvbi_surface *s, size_t line, int radius_index, double x,
+                                             double *slope) {
+  const float *r = line_profile(s, line, radius_index);
+  const double u = (x - s->x0) / s->dr;
+  *slope = (elevation_at(r, s->n_points, u + 1.0) - elevation_at(r, s->n_points, u - 1.0)) / (2.0 * s->dr);
+  return elevation_at(r, s->n_points, u);
 }
 
 void wvbi_pavement_disk_filter(const float *r, size_t n, double dr, double radius, float *out) {
