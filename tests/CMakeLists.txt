@@ -18,6 +18,8 @@ wvbi_unit_test(test_engine)
 wvbi_unit_test(test_aero)
 wvbi_unit_test(test_assess)
 wvbi_unit_test(test_stats)
+wvbi_unit_test(test_traffic)
+wvbi_unit_test(test_vehicle)
 
 add_test(NAME cli_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_errors.sh $<TARGET_FILE:wvbi>
          ${CMAKE_CURRENT_SOURCE_DIR})
@@ -35,6 +37,14 @@ add_test(NAME cli_run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_run.sh $<TARG
 set_tests_properties(cli_run PROPERTIES LABELS cli)
 add_test(NAME cli_sumo COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_sumo.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_sumo PROPERTIES LABELS cli TIMEOUT 900)
+add_test(NAME cli_network COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_network.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_network PROPERTIES LABELS cli TIMEOUT 600)
+add_test(NAME cli_counts COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_counts.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_counts PROPERTIES LABELS cli TIMEOUT 600)
+add_test(NAME cli_payload COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_payload.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_payload PROPERTIES LABELS cli TIMEOUT 600)
+add_test(NAME cli_osm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_osm.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_osm PROPERTIES LABELS cli TIMEOUT 600)
 add_test(NAME cli_sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_sweep.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_sweep PROPERTIES LABELS cli TIMEOUT 900)
 add_test(NAME cli_ccx_bridge COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_ccx_bridge.sh

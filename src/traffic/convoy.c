@@ -18,6 +18,7 @@ typedef struct convoy {
   const char *model;
   char vclass[16]; /* truck for truck* models, else the model's name */
   double vehicle_length;   /* of the model [m] */
+  char **models;           /* per vehicle when the model has variants (else NULL; owned) */
 } convoy;
 
 static long convoy_at(void *state, double t, wvbi_traffic_vehicle *out, size_t cap, wvbi_error *err) {
@@ -32,7 +33,7 @@ static long convoy_at(void *state, double t, wvbi_traffic_vehicle *out, size_t c
     wvbi_traffic_vehicle *v = &out[k++];
     memset(v, 0, sizeof *v);
     v->id = (long)i + 1;
-    v->model = c->model;
+    v->model = c->models ? c->models[i] : c->model;
     snprintf(v->vclass, sizeof v->vclass, "%.15s", c->vclass);
     v->direction = c->dir;
     v->lane = c->lane;
@@ -50,7 +51,13 @@ static double convoy_end(const void *state) {
 
 static size_t convoy_max(const void *state) { return ((const convoy *)state)->n; }
 
-static void convoy_free(void *state) { free(state); }
+static void convoy_free(void *state) {
+  convoy *c = state;
+  if (c && c->models)
+    for (size_t i = 0; i < c->n; i++) free(c->models[i]);
+  if (c) free(c->models);
+  free(c);
+}
 
 static const wvbi_traffic_ops convoy_ops = {"convoy", convoy_at, convoy_end, convoy_max, NULL, NULL, convoy_free};
 
@@ -75,6 +82,19 @@ int wvbi_traffic_convoy_create(const wvbi_scenario *s, double speed_kmh, wvbi_tr
   if (rc) { free(c); return rc; }
   c->vehicle_length = vm.length;
   snprintf(c->vclass, sizeof c->vclass, "%.15s", strncmp(vm.name, "truck", 5) == 0 ? "truck" : vm.name);
+  if (vm.n_variants) {
+    /* each vehicle its variant, drawn from (seed, its number): "<model>@<variant>" */
+    c->models = calloc(c->n, sizeof *c->models);
+    if (!c->models) { free(c); return wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); }
+    for (size_t i = 0; i < c->n; i++) {
+      char id[32];
+      snprintf(id, sizeof id, "%zu", i + 1);
+      const int k = wvbi_vehicle_variant_pick(&vm, wvbi_vehicle_variant_uniform(s->analysis.seed, id));
+      const size_t len = strlen(c->model) + strlen(vm.variants[k].name) + 2;
+      if (!(c->models[i] = malloc(len))) { convoy_free(c); return wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); }
+      snprintf(c->models[i], len, "%s@%s", c->model, vm.variants[k].name);
+    }
+  }
   out->ops = &convoy_ops;
   out->state = c;
   return WVBI_OK;

@@ -13,6 +13,7 @@ namespace ns = libsumo;
 #endif
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <string>
@@ -58,6 +59,24 @@ int step_to(double t, char *err, size_t n) {
 double sim_time() { return ns::Simulation::getTime(); }
 double delta() { return ns::Simulation::getDeltaT(); }
 
+void vehicle_pose(const std::string &id, double xyz[3], double *angle) {
+  const libsumo::TraCIPosition p = ns::Vehicle::getPosition3D(id);
+  xyz[0] = p.x;
+  xyz[1] = p.y;
+  xyz[2] = p.z;
+  *angle = ns::Vehicle::getAngle(id);
+}
+
+int pose(const char *id, double xyz[3], double *angle, char *err, size_t n) {
+  try {
+    vehicle_pose(id, xyz, angle);
+    return 0;
+  } catch (const std::exception &e) {
+    put(err, n, id, e);
+    return -1;
+  }
+}
+
 int edge_vehicles(const char *edge, wvbi_sumo_state *out, int cap, char *err, size_t n) {
   try {
     const std::vector<std::string> ids = ns::Edge::getLastStepVehicleIDs(edge);
@@ -73,6 +92,7 @@ int edge_vehicles(const char *edge, wvbi_sumo_state *out, int cap, char *err, si
       s.speed = ns::Vehicle::getSpeed(id);
       s.lat = ns::Vehicle::getLateralLanePosition(id);
       s.length = ns::Vehicle::getLength(id);
+      vehicle_pose(id, s.xyz, &s.angle);
     }
     return k;
   } catch (const std::exception &e) {
@@ -87,6 +107,66 @@ int set_edge_speed(const char *edge, double v, char *err, size_t n) {
     return 0;
   } catch (const std::exception &e) {
     put(err, n, edge, e);
+    return -1;
+  }
+}
+
+int lanes(wvbi_sumo_lane_fn fn, void *ctx, char *err, size_t n) {
+  double *xyz = nullptr; // malloc'd: no template of ours to export
+  size_t cap = 0;
+  try {
+    for (const std::string &id : ns::Lane::getIDList()) {
+      const libsumo::TraCIPositionVector shape = ns::Lane::getShape(id);
+      const size_t np = shape.value.size();
+      if (3 * np > cap) {
+        cap = 3 * np + 64;
+        double *nx = static_cast<double *>(std::realloc(xyz, cap * sizeof *xyz));
+        if (!nx) {
+          std::free(xyz);
+          if (err && n) std::snprintf(err, n, "%s: lanes: out of memory", BACKEND);
+          return -1;
+        }
+        xyz = nx;
+      }
+      for (size_t k = 0; k < np; k++) {
+        const libsumo::TraCIPosition &p = shape.value[k];
+        xyz[3 * k] = p.x;
+        xyz[3 * k + 1] = p.y;
+        xyz[3 * k + 2] = p.z == libsumo::INVALID_DOUBLE_VALUE ? 0.0 : p.z;
+      }
+      std::string next;
+      for (const libsumo::TraCIConnection &c : ns::Lane::getLinks(id)) {
+        if (!next.empty()) next += ' ';
+        next += ns::Lane::getEdgeID(c.approachedLane);
+      }
+      fn(ctx, id.c_str(), ns::Lane::getEdgeID(id).c_str(), ns::Lane::getWidth(id), ns::Lane::getLength(id), xyz,
+         (int)np, next.c_str());
+    }
+    std::free(xyz);
+    return 0;
+  } catch (const std::exception &e) {
+    std::free(xyz);
+    put(err, n, "lanes", e);
+    return -1;
+  }
+}
+
+int option(const char *name, char *out, size_t n_out, char *err, size_t n) {
+  try {
+    copy(out, n_out, ns::Simulation::getOption(name));
+    return 0;
+  } catch (const std::exception &e) {
+    put(err, n, name, e);
+    return -1;
+  }
+}
+
+int vtypes(void (*fn)(void *ctx, const char *id), void *ctx, char *err, size_t n) {
+  try {
+    for (const std::string &id : ns::VehicleType::getIDList()) fn(ctx, id.c_str());
+    return 0;
+  } catch (const std::exception &e) {
+    put(err, n, "vehicle types", e);
     return -1;
   }
 }
@@ -111,4 +191,4 @@ void close_sim() {
 }  // namespace
 
 extern "C" const wvbi_sumo_api API_NAME = {BACKEND, start, step_to, sim_time, delta, edge_vehicles,
-                                           set_edge_speed, remove_vehicle, close_sim};
+                                           set_edge_speed, pose, lanes, option, vtypes, remove_vehicle, close_sim};
