@@ -21,6 +21,7 @@ usage: fuzz.py --fuzz-build DIR --src DIR --seconds N [--seed S] [--work DIR]
 Standard library only; run with Debian's /usr/bin/python3.
 """
 import argparse
+import csv
 import difflib
 import glob
 import math
@@ -38,7 +39,7 @@ HARNESSES = ["fuzz_scenario", "fuzz_modes", "fuzz_vehicle", "fuzz_replay", "fuzz
 HARNESS_SHARE = 0.125
 SANITIZER = re.compile(r"ERROR: AddressSanitizer|ERROR: LeakSanitizer|runtime error:|UndefinedBehaviorSanitizer|"
                        r"AddressSanitizer:DEADLYSIGNAL")
-NONFINITE = re.compile(r"(?i)(^|,)\s*[-+]?(nan|inf|infinity)\s*(,|$)")
+NONFINITE = re.compile(r"(?i)^\s*[-+]?(nan|inf|infinity)\s*$")
 
 
 # ---- seeds ---------------------------------------------------------------------------
@@ -162,10 +163,10 @@ def corpora(sd, work, src):
     yaml = sorted(words) + ["- ", ": ", "[", "]", "{", "}", "&a ", "*a", "<<: ", "!!str ", "!!int ", "---\n", "...\n",
                             ".nan", ".inf", "-.inf", "~", "null", "18446744073709551616", "1e400", "-1", "0x10", "010",
                             "f.csv", "s.csv", "r.csv", "p.csv", "sumo.cfg", "import", "fe", "replay", "convoy",
-                            "twelve-dof", "quarter-car", "moving-force", "'", "\"", "|\n", ">\n", "#"]
+                            "twelve-dof", "quarter-car", "moving-force", "'", "\"", "|\n", ">\n", "#"] + SPECIAL_NUMBERS
     csv = ["mode", "frequency_hz", "damping_ratio", "kind", "x_m", "p_1", "h_1", "alpha_1", "t_s", "a_z", "\"", ",",
            "\r\n", "\xef\xbb\xbf", "nan", "inf", "1e300", "-0", "1e-320", "west_f", "deck_f", "east_b", "deck_b",
-           "passenger", "truck", "bus", "-", "vertical", "lateral", "torsional", "coupled", "===="]
+           "passenger", "truck", "bus", "-", "vertical", "lateral", "torsional", "coupled", "===="] + SPECIAL_NUMBERS
     def dict_file(name, toks):
         p = os.path.join(work, "dict", name + ".dict")
         os.makedirs(os.path.dirname(p), exist_ok=True)
@@ -187,7 +188,7 @@ def run_harness(exe, corpus, dictionary, seconds, seed, timeout, findings, log):
     prefix = os.path.join(findings, name + "-")
     cmd = [exe, "-max_total_time=%d" % max(1, int(round(seconds))), "-timeout=%d" % timeout, "-rss_limit_mb=2048",
            "-seed=%d" % seed, "-dict=" + dictionary, "-artifact_prefix=" + prefix, "-print_final_stats=1",
-           "-max_len=65536", "-len_control=200", corpus]
+           "-max_len=65536", "-use_value_profile=1", corpus]
     t0 = time.time()
     with open(log, "w") as lf:
         r = subprocess.run(cmd, stdout=lf, stderr=subprocess.STDOUT, env=dict(os.environ, ASAN_OPTIONS="detect_leaks=1"),
@@ -342,12 +343,16 @@ class Mutator:
         return ops, text
 
 
-def run_cli(cmd, cwd, timeout, env):
+def run_cli(cmd, cwd, timeout, env, retry=True):
+    """(exit code or None for a hang, stdout, stderr, seconds). A case over the
+    limit runs once more, so that a busy machine is not taken for a hang."""
     t0 = time.time()
     try:
         r = subprocess.run(cmd, cwd=cwd, capture_output=True, timeout=timeout, env=env)
         return r.returncode, r.stdout.decode(errors="replace"), r.stderr.decode(errors="replace"), time.time() - t0
     except subprocess.TimeoutExpired as e:
+        if retry:
+            return run_cli(cmd, cwd, timeout, env, retry=False)
         out = (e.stdout or b"").decode(errors="replace")
         err = (e.stderr or b"").decode(errors="replace")
         return None, out, err, time.time() - t0
@@ -367,12 +372,21 @@ def cli_problem(rc, err):
     return None
 
 
+# Text columns of the results (docs/formats.md): a SUMO id may well be "inf".
+TEXT_COLUMNS = {"case", "scenario", "road", "correlation", "ratio", "vehicle_id", "vehicle_model", "vclass", "direction",
+                "line", "id", "type", "edge"}
+
+
 def nonfinite_output(out_dir):
     for p in sorted(glob.glob(os.path.join(out_dir, "**", "*.csv"), recursive=True)):
-        with open(p, errors="replace") as f:
-            for n, line in enumerate(f, 1):
-                if NONFINITE.search(line.rstrip("\n")):
-                    return "non-finite output: %s:%d: %s" % (os.path.relpath(p, out_dir), n, line.strip()[:160])
+        with open(p, errors="replace", newline="") as f:
+            rows = csv.reader(f)
+            header = next(rows, [])
+            numeric = [i for i, h in enumerate(header) if h not in TEXT_COLUMNS]
+            for n, row in enumerate(rows, 2):
+                for i in numeric:
+                    if i < len(row) and NONFINITE.search(row[i]):
+                        return "non-finite output: %s:%d: column %s = %s" % (os.path.relpath(p, out_dir), n, header[i], row[i])
     return None
 
 
