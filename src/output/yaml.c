@@ -10,14 +10,15 @@
 
 #include "wvbi/output.h"
 
-/* Walks the events of the first document up to the first level beyond the
- * limit. A syntax error is left to the parser that follows (which reports it
- * with its own message), so only the depth is judged here. */
+/* Walks the events up to the first level beyond the limit, or to a second
+ * document (the loaders read the first and would ignore the rest). A syntax
+ * error is left to the parser that follows (which reports it with its own
+ * message), so only the depth and the documents are judged here. */
 static int check_depth(const char *path, const char *text, size_t len, const char *what, wvbi_error *err) {
   yaml_parser_t p;
   if (!yaml_parser_initialize(&p)) return wvbi_error_set(err, WVBI_ENOMEM, "%s: out of memory", path);
   yaml_parser_set_input_string(&p, (const unsigned char *)text, len);
-  int depth = 0, rc = WVBI_OK;
+  int depth = 0, documents = 0, rc = WVBI_OK;
   for (;;) {
     yaml_event_t ev;
     if (!yaml_parser_parse(&p, &ev)) break;
@@ -31,9 +32,14 @@ static int check_depth(const char *path, const char *text, size_t len, const cha
       }
     } else if (type == YAML_SEQUENCE_END_EVENT || type == YAML_MAPPING_END_EVENT) {
       depth--;
+    } else if (type == YAML_DOCUMENT_START_EVENT && ++documents > 1) {
+      rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu:%zu: a second YAML document, expected one in %s", path,
+                          ev.start_mark.line + 1, ev.start_mark.column + 1, what);
+      yaml_event_delete(&ev);
+      break;
     }
     yaml_event_delete(&ev);
-    if (type == YAML_DOCUMENT_END_EVENT || type == YAML_STREAM_END_EVENT) break;
+    if (type == YAML_STREAM_END_EVENT) break;
   }
   yaml_parser_delete(&p);
   return rc;

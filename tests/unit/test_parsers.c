@@ -361,6 +361,14 @@ static void test_weighted_rms_time_step(void **state) {
   assert_int_equal(wvbi_assess_weighted_rms(a, 20, 0.0, 'd', &aw, &err), WVBI_EINPUT);
 }
 
+/* A second document was ignored without a word. */
+static void test_second_document(void **state) {
+  (void)state;
+  expect_text_error("bridge:\n  model: queensferry-like\n---\nwind:\n  mean_speed_ms: 30\n",
+                    "@:3:1: a second YAML document, expected one in a scenario file");
+  expect_loads("---\nbridge:\n  model: queensferry-like\n...\n");
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_vehicle_empty_file),
@@ -375,6 +383,7 @@ int main(void) {
       cmocka_unit_test(test_many_errors),
       cmocka_unit_test(test_messages_one_line),
       cmocka_unit_test(test_weighted_rms_time_step),
+      cmocka_unit_test(test_second_document),
   };
   return cmocka_run_group_tests(tests, tmpdir_setup, tmpdir_teardown);
 }
