@@ -46,6 +46,13 @@ add_test(NAME cli_hardening COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_hardeni
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_hardening PROPERTIES LABELS cli TIMEOUT 300)
 
+# The parsers fuzzed for 2 minutes (tests/fuzz/README.md): the libFuzzer harnesses
+# and the CLI mutator on the fuzz tree (clang, ASan+UBSan) built in <build>/fuzz;
+# `make fuzz` runs them longer. Any crash, sanitizer report, hang, bad exit code
+# or non-finite result fails it.
+add_test(NAME fuzz COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} 120 --seed 1)
+set_tests_properties(fuzz PROPERTIES LABELS fuzz TIMEOUT 900)
+
 # Every file the build uses and every program the tests run comes from a package
 # that scripts/install-deps.sh pulls in (hard Depends only).
 add_test(NAME deps_closure COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deps/test_closure.sh ${PROJECT_BINARY_DIR}

@@ -32,7 +32,7 @@ SKIP = 77
 # The programs the tests and the demo run, besides the compilers in the cache.
 PROGRAMS = ["sumo", "netconvert", "mpirun", "gnuplot", "/usr/bin/python3", "cmake", "ctest",
             "make", "pkg-config", "readelf", "cc", "awk", "sed", "grep", "cmp", "find", "mktemp", "timeout", "bash",
-            "ccx"]
+            "ccx", "clang"]
 
 
 def run(cmd):

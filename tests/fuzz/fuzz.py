@@ -189,6 +189,7 @@ def run_harness(exe, corpus, dictionary, seconds, seed, timeout, findings, log):
     cmd = [exe, "-max_total_time=%d" % max(1, int(round(seconds))), "-timeout=%d" % timeout, "-rss_limit_mb=2048",
            "-seed=%d" % seed, "-dict=" + dictionary, "-artifact_prefix=" + prefix, "-print_final_stats=1",
            "-max_len=65536", "-use_value_profile=1", corpus]
+    before = set(glob.glob(prefix + "*"))
     t0 = time.time()
     with open(log, "w") as lf:
         r = subprocess.run(cmd, stdout=lf, stderr=subprocess.STDOUT, env=dict(os.environ, ASAN_OPTIONS="detect_leaks=1"),
@@ -197,7 +198,7 @@ def run_harness(exe, corpus, dictionary, seconds, seed, timeout, findings, log):
     text = open(log, errors="replace").read()
     m = re.search(r"stat::number_of_executed_units:\s*(\d+)", text) or re.search(r"Done (\d+) runs", text)
     runs = int(m.group(1)) if m else 0
-    arts = sorted(glob.glob(prefix + "*"))
+    arts = sorted(set(glob.glob(prefix + "*")) - before)
     found = []
     if r.returncode != 0 or arts:
         why = re.findall(r"FINDING: .*|SUMMARY: .*|==\d+== ERROR: .*|ERROR: libFuzzer: .*|.*runtime error: .*", text)
@@ -513,7 +514,8 @@ def main():
     src = os.path.realpath(a.src)
     build = os.path.realpath(a.fuzz_build)
     work = a.work or tempfile.mkdtemp(prefix="wvbi-fuzz-")
-    findings = os.path.realpath(a.findings or os.path.join(build, "findings"))
+    # a folder per run: a finding of an earlier run is not one of this run
+    findings = os.path.realpath(a.findings or os.path.join(build, "findings", time.strftime("%Y%m%d-%H%M%S-seed") + str(seed)))
     os.makedirs(work, exist_ok=True)
     os.makedirs(findings, exist_ok=True)
     wvbi = os.path.join(build, "wvbi")
