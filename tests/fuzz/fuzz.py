@@ -554,6 +554,8 @@ def main():
     print("fuzz: %d cases in %.0f s, %d findings (seed %d)" % (total, a.seconds, len(found), seed))
     if not a.work:
         shutil.rmtree(work, ignore_errors=True)
+    if not found and not os.listdir(findings):
+        os.rmdir(findings)
     return 1 if found else 0
 
 
