@@ -37,14 +37,14 @@ def cache_value(build, key):
 
 
 def library_objects(build):
-    """The objects of the library's current sources (targets wvbi_lib and the SUMO shims)."""
+    """The objects of the library's current sources (targets wvbi_obj, wvbi_lib and the SUMO shims)."""
     src = cache_value(build, "CMAKE_HOME_DIRECTORY")
     objs = []
     for path in glob.glob(os.path.join(src, "src", "*", "*.c*")):
         rel = os.path.relpath(path, src)
         if rel.startswith(os.path.join("src", "cli")):
             continue  # the wvbi program, not the library
-        for target in ("wvbi_lib", "wvbi_sumo_libsumo", "wvbi_sumo_libtraci"):
+        for target in ("wvbi_obj", "wvbi_lib", "wvbi_sumo_libsumo", "wvbi_sumo_libtraci"):
             obj = os.path.join(build, "CMakeFiles", target + ".dir", rel + ".o")
             if os.path.exists(obj):
                 objs.append(obj)
