@@ -52,7 +52,8 @@ WVBI_API double wvbi_core_interp_linear(const double *x, const double *y, size_t
 WVBI_API char *wvbi_core_read_file(const char *path, size_t *len, wvbi_error *err);
 /* The same for at most max bytes; a larger file is the input error
  * "PATH: larger than MAX bytes, the limit of WHAT". */
-WVBI_API char *wvbi_core_read_file_max(const char *path, size_t max, const char *what, size_t *len, wvbi_error *err);
+WVBI_API char *wvbi_core_read_file_max(const char *path, size_t max, const char *what, size_t *len,
+                                       wvbi_error *err);
 
 /* Joins dir and a relative path (absolute paths are returned copied). Caller frees. */
 WVBI_API char *wvbi_core_path_join(const char *dir, const char *path);

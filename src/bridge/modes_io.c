@@ -106,11 +106,12 @@ int wvbi_bridge_modes_import(const char *freq_csv, const char *shapes_csv, doubl
         double *v = &m->phi[(j * nn + i) * 3 + c];
         if ((rc = wvbi_output_csv_get_double(&st, i, 1 + 3 * j + c, v, err))) goto done;
         if (!(fabs(*v) < WVBI_BRIDGE_MAX_SHAPE)) {
-          rc = wvbi_error_set(err, WVBI_EINPUT,
-                              "%s:%zu: column '%s': %g is not a mass-normalised shape value (expected |value| < %g %s: "
-                              "PhiT M Phi = I; normalised to a unit maximum, or to another unit?)",
-                              shapes_csv, st.line[i], st.header[1 + 3 * j + c], *v, WVBI_BRIDGE_MAX_SHAPE,
-                              c == 2 ? "rad/sqrt(kg m2)" : "m/sqrt(kg)");
+          rc = wvbi_error_set(
+              err, WVBI_EINPUT,
+              "%s:%zu: column '%s': %g is not a mass-normalised shape value (expected |value| < %g %s: "
+              "PhiT M Phi = I; normalised to a unit maximum, or to another unit?)",
+              shapes_csv, st.line[i], st.header[1 + 3 * j + c], *v, WVBI_BRIDGE_MAX_SHAPE,
+              c == 2 ? "rad/sqrt(kg m2)" : "m/sqrt(kg)");
           goto done;
         }
       }
@@ -118,10 +119,11 @@ int wvbi_bridge_modes_import(const char *freq_csv, const char *shapes_csv, doubl
   /* A mode with no motion on the deck is neither excited nor felt: a column mix-up. */
   for (size_t j = 0; j < nm; j++) {
     size_t k = 0;
-    while (k < 3 * nn && m->phi[j * 3 * nn + k] == 0.0) k++;
+    while (k < 3 * nn && m->phi[j * 3 * nn + k] == 0.0)
+      k++;
     if (k == 3 * nn) {
-      rc = wvbi_error_set(err, WVBI_EINPUT, "%s: mode %zu (p_%zu, h_%zu, alpha_%zu) is zero at every node", shapes_csv,
-                          j + 1, j + 1, j + 1, j + 1);
+      rc = wvbi_error_set(err, WVBI_EINPUT, "%s: mode %zu (p_%zu, h_%zu, alpha_%zu) is zero at every node",
+                          shapes_csv, j + 1, j + 1, j + 1, j + 1);
       goto done;
     }
   }

@@ -67,8 +67,10 @@ char *wvbi_core_read_file_max(const char *path, size_t max, const char *what, si
   }
   if (bad || n > max) {
     free(buf);
-    if (bad) wvbi_error_set(err, WVBI_EIO, "%s: cannot read: %s", path, strerror(e));
-    else wvbi_error_set(err, WVBI_EINPUT, "%s: larger than %zu bytes, the limit of %s", path, max, what);
+    if (bad)
+      wvbi_error_set(err, WVBI_EIO, "%s: cannot read: %s", path, strerror(e));
+    else
+      wvbi_error_set(err, WVBI_EINPUT, "%s: larger than %zu bytes, the limit of %s", path, max, what);
     return NULL;
   }
   buf[n] = '\0';

@@ -103,7 +103,8 @@ int wvbi_output_csv_read(const char *path, wvbi_csv_table *t, wvbi_error *err) {
   int rc = WVBI_OK;
   while (pos < len && !st.bad) {
     size_t end = pos;
-    while (end < len && buf[end] != '\n' && !(buf[end] == '\r' && (end + 1 == len || buf[end + 1] != '\n'))) end++;
+    while (end < len && buf[end] != '\n' && !(buf[end] == '\r' && (end + 1 == len || buf[end + 1] != '\n')))
+      end++;
     if (end < len) end++;
     size_t rows_before = t->n_rows + (t->header ? 1 : 0);
     if (csv_parse(&p, buf + pos, end - pos, on_field, on_row, &st) != end - pos) {

@@ -41,7 +41,8 @@ static void append_error(yaml_index *idx, int line, int col, const char *path, c
     n = snprintf(buf, sizeof buf, "%s:%d:%d: %s%s%s\n", idx->file, line, col, path,
                  path[0] ? ": " : "", msg);
   if (n < 0) return;
-  if ((size_t)n >= sizeof buf) { /* cut short (a long path and key): snprintf returned the untruncated length */
+  /* cut short (a long path and key): snprintf returned the untruncated length */
+  if ((size_t)n >= sizeof buf) {
     n = (int)sizeof buf - 1;
     buf[n - 1] = '\n';
   }
@@ -50,8 +51,14 @@ static void append_error(yaml_index *idx, int line, int col, const char *path, c
   size_t k = 0;
   for (int i = 0; i < n; i++) {
     const unsigned char ch = (unsigned char)buf[i];
-    if (i == n - 1 || (ch >= 0x20 && ch != 0x7f)) out[k++] = (char)ch;
-    else k += (size_t)snprintf(out + k, 5, ch == '\n' ? "\\n" : ch == '\t' ? "\\t" : ch == '\r' ? "\\r" : "\\x%02x", ch);
+    if (i == n - 1 || (ch >= 0x20 && ch != 0x7f))
+      out[k++] = (char)ch;
+    else if (ch == '\n')
+      k += (size_t)snprintf(out + k, 3, "\\n");
+    else if (ch == '\t')
+      k += (size_t)snprintf(out + k, 3, "\\t");
+    else
+      k += (size_t)snprintf(out + k, 5, "\\x%02x", ch);
   }
   out[k] = '\0';
   size_t old = idx->errors ? strlen(idx->errors) : 0;
@@ -122,15 +129,17 @@ static void describe(const yaml_node_t *n, char *buf, size_t size) {
 /* An integer of a field of `size` bytes, as libcyaml will read it: libcyaml
  * parses with base 0 (010 is octal 8) and refuses a value out of range with
  * "Invalid value" and no position, so both are reported here. */
-static void check_int(yaml_index *idx, const yaml_node_t *node, const char *where, const char *s, const char *found,
-                      int is_signed, size_t size) {
+static void check_int(yaml_index *idx, const yaml_node_t *node, const char *where, const char *s,
+                      const char *found, int is_signed, size_t size) {
   const char *d = s + (*s == '+' || (is_signed && *s == '-'));
   if (!isdigit((unsigned char)*d) || d[strspn(d, "0123456789")] != '\0') {
-    node_error(idx, node, where, "expected %s, found %s", is_signed ? "an integer" : "a non-negative integer", found);
+    node_error(idx, node, where, "expected %s, found %s", is_signed ? "an integer" : "a non-negative integer",
+               found);
     return;
   }
   if (d[0] == '0' && d[1] != '\0') {
-    node_error(idx, node, where, "expected a decimal integer, found %s (with a leading zero YAML reads it as octal)", found);
+    node_error(idx, node, where,
+               "expected a decimal integer, found %s (with a leading zero YAML reads it as octal)", found);
     return;
   }
   const unsigned bits = size >= 8 ? 64 : (unsigned)(8 * size);
@@ -143,7 +152,8 @@ static void check_int(yaml_index *idx, const yaml_node_t *node, const char *wher
   } else {
     const unsigned long long v = strtoull(s, NULL, 10);
     const unsigned long long hi = bits == 64 ? ULLONG_MAX : (1ULL << bits) - 1;
-    if (errno == ERANGE || v > hi) node_error(idx, node, where, "expected a non-negative integer up to %llu, found %s", hi, found);
+    if (errno == ERANGE || v > hi)
+      node_error(idx, node, where, "expected a non-negative integer up to %llu, found %s", hi, found);
   }
 }
 
@@ -181,7 +191,8 @@ static void walk_mapping(yaml_index *idx, yaml_document_t *doc, yaml_node_t *nod
     }
     const char *key = (const char *)k->data.scalar.value;
     if (memchr(key, '\0', k->data.scalar.length)) {
-      node_error(idx, k, path[0] ? path : "(top level)", "expected a key name without NUL characters, found '%s'", key);
+      node_error(idx, k, path[0] ? path : "(top level)",
+                 "expected a key name without NUL characters, found '%s'", key);
       continue;
     }
     char sub[512];
@@ -268,9 +279,7 @@ static void walk(yaml_index *idx, yaml_document_t *doc, yaml_node_t *node,
   }
   switch (schema->type) {
   case CYAML_INT:
-  case CYAML_UINT:
-    check_int(idx, node, where, s, found, schema->type == CYAML_INT, schema->data_size);
-    break;
+  case CYAML_UINT: check_int(idx, node, where, s, found, schema->type == CYAML_INT, schema->data_size); break;
   case CYAML_FLOAT:
     if (!scalar_is_float(s)) node_error(idx, node, where, "expected a number, found %s", found);
     break;

@@ -475,8 +475,8 @@ int wvbi_traffic_replay_create(const wvbi_scenario *s, const char *csv, wvbi_tra
     }
     /* a lane index (an int in the shim): 1e300 converted to int is undefined */
     if (!(lane == floor(lane) && fabs(lane) <= 1e6)) {
-      rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: lane: expected a lane index (an integer), found '%s'", csv, t.line[r],
-                          t.rows[r][ci[5]]);
+      rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: lane: expected a lane index (an integer), found '%s'",
+                          csv, t.line[r], t.rows[r][ci[5]]);
       goto fail;
     }
     v.st.lane = (int)lane;

@@ -64,7 +64,8 @@ int wvbi_vehicle_params_load(const char *path, wvbi_vehicle_params **out, wvbi_e
   size_t len = 0;
   char *text = wvbi_output_yaml_read(path, "a vehicle file", &len, err);
   if (!text) return err ? err->status : WVBI_EINPUT;
-  cyaml_err_t ce = cyaml_load_data((const uint8_t *)text, len, &cfg, &param_schema, (cyaml_data_t **)out, NULL);
+  cyaml_err_t ce =
+      cyaml_load_data((const uint8_t *)text, len, &cfg, &param_schema, (cyaml_data_t **)out, NULL);
   free(text);
   if (ce != CYAML_OK) {
     for (char *p = log; *p; p++) if (*p == '\n') *p = ' ';
@@ -72,8 +73,10 @@ int wvbi_vehicle_params_load(const char *path, wvbi_vehicle_params **out, wvbi_e
   }
   /* libcyaml loads a stream without a document (empty, comments only) as NULL */
   if (!*out)
-    return wvbi_error_set(err, WVBI_EINPUT, "%s: empty vehicle file, expected a mapping of the keys of docs/vehicles.md "
-                          "(topology: twelve-dof, quarter-car or moving-force, ...)", path);
+    return wvbi_error_set(err, WVBI_EINPUT,
+                          "%s: empty vehicle file, expected a mapping of the keys of docs/vehicles.md "
+                          "(topology: twelve-dof, quarter-car or moving-force, ...)",
+                          path);
   return WVBI_OK;
 }
 

@@ -74,7 +74,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
       const wvbi_traffic_vehicle *v = &buf[i];
       if (judge && (!isfinite(v->x) || !isfinite(v->speed) || !isfinite(v->e)))
         fz_finding("replay: vehicle %ld at t = %g: x %g, speed %g, e %g", v->id, t, v->x, v->speed, v->e);
-      if (v->direction != 1 && v->direction != -1) fz_finding("replay: vehicle %ld: direction %d", v->id, v->direction);
+      if (v->direction != 1 && v->direction != -1)
+        fz_finding("replay: vehicle %ld: direction %d", v->id, v->direction);
       (void)src.ops->was_removed(src.state, v->id);
     }
   }

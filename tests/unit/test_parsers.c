@@ -11,6 +11,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
+/* cmocka needs the headers above */
 #include <cmocka.h>
 
 #include "test_util.h"
@@ -40,14 +41,18 @@ static const char *write_bytes(const char *name, const char *data, size_t n) {
   return path;
 }
 
-static const char *write_text(const char *name, const char *text) { return write_bytes(name, text, strlen(text)); }
+static const char *write_text(const char *name, const char *text) {
+  return write_bytes(name, text, strlen(text));
+}
 
 /* "@" in a needle stands for path. */
 static void expect_msg(const wvbi_error *err, const char *path, const char *needle) {
   char want[1024];
   const char *at = strchr(needle, '@');
-  if (at) snprintf(want, sizeof want, "%.*s%s%s", (int)(at - needle), needle, path, at + 1);
-  else snprintf(want, sizeof want, "%s", needle);
+  if (at)
+    snprintf(want, sizeof want, "%.*s%s%s", (int)(at - needle), needle, path, at + 1);
+  else
+    snprintf(want, sizeof want, "%s", needle);
   if (!strstr(err->msg, want)) fail_msg("message:\n%s\nlacks: %s", err->msg, want);
 }
 
@@ -85,9 +90,11 @@ static char *nested(const char *open, const char *close, size_t d, size_t *n) {
   assert_non_null(t);
   memcpy(t, head, nh);
   size_t k = nh;
-  for (size_t i = 0; i < d; i++, k += no) memcpy(t + k, open, no);
+  for (size_t i = 0; i < d; i++, k += no)
+    memcpy(t + k, open, no);
   t[k++] = '1';
-  for (size_t i = 0; i < d; i++, k += nc) memcpy(t + k, close, nc);
+  for (size_t i = 0; i < d; i++, k += nc)
+    memcpy(t + k, close, nc);
   t[k++] = '\n';
   t[k] = '\0';
   *n = k;
@@ -117,7 +124,8 @@ static void test_yaml_nesting_limit(void **state) {
   /* block nesting in a vehicle file: line 66 opens the 65th mapping */
   char *v = malloc(70 * 160);
   size_t k = 0;
-  for (int i = 0; i < 70; i++) k += (size_t)sprintf(v + k, "%*sk%d:\n", 2 * i, "", i);
+  for (int i = 0; i < 70; i++)
+    k += (size_t)sprintf(v + k, "%*sk%d:\n", 2 * i, "", i);
   k += (size_t)sprintf(v + k, "%*s1\n", 140, "");
   expect_vehicle_error(v, k, "@:65:129: nested deeper than 64 levels, the limit of a vehicle file");
   free(v);
@@ -144,7 +152,9 @@ static void test_yaml_size_limit(void **state) {
   free(t);
 }
 
-static void expect_text_error(const char *text, const char *needle) { expect_scenario_error(text, strlen(text), needle); }
+static void expect_text_error(const char *text, const char *needle) {
+  expect_scenario_error(text, strlen(text), needle);
+}
 
 static void expect_loads(const char *text) {
   const char *path = write_bytes("ok.yaml", text, strlen(text));
@@ -159,15 +169,20 @@ static void expect_loads(const char *text) {
 static void test_integer_range(void **state) {
   (void)state;
   expect_text_error("bridge:\n  model: queensferry-like\nanalysis:\n  seed: 18446744073709551616\n",
-                    "@:4:9: analysis.seed: expected a non-negative integer up to 18446744073709551615, found '18446744073709551616'");
-  expect_text_error("bridge:\n  model: queensferry-like\nanalysis:\n  max_records: 4294967296\n",
-                    "@:4:16: analysis.max_records: expected a non-negative integer up to 4294967295, found '4294967296'");
-  expect_text_error("bridge:\n  model: queensferry-like\noutput:\n  vehicle_history: [3, 9223372036854775808]\n",
-                    "@:4:24: output.vehicle_history[1]: expected an integer from -9223372036854775808 to "
-                    "9223372036854775807, found '9223372036854775808'");
+                    "@:4:9: analysis.seed: expected a non-negative integer up to 18446744073709551615, found "
+                    "'18446744073709551616'");
+  expect_text_error(
+      "bridge:\n  model: queensferry-like\nanalysis:\n  max_records: 4294967296\n",
+      "@:4:16: analysis.max_records: expected a non-negative integer up to 4294967295, found '4294967296'");
+  expect_text_error(
+      "bridge:\n  model: queensferry-like\noutput:\n  vehicle_history: [3, 9223372036854775808]\n",
+      "@:4:24: output.vehicle_history[1]: expected an integer from -9223372036854775808 to "
+      "9223372036854775807, found '9223372036854775808'");
   expect_text_error("bridge:\n  model: queensferry-like\nanalysis:\n  seed: 010\n",
-                    "@:4:9: analysis.seed: expected a decimal integer, found '010' (with a leading zero YAML reads it as octal)");
-  expect_loads("bridge:\n  model: queensferry-like\nanalysis:\n  seed: 18446744073709551615\n  max_records: 4294967295\n"
+                    "@:4:9: analysis.seed: expected a decimal integer, found '010' (with a leading zero YAML "
+                    "reads it as octal)");
+  expect_loads("bridge:\n  model: queensferry-like\nanalysis:\n  seed: 18446744073709551615\n  max_records: "
+               "4294967295\n"
                "output:\n  vehicle_history: [-9223372036854775808, 9223372036854775807, 0, +7]\n");
 }
 
@@ -188,9 +203,12 @@ static void test_named_files(void **state) {
   write_bytes("f1.csv", "mode,frequency_hz\n1,0.5\n", 24);
   char want[700];
   snprintf(want, sizeof want, "found none at %s (No such file or directory)", tmp_path("nothere.csv"));
-  expect_text_error("bridge:\n  model: import\n  import:\n    frequencies: nothere.csv\n    shapes: f1.csv\n", want);
-  snprintf(want, sizeof want, "@:5:13: bridge.import.shapes: expected a readable file, found a folder at %s", dir);
-  expect_text_error("bridge:\n  model: import\n  import:\n    frequencies: f1.csv\n    shapes: shapes-folder\n", want);
+  expect_text_error("bridge:\n  model: import\n  import:\n    frequencies: nothere.csv\n    shapes: f1.csv\n",
+                    want);
+  snprintf(want, sizeof want, "@:5:13: bridge.import.shapes: expected a readable file, found a folder at %s",
+           dir);
+  expect_text_error(
+      "bridge:\n  model: import\n  import:\n    frequencies: f1.csv\n    shapes: shapes-folder\n", want);
 }
 
 /* The modal pair given as bytes (NULs allowed); returns the import's status. */
@@ -218,18 +236,22 @@ static void test_csv_reader(void **state) {
   expect_msg(&err, tmp_path("bf.csv"), "@:2:7: a NUL byte, expected text");
   assert_null(m);
   /* a byte-order mark is skipped, in either file */
-  if (import_pair(PAIR("\xef\xbb\xbfmode,frequency_hz,kind\n1,0.5,vertical\n", "\xef\xbb\xbfx_m,p_1,h_1,alpha_1\n0,0,0,0\n10,0,0.002,0\n"),
+  if (import_pair(PAIR("\xef\xbb\xbfmode,frequency_hz,kind\n1,0.5,vertical\n",
+                       "\xef\xbb\xbfx_m,p_1,h_1,alpha_1\n0,0,0,0\n10,0,0.002,0\n"),
                   &m, &err))
     fail_msg("%s", err.msg);
   assert_int_equal(m->kind[0], WVBI_MODE_VERTICAL);
   assert_near(m->x[1], 10.0, 0);
   wvbi_bridge_modes_free(m);
   /* CR, CRLF and LF line ends count lines alike */
-  assert_int_equal(import_pair(PAIR("mode,frequency_hz\r1,0.5\r", "x_m,p_1,h_1,alpha_1\r0,0,0,0\r0,1,1,1\r"), &m, &err),
-                   WVBI_EINPUT);
+  assert_int_equal(
+      import_pair(PAIR("mode,frequency_hz\r1,0.5\r", "x_m,p_1,h_1,alpha_1\r0,0,0,0\r0,1,1,1\r"), &m, &err),
+      WVBI_EINPUT);
   expect_msg(&err, tmp_path("bs.csv"), "@:3: x_m must be strictly increasing");
-  assert_int_equal(import_pair(PAIR("mode,frequency_hz\r\n1,0.5\r\n", "x_m,p_1,h_1,alpha_1\r\n0,0,0,0\r\n\r\n0,1,1,1\r\n"),
-                               &m, &err), WVBI_EINPUT);
+  assert_int_equal(
+      import_pair(PAIR("mode,frequency_hz\r\n1,0.5\r\n", "x_m,p_1,h_1,alpha_1\r\n0,0,0,0\r\n\r\n0,1,1,1\r\n"),
+                  &m, &err),
+      WVBI_EINPUT);
   expect_msg(&err, tmp_path("bs.csv"), "@:4: x_m must be strictly increasing");
   /* a folder */
   const char *f = write_bytes("f2.csv", "mode,frequency_hz\n1,0.5\n", 24);
@@ -248,14 +270,20 @@ static void test_shapes_plausible(void **state) {
   wvbi_error err = {0};
   static const char f2[] = "mode,frequency_hz\n1,0.5\n2,0.9\n";
   assert_int_equal(import_pair(PAIR(f2, "x_m,p_1,h_1,alpha_1,p_2,h_2,alpha_2\n0,0,0,0,0,0,0\n"
-                                        "10,0.001,2e297,0,0,0.002,0.00001\n"), &m, &err), WVBI_EINPUT);
+                                        "10,0.001,2e297,0,0,0.002,0.00001\n"),
+                               &m, &err),
+                   WVBI_EINPUT);
   expect_msg(&err, tmp_path("bs.csv"), "@:3: column 'h_1': 2e+297 is not a mass-normalised shape value");
   assert_null(m);
   assert_int_equal(import_pair(PAIR(f2, "x_m,p_1,h_1,alpha_1,p_2,h_2,alpha_2\n0,0,0,0,0,0,0\n"
-                                        "10,0.001,0.002,0,0,0,0\n20,0,0,0,0,-0,0\n"), &m, &err), WVBI_EINPUT);
+                                        "10,0.001,0.002,0,0,0,0\n20,0,0,0,0,-0,0\n"),
+                               &m, &err),
+                   WVBI_EINPUT);
   expect_msg(&err, tmp_path("bs.csv"), "@: mode 2 (p_2, h_2, alpha_2) is zero at every node");
   /* the largest values a real deck gives are far below the bound */
-  if (import_pair(PAIR(f2, "x_m,p_1,h_1,alpha_1,p_2,h_2,alpha_2\n0,0,0,0,0,0,0\n10,-0.999,0.5,0.3,0,0,1e-9\n"), &m, &err))
+  if (import_pair(
+          PAIR(f2, "x_m,p_1,h_1,alpha_1,p_2,h_2,alpha_2\n0,0,0,0,0,0,0\n10,-0.999,0.5,0.3,0,0,1e-9\n"), &m,
+          &err))
     fail_msg("%s", err.msg);
   wvbi_bridge_modes_free(m);
 }
@@ -265,13 +293,15 @@ static void test_replay_lane(void **state) {
   (void)state;
   static const char head_r[] = "t_s,id,type,vclass,edge,lane,pos_m,speed_ms,lat_m,length_m\n";
   char text[512];
-  snprintf(text, sizeof text, "%s0,a,car,passenger,west_f,0,4.7,32.5,0,4.6\n1,a,car,passenger,west_f,1e300,37.2,32.5,0,4.6\n",
+  snprintf(text, sizeof text,
+           "%s0,a,car,passenger,west_f,0,4.7,32.5,0,4.6\n1,a,car,passenger,west_f,1e300,37.2,32.5,0,4.6\n",
            head_r);
   const char *r = write_bytes("r.csv", text, strlen(text));
   char rpath[300];
   snprintf(rpath, sizeof rpath, "%s", r);
-  const char *sp = write_text("replay.yaml", "bridge:\n  model: queensferry-like\ntraffic: {kind: replay, replay: r.csv}\n"
-                                             "vehicles:\n  - {match: passenger, model: car}\n");
+  const char *sp =
+      write_text("replay.yaml", "bridge:\n  model: queensferry-like\ntraffic: {kind: replay, replay: r.csv}\n"
+                                "vehicles:\n  - {match: passenger, model: car}\n");
   wvbi_scenario *s = NULL;
   wvbi_error err = {0};
   if (wvbi_scenario_load(sp, &s, &err)) fail_msg("%s", err.msg);
@@ -289,8 +319,9 @@ static void test_replay_lane(void **state) {
  * the index of 114 000 keys, also past the 11 shown, 10 s in all. */
 static void test_many_errors(void **state) {
   (void)state;
-  static const char fe[] = "bridge:\n  model: fe\n  fe:\n    length_m: 100\n    mass_kg_m: 5\n    mass_moment_kgm2_m: 1\n"
-                           "    ei_vertical_nm2: 1\n    ei_lateral_nm2: 1\n    gj_nm2: 1\n    supports:\n";
+  static const char fe[] =
+      "bridge:\n  model: fe\n  fe:\n    length_m: 100\n    mass_kg_m: 5\n    mass_moment_kgm2_m: 1\n"
+      "    ei_vertical_nm2: 1\n    ei_lateral_nm2: 1\n    gj_nm2: 1\n    supports:\n";
   static const char entry[] = "      - {name: A, x_m: -1}\n";
   const size_t k0 = sizeof fe - 1, ke = sizeof entry - 1;
 #if defined(__SANITIZE_ADDRESS__)
@@ -305,9 +336,11 @@ static void test_many_errors(void **state) {
   char *t = malloc(k0 + n * ke + 1);
   assert_non_null(t);
   memcpy(t, fe, k0);
-  for (size_t i = 0; i < n; i++) memcpy(t + k0 + i * ke, entry, ke);
+  for (size_t i = 0; i < n; i++)
+    memcpy(t + k0 + i * ke, entry, ke);
   const double t0 = wvbi_core_now();
-  expect_scenario_error(t, k0 + n * ke, "@:11:24: bridge.fe.supports[0].x_m: expected a position on the deck [0, 100] m");
+  expect_scenario_error(t, k0 + n * ke,
+                        "@:11:24: bridge.fe.supports[0].x_m: expected a position on the deck [0, 100] m");
   const double seconds = wvbi_core_now() - t0;
   if (seconds > limit) fail_msg("%zu errors took %.1f s", n, seconds);
   free(t);
@@ -352,7 +385,8 @@ static void test_messages_one_line(void **state) {
 static void test_weighted_rms_time_step(void **state) {
   (void)state;
   double a[20], aw = -1.0;
-  for (int i = 0; i < 20; i++) a[i] = 0.1 * (i % 5);
+  for (int i = 0; i < 20; i++)
+    a[i] = 0.1 * (i % 5);
   assert_int_equal(wvbi_assess_weighted_rms(a, 20, 1e300, 'k', &aw, NULL), WVBI_OK);
   assert_near(aw, 0.0, 0); /* no band below its Nyquist frequency */
   wvbi_error err = {0};
@@ -371,18 +405,12 @@ static void test_second_document(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_vehicle_empty_file),
-      cmocka_unit_test(test_yaml_nesting_limit),
-      cmocka_unit_test(test_yaml_size_limit),
-      cmocka_unit_test(test_integer_range),
-      cmocka_unit_test(test_nul_in_text),
-      cmocka_unit_test(test_named_files),
-      cmocka_unit_test(test_csv_reader),
-      cmocka_unit_test(test_shapes_plausible),
-      cmocka_unit_test(test_replay_lane),
-      cmocka_unit_test(test_many_errors),
-      cmocka_unit_test(test_messages_one_line),
-      cmocka_unit_test(test_weighted_rms_time_step),
+      cmocka_unit_test(test_vehicle_empty_file), cmocka_unit_test(test_yaml_nesting_limit),
+      cmocka_unit_test(test_yaml_size_limit),    cmocka_unit_test(test_integer_range),
+      cmocka_unit_test(test_nul_in_text),        cmocka_unit_test(test_named_files),
+      cmocka_unit_test(test_csv_reader),         cmocka_unit_test(test_shapes_plausible),
+      cmocka_unit_test(test_replay_lane),        cmocka_unit_test(test_many_errors),
+      cmocka_unit_test(test_messages_one_line),  cmocka_unit_test(test_weighted_rms_time_step),
       cmocka_unit_test(test_second_document),
   };
   return cmocka_run_group_tests(tests, tmpdir_setup, tmpdir_teardown);
