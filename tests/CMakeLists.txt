@@ -41,10 +41,10 @@ set_tests_properties(cli_sweep PROPERTIES LABELS cli TIMEOUT 900)
 add_test(NAME cli_ccx_bridge COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_ccx_bridge.sh
          $<TARGET_FILE:wvbi-ccx-modes> $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_ccx_bridge PROPERTIES LABELS cli TIMEOUT 120)
-# Hostile input (issue 13, found by tests/fuzz): exit 2 and a message, never a crash or a hang.
-add_test(NAME cli_hardening COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_hardening.sh $<TARGET_FILE:wvbi>
+# The parsers on hostile input (issue 13, found by tests/fuzz): exit 2 and a message, never a crash or a hang.
+add_test(NAME cli_parsers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_parsers.sh $<TARGET_FILE:wvbi>
          ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli_hardening PROPERTIES LABELS cli TIMEOUT 300)
+set_tests_properties(cli_parsers PROPERTIES LABELS cli TIMEOUT 300)
 
 # The parsers fuzzed for 2 minutes (tests/fuzz/README.md): the libFuzzer harnesses
 # and the CLI mutator on the fuzz tree (clang, ASan+UBSan) built in <build>/fuzz;
@@ -77,3 +77,18 @@ set_tests_properties(headers PROPERTIES LABELS structure)
 # Built without SUMO, MPI and OpenMP: convoy and replay still run, SUMO is refused clearly.
 add_test(NAME build_options COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_options.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
 set_tests_properties(build_options PROPERTIES LABELS cli TIMEOUT 900)
+# Results and WVBI_PHYSICS_VERSION change together.
+add_test(NAME golden COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/test_golden.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
+set_tests_properties(golden PROPERTIES LABELS cli)
+# The pedestrian comfort tables (data/comfort/*.csv) match the equations they
+# are said to come from (docs/pedestrian-limits.md).
+add_test(NAME ped_curves COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/data/check_ped_curves.py
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(ped_curves PROPERTIES LABELS data)
+# The regressions of the hardening issue (one block per item).
+add_test(NAME cli_hardening COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_hardening.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_hardening PROPERTIES LABELS cli TIMEOUT 600)
+
+# make validate: long validations, not part of make test.
+add_test(NAME validate_sigkill COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_sigkill.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR} 20)
+set_tests_properties(validate_sigkill PROPERTIES LABELS validate TIMEOUT 3600)

@@ -4,10 +4,16 @@
 #define WVBI_CORE_H
 
 #include <stddef.h>
+#include <stdint.h>
 
 /* The library's public functions: exported from libwvbi.so, every other
  * symbol is hidden (-fvisibility=hidden). */
 #define WVBI_API __attribute__((visibility("default")))
+
+/* Limits (docs/scenario.md, "Limits"): each gives a clear error, never a truncation. */
+#define WVBI_MAX_RECORDS 100000 /* records of a run or sweep */
+#define WVBI_MAX_THREADS 1024   /* threads of a sweep */
+#define WVBI_MAX_MODES 2000     /* bridge modes kept (the paper keeps 82) */
 
 /* Status codes: 0 success, negative errors. WVBI_EINPUT is bad user input
  * (the CLI exits 2), every other error is a failure while running (exit 1). */
@@ -74,8 +80,31 @@ WVBI_API const char *wvbi_core_data_dir(void);
 WVBI_API const char *wvbi_version(void);
 
 /* A list of numbers >= 0 written "A:B:STEP" or "x1,x2,...": at most max into
- * v[0..*n-1]. Returns 0, or -1 when malformed or empty. */
+ * v[0..*n-1] (A:B:STEP gives A + i STEP). Returns 0, -1 when malformed or
+ * empty, -2 when there would be more than max values (nothing is dropped). */
 WVBI_API int wvbi_core_parse_list(const char *text, double *v, size_t *n, size_t max);
+
+/* A 128-bit content hash (two 64-bit FNV-style lanes, finalised by
+ * SplitMix64): results are keyed by what determines them, never by a name. */
+typedef struct wvbi_hash {
+  uint64_t a, b;
+} wvbi_hash;
+
+WVBI_API void wvbi_core_hash_init(wvbi_hash *h);
+WVBI_API void wvbi_core_hash_bytes(wvbi_hash *h, const void *p, size_t n);
+/* A text with its length (so that "ab","c" and "a","bc" differ). */
+WVBI_API void wvbi_core_hash_str(wvbi_hash *h, const char *s);
+/* A number by its 17 significant digits. */
+WVBI_API void wvbi_core_hash_double(wvbi_hash *h, double v);
+/* The bytes of a file. */
+WVBI_API int wvbi_core_hash_file(wvbi_hash *h, const char *path, wvbi_error *err);
+/* 32 hexadecimal digits and a NUL. */
+WVBI_API void wvbi_core_hash_hex(const wvbi_hash *h, char out[33]);
+
+/* The version of the physics: bumped by every change that changes results, so
+ * that analyses of an earlier version are never reused (tests/golden checks
+ * that the golden results and this number change together). */
+#define WVBI_PHYSICS_VERSION 2
 
 /* Monotonic wall-clock time [s] (for timings and progress). */
 WVBI_API double wvbi_core_now(void);
@@ -85,5 +114,13 @@ WVBI_API double wvbi_core_now(void);
  * (callers need not make it thread-safe). */
 WVBI_API void wvbi_core_fftw_lock(void);
 WVBI_API void wvbi_core_fftw_unlock(void);
+
+/* Forward DFTs X_k = sum_n x_n e^{-2 pi i n k / n} (k = 0 .. n/2) of `count`
+ * real records of length n, record r at x + r ldx, its transform as re, im
+ * pairs at X + r ldX (ldX >= 2 (n/2 + 1) doubles). As fast for any n as for
+ * a smooth one: FFTW directly when n's prime factors are at most 13,
+ * Bluestein's chirp convolution otherwise (src/core/dft.c). Deterministic. */
+WVBI_API int wvbi_core_dft_r2c(size_t n, size_t count, const double *x, size_t ldx, double *X, size_t ldX,
+                               wvbi_error *err);
 
 #endif

@@ -15,7 +15,8 @@
 typedef enum wvbi_bridge_model {
   WVBI_BRIDGE_QUEENSFERRY = 0, /* built-in queensferry-like deck */
   WVBI_BRIDGE_FE,              /* built-in FE generator with user properties */
-  WVBI_BRIDGE_IMPORT           /* modes imported from CSV */
+  WVBI_BRIDGE_IMPORT,          /* modes imported from CSV */
+  WVBI_BRIDGE_CCX              /* modes of a CalculiX model (run by wvbi, or its output given) */
 } wvbi_bridge_model;
 
 typedef enum wvbi_traffic_kind {
@@ -87,10 +88,13 @@ typedef struct wvbi_deck_geometry {
   double sidewalk_e[WVBI_MAX_SIDEWALKS]; /* Sidewalk lines, +y [m]. Default: +18.5, -18.5. */
 } wvbi_deck_geometry;
 
+struct wvbi_scenario_keys; /* where each key of a scenario file is written */
+
 typedef struct wvbi_scenario {
   char *path;  /* Scenario file as given. */
   char *dir;   /* Its folder: relative paths resolve against it. */
   char *name;  /* Default: file name. */
+  struct wvbi_scenario_keys *keys; /* The file's key positions, for wvbi_scenario_error (opaque). */
 
   struct {
     wvbi_bridge_model model;
@@ -101,6 +105,11 @@ typedef struct wvbi_scenario {
     size_t *select;
     char *frequencies_csv;  /* import: resolved path */
     char *shapes_csv;       /* import: resolved path */
+    struct {                /* model: ccx (docs/scenario.md, "bridge.ccx") */
+      char *inp, *dat, *frd; /* resolved paths; dat NULL: wvbi runs ccx on inp (cached by content) */
+      char deck_set[64], axes[32];
+      double x_a1, deck_mass, deck_mass_moment, min_deck_share;
+    } ccx;
     wvbi_scenario_fe fe;    /* model: fe: the deck's properties */
     double aero[6];         /* C_D, C_L, C_M (by B, B^2) and slopes per rad. Default: 0.12, 0, 0, 0, 2 pi, pi/2. */
     char flutter[4096];     /* flat-plate (default) */
@@ -138,7 +147,7 @@ typedef struct wvbi_scenario {
       double speed_kmh;     /* Default: 100. */
       size_t lane;          /* Lane index in its direction. Default: 0 (kerb side). */
       wvbi_direction direction; /* Default: backward (its kerb lane is nearest the upwind parapet). */
-      char model[32];       /* Vehicle model. Default: truck12. */
+      char *model;          /* Vehicle model: a built-in name, or a file (resolved against the scenario's folder). Default: truck12. */
     } convoy;
     char *sumocfg;          /* sumo: resolved path */
     char *replay;           /* replay: resolved path */
@@ -163,7 +172,7 @@ typedef struct wvbi_scenario {
   size_t n_vehicle_map;     /* SUMO vehicle type (type id or vClass) -> vehicle model */
   struct {
     char match[64];
-    char model[64];
+    char *model;            /* a built-in name, or a file (resolved against the scenario's folder) */
   } vehicle_map[32];
 
   struct {
@@ -219,5 +228,11 @@ WVBI_API const char *wvbi_scenario_correlation_name(wvbi_correlation c);
  * problem found in err->msg, one per line, as `file:line:col: key: message`. */
 WVBI_API int wvbi_scenario_load(const char *path, wvbi_scenario **out, wvbi_error *err);
 WVBI_API void wvbi_scenario_free(wvbi_scenario *s);
+
+/* Sets err to "file:line:col: key: message" at the key's place in the
+ * scenario file (or its nearest parent written), for the checks that need
+ * more than the file (the modes, the speeds of a sweep). Returns status. */
+WVBI_API int wvbi_scenario_error(const wvbi_scenario *s, wvbi_error *err, int status, const char *key, const char *fmt, ...)
+    __attribute__((format(printf, 5, 6)));
 
 #endif

@@ -35,7 +35,8 @@ typedef struct wvbi_sweep_options {
   size_t n_rw;    double rw[8];          /* wheel radii [m]. 0: each scenario's */
   size_t records;                        /* N, or the most with records_auto */
   int records_auto;                      /* add records until every case meets its W95 targets */
-  long long seed;                        /* master seed for every scenario (< 0: each scenario's) */
+  uint64_t seed;                         /* master seed for every scenario, when seed_given */
+  int seed_given;                        /* 0: each scenario's analysis.seed */
   const char *out;                       /* output folder (required) */
   int resume;                            /* keep the recorded SUMO traffic of an earlier sweep */
   int fresh;                             /* recompute: remove earlier analyses of these cases first */
@@ -43,6 +44,7 @@ typedef struct wvbi_sweep_options {
   int stop_on_failure;                   /* 1: a failed analysis stops the sweep with its error; 0: recorded, the sweep goes on */
   int details;                           /* 1: also vehicles.csv, deck.csv, the deck profile and time histories (wvbi run) */
   int quiet;                             /* 1: no progress on stderr */
+  double max_memory;                     /* refuse when the estimate exceeds it [bytes] (0: what the machine has) */
   const char *command;                   /* for the manifest: "run" or "sweep" */
   const wvbi_sweep_comm *comm;           /* NULL: one process */
   volatile int *stop;                    /* set non-zero (signal) to stop after the running analyses */

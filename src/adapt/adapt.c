@@ -53,11 +53,49 @@ void wvbi_adapt_fe_deck_free(wvbi_fe_deck *d) {
   memset(d, 0, sizeof *d);
 }
 
+/* Where wvbi keeps what it computes once for many runs (the CalculiX runs):
+ * $WVBI_CACHE, else $XDG_CACHE_HOME/wvbi, else ~/.cache/wvbi. */
+static void cache_dir(char *out, size_t n) {
+  const char *c = getenv("WVBI_CACHE"), *x = getenv("XDG_CACHE_HOME"), *h = getenv("HOME");
+  if (c && c[0]) snprintf(out, n, "%s", c);
+  else if (x && x[0]) snprintf(out, n, "%s/wvbi", x);
+  else snprintf(out, n, "%s/.cache/wvbi", h && h[0] ? h : "/tmp");
+}
+
+/* The modes of a CalculiX model: its given output, or a run of it (cached). */
+static int ccx_modes(const wvbi_scenario *s, wvbi_modes **out, wvbi_error *err) {
+  wvbi_bridge_ccx_spec sp;
+  wvbi_bridge_ccx_spec_init(&sp);
+  char *dat = NULL;
+  int rc = WVBI_OK;
+  if (!s->bridge.ccx.dat) {
+    char cache[4096];
+    cache_dir(cache, sizeof cache);
+    if ((rc = wvbi_bridge_ccx_run(s->bridge.ccx.inp, cache, &dat, err))) return rc;
+  }
+  sp.inp = s->bridge.ccx.inp;
+  sp.dat = dat ? dat : s->bridge.ccx.dat;
+  sp.frd = s->bridge.ccx.frd;
+  sp.deck_set = s->bridge.ccx.deck_set;
+  sp.axes = s->bridge.ccx.axes;
+  sp.x_a1 = s->bridge.ccx.x_a1;
+  sp.fmax_hz = s->bridge.max_frequency_hz;
+  sp.damping = s->bridge.damping;
+  sp.deck_mass = s->bridge.ccx.deck_mass;
+  sp.deck_mass_moment = s->bridge.ccx.deck_mass_moment;
+  sp.min_deck_share = s->bridge.ccx.min_deck_share;
+  rc = wvbi_bridge_ccx_import(&sp, out, err);
+  free(dat);
+  return rc;
+}
+
 int wvbi_adapt_modes(wvbi_scenario *s, wvbi_modes **out, wvbi_error *err) {
   *out = NULL;
   wvbi_modes *m = NULL;
   int rc;
-  if (s->bridge.model == WVBI_BRIDGE_IMPORT) {
+  if (s->bridge.model == WVBI_BRIDGE_CCX) {
+    if ((rc = ccx_modes(s, &m, err))) return rc;
+  } else if (s->bridge.model == WVBI_BRIDGE_IMPORT) {
     rc = wvbi_bridge_modes_import(s->bridge.frequencies_csv, s->bridge.shapes_csv, s->bridge.damping, &m, err);
     if (rc) return rc;
     if (fabs(m->x[0]) > 1e-9) {
@@ -82,6 +120,13 @@ int wvbi_adapt_modes(wvbi_scenario *s, wvbi_modes **out, wvbi_error *err) {
     snprintf(msg, sizeof msg, "%s", err ? err->msg : "");
     wvbi_error_set(err, rc, "%s: bridge.modes: %s (after the %g Hz cut-off)", s->path, msg,
                    s->bridge.max_frequency_hz);
+    wvbi_bridge_modes_free(m);
+    return rc;
+  }
+  if (m->n_modes > WVBI_MAX_MODES) {
+    rc = wvbi_scenario_error(s, err, WVBI_EINPUT, "bridge.max_frequency_hz",
+                             "%zu modes up to %g Hz: at most %d are kept (lower the cut-off or select modes with bridge.modes)",
+                             m->n_modes, s->bridge.max_frequency_hz, WVBI_MAX_MODES);
     wvbi_bridge_modes_free(m);
     return rc;
   }
@@ -123,13 +168,14 @@ int wvbi_adapt_wind_spec(const wvbi_scenario *s, const wvbi_modes *m, double U, 
     return wvbi_error_set(err, WVBI_EINPUT, "wind speed: expected U >= 0 m/s, found %g", U);
   const double f1 = m->freq_hz[0];
   if (sp->duration < 10.0 / f1)
-    return wvbi_error_set(err, WVBI_EINPUT,
-                          "%s: wind.duration_s: expected at least %.1f s (10 periods of the lowest bridge mode, "
-                          "%.3f Hz, so that the frequency step 1/T resolves it), found %g",
-                          s->path, 10.0 / f1, f1, sp->duration);
+    return wvbi_scenario_error(s, err, WVBI_EINPUT, "wind.duration_s",
+                               "expected at least %.1f s (10 periods of the lowest bridge mode, %.3f Hz, so that the "
+                               "frequency step 1/T resolves it), found %g",
+                               10.0 / f1, f1, sp->duration);
   if (sp->cutoff_hz > 0.5 / sp->dt)
-    return wvbi_error_set(err, WVBI_EINPUT, "%s: wind.cutoff_hz: expected at most the Nyquist frequency 1/(2 dt) = %g Hz, found %g",
-                          s->path, 0.5 / sp->dt, sp->cutoff_hz);
+    return wvbi_scenario_error(s, err, WVBI_EINPUT, "wind.cutoff_hz",
+                               "expected at most the Nyquist frequency 1/(2 dt) = %g Hz, found %g", 0.5 / sp->dt,
+                               sp->cutoff_hz);
   const double L = m->x[m->n_nodes - 1], sp_up = s->wind.point_spacing;
   const size_t n_up = s->deck.platform_upstream > 0 ? (size_t)ceil(s->deck.platform_upstream / sp_up - 1e-9) : 0;
   const size_t n_dn = s->deck.platform_downstream > 0 ? (size_t)ceil(s->deck.platform_downstream / sp_up - 1e-9) : 0;

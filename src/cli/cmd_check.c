@@ -3,6 +3,7 @@
 #include <string.h>
 
 #include "cli/cli.h"
+#include "wvbi/study.h"
 
 static const char *check_help =
     "usage: wvbi check SCENARIO.yaml\n"
@@ -15,6 +16,7 @@ static const char *model_name(wvbi_bridge_model m) {
   switch (m) {
   case WVBI_BRIDGE_QUEENSFERRY: return "queensferry-like (built-in)";
   case WVBI_BRIDGE_FE: return "fe (built-in beam generator)";
+  case WVBI_BRIDGE_CCX: return "ccx (CalculiX model)";
   default: return "import (CSV)";
   }
 }
@@ -75,6 +77,15 @@ int cli_check(int argc, char **argv) {
   wvbi_modes *m = NULL;
   int rc = wvbi_scenario_load(scenario, &s, &err);
   if (!rc) rc = wvbi_adapt_modes(s, &m, &err);
+  if (!rc) {
+    /* the driving speeds a run or the scenario's sweep would use */
+    double v[128];
+    size_t nv = 0;
+    for (size_t i = 0; i < s->analysis.n_speeds; i++) v[nv++] = s->analysis.speeds_kmh[i];
+    for (size_t i = 0; i < s->sweep.n_v; i++) v[nv++] = s->sweep.v[i];
+    if (!nv) v[nv++] = s->traffic.convoy.speed_kmh;
+    rc = wvbi_study_check(s, m, v, nv, &err);
+  }
   if (rc) {
     cli_report("check", &err);
     wvbi_scenario_free(s);

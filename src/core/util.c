@@ -174,19 +174,71 @@ int wvbi_core_parse_list(const char *t, double *v, size_t *n, size_t max) {
   double a, b, c;
   *n = 0;
   if (strchr(t, ':') && sscanf(t, "%lf:%lf:%lf", &a, &b, &c) == 3) {
-    if (!(c > 0) || b < a) return -1;
-    for (double x = a; x <= b + 1e-9 && *n < max; x += c) v[(*n)++] = x;
+    if (!(c > 0) || b < a || !isfinite(a) || !isfinite(b) || a < 0) return -1;
+    const double steps = floor((b - a) / c + 1e-9);
+    if (steps + 1 > (double)max) return -2;
+    for (size_t i = 0; i <= (size_t)steps; i++) v[(*n)++] = a + (double)i * c;
     return *n ? 0 : -1;
   }
   const char *p = t;
-  while (*p && *n < max) {
+  while (*p) {
     char *end;
     double x = strtod(p, &end);
     if (end == p || !isfinite(x) || x < 0) return -1;
+    if (*n == max) return -2;
     v[(*n)++] = x;
     if (*end == ',') p = end + 1;
     else if (*end == '\0') break;
     else return -1;
   }
   return *n ? 0 : -1;
+}
+
+void wvbi_core_hash_init(wvbi_hash *h) {
+  h->a = 0xcbf29ce484222325ull;
+  h->b = 0x6a09e667f3bcc909ull;
+}
+
+void wvbi_core_hash_bytes(wvbi_hash *h, const void *p, size_t n) {
+  const unsigned char *c = p;
+  for (size_t i = 0; i < n; i++) {
+    h->a = (h->a ^ c[i]) * 0x100000001b3ull;
+    h->b = (h->b + c[i] + 1) * 0x9e3779b97f4a7c15ull;
+    h->b ^= h->b >> 29;
+  }
+}
+
+void wvbi_core_hash_str(wvbi_hash *h, const char *s) {
+  const uint64_t n = s ? strlen(s) : 0;
+  wvbi_core_hash_bytes(h, &n, sizeof n);
+  if (n) wvbi_core_hash_bytes(h, s, n);
+}
+
+void wvbi_core_hash_double(wvbi_hash *h, double v) {
+  char b[40];
+  snprintf(b, sizeof b, "%.17g", v);
+  wvbi_core_hash_str(h, b);
+}
+
+int wvbi_core_hash_file(wvbi_hash *h, const char *path, wvbi_error *err) {
+  size_t len = 0;
+  char *text = wvbi_core_read_file(path, &len, err);
+  if (!text) return err ? err->status : WVBI_EIO;
+  wvbi_core_hash_str(h, "file");
+  wvbi_core_hash_bytes(h, &len, sizeof len);
+  wvbi_core_hash_bytes(h, text, len);
+  free(text);
+  return WVBI_OK;
+}
+
+static uint64_t splitmix(uint64_t x) {
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
+void wvbi_core_hash_hex(const wvbi_hash *h, char out[33]) {
+  snprintf(out, 33, "%016llx%016llx", (unsigned long long)splitmix(h->a ^ splitmix(h->b)),
+           (unsigned long long)splitmix(h->b + h->a));
 }

@@ -62,10 +62,10 @@ static void add_seconds(sweep_plan *p, int k, double s) {
 
 /* ---- one analysis ----------------------------------------------------------- */
 
-const char *const sweep_vehicle_cols[17] = {
+const char *const sweep_vehicle_cols[SWEEP_VEHICLE_COLS] = {
     "vehicle_id", "vehicle_model", "vclass", "lane", "direction", "speed_kmh", "t_enter_s", "t_exit_s", "eta_overturning",
     "eta_sideslip", "eta_accident", "eta_comfort_centroid", "eta_comfort_driver", "t_peak_accident_s",
-    "x_peak_accident_m", "lost_contact", "removed"};
+    "x_peak_accident_m", "lost_contact", "t_wheel_off_s", "side_off", "removed"};
 const char *const sweep_deck_cols[6] = {"x_m", "line", "eta_ped_lateral_storm", "eta_ped_vertical_storm",
                                         "eta_ped_lateral_frequent", "eta_ped_vertical_frequent"};
 
@@ -96,7 +96,7 @@ static int write_vehicles(const char *path, const vrow_buf *vb, wvbi_error *err)
   wvbi_csv_writer w;
   int rc = wvbi_output_csv_open(&w, path, err);
   if (rc) return rc;
-  header(&w, sweep_vehicle_cols, 17);
+  header(&w, sweep_vehicle_cols, SWEEP_VEHICLE_COLS);
   for (size_t i = 0; i < vb->n; i++) {
     const wvbi_vehicle_result *v = &vb->v[i];
     if (v->name[0]) wvbi_output_csv_field_str(&w, v->name);
@@ -109,6 +109,8 @@ static int write_vehicles(const char *path, const vrow_buf *vb, wvbi_error *err)
                           v->eta_comfort_centroid, v->eta_comfort_driver, v->t_peak, v->x_peak};
     for (int k = 0; k < 10; k++) wvbi_output_csv_field_double(&w, x[k]);
     wvbi_output_csv_field_long(&w, v->lost_contact);
+    wvbi_output_csv_field_double(&w, v->t_wheel_off);
+    wvbi_output_csv_field_long(&w, v->side_off);
     wvbi_output_csv_field_long(&w, v->removed);
     wvbi_output_csv_end_row(&w);
   }
@@ -251,7 +253,9 @@ static void run_unit(exec_ctx *c, size_t k, size_t r) {
   const double t0 = wvbi_core_now();
   for (size_t q = 0; q < sc->n_opt && !rc; q++) {
     rc = wvbi_study_surface_spec(sc->study[0], sc->opt[q].road, sc->opt[q].corr, sc->opt[q].rw, &specs[q], &err);
-    if (!rc) rc = wvbi_pavement_surface_generate(&specs[q], r, &surf[q], &err);
+    /* a flat road (perfect, no joint step) needs no surface at all */
+    const int flat = specs[q].gd0 == 0 && specs[q].misalignment == 0;
+    if (!rc && !flat) rc = wvbi_pavement_surface_generate(&specs[q], r, &surf[q], &err);
   }
   add_seconds(p, 3, wvbi_core_now() - t0);
   for (size_t iu = 0; iu < p->o->n_u && !rc && !stopping(c); iu++) {
@@ -259,8 +263,8 @@ static void run_unit(exec_ctx *c, size_t k, size_t r) {
     wvbi_record rec = {.r = r};
     for (size_t i = 0; i < p->n_cases && !rc && !stopping(c); i++) {
       if (!pending(p, k, iu, r, i)) continue;
-      if (!rec.wind) {
-        /* wind record and buffeting forces: once per (U, record) */
+      if (!rec.wind && st->wind_factors) {
+        /* wind record and buffeting forces: once per (U, record); none in still air */
         const double t1 = wvbi_core_now();
         rc = wvbi_wind_record_generate(st->wind_factors, r, &rec.wind, &err);
         if (!rc) rc = wvbi_aero_deck_buffeting(st->aero, st->m, rec.wind, &rec.buffeting, &err);
@@ -440,6 +444,7 @@ int sweep_exec(sweep_plan *p, wvbi_sweep_report *rep, wvbi_error *err) {
   int rc = record_traffic(p, err);
   if (!rc) rc = make_studies(p, threads, err);
   if (!rc) rc = replaying_studies(p, err);
+  if (!rc) rc = sweep_case_keys(p, err);
   if (rc) return rc;
   /* records: auto in rounds of one record per worker (at least 2 to start) */
   const size_t workers = (size_t)threads * (size_t)p->size;

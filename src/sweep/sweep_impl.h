@@ -32,7 +32,8 @@ typedef struct sweep_scn {
 typedef struct sweep_case {
   size_t scn, iu, opt;
   double V;
-  char dir[SWEEP_PATH];        /* its analyses: <out>/cases/<key> */
+  char label[256];             /* readable: <scenario>_U20_roadA_isotropic_rw0_V100 */
+  char dir[SWEEP_PATH];        /* its analyses: <out>/cases/<label>_<content hash> (sweep_case_keys) */
 } sweep_case;
 
 typedef struct sweep_plan {
@@ -56,6 +57,15 @@ void sweep_plan_free(sweep_plan *p);
 void sweep_path(const sweep_plan *p, size_t i, size_t r, const char *suffix, char *buf, size_t n);
 int sweep_exists(const char *path);
 
+/* estimate.c: prints the memory and the order of the time; refuses (bad
+ * input) when the memory exceeds o->max_memory or what the machine has. */
+int sweep_estimate(const sweep_plan *p, wvbi_error *err);
+
+/* keys.c: every case's folder keyed by the hash of what determines its
+ * analyses (physics version, scenario file, seed, modes, vehicle files, curves,
+ * flutter table, traffic recording, axis values), made by rank 0. */
+int sweep_case_keys(sweep_plan *p, wvbi_error *err);
+
 /* exec.c: the studies, the SUMO recordings and every analysis. */
 int sweep_exec(sweep_plan *p, wvbi_sweep_report *rep, wvbi_error *err);
 /* The same, one process's share: a barrier / a broadcast / a sum over ranks. */
@@ -71,7 +81,8 @@ size_t sweep_complete_records(const sweep_plan *p, size_t n);
 int sweep_write_results(sweep_plan *p, wvbi_sweep_report *rep, wvbi_error *err);
 
 /* The per-analysis tables (docs/formats.md): columns of r####.vehicles.csv and r####.deck.csv. */
-extern const char *const sweep_vehicle_cols[17];
+#define SWEEP_VEHICLE_COLS 19
+extern const char *const sweep_vehicle_cols[SWEEP_VEHICLE_COLS];
 extern const char *const sweep_deck_cols[6];
 
 #endif

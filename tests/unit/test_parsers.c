@@ -181,8 +181,7 @@ static void test_integer_range(void **state) {
   expect_text_error("bridge:\n  model: queensferry-like\nanalysis:\n  seed: 010\n",
                     "@:4:9: analysis.seed: expected a decimal integer, found '010' (with a leading zero YAML "
                     "reads it as octal)");
-  expect_loads("bridge:\n  model: queensferry-like\nanalysis:\n  seed: 18446744073709551615\n  max_records: "
-               "4294967295\n"
+  expect_loads("bridge:\n  model: queensferry-like\nanalysis:\n  seed: 18446744073709551615\n"
                "output:\n  vehicle_history: [-9223372036854775808, 9223372036854775807, 0, +7]\n");
 }
 
