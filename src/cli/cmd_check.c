@@ -88,6 +88,7 @@ int cli_check(int argc, char **argv) {
   }
   if (rc) {
     cli_report("check", &err);
+    wvbi_bridge_modes_free(m); /* the modes built before a failing study check (LeakSanitizer, tests/fuzz) */
     wvbi_scenario_free(s);
     return cli_exit_code(rc);
   }
