@@ -497,6 +497,31 @@ def mutator(wvbi, sd, seconds, seed, timeout, findings, work):
     return stats, found
 
 
+# ---- regressions ---------------------------------------------------------------------
+
+def regressions(wvbi, src, timeout, findings, work):
+    """The cases of tests/fuzz/regressions/, each a folder with its files and a
+    file cmd: the exit code expected (or *) and the arguments of wvbi. They run
+    first, every time, on the sanitizer build (a leak, say, is seen only there)."""
+    found, n = [], 0
+    env = dict(os.environ, ASAN_OPTIONS="detect_leaks=1", UBSAN_OPTIONS="print_stacktrace=1")
+    empty_path = tempfile.mkdtemp(dir=work, prefix="nopath")
+    for d in sorted(glob.glob(os.path.join(src, "tests/fuzz/regressions/*/"))):
+        name = os.path.basename(d.rstrip("/"))
+        case = os.path.join(work, "regression", name)
+        shutil.rmtree(case, ignore_errors=True)
+        shutil.copytree(d, case)
+        want, *args = open(os.path.join(case, "cmd")).read().split()
+        rc, _, err, _ = run_cli([wvbi] + args, case, timeout, dict(env, PATH=empty_path))
+        n += 1
+        problem = cli_problem(rc, err) or (None if want == "*" or rc == int(want) else
+                                           "exit code %s, expected %s" % (rc, want))
+        if problem:
+            found.append({"where": "regression " + name, "what": problem, "input": d, "log": "",
+                          "repro": "cd %s && %s %s" % (d, wvbi, " ".join(args))})
+    return n, found
+
+
 # ---- main ----------------------------------------------------------------------------
 
 def main():
@@ -528,8 +553,10 @@ def main():
     sd = seeds(wvbi, src, work)
     sd["src"] = src
     corpus, dicts = corpora(sd, work, src)
+    n_reg, found = regressions(wvbi, src, a.timeout, findings, work)
+    print("fuzz: %-14s %d cases  %s" % ("regressions", n_reg, found[0]["what"] if found else "no finding"), flush=True)
     share = a.seconds * HARNESS_SHARE if "cli" in only else a.seconds / max(1, len(harnesses))
-    results, found, total = [], [], 0
+    results, total = [], n_reg
     for h in harnesses:
         runs, dt, f = run_harness(os.path.join(build, "tests/fuzz", h), corpus[h], dicts[h], share, seed, a.timeout,
                                   findings, os.path.join(work, h + ".log"))
