@@ -20,6 +20,7 @@ wvbi_unit_test(test_assess)
 wvbi_unit_test(test_stats)
 wvbi_unit_test(test_traffic)
 wvbi_unit_test(test_vehicle)
+wvbi_unit_test(test_parsers) # hostile input (issue 13, tests/fuzz)
 
 add_test(NAME cli_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_errors.sh $<TARGET_FILE:wvbi>
          ${CMAKE_CURRENT_SOURCE_DIR})
@@ -50,6 +51,17 @@ set_tests_properties(cli_sweep PROPERTIES LABELS cli TIMEOUT 900)
 add_test(NAME cli_ccx_bridge COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_ccx_bridge.sh
          $<TARGET_FILE:wvbi-ccx-modes> $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_ccx_bridge PROPERTIES LABELS cli TIMEOUT 120)
+# The parsers on hostile input (issue 13, found by tests/fuzz): exit 2 and a message, never a crash or a hang.
+add_test(NAME cli_parsers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_parsers.sh $<TARGET_FILE:wvbi>
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_parsers PROPERTIES LABELS cli TIMEOUT 300)
+
+# The parsers fuzzed for 2 minutes (tests/fuzz/README.md): the libFuzzer harnesses
+# and the CLI mutator on the fuzz tree (clang, ASan+UBSan) built in <build>/fuzz;
+# `make fuzz` runs them longer. Any crash, sanitizer report, hang, bad exit code
+# or non-finite result fails it.
+add_test(NAME fuzz COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} 120 --seed 1)
+set_tests_properties(fuzz PROPERTIES LABELS fuzz TIMEOUT 900)
 
 # Every file the build uses and every program the tests run comes from a package
 # that scripts/install-deps.sh pulls in (hard Depends only).

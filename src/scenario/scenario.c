@@ -8,9 +8,11 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "scenario/scenario_impl.h"
+#include "wvbi/output.h"
 
 #define GET(ptr, def) ((ptr) ? *(ptr) : (def))
 
@@ -52,8 +54,14 @@ static char *vehicle_ref(resolve_ctx *c, const char *ref) {
 }
 
 static void need_file(resolve_ctx *c, const char *resolved, const char *path) {
-  need(c, access(resolved, R_OK) == 0, path, "expected a readable file, found none at %s (%s)",
-       resolved, strerror(errno));
+  /* errno read after access(): as an argument beside it, its order was unspecified */
+  struct stat st;
+  if (access(resolved, R_OK) != 0) {
+    const int e = errno;
+    need(c, 0, path, "expected a readable file, found none at %s (%s)", resolved, strerror(e));
+  } else if (stat(resolved, &st) == 0 && S_ISDIR(st.st_mode)) {
+    need(c, 0, path, "expected a readable file, found a folder at %s", resolved);
+  }
 }
 
 /* "fixed", "free" or a spring stiffness > 0. */
@@ -701,8 +709,8 @@ static char *name_from_path(const char *path) {
 int wvbi_scenario_load(const char *path, wvbi_scenario **out, wvbi_error *err) {
   *out = NULL;
   size_t len = 0;
-  char *text = wvbi_core_read_file(path, &len, err);
-  if (!text) return WVBI_EINPUT;
+  char *text = wvbi_output_yaml_read(path, "a scenario file", &len, err);
+  if (!text) return err ? err->status : WVBI_EINPUT;
   yaml_index ix;
   if (wvbi_scenario_yaml_check(&ix, path, text, len, &wvbi_scenario_schema) > 0) {
     wvbi_error_set(err, WVBI_EINPUT, "%s", ix.errors ? ix.errors : "invalid scenario\n");

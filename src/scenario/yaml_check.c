@@ -3,6 +3,7 @@
  * the key (libcyaml itself reports neither the file nor the full key path). */
 #include <ctype.h>
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -40,10 +41,30 @@ static void append_error(yaml_index *idx, int line, int col, const char *path, c
     n = snprintf(buf, sizeof buf, "%s:%d:%d: %s%s%s\n", idx->file, line, col, path,
                  path[0] ? ": " : "", msg);
   if (n < 0) return;
+  /* cut short (a long path and key): snprintf returned the untruncated length */
+  if ((size_t)n >= sizeof buf) {
+    n = (int)sizeof buf - 1;
+    buf[n - 1] = '\n';
+  }
+  /* One line per error: control characters of a key or value (a quoted "\n") shown escaped. */
+  char out[4 * sizeof buf];
+  size_t k = 0;
+  for (int i = 0; i < n; i++) {
+    const unsigned char ch = (unsigned char)buf[i];
+    if (i == n - 1 || (ch >= 0x20 && ch != 0x7f))
+      out[k++] = (char)ch;
+    else if (ch == '\n')
+      k += (size_t)snprintf(out + k, 3, "\\n");
+    else if (ch == '\t')
+      k += (size_t)snprintf(out + k, 3, "\\t");
+    else
+      k += (size_t)snprintf(out + k, 5, "\\x%02x", ch);
+  }
+  out[k] = '\0';
   size_t old = idx->errors ? strlen(idx->errors) : 0;
-  char *ne = realloc(idx->errors, old + (size_t)n + 1);
+  char *ne = realloc(idx->errors, old + k + 1);
   if (!ne) return;
-  memcpy(ne + old, buf, (size_t)n + 1);
+  memcpy(ne + old, out, k + 1);
   idx->errors = ne;
 }
 
@@ -68,6 +89,12 @@ void wvbi_scenario_yaml_index_pos(const yaml_index *idx, const char *path, int *
 }
 
 void wvbi_scenario_yaml_error(yaml_index *idx, const char *path, const char *fmt, ...) {
+  /* Past the messages shown only the count matters: the position lookup is a
+   * scan of the index, and 38 000 failing entries made it quadratic (10 s). */
+  if (idx->n_errors >= MAX_REPORTED) {
+    idx->n_errors++;
+    return;
+  }
   char msg[900];
   va_list ap;
   va_start(ap, fmt);
@@ -99,11 +126,35 @@ static void describe(const yaml_node_t *n, char *buf, size_t size) {
                 (const char *)n->data.scalar.value);
 }
 
-static int scalar_is_int(const char *s, int allow_neg) {
-  if (*s == '+' || (allow_neg && *s == '-')) s++;
-  if (!isdigit((unsigned char)*s)) return 0;
-  while (isdigit((unsigned char)*s)) s++;
-  return *s == '\0';
+/* An integer of a field of `size` bytes, as libcyaml will read it: libcyaml
+ * parses with base 0 (010 is octal 8) and refuses a value out of range with
+ * "Invalid value" and no position, so both are reported here. */
+static void check_int(yaml_index *idx, const yaml_node_t *node, const char *where, const char *s,
+                      const char *found, int is_signed, size_t size) {
+  const char *d = s + (*s == '+' || (is_signed && *s == '-'));
+  if (!isdigit((unsigned char)*d) || d[strspn(d, "0123456789")] != '\0') {
+    node_error(idx, node, where, "expected %s, found %s", is_signed ? "an integer" : "a non-negative integer",
+               found);
+    return;
+  }
+  if (d[0] == '0' && d[1] != '\0') {
+    node_error(idx, node, where,
+               "expected a decimal integer, found %s (with a leading zero YAML reads it as octal)", found);
+    return;
+  }
+  const unsigned bits = size >= 8 ? 64 : (unsigned)(8 * size);
+  errno = 0;
+  if (is_signed) {
+    const long long v = strtoll(s, NULL, 10);
+    const long long hi = bits == 64 ? LLONG_MAX : (1LL << (bits - 1)) - 1, lo = -hi - 1;
+    if (errno == ERANGE || v < lo || v > hi)
+      node_error(idx, node, where, "expected an integer from %lld to %lld, found %s", lo, hi, found);
+  } else {
+    const unsigned long long v = strtoull(s, NULL, 10);
+    const unsigned long long hi = bits == 64 ? ULLONG_MAX : (1ULL << bits) - 1;
+    if (errno == ERANGE || v > hi)
+      node_error(idx, node, where, "expected a non-negative integer up to %llu, found %s", hi, found);
+  }
 }
 
 static int scalar_is_float(const char *s) {
@@ -139,6 +190,11 @@ static void walk_mapping(yaml_index *idx, yaml_document_t *doc, yaml_node_t *nod
       continue;
     }
     const char *key = (const char *)k->data.scalar.value;
+    if (memchr(key, '\0', k->data.scalar.length)) {
+      node_error(idx, k, path[0] ? path : "(top level)",
+                 "expected a key name without NUL characters, found '%s'", key);
+      continue;
+    }
     char sub[512];
     snprintf(sub, sizeof sub, "%s%s%s", path, path[0] ? "." : "", key);
     size_t f = 0;
@@ -216,13 +272,14 @@ static void walk(yaml_index *idx, yaml_document_t *doc, yaml_node_t *node,
     return;
   }
   const char *s = (const char *)node->data.scalar.value;
+  /* "a\0b" in double quotes: C would see "a" */
+  if (memchr(s, '\0', node->data.scalar.length)) {
+    node_error(idx, node, where, "expected a text without NUL characters, found %s", found);
+    return;
+  }
   switch (schema->type) {
   case CYAML_INT:
-    if (!scalar_is_int(s, 1)) node_error(idx, node, where, "expected an integer, found %s", found);
-    break;
-  case CYAML_UINT:
-    if (!scalar_is_int(s, 0)) node_error(idx, node, where, "expected a non-negative integer, found %s", found);
-    break;
+  case CYAML_UINT: check_int(idx, node, where, s, found, schema->type == CYAML_INT, schema->data_size); break;
   case CYAML_FLOAT:
     if (!scalar_is_float(s)) node_error(idx, node, where, "expected a number, found %s", found);
     break;
