@@ -31,10 +31,15 @@ typedef struct wvbi_engine_config {
   double beta, gamma;               /* Newmark. Default: 0.25, 0.5. */
   double rho;                       /* Air density [kg/m^3]. Default: 1.25. */
   size_t max_vehicles;              /* Slots. Default: 64. */
-  double tol;                       /* Coupling iteration tolerance (relative). Default: 1e-10. */
+  double tol;                       /* Coupling iteration tolerance: the a-posteriori estimate of the error
+                                       of the bridge's modal state, |q - q*|_inf / |q|_inf, at each step's end
+                                       (docs/model.md, "Coupled solve"). Default: 1e-10. */
   double lane_change_s;             /* A lane change moves the wheels across over this time [s]. Default: 3. */
   int max_iter;                     /* Default: 20. */
 } wvbi_engine_config;
+
+#define WVBI_ENGINE_TOL 1e-10   /* default tol */
+#define WVBI_ENGINE_MAX_ITER 20 /* default max_iter */
 
 /* A vehicle in the engine and what the observers read after each step. */
 typedef struct wvbi_engine_vehicle {
@@ -86,6 +91,10 @@ WVBI_API const double *wvbi_engine_bridge_qd(const wvbi_engine *e);
 WVBI_API const double *wvbi_engine_bridge_qdd(const wvbi_engine *e);
 /* Iterations of the coupled solve in the last step. */
 WVBI_API int wvbi_engine_last_iterations(const wvbi_engine *e);
+/* Steps whose coupling iteration stopped at max_iter with its error estimate
+ * above tol, and (worst, may be NULL) the largest such estimate relative to
+ * |q|_inf (INFINITY when the iteration did not contract). */
+WVBI_API long wvbi_engine_unconverged_steps(const wvbi_engine *e, double *worst);
 
 
 /* Deck displacement (p, h, alpha) and acceleration (lateral, vertical at

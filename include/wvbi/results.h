@@ -110,6 +110,8 @@ typedef struct wvbi_results_manifest {
   size_t n_records;
   const char *stopped;          /* why it stopped early, NULL: all records done */
   size_t n_failed;              /* analyses that failed */
+  long steps_at_max_iter;       /* steps whose coupling iteration stopped at max_iter above tol */
+  size_t analyses_at_max_iter;  /* analyses with such steps */
   double seconds[6];            /* total, wind factors, wind records, pavement, dynamics, assessment */
 } wvbi_results_manifest;
 

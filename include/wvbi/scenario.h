@@ -215,6 +215,8 @@ typedef struct wvbi_scenario {
     uint64_t seed;          /* Master seed. Default: 1. */
     double newmark_beta;    /* Default: 0.25. */
     double newmark_gamma;   /* Default: 0.5. */
+    double coupling_tol;    /* Coupling iteration's tolerance (wvbi_engine_config.tol). Default: 1e-10. */
+    int coupling_max_iter;  /* Its iteration limit. Default: 20. */
     size_t n_speeds;        /* Driving speeds of the cases. Default: the convoy's speed. */
     double speeds_kmh[64];
   } analysis;

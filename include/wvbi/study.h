@@ -75,6 +75,7 @@ typedef struct wvbi_analysis_result {
   int lost_contact;           /* vehicles that lost contact */
   char traffic_report[256];   /* what the traffic source reported (SUMO: vehicles served, travel time) */
   double seconds[2];          /* dynamics, assessment */
+  long steps_at_max_iter;     /* steps whose coupling iteration stopped at max_iter above its tol */
 } wvbi_analysis_result;
 
 typedef struct wvbi_analysis_hooks {

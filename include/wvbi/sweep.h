@@ -56,6 +56,8 @@ typedef struct wvbi_sweep_report {
   size_t n_records;            /* records in the results (every case has records 1..n_records) */
   char stopped[128];           /* why it stopped before the last record ("" when it did not) */
   int interrupted;             /* stopped by *stop */
+  long steps_at_max_iter;      /* steps of the results' analyses whose coupling iteration stopped at max_iter above tol */
+  size_t analyses_at_max_iter; /* analyses with such steps */
   wvbi_results_set results;    /* the peaks of the results (rank 0), freed by wvbi_sweep_report_free */
   wvbi_results_group *groups;
   wvbi_results_case *cases;

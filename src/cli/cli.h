@@ -24,6 +24,9 @@ int cli_sweep(int argc, char **argv);
 int cli_exit_code(int status);
 /* Prints err to stderr prefixed with "wvbi <cmd>: " (multi-line messages kept). */
 void cli_report(const char *cmd, const wvbi_error *err);
+struct wvbi_sweep_report;
+/* A warning on stderr when steps stopped the coupling iteration at max_iter. */
+void cli_warn_coupling(const char *cmd, const struct wvbi_sweep_report *rep);
 /* Parses an integer option value; exits 2 with a message when it is not one. */
 long cli_parse_long(const char *text, const char *option);
 double cli_parse_double(const char *text, const char *option);

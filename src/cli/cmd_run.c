@@ -92,6 +92,7 @@ int cli_run(int argc, char **argv) {
     printf("wrote %s: %zu record(s) x %zu case(s)%s%s\n", o->out, rep->n_records, rep->results.n_cases,
            rep->stopped[0] ? "; stopped: " : "", rep->stopped);
     print_summary(&rep->results);
+    cli_warn_coupling("run", rep);
     if (rep->interrupted) rc = WVBI_EIO;
   } else if (rc) {
     cli_report("run", &err);

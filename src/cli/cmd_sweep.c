@@ -81,8 +81,11 @@ static int sweep_main(wvbi_sweep_request *q, int *argc, char ***argv) {
       fprintf(stderr, "wvbi sweep: interrupted: the finished analyses are kept (results of %zu complete record(s) written); "
                       "rerun with --resume\n", rep->n_records);
     else
+    {
       printf("wrote %s: cases.csv, summary.csv, cwc.csv%s%s\n", o->out, rep->n_failed ? "; failed analyses: " : "",
              rep->n_failed ? "see cases/*/r*.failed" : "");
+      cli_warn_coupling("sweep", rep);
+    }
   }
   const int failed = !rc && (rep->n_failed > 0 || rep->interrupted);
 #ifdef WVBI_MPI

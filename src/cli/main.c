@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "cli/cli.h"
+#include "wvbi/sweep.h"
 
 typedef struct cli_command {
   const char *name;
@@ -124,6 +125,15 @@ int cli_parse(int argc, char **argv, const char *cmd, const cli_option *opts, si
 int cli_exit_code(int status) {
   if (status == WVBI_OK) return CLI_OK;
   return status == WVBI_EINPUT ? CLI_USAGE : CLI_FAIL;
+}
+
+void cli_warn_coupling(const char *cmd, const wvbi_sweep_report *rep) {
+  if (rep && rep->steps_at_max_iter > 0)
+    fprintf(stderr,
+            "wvbi %s: warning: %ld step(s) in %zu analysis(es) stopped the coupling iteration at "
+            "analysis.coupling_max_iter above analysis.coupling_tol: their bridge state is less accurate than the "
+            "tolerance (manifest.yaml, coupling)\n",
+            cmd, rep->steps_at_max_iter, rep->analyses_at_max_iter);
 }
 
 void cli_report(const char *cmd, const wvbi_error *err) {

@@ -103,6 +103,8 @@ struct wvbi_engine {
   double *phi_store;
   double rho;          /* measured contraction factor of the coupling iteration (0.5: unknown) */
   double rho_floor;
+  long n_unconverged;       /* steps whose iteration stopped at max_iter above tol */
+  double worst_unconverged; /* their largest error estimate relative to |q|_inf */
 };
 
 double wvbi_engine_time(const wvbi_engine *e) { return e->t; }
@@ -128,6 +130,10 @@ const double *wvbi_engine_bridge_q(const wvbi_engine *e) { return e->q; }
 const double *wvbi_engine_bridge_qd(const wvbi_engine *e) { return e->qd; }
 const double *wvbi_engine_bridge_qdd(const wvbi_engine *e) { return e->qdd; }
 int wvbi_engine_last_iterations(const wvbi_engine *e) { return e->last_iter; }
+long wvbi_engine_unconverged_steps(const wvbi_engine *e, double *worst) {
+  if (worst) *worst = e->worst_unconverged;
+  return e->n_unconverged;
+}
 
 void wvbi_engine_free(wvbi_engine *e) {
   if (!e) return;
@@ -190,8 +196,8 @@ int wvbi_engine_create(const wvbi_engine_config *cfg, wvbi_engine **out, wvbi_er
   if (!(c->gamma > 0)) c->gamma = 0.5;
   if (!(c->rho > 0)) c->rho = 1.25;
   if (!c->max_vehicles) c->max_vehicles = 64;
-  if (!(c->tol > 0)) c->tol = 1e-10;
-  if (c->max_iter <= 0) c->max_iter = 20;
+  if (!(c->tol > 0)) c->tol = WVBI_ENGINE_TOL;
+  if (c->max_iter <= 0) c->max_iter = WVBI_ENGINE_MAX_ITER;
   if (!(c->lane_change_s > 0)) c->lane_change_s = 3.0;
   const double dt = c->dt, b = c->beta, g = c->gamma;
   e->a0 = 1.0 / (b * dt * dt);
@@ -692,7 +698,7 @@ static int couple(wvbi_engine *e, double t1, wvbi_error *err) {
   double qv_new[WVBI_VEHICLE_MAX_DOF];
   int it = 0;
   double dq_prev = 0.0;
-  /* Every 50 steps at least two iterations refresh the contraction estimate. */
+  /* Every 50 steps at least three iterations refresh the contraction estimate. */
   const int refresh = e->step % 50 == 0;
   if (!n) return 1;
   for (size_t s = 0; s < e->cap; s++) {
@@ -737,10 +743,23 @@ static int couple(wvbi_engine *e, double t1, wvbi_error *err) {
       dq_prev = 0.0; /* a change of dq made by a switch is no measure of the contraction */
       continue;
     }
-    if (!switched && it >= 2 && dq_prev > 0) e->rho = fmin(0.5, fmax(e->rho_floor, dq / dq_prev));
-    const double est = e->rho < 0.5 ? dq * e->rho / (1.0 - e->rho) : dq;
-    if (dq <= e->cfg.tol * qmax || it >= e->cfg.max_iter) break;
-    if (est <= e->cfg.tol * qmax && !(refresh && it < 2)) break;
+    /* rho from the third iteration on: the first contracts the error of the
+     * initial guess in the directions the contacts do not see as well, so
+     * dq_2 / dq_1 underestimates the contraction of what remains; changes
+     * near round-off measure nothing */
+    if (!switched && it >= 3 && dq_prev > 0 && dq > 1e-13 * qmax) e->rho = fmax(e->rho_floor, dq / dq_prev);
+    /* What tol bounds: the error of the bridge state, |q - q*|_inf <=
+     * rho/(1 - rho) |dq|_inf for a contraction with factor rho, relative to
+     * |q|_inf (docs/model.md, "Coupled solve"). rho unknown counts as 0.5
+     * (the estimate is then dq itself); a measured rho >= 1 gives no bound. */
+    const double est = e->rho < 1.0 ? dq * e->rho / (1.0 - e->rho) : INFINITY;
+    if (est <= e->cfg.tol * qmax && !(refresh && it < 3 && dq > e->cfg.tol * qmax)) break;
+    if (it >= e->cfg.max_iter) {
+      /* stopped without meeting tol: counted, and reported in the manifest */
+      e->n_unconverged++;
+      e->worst_unconverged = fmax(e->worst_unconverged, est / qmax);
+      break;
+    }
     dq_prev = dq;
   }
   return it;

@@ -136,6 +136,8 @@ static void scenario(emit *e, const wvbi_scenario *s, size_t n_modes, const char
   kv_num(e, "dt_s", s->analysis.dt);
   kv_num(e, "newmark_beta", s->analysis.newmark_beta);
   kv_num(e, "newmark_gamma", s->analysis.newmark_gamma);
+  kv_num(e, "coupling_tol", s->analysis.coupling_tol);
+  kv_num(e, "coupling_max_iter", s->analysis.coupling_max_iter);
   char seed[32];
   snprintf(seed, sizeof seed, "%llu", (unsigned long long)s->analysis.seed);
   kv_str(e, "seed", seed);
@@ -207,6 +209,24 @@ int wvbi_results_write_manifest(const wvbi_results_set *rs, const wvbi_results_m
   kv_num(&e, "records", (double)m->n_records);
   kv_num(&e, "analyses_failed", (double)m->n_failed);
   kv_str(&e, "stopped", m->stopped ? m->stopped : "no (all records done)");
+  /* the coupling iteration (each scenario's analysis.coupling_tol and
+   * coupling_max_iter; docs/model.md, "Coupled solve") */
+  str(&e, "coupling");
+  map_begin(&e, 1);
+  kv_num(&e, "steps_at_max_iter", (double)m->steps_at_max_iter);
+  kv_num(&e, "analyses_at_max_iter", (double)m->analyses_at_max_iter);
+  map_end(&e);
+  str(&e, "warnings");
+  seq_begin(&e, 0);
+  if (m->steps_at_max_iter > 0) {
+    char w[256];
+    snprintf(w, sizeof w,
+             "%ld step(s) in %zu analysis(es) stopped the coupling iteration at analysis.coupling_max_iter above "
+             "analysis.coupling_tol: their bridge state is less accurate than the tolerance",
+             m->steps_at_max_iter, m->analyses_at_max_iter);
+    str(&e, w);
+  }
+  seq_end(&e);
   str(&e, "seconds");
   map_begin(&e, 1);
   static const char *sec[6] = {"total", "wind_factors", "wind_records", "pavement", "dynamics", "assessment"};

@@ -538,6 +538,10 @@ static void resolve_analysis(resolve_ctx *c, const raw_analysis *a) {
   s->analysis.seed = GET(a->seed, (uint64_t)1);
   s->analysis.newmark_beta = GET(a->newmark_beta, 0.25);
   s->analysis.newmark_gamma = GET(a->newmark_gamma, 0.5);
+  /* the engine's defaults (wvbi_engine_config) */
+  s->analysis.coupling_tol = GET(a->coupling_tol, 1e-10);
+  const unsigned max_iter = GET(a->coupling_max_iter, 20u);
+  s->analysis.coupling_max_iter = max_iter <= 1000 ? (int)max_iter : 1001;
   s->analysis.records = 10;
   if (a->records) {
     if (strcmp(a->records, "auto") == 0) {
@@ -561,6 +565,8 @@ static void resolve_analysis(resolve_ctx *c, const raw_analysis *a) {
     need(c, a->speeds_kmh[i] > 0 && a->speeds_kmh[i] <= 300, p, "expected a speed in (0, 300] km/h, found %g", a->speeds_kmh[i]);
   }
   in(c, (double)s->analysis.max_records, "analysis.max_records", 1, 0, WVBI_MAX_RECORDS, "records");
+  in(c, s->analysis.coupling_tol, "analysis.coupling_tol", 1e-14, 0, 1e-3, "(relative)");
+  in(c, (double)s->analysis.coupling_max_iter, "analysis.coupling_max_iter", 1, 0, 1000, "iterations");
   need(c, s->analysis.newmark_gamma >= 0.5 && s->analysis.newmark_gamma <= 1, "analysis.newmark_gamma",
        "expected gamma in [0.5, 1] (unconditional stability needs gamma >= 0.5), found %g", s->analysis.newmark_gamma);
   need(c, s->analysis.newmark_beta >= 0.25 * s->analysis.newmark_gamma && s->analysis.newmark_beta <= 0.5, "analysis.newmark_beta",

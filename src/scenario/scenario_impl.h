@@ -143,6 +143,8 @@ typedef struct raw_analysis {
   unsigned *max_records;
   uint64_t *seed;
   double *newmark_beta, *newmark_gamma;
+  double *coupling_tol;
+  unsigned *coupling_max_iter;
   double *speeds_kmh;
   unsigned speeds_kmh_count;
 } raw_analysis;

@@ -208,6 +208,8 @@ static const cyaml_schema_field_t analysis_fields[] = {
     CYAML_FIELD_UINT_PTR("seed", OPTP, raw_analysis, seed),
     CYAML_FIELD_FLOAT_PTR("newmark_beta", OPTP, raw_analysis, newmark_beta),
     CYAML_FIELD_FLOAT_PTR("newmark_gamma", OPTP, raw_analysis, newmark_gamma),
+    CYAML_FIELD_FLOAT_PTR("coupling_tol", OPTP, raw_analysis, coupling_tol),
+    CYAML_FIELD_UINT_PTR("coupling_max_iter", OPTP, raw_analysis, coupling_max_iter),
     CYAML_FIELD_SEQUENCE("speeds_kmh", OPTP, raw_analysis, speeds_kmh, &float_entry, 1, 64),
     CYAML_FIELD_END};
 

@@ -277,6 +277,7 @@ int wvbi_study_analyse(wvbi_study *st, const wvbi_record *rec, double speed_kmh,
                             .surface_spec = rec->surface_spec ? rec->surface_spec : &st->surface_spec,
                             .dt = s->analysis.dt, .beta = s->analysis.newmark_beta,
                             .gamma = s->analysis.newmark_gamma, .rho = s->wind.air_density,
+                            .tol = s->analysis.coupling_tol, .max_iter = s->analysis.coupling_max_iter,
                             .max_vehicles = src.ops->max_vehicles(src.state) + 1};
   if ((rc = wvbi_engine_create(&cfg, &e, err))) goto done;
   wvbi_engine_init(e, 0.0, NULL, NULL);
@@ -302,6 +303,7 @@ int wvbi_study_analyse(wvbi_study *st, const wvbi_record *rec, double speed_kmh,
   rc = wvbi_traffic_run(e, &src, &st->reg, t_end, obs, n_obs, err);
   out->seconds[0] = wvbi_core_now() - t0;
   if (rc) goto done;
+  out->steps_at_max_iter = wvbi_engine_unconverged_steps(e, NULL);
   if (src.ops->report) src.ops->report(src.state, out->traffic_report, sizeof out->traffic_report);
   t0 = wvbi_core_now();
   out->duration = t_end;

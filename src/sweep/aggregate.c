@@ -11,7 +11,7 @@
 #include "wvbi/output.h"
 
 /* The peaks of case i on record r: 0, 1 when it was not analysed, or an error status. */
-static int read_peaks(const sweep_plan *p, size_t i, size_t r, double *pk, wvbi_error *err) {
+static int read_peaks(const sweep_plan *p, size_t i, size_t r, double *pk, long *at_max_iter, wvbi_error *err) {
   char path[SWEEP_PATH + 64];
   sweep_path(p, i, r, ".csv", path, sizeof path);
   if (!sweep_exists(path)) return 1;
@@ -23,19 +23,36 @@ static int read_peaks(const sweep_plan *p, size_t i, size_t r, double *pk, wvbi_
     rc = c < 0 ? wvbi_error_set(err, WVBI_EIO, "%s:1: no column %s", path, wvbi_scenario_ratio_name((wvbi_ratio)k))
                : wvbi_output_csv_get_double(&t, 0, (size_t)c, &pk[k], err);
   }
+  *at_max_iter = 0;
+  const long c = rc ? -1 : wvbi_output_csv_column(&t, "steps_at_max_iter");
+  double v = 0;
+  if (c >= 0 && !(rc = wvbi_output_csv_get_double(&t, 0, (size_t)c, &v, err))) {
+    if (!(v >= 0 && v < 1e15 && v == floor(v))) rc = wvbi_error_set(err, WVBI_EIO, "%s:2: steps_at_max_iter: expected a count", path);
+    else *at_max_iter = (long)v;
+  }
   if (t.header) wvbi_output_csv_table_free(&t);
   return rc;
 }
 
-int sweep_load_peaks(const sweep_plan *p, size_t n, wvbi_results_set *rs, wvbi_error *err) {
+int sweep_load_peaks(const sweep_plan *p, size_t n, wvbi_results_set *rs, long *at_max_iter, size_t *analyses_at_max_iter,
+                     wvbi_error *err) {
   int rc = wvbi_results_set_alloc(rs, n, err);
+  long steps = 0;
+  size_t analyses = 0;
   for (size_t i = 0; i < p->n_cases && !rc; i++)
     for (size_t r = 1; r <= n && !rc; r++) {
       double pk[WVBI_N_RATIOS];
-      const int got = read_peaks(p, i, r, pk, err);
+      long m = 0;
+      const int got = read_peaks(p, i, r, pk, &m, err);
       if (got < 0) rc = got;
-      else if (got == 0) memcpy(wvbi_results_peak(rs, i, r), pk, sizeof pk);
+      else if (got == 0) {
+        memcpy(wvbi_results_peak(rs, i, r), pk, sizeof pk);
+        steps += m;
+        analyses += m > 0;
+      }
     }
+  if (at_max_iter) *at_max_iter = steps;
+  if (analyses_at_max_iter) *analyses_at_max_iter = analyses;
   return rc;
 }
 
@@ -268,7 +285,7 @@ int sweep_write_results(sweep_plan *p, wvbi_sweep_report *rep, wvbi_error *err) 
                          .n_cases = p->n_cases, .cases = p->rcases};
   size_t n_lines = 0;
   int comparison = 0;
-  int rc = sweep_load_peaks(p, n, &rs, err);
+  int rc = sweep_load_peaks(p, n, &rs, &rep->steps_at_max_iter, &rep->analyses_at_max_iter, err);
   if (!rc && p->o->details) rc = write_details(p, &rs, n, &n_lines, err);
   if (!rc) rc = wvbi_results_write_tables(&rs, n, p->o->out, err);
   if (!rc) rc = write_comparison(p, n, &comparison, err);
@@ -284,7 +301,9 @@ int sweep_write_results(sweep_plan *p, wvbi_sweep_report *rep, wvbi_error *err) 
     p->seconds[0] = wvbi_core_now() - p->t_start;
     wvbi_results_manifest m = {.command = p->o->command ? p->o->command : "sweep", .n_scenarios = p->n_scn,
                                .scenarios = scns, .n_modes = modes, .traffic_reports = reports, .n_records = n,
-                               .stopped = rep->stopped[0] ? rep->stopped : NULL, .n_failed = rep->n_failed};
+                               .stopped = rep->stopped[0] ? rep->stopped : NULL, .n_failed = rep->n_failed,
+                               .steps_at_max_iter = rep->steps_at_max_iter,
+                               .analyses_at_max_iter = rep->analyses_at_max_iter};
     memcpy(m.seconds, p->seconds, sizeof m.seconds);
     rc = wvbi_results_write_manifest(&rs, &m, p->o->out, err);
   }

@@ -156,10 +156,12 @@ static int write_analysis(const sweep_plan *p, size_t i, size_t r, const wvbi_st
   for (int k = 0; k < WVBI_N_RATIOS; k++) wvbi_output_csv_field_str(&w, wvbi_scenario_ratio_name((wvbi_ratio)k));
   wvbi_output_csv_field_str(&w, "n_vehicles");
   wvbi_output_csv_field_str(&w, "lost_contact");
+  wvbi_output_csv_field_str(&w, "steps_at_max_iter");
   wvbi_output_csv_end_row(&w);
   for (int k = 0; k < WVBI_N_RATIOS; k++) wvbi_output_csv_field_double(&w, res->peak[k]);
   wvbi_output_csv_field_long(&w, (long)res->n_vehicles);
   wvbi_output_csv_field_long(&w, res->lost_contact);
+  wvbi_output_csv_field_long(&w, res->steps_at_max_iter);
   wvbi_output_csv_end_row(&w);
   return wvbi_output_csv_close(&w, err);
 }
@@ -431,7 +433,7 @@ static int targets_met(const sweep_plan *p, size_t n_rec, wvbi_error *err) {
   if (p->rank == 0) {
     wvbi_results_set rs = {.n_groups = p->n_groups, .groups = p->groups, .n_u = p->o->n_u, .u = p->o->u,
                            .n_cases = p->n_cases, .cases = p->rcases};
-    if (sweep_load_peaks(p, n_rec, &rs, err) == WVBI_OK) met = wvbi_results_targets_met(&rs, n_rec);
+    if (sweep_load_peaks(p, n_rec, &rs, NULL, NULL, err) == WVBI_OK) met = wvbi_results_targets_met(&rs, n_rec);
     wvbi_results_set_free(&rs);
   }
   sweep_bcast(p, &met);

@@ -75,7 +75,8 @@ unsigned long long sweep_sum(const sweep_plan *p, unsigned long long v);
 
 /* aggregate.c: the peaks of the analyses on records 1..n into a results set
  * (rank 0), and every result file. */
-int sweep_load_peaks(const sweep_plan *p, size_t n, wvbi_results_set *rs, wvbi_error *err);
+int sweep_load_peaks(const sweep_plan *p, size_t n, wvbi_results_set *rs, long *at_max_iter, size_t *analyses_at_max_iter,
+                     wvbi_error *err);
 /* Records 1..n such that every case analysed (or failed) each of them. */
 size_t sweep_complete_records(const sweep_plan *p, size_t n);
 int sweep_write_results(sweep_plan *p, wvbi_sweep_report *rep, wvbi_error *err);

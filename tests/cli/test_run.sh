@@ -46,6 +46,17 @@ sed 's/duration_s: 120/duration_s: 35/' "$src/tests/data/short-deck.yaml" > "$tm
 out=$("$wvbi" run "$tmp/short.yaml" --records 1 --speed-kmh 20 --out "$tmp/bad2" 2>&1); rc=$?
 check "[ $rc -eq 2 ] && grep -q 'the traffic needs' <<<\"\$out\"" "wind record too short: $rc $out"
 
+# The coupling iteration (issue 15, item 4): the default run has no step at
+# max_iter; with analysis.coupling_max_iter 1 every step on the deck stops there
+# above the tolerance, counted in manifest.yaml with a warning there and on stderr.
+check "grep -q '^coupling: {steps_at_max_iter: 0, analyses_at_max_iter: 0}' '$tmp/run/manifest.yaml' && grep -q '^warnings: \[\]' '$tmp/run/manifest.yaml'" "default run: steps at max_iter"
+awk '/^analysis:/ {print; print "  coupling_max_iter: 1"; next} {print}' "$src/tests/data/short-deck.yaml" > "$tmp/mi.yaml"
+"$wvbi" run "$tmp/mi.yaml" --records 1 --speed-kmh 80 --out "$tmp/mi" > "$tmp/mi.log" 2>&1; rc=$?
+n=$(sed -n 's/^coupling: {steps_at_max_iter: \([0-9]*\), analyses_at_max_iter: 1}/\1/p' "$tmp/mi/manifest.yaml" 2>/dev/null)
+check "[ $rc -eq 0 ] && [ -n '$n' ] && [ '$n' -gt 100 ] && grep -q 'analysis(es) stopped the coupling iteration at analysis.coupling_max_iter' '$tmp/mi/manifest.yaml' && grep -q 'warning: .* stopped the coupling iteration' '$tmp/mi.log'" "max_iter 1: rc $rc, steps [$n]: $(cat "$tmp/mi.log" | tail -2)"
+out=$(awk '/^analysis:/ {print; print "  coupling_tol: 0.1"; next} {print}' "$src/tests/data/short-deck.yaml" > "$tmp/tol.yaml"; "$wvbi" check "$tmp/tol.yaml" 2>&1); rc=$?
+check "[ $rc -eq 2 ] && grep -q 'analysis.coupling_tol' <<<\"\$out\"" "coupling_tol 0.1 accepted: $rc $out"
+
 # assess-accel: 1.3 m/s2 at 2.385 Hz -> Wk 0.5543, Wd 0.7374 (|W(f)| A / sqrt 2).
 awk 'BEGIN {print "t_s,az_ms2"; for (i = 0; i < 30000; i++) {t = i * 0.01; printf "%.2f,%.9f\n", t, 1.3 * sin(2 * 3.14159265358979 * 2.385 * t)}}' > "$tmp/a.csv"
 out=$("$wvbi" assess-accel "$tmp/a.csv" --weighting Wk)

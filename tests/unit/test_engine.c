@@ -454,6 +454,90 @@ static void test_energy_conservation(void **state) {
   wvbi_bridge_modes_free(m);
 }
 
+/* truck12 over a light simply supported beam (5 modes, the truck 7 % of the
+ * beam's mass, the beam set swinging): what the coupling tolerance bounds.
+ * tol bounds the a-posteriori estimate of each step's error of the bridge's
+ * modal state, |q - q*|_inf <= tol |q|_inf; over N steps of the
+ * non-dissipative Newmark scheme these local errors add up to at most about
+ * N tol. Against a solve converged to tol 1e-14 (max_iter 200) the default
+ * tol 1e-10 must keep the bridge's modal state and the truck's tyre forces
+ * within 1e-9 relative to their largest values over the 1700 steps of the
+ * crossing (measured 5.9e-11 and 3.2e-11; N tol = 1.7e-7), and tol 1e-6 within
+ * 1e-5 (measured 2.2e-7: one iteration a step is then enough). The stop rule
+ * before this test underestimated the contraction (measured from the first
+ * two iterations) and gave 2.2e-7 at tol 1e-10. No step may stop at max_iter;
+ * with max_iter 1 steps do, and they are counted. */
+typedef struct crossing {
+  double *q, *fz;   /* per step: bridge modal state (5), tyre loads (4) */
+  double iters;     /* mean iterations per step */
+  long unconverged; /* steps stopped at max_iter above tol */
+} crossing;
+
+static void truck_crossing(double tol, int max_iter, size_t steps, crossing *out) {
+  wvbi_modes *m = ss_beam_modes(5, 201);
+  wvbi_vehicle_model tr;
+  assert_int_equal(wvbi_vehicle_model_load("truck12", &tr, NULL), 0);
+  const double V = 20.0, dt = 0.002;
+  wvbi_engine_config cfg = {.modes = m, .dt = dt, .tol = tol, .max_iter = max_iter};
+  wvbi_engine *e = NULL;
+  assert_int_equal(wvbi_engine_create(&cfg, &e, NULL), 0);
+  const double qd0[5] = {2e-3, -1e-3, 5e-4, 2e-4, -1e-4};
+  wvbi_engine_init(e, 0.0, NULL, qd0);
+  long slot = wvbi_engine_add_vehicle(e, &tr, 1, 0.0, +1, -10.0, V, NULL);
+  assert_true(slot >= 0);
+  out->q = calloc(steps * 5, sizeof *out->q);
+  out->fz = calloc(steps * 4, sizeof *out->fz);
+  long it = 0;
+  for (size_t s = 0; s < steps; s++) {
+    wvbi_engine_move_vehicle(e, slot, -10.0 + V * (double)(s + 1) * dt, V, 0.0);
+    assert_int_equal(wvbi_engine_step(e, NULL), 0);
+    it += wvbi_engine_last_iterations(e);
+    memcpy(out->q + s * 5, wvbi_engine_bridge_q(e), 5 * sizeof *out->q);
+    memcpy(out->fz + s * 4, wvbi_engine_vehicle_at(e, slot)->Fz, 4 * sizeof *out->fz);
+  }
+  out->iters = (double)it / (double)steps;
+  out->unconverged = wvbi_engine_unconverged_steps(e, NULL);
+  wvbi_engine_free(e);
+  wvbi_bridge_modes_free(m);
+}
+
+/* Largest difference over the crossing relative to the largest value of a. */
+static double crossing_diff(const double *a, const double *b, size_t n) {
+  double d = 0, amax = 0;
+  for (size_t i = 0; i < n; i++) {
+    d = fmax(d, fabs(a[i] - b[i]));
+    amax = fmax(amax, fabs(a[i]));
+  }
+  return d / amax;
+}
+
+static void test_coupling_tolerance(void **state) {
+  (void)state;
+  const size_t steps = 1700; /* 3.4 s: on, over and off the beam */
+  crossing ref, def, loose, one;
+  truck_crossing(1e-14, 200, steps, &ref);
+  truck_crossing(0.0, 0, steps, &def); /* the defaults: WVBI_ENGINE_TOL, WVBI_ENGINE_MAX_ITER */
+  truck_crossing(1e-6, 0, steps, &loose);
+  truck_crossing(0.0, 1, steps, &one);
+  const double dq_def = crossing_diff(ref.q, def.q, steps * 5), df_def = crossing_diff(ref.fz, def.fz, steps * 4);
+  const double dq_loose = crossing_diff(ref.q, loose.q, steps * 5), df_loose = crossing_diff(ref.fz, loose.fz, steps * 4);
+  print_message("coupling: tol 1e-14 %.2f iterations/step; tol 1e-10 %.2f, bridge %.2e, tyres %.2e; tol 1e-6 %.2f, "
+                "bridge %.2e, tyres %.2e; max_iter 1: %ld of %zu steps at max_iter\n",
+                ref.iters, def.iters, dq_def, df_def, loose.iters, dq_loose, df_loose, one.unconverged, steps);
+  assert_int_equal(ref.unconverged, 0);
+  assert_int_equal(def.unconverged, 0);
+  assert_int_equal(loose.unconverged, 0);
+  assert_true(dq_def < 1e-9 && df_def < 1e-9);
+  assert_true(dq_loose < 1e-5 && df_loose < 1e-5);
+  assert_true(ref.iters > def.iters); /* the reference is converged further */
+  assert_true(one.unconverged > 0 && one.unconverged <= (long)steps);
+  crossing *all[4] = {&ref, &def, &loose, &one};
+  for (int k = 0; k < 4; k++) {
+    free(all[k]->q);
+    free(all[k]->fz);
+  }
+}
+
 static void test_truck_frequencies(void **state) {
   (void)state;
   wvbi_vehicle_model tr;
@@ -480,6 +564,7 @@ int main(void) {
       cmocka_unit_test(test_truck_at_rest),       cmocka_unit_test(test_truck_steady_crosswind),
       cmocka_unit_test(test_truck_windward_lift),
       cmocka_unit_test(test_energy_conservation), cmocka_unit_test(test_truck_frequencies),
+      cmocka_unit_test(test_coupling_tolerance),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
