@@ -34,7 +34,7 @@ static long convoy_at(void *state, double t, wvbi_traffic_vehicle *out, size_t c
     memset(v, 0, sizeof *v);
     v->id = (long)i + 1;
     v->model = c->models ? c->models[i] : c->model;
-    snprintf(v->vclass, sizeof v->vclass, "%.15s", c->vclass);
+    memcpy(v->vclass, c->vclass, sizeof v->vclass); /* both 16, NUL-terminated */
     v->direction = c->dir;
     v->lane = c->lane;
     v->e = c->e;

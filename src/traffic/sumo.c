@@ -342,9 +342,12 @@ static long sumo_at(void *state, double t, wvbi_traffic_vehicle *out, size_t cap
     wvbi_traffic_vehicle *v = &out[k++];
     memset(v, 0, sizeof *v);
     v->id = b->id;
-    snprintf(v->name, sizeof v->name, "%s", kn->name);
+    /* copies, not formatting, every step (both NUL-terminated within their size) */
+    _Static_assert(sizeof v->name == sizeof kn->name, "vehicle name sizes");
+    memcpy(v->name, kn->name, sizeof v->name);
     v->model = kn->model;
-    snprintf(v->vclass, sizeof v->vclass, "%.15s", kn->vclass);
+    memcpy(v->vclass, kn->vclass, sizeof v->vclass - 1); /* its first 15 characters */
+    v->vclass[sizeof v->vclass - 1] = '\0';
     v->direction = b->dir;
     v->lane = lane_src->lane;
     v->e = lane_src->e;
