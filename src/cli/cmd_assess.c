@@ -27,8 +27,21 @@ static const char *reaction(double aw) {
   return "extremely uncomfortable";
 }
 
-/* The time step of a t_s column: strictly increasing and uniform (within
- * 0.1 % of a step), else the line that is not. */
+/* The resolution of a number as printed: one unit of its last digit
+ * ("0.0039" -> 1e-4, "3.9e-3" -> 1e-4, "12" -> 1). */
+static double printed_unit(const char *s) {
+  const char *dot = strchr(s, '.'), *ex = strpbrk(s, "eE");
+  long frac = 0;
+  if (dot && (!ex || dot < ex))
+    for (const char *p = dot + 1; *p >= '0' && *p <= '9'; p++) frac++;
+  const long e = ex ? strtol(ex + 1, NULL, 10) : 0;
+  return pow(10.0, (double)(e - frac));
+}
+
+/* The time step of a t_s column: strictly increasing and uniform (each step
+ * within 0.1 % of the mean step, or within the rounding of the times as
+ * printed, one unit of their last digit, when that is under a quarter step),
+ * else the line that is not. */
 static int uniform_step(const wvbi_csv_table *t, size_t tc, double *dt, wvbi_error *err) {
   double t0, t1;
   int rc = wvbi_output_csv_get_double(t, 0, tc, &t0, err);
@@ -36,11 +49,15 @@ static int uniform_step(const wvbi_csv_table *t, size_t tc, double *dt, wvbi_err
   if (rc) return rc;
   *dt = (t1 - t0) / (double)(t->n_rows - 1);
   if (!(*dt > 0)) return wvbi_error_set(err, WVBI_EINPUT, "%s: t_s must increase, from %g to %g s", t->path, t0, t1);
-  double prev = t0;
+  double prev = t0, unit = printed_unit(t->rows[0][tc]);
+  for (size_t r = 1; r < t->n_rows; r++) unit = fmax(unit, printed_unit(t->rows[r][tc]));
+  /* rounding at the printed precision moves a difference by up to one unit;
+   * times printed coarser than a quarter step must be exact */
+  const double slack = unit < 0.25 * *dt ? fmax(1e-3 * *dt, 1.0001 * unit) : 1e-3 * *dt;
   for (size_t r = 1; r < t->n_rows; r++) {
     double ti;
     if ((rc = wvbi_output_csv_get_double(t, r, tc, &ti, err))) return rc;
-    if (!(fabs(ti - prev - *dt) <= 1e-3 * *dt))
+    if (!(fabs(ti - prev - *dt) <= slack))
       return wvbi_error_set(err, WVBI_EINPUT,
                             "%s:%zu: t_s = %g s: expected uniform sampling, %g s after the row before (found %g s)", t->path,
                             t->line[r], ti, *dt, ti - prev);
@@ -82,6 +99,15 @@ int cli_assess_accel(int argc, char **argv) {
   if (!val[2]) {
     if (tc < 0) { rc = wvbi_error_set(&err, WVBI_EINPUT, "%s:1: no t_s column: give the time step with --dt", file); goto done; }
     if ((rc = uniform_step(&t, (size_t)tc, &dt, &err))) goto done;
+  } else if (tc >= 0) {
+    /* both: they must agree (the file's times are what was measured) */
+    double dt_file;
+    if ((rc = uniform_step(&t, (size_t)tc, &dt_file, &err))) goto done;
+    if (!(fabs(dt - dt_file) <= 1e-6 * dt_file)) {
+      rc = wvbi_error_set(&err, WVBI_EINPUT, "--dt %s disagrees with the time step %.9g s of %s's t_s column: leave --dt out",
+                          val[2], dt_file, file);
+      goto done;
+    }
   }
   if ((double)t.n_rows * dt < 2.0) {
     rc = wvbi_error_set(&err, WVBI_EINPUT, "%s: a record of %g s: expected at least 2 s (the 0.5 Hz band)", file,

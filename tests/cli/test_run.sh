@@ -63,5 +63,17 @@ out=$("$wvbi" assess-accel "$tmp/a.csv" --weighting Wk)
 check "awk '{v = \$3; exit !(v > 0.5432 && v < 0.5654)}' <<<\"\$out\"" "assess-accel Wk: $out"
 out=$("$wvbi" assess-accel "$tmp/a.csv" --weighting Wx 2>&1); rc=$?
 check "[ $rc -eq 2 ]" "bad weighting exit $rc"
+# --dt must agree with the file's t_s (it silently overrode it); times printed
+# at 4 decimals of a 256 Hz record are uniform within their rounding
+out=$("$wvbi" assess-accel "$tmp/a.csv" --weighting Wk --dt 0.02 2>&1); rc=$?
+check "[ $rc -eq 2 ] && grep -q 'disagrees with the time step 0.01 s' <<<\"\$out\"" "--dt against t_s: $rc $out"
+out=$("$wvbi" assess-accel "$tmp/a.csv" --weighting Wk --dt 0.01 2>&1); rc=$?
+check "[ $rc -eq 0 ]" "--dt equal to t_s: $rc $out"
+awk 'BEGIN {print "t_s,az_ms2"; for (i = 0; i < 2560; i++) {t = i / 256; printf "%.4f,%.9f\n", t, 1.3 * sin(2 * 3.14159265358979 * 2.385 * t)}}' > "$tmp/a256.csv"
+out=$("$wvbi" assess-accel "$tmp/a256.csv" --weighting Wk 2>&1); rc=$?
+check "[ $rc -eq 0 ] && grep -q 'dt = 0.00390625 s' <<<\"\$out\"" "256 Hz at %.4f: $rc $out"
+awk -F, -v OFS=, 'NR == 1502 {$1 = $1 + 0.002} {print}' "$tmp/a.csv" > "$tmp/ajit.csv"
+out=$("$wvbi" assess-accel "$tmp/ajit.csv" --weighting Wk 2>&1); rc=$?
+check "[ $rc -eq 2 ] && grep -q 'ajit.csv:1502: t_s' <<<\"\$out\"" "a 2 ms jitter accepted: $rc $out"
 [ $fail -eq 0 ] && echo "run CLI: ok"
 exit $fail
