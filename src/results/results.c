@@ -170,13 +170,28 @@ static int write_summary(const wvbi_results_set *rs, size_t n, const char *dir, 
   return wvbi_output_csv_close(&w, err);
 }
 
-/* w95.csv (every case, ratio and sample size N = 1..n: bootstrap means of N
- * draws from all its records) and w95_max.csv (the largest over the cases,
- * paper Fig. 8). */
+/* The sample sizes of w95.csv: every N up to 100, then N growing by 5 % (and
+ * the largest): each costs a bootstrap of N draws, so all N of 1000 records
+ * would cost 1000 times those of 30. */
+static void w95_sizes(size_t n, unsigned char *use) {
+  for (size_t q = 1; q <= n; q++) use[q] = q <= 100 || q == n;
+  for (double g = 100; g < (double)n; g = ceil(g * 1.05)) use[(size_t)g] = 1;
+}
+
+/* w95.csv (every case, ratio and sample size N of w95_sizes: bootstrap means
+ * of N draws from all its records) and w95_max.csv (the largest over the
+ * cases, paper Fig. 8). */
 static int write_w95(const wvbi_results_set *rs, size_t n, const char *dir, wvbi_error *err) {
   wvbi_csv_writer w;
   double *wmax = calloc((n + 1) * WVBI_N_RATIOS, sizeof *wmax);
-  if (!wmax) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+  unsigned char *use = calloc(n + 1, 1), *seen = calloc(n + 1, 1);
+  if (!wmax || !use || !seen) {
+    free(wmax);
+    free(use);
+    free(seen);
+    return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+  }
+  w95_sizes(n, use);
   int rc = open_in(&w, dir, "w95.csv", err);
   if (rc) { free(wmax); return rc; }
   static const char *cols[] = {"scenario", "wind_speed_ms", "road", "correlation", "wheel_radius_m", "speed_kmh", "ratio",
@@ -186,6 +201,8 @@ static int write_w95(const wvbi_results_set *rs, size_t n, const char *dir, wvbi
     const size_t m = wvbi_results_count(rs, i, n);
     for (int k = 0; k < WVBI_N_RATIOS && !rc; k++)
       for (size_t q = 1; q <= m && !rc; q++) {
+        if (!use[q] && q != m) continue;
+        seen[q] = 1;
         wvbi_stats st;
         if ((rc = wvbi_results_stats(rs, i, k, n, q, &st))) break;
         case_columns(&w, rs, i);
@@ -199,12 +216,15 @@ static int write_w95(const wvbi_results_set *rs, size_t n, const char *dir, wvbi
   if (rc) {
     wvbi_output_csv_abort(&w);
     free(wmax);
+    free(use);
+    free(seen);
     return wvbi_error_set(err, rc, "w95: out of memory");
   }
   if (!(rc = wvbi_output_csv_close(&w, err)) && !(rc = open_in(&w, dir, "w95_max.csv", err))) {
     static const char *c1[] = {"n_records"};
     header(&w, c1, 1, 1);
     for (size_t q = 1; q <= n; q++) {
+      if (!seen[q]) continue; /* a size no case has */
       wvbi_output_csv_field_long(&w, (long)q);
       for (int k = 0; k < WVBI_N_RATIOS; k++)
         wvbi_output_csv_field_double_prec(&w, fmax(wmax[q * WVBI_N_RATIOS + (size_t)k], 1e-6), 8);
@@ -213,6 +233,8 @@ static int write_w95(const wvbi_results_set *rs, size_t n, const char *dir, wvbi
     rc = wvbi_output_csv_close(&w, err);
   }
   free(wmax);
+  free(use);
+  free(seen);
   return rc;
 }
 

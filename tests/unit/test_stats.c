@@ -9,6 +9,8 @@
 #include <cmocka.h>
 
 #include "test_util.h"
+#include "wvbi/output.h"
+#include "wvbi/results.h"
 #include "wvbi/rng.h"
 #include "wvbi/stats.h"
 
@@ -50,7 +52,52 @@ static void test_critical_speed(void **state) {
   assert_near(wvbi_stats_critical_speed(V, d, 9), 75.0, 1e-12); /* the lowest of several crossings */
 }
 
+/* w95.csv of 1030 records: every sample size up to 100, then sizes growing by
+ * 5 % and the last (all 1030 cost 441 s, as many bootstraps of N draws as N);
+ * w95_max.csv has the same sizes and no row for a size without data. */
+static void test_w95_sizes(void **state) {
+  (void)state;
+  const size_t n = 1030;
+  wvbi_results_group g = {.scenario = "s", .convoy = 1, .road = "A", .wheel_radius = 0};
+  wvbi_results_case c = {.group = 0, .iu = 0, .V = 80, .seed = 1};
+  const double u = 20;
+  wvbi_results_set rs = {.n_groups = 1, .groups = &g, .n_u = 1, .u = &u, .n_cases = 1, .cases = &c};
+  assert_int_equal(wvbi_results_set_alloc(&rs, n, NULL), 0);
+  wvbi_rng_key key = wvbi_core_rng_key_make(5, 7, 0, 0);
+  for (size_t r = 1; r <= n; r++)
+    for (int k = 0; k < WVBI_N_RATIOS; k++) wvbi_results_peak(&rs, 0, r)[k] = 0.5 + 0.1 * wvbi_core_rng_uniform(key, r, (uint64_t)k);
+  wvbi_error err = {0};
+  assert_int_equal(wvbi_results_write_tables(&rs, n, test_tmpdir, &err), 0);
+  char path[128];
+  snprintf(path, sizeof path, "%s/w95.csv", test_tmpdir);
+  wvbi_csv_table t;
+  assert_int_equal(wvbi_output_csv_read(path, &t, &err), 0);
+  const long cn = wvbi_output_csv_column(&t, "n_records"), cr = wvbi_output_csv_column(&t, "ratio");
+  assert_true(cn >= 0 && cr >= 0);
+  size_t rows = 0, last = 0, prev = 0, below = 0;
+  for (size_t r = 0; r < t.n_rows; r++) {
+    if (strcmp(t.rows[r][cr], t.rows[0][cr]) != 0) continue; /* one ratio */
+    const size_t q = (size_t)strtoul(t.rows[r][cn], NULL, 10);
+    assert_true(q > prev);
+    if (q <= 100) below++;
+    else assert_true((double)q <= ceil(1.05 * (double)prev) || q == n);
+    prev = last = q;
+    rows++;
+  }
+  print_message("w95.csv: %zu sample sizes of 1..%zu for each ratio\n", rows, n);
+  assert_int_equal(below, 100);
+  assert_int_equal(last, n);
+  assert_true(rows < 160);
+  wvbi_output_csv_table_free(&t);
+  snprintf(path, sizeof path, "%s/w95_max.csv", test_tmpdir);
+  assert_int_equal(wvbi_output_csv_read(path, &t, &err), 0);
+  assert_int_equal(t.n_rows, rows);
+  wvbi_output_csv_table_free(&t);
+  wvbi_results_set_free(&rs);
+}
+
 int main(void) {
-  const struct CMUnitTest tests[] = {cmocka_unit_test(test_bootstrap_normal), cmocka_unit_test(test_critical_speed)};
-  return cmocka_run_group_tests(tests, NULL, NULL);
+  const struct CMUnitTest tests[] = {cmocka_unit_test(test_bootstrap_normal), cmocka_unit_test(test_critical_speed),
+                                     cmocka_unit_test(test_w95_sizes)};
+  return cmocka_run_group_tests(tests, tmpdir_setup, tmpdir_teardown);
 }
