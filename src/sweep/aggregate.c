@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "sweep/sweep_impl.h"
 #include "wvbi/output.h"
@@ -277,9 +278,28 @@ static int keep_results(const sweep_plan *p, wvbi_results_set *rs, wvbi_sweep_re
   return WVBI_OK;
 }
 
+/* The folder's results (docs/formats.md), removed before they are written
+ * anew: an aggregation that fails leaves none of an earlier one standing as
+ * if it were this one's (the analyses stay for --resume). */
+static void remove_results(const char *dir) {
+  static const char *const names[] = {
+      "cases.csv",       "summary.csv",         "w95.csv",          "w95_max.csv",         "cwc.csv",
+      "comparison.csv",  "vehicles.csv",        "deck.csv",         "deck_profile.csv",    "records_by_speed.csv",
+      "summary_by_speed.csv", "manifest.yaml",  "plot_cwc.dat",     "plot_options.dat",    "cwc.gp",
+      "cwc.png",         "w95.gp",              "w95.png",          "comparison.gp",       "comparison.png",
+      "ratios_options.gp", "ratios_options.png", "ratios_vs_speed.gp", "ratios_vs_speed.png", "deck_profile.gp",
+      "deck_profile.png"};
+  char path[SWEEP_PATH + 64];
+  for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
+    snprintf(path, sizeof path, "%s/%s", dir, names[i]);
+    unlink(path);
+  }
+}
+
 int sweep_write_results(sweep_plan *p, wvbi_sweep_report *rep, wvbi_error *err) {
   const size_t n = rep->interrupted ? sweep_complete_records(p, rep->n_records) : rep->n_records;
   if (n == 0) return wvbi_error_set(err, WVBI_EIO, "stopped before the first record finished: nothing written");
+  remove_results(p->o->out);
   rep->n_records = n;
   wvbi_results_set rs = {.n_groups = p->n_groups, .groups = p->groups, .n_u = p->o->n_u, .u = p->o->u,
                          .n_cases = p->n_cases, .cases = p->rcases};

@@ -57,6 +57,15 @@ check "[ $rc -eq 0 ] && [ -n '$n' ] && [ '$n' -gt 100 ] && grep -q 'analysis(es)
 out=$(awk '/^analysis:/ {print; print "  coupling_tol: 0.1"; next} {print}' "$src/tests/data/short-deck.yaml" > "$tmp/tol.yaml"; "$wvbi" check "$tmp/tol.yaml" 2>&1); rc=$?
 check "[ $rc -eq 2 ] && grep -q 'analysis.coupling_tol' <<<\"\$out\"" "coupling_tol 0.1 accepted: $rc $out"
 
+# An aggregation that fails leaves no table of an earlier one (issue 13): a
+# corrupt analysis file, then --resume: exit 1 and no cases.csv or summary.csv.
+"$wvbi" sweep "$src/tests/data/short-deck.yaml" --wind-speeds 15 --speeds-kmh 80 --records 1 --out "$tmp/agg" > "$tmp/agg.log" 2>&1; rc=$?
+check "[ $rc -eq 0 ] && [ -s '$tmp/agg/cases.csv' ]" "sweep for the aggregation test: $rc"
+f=$(find "$tmp/agg/cases" -name 'r0001.csv' | head -1)
+echo "garbage" > "$f"
+"$wvbi" sweep "$src/tests/data/short-deck.yaml" --wind-speeds 15 --speeds-kmh 80 --records 1 --out "$tmp/agg" --resume > "$tmp/agg2.log" 2>&1; rc=$?
+check "[ $rc -ne 0 ] && [ ! -e '$tmp/agg/cases.csv' ] && [ ! -e '$tmp/agg/summary.csv' ] && [ ! -e '$tmp/agg/manifest.yaml' ]" "stale tables after a failed aggregation: rc $rc, $(ls "$tmp/agg" | tr '\n' ' ')"
+
 # assess-accel: 1.3 m/s2 at 2.385 Hz -> Wk 0.5543, Wd 0.7374 (|W(f)| A / sqrt 2).
 awk 'BEGIN {print "t_s,az_ms2"; for (i = 0; i < 30000; i++) {t = i * 0.01; printf "%.2f,%.9f\n", t, 1.3 * sin(2 * 3.14159265358979 * 2.385 * t)}}' > "$tmp/a.csv"
 out=$("$wvbi" assess-accel "$tmp/a.csv" --weighting Wk)
