@@ -62,6 +62,10 @@ WVBI_API int wvbi_traffic_sumo_create(const wvbi_scenario *s, double U, wvbi_tra
  * wvbi_traffic_replay_create; report: what SUMO did (may be NULL). */
 WVBI_API int wvbi_traffic_record(const wvbi_scenario *s, double U, const char *csv, char *report, size_t n,
                                  wvbi_error *err);
+/* What a live SUMO run needs, checked before it (wvbi check): SUMO starts on
+ * the scenario's configuration (its options, network and first routes read). */
+WVBI_API int wvbi_traffic_sumo_check(const wvbi_scenario *s, wvbi_error *err);
+
 /* Replays a recorded file: the same vehicles and interpolation as live. */
 WVBI_API int wvbi_traffic_replay_create(const wvbi_scenario *s, const char *csv, wvbi_traffic_source *out, wvbi_error *err);
 

@@ -131,6 +131,7 @@ int wvbi_study_check(const wvbi_scenario *s, const wvbi_modes *m, const double *
   if (!rc && s->traffic.kind == WVBI_TRAFFIC_CONVOY) rc = check_convoy(s, speeds_kmh, n_speeds, err);
   if (!rc && s->traffic.kind == WVBI_TRAFFIC_REPLAY) rc = check_replay(s, err);
   if (!rc && s->traffic.kind == WVBI_TRAFFIC_SUMO) rc = check_sumocfg(s, err);
+  if (!rc && s->traffic.kind == WVBI_TRAFFIC_SUMO) rc = wvbi_traffic_sumo_check(s, err);
   free(st);
   return rc;
 }

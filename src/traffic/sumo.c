@@ -513,6 +513,33 @@ int wvbi_traffic_net_load(const wvbi_scenario *s, wvbi_traffic_net *net, char **
 #endif
 }
 
+int wvbi_traffic_sumo_check(const wvbi_scenario *s, wvbi_error *err) {
+#ifndef WVBI_SUMO
+  (void)s;
+  (void)err;
+  return WVBI_OK; /* kind: sumo is refused where a source is made */
+#else
+  if (!s->traffic.sumocfg) return WVBI_OK;
+  wvbi_scenario tmp = *s;
+  tmp.traffic.sumo_port = 0; /* libsumo, whatever the scenario attaches to */
+  const wvbi_sumo_api *api = &wvbi_traffic_shim_libsumo;
+  wvbi_error e2 = {0};
+  if (start_sumo(&tmp, api, NULL, &e2)) {
+    /* SUMO's own words, after start_sumo's "...: SUMO could not start CFG: " */
+    const char *why = strstr(e2.msg, s->traffic.sumocfg);
+    why = why ? why + strlen(s->traffic.sumocfg) + 2 : e2.msg;
+    return wvbi_scenario_error(s, err, WVBI_EINPUT, "traffic.sumocfg",
+                               "SUMO does not start on %s (its options, network or first routes): %s", s->traffic.sumocfg,
+                               why);
+  }
+  /* Which vehicle types the routes use (through flows and distributions) is
+   * known only as SUMO loads them: an unmapped one is refused by the run when
+   * its first vehicle appears (exit 2, nothing written). */
+  api->close();
+  return WVBI_OK;
+#endif
+}
+
 /* A live source; with rec, every SUMO step is also recorded there. */
 static int sumo_create(const wvbi_scenario *s, double U, wvbi_csv_writer *rec, wvbi_traffic_source *out, wvbi_error *err) {
   out->ops = NULL;

@@ -73,6 +73,18 @@ sed "s|sumocfg: .*|sumocfg: $cfgdir/.broken.sumocfg|" "$tmp/live.yaml" > "$tmp/b
 out=$("$wvbi" run "$tmp/broken.yaml" --out "$tmp/X" 2>&1); rc=$?
 rm -f "$cfgdir/.broken.sumocfg"
 check "[ $rc -eq 2 ] && grep -q 'names missing.rou.xml.*which cannot be read' <<<\"\$out\"" "broken sumocfg: $rc $out"
+# wvbi check finds what the run would (issue 13): routes SUMO cannot read, a
+# step length SUMO refuses; each exit 2 naming the key
+mkdir -p "$tmp/cfg"
+printf '<routes>\n garbage <<\n' > "$tmp/cfg/bad.rou.xml"
+sed -e "s|\"free-flow.rou.xml\"|\"bad.rou.xml\"|" -e "s|\"vtypes.add.xml\"|\"$cfgdir/vtypes.add.xml\"|" -e "s|\"../../sumo-net/|\"$src/sumo-net/|" "$cfgdir/free-flow.sumocfg" > "$tmp/cfg/bad.sumocfg"
+sed "s|sumocfg: .*|sumocfg: $tmp/cfg/bad.sumocfg|" "$tmp/live.yaml" > "$tmp/badroutes.yaml"
+out=$("$wvbi" check "$tmp/badroutes.yaml" 2>&1); rc=$?
+check "[ $rc -eq 2 ] && grep -q 'traffic.sumocfg: SUMO does not start on' <<<\"\$out\" && grep -q 'bad.rou.xml' <<<\"\$out\"" "check, garbage routes: $rc $out"
+sed -e 's|<step-length value="0.1"/>|<step-length value="0"/>|' -e "s|\"free-flow.rou.xml\"|\"$cfgdir/free-flow.rou.xml\"|" -e "s|\"vtypes.add.xml\"|\"$cfgdir/vtypes.add.xml\"|" -e "s|\"../../sumo-net/|\"$src/sumo-net/|" "$cfgdir/free-flow.sumocfg" > "$tmp/cfg/zero.sumocfg"
+sed "s|sumocfg: .*|sumocfg: $tmp/cfg/zero.sumocfg|" "$tmp/live.yaml" > "$tmp/zero.yaml"
+out=$("$wvbi" check "$tmp/zero.yaml" 2>&1); rc=$?
+check "[ $rc -eq 2 ] && grep -q 'traffic.sumocfg: SUMO does not start on' <<<\"\$out\"" "check, step-length 0: $rc $out"
 
 # 6. libtraci: attach to a headless sumo on a loopback port; same results as libsumo
 port=$((20000 + RANDOM % 20000))
