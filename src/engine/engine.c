@@ -821,6 +821,15 @@ static int check_finite(const wvbi_engine *e, double t1, wvbi_error *err) {
     int ok = isfinite(v->x) && isfinite(v->V);
     for (size_t i = 0; ok && i < v->model->n_dof; i++) ok = isfinite(v->q[i]) && isfinite(v->qd[i]) && isfinite(v->qdd[i]);
     for (size_t c = 0; ok && c < v->model->n_contacts; c++) ok = isfinite(v->Fz[c]) && isfinite(v->Fy[c]);
+    /* beyond 1000 g (m/s^2, or rad/s^2 for rotations) no vehicle is physical,
+     * and the comfort assessment's squares would overflow */
+    for (size_t i = 0; ok && i < v->model->n_dof; i++)
+      if (!(fabs(v->qdd[i]) <= 1e4))
+        return wvbi_error_set(err, WVBI_ENUMERIC,
+                              "engine: vehicle %ld (model %s) accelerates at %.3g m/s^2 (DOF %zu) at t = %.3f s, x = %.1f m, "
+                              "beyond 1000 g: the bridge's modes (shapes, frequencies) or the vehicle's parameters are likely "
+                              "out of range",
+                              v->id, v->model->name, v->qdd[i], i, t1, v->x);
     if (!ok)
       return wvbi_error_set(err, WVBI_ENUMERIC,
                             "engine: vehicle %ld (model %s) has a non-finite state at t = %.3f s, x = %.1f m: a parameter "

@@ -538,6 +538,35 @@ static void test_coupling_tolerance(void **state) {
   }
 }
 
+/* A bridge whose shapes are absurd (10^4 times mass-normalised) throws the
+ * truck beyond 1000 g: the analysis stops naming the vehicle and the likely
+ * cause, before any non-finite number (the comfort assessment's squares
+ * overflowed, and the writer refused a NaN without saying why). */
+static void test_absurd_acceleration(void **state) {
+  (void)state;
+  wvbi_modes *m = ss_beam_modes(5, 201);
+  for (size_t i = 0; i < 5 * 201 * 3; i++) m->phi[i] *= 1e4;
+  wvbi_vehicle_model tr;
+  assert_int_equal(wvbi_vehicle_model_load("truck12", &tr, NULL), 0);
+  wvbi_engine_config cfg = {.modes = m, .dt = 0.002};
+  wvbi_engine *e = NULL;
+  assert_int_equal(wvbi_engine_create(&cfg, &e, NULL), 0);
+  wvbi_engine_init(e, 0.0, NULL, NULL);
+  long slot = wvbi_engine_add_vehicle(e, &tr, 1, 0.0, +1, 1.0, 20.0, NULL);
+  wvbi_error err = {0};
+  int rc = 0;
+  for (int s = 1; s <= 2000 && !rc; s++) {
+    wvbi_engine_move_vehicle(e, slot, 1.0 + 20.0 * s * 0.002, 20.0, 0.0);
+    rc = wvbi_engine_step(e, &err);
+  }
+  print_message("absurd shapes: %s\n", err.msg);
+  assert_int_equal(rc, WVBI_ENUMERIC);
+  assert_non_null(strstr(err.msg, "vehicle 1 (model truck12) accelerates at"));
+  assert_non_null(strstr(err.msg, "beyond 1000 g"));
+  wvbi_engine_free(e);
+  wvbi_bridge_modes_free(m);
+}
+
 static void test_truck_frequencies(void **state) {
   (void)state;
   wvbi_vehicle_model tr;
@@ -564,7 +593,7 @@ int main(void) {
       cmocka_unit_test(test_truck_at_rest),       cmocka_unit_test(test_truck_steady_crosswind),
       cmocka_unit_test(test_truck_windward_lift),
       cmocka_unit_test(test_energy_conservation), cmocka_unit_test(test_truck_frequencies),
-      cmocka_unit_test(test_coupling_tolerance),
+      cmocka_unit_test(test_coupling_tolerance),  cmocka_unit_test(test_absurd_acceleration),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
