@@ -2,7 +2,9 @@
  * U = 20 m/s, road A, one record. Reports the time per step with 9 trucks and
  * with 200 mixed vehicles on the deck, a whole convoy record, the coupling
  * iterations, and the ratio against one dense LU solve of the full coupled
- * matrix per step, with flop estimates (median of 3 runs). */
+ * matrix per step, with flop estimates (median of 3 runs, or WVBI_BENCH_REPS).
+ * The 9-truck step's arithmetic is counted from the engine's code
+ * (bench_flops.h); "#bench" lines are read by scripts/bench.sh. */
 #include <lapacke.h>
 #include <math.h>
 #include <stdio.h>
@@ -10,6 +12,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "bench_flops.h"
 #include "bench_util.h"
 
 #include "wvbi/adapt.h"
@@ -73,8 +76,9 @@ int main(int argc, char **argv) {
   wvbi_record rec;
   if (wvbi_study_record_make(st, 1, &rec, &err)) { fprintf(stderr, "%s\n", err.msg); return 1; }
   const size_t nm = m->n_modes;
-  double t9[3], t200[3], it9 = 0, it200 = 0, trec[3];
-  for (int k = 0; k < 3; k++) {
+  const int reps = bench_reps(3);
+  double t9[16], t200[16], it9 = 0, it200 = 0, trec[16];
+  for (int k = 0; k < reps; k++) {
     t9[k] = per_step(st, &rec, 9, 2000, &it9);
     t200[k] = per_step(st, &rec, 198, 300, &it200);
     wvbi_analysis_result res;
@@ -83,9 +87,10 @@ int main(int argc, char **argv) {
     trec[k] = bench_now() - t0;
     wvbi_study_result_free(&res);
   }
-  qsort(t9, 3, sizeof *t9, bench_cmp);
-  qsort(t200, 3, sizeof *t200, bench_cmp);
-  qsort(trec, 3, sizeof *trec, bench_cmp);
+  qsort(t9, (size_t)reps, sizeof *t9, bench_cmp);
+  qsort(t200, (size_t)reps, sizeof *t200, bench_cmp);
+  qsort(trec, (size_t)reps, sizeof *trec, bench_cmp);
+  const int mid = reps / 2;
   /* Dense reference: one LU solve of the full coupled matrix (modes + 12 DOF per vehicle). */
   double tdense[2];
   const size_t nv[2] = {9, 198};
@@ -100,16 +105,45 @@ int main(int argc, char **argv) {
     tdense[k] = bench_now() - t0;
     free(A); free(x); free(piv);
   }
-  /* flop estimates per step: each coupling iteration costs ~ (contacts x 2 x 2 n_m) + 12^2 per vehicle + 2 n_m^2 for the bridge */
-  const double f9 = it9 * (9 * (8 * 2 * 2.0 * nm + 144) + 2.0 * nm * nm) + 6.0 * nm * nm;
+  /* flop per step: the 9 trucks counted (bench_flops.h); the 198 mixed vehicles roughly, each coupling
+   * iteration ~ (contacts x 2 x 2 n_m) + 12^2 per vehicle + 2 n_m^2 for the bridge */
+  int lateral = 0;
+  for (size_t i = 0; i < m->n_nodes * nm; i++)
+    lateral |= m->phi[3 * i] != 0.0;
+  const wvbi_vehicle_model *truck = wvbi_vehicle_registry_get(&st->reg, "truck12", &err);
+  const bench_flops fl = bench_flops_step(truck, 9, nm, st->aero ? st->aero->n_poles : 0, lateral, 1, 1, it9);
+  const double f9 = fl.total;
   const double f200 = it200 * (198 * (8 * 2 * 2.0 * nm + 144) + 2.0 * nm * nm) + 6.0 * nm * nm;
   const double fd9 = 2.0 / 3.0 * pow((double)(nm + 108), 3), fd200 = 2.0 / 3.0 * pow((double)(nm + 12 * 198), 3);
   printf("coupled solve, default bridge (%zu modes), U = 20 m/s, road A, record 1, dt 0.01 s\n", nm);
-  printf("  9 trucks on the deck:   %7.1f us/step (median of 3), %.2f iterations/step, ~%.0f kflop/step\n", 1e6 * t9[1], it9, f9 / 1e3);
-  printf("  198 mixed on the deck:  %7.1f us/step, %.2f iterations/step, ~%.0f kflop/step\n", 1e6 * t200[1], it200, f200 / 1e3);
-  printf("  dense LU of the full coupled matrix, one solve: 9 vehicles %.1f us (%.0f x), 198 vehicles %.1f ms (%.0f x); ~%.0f / %.0f Mflop\n",
-         1e6 * tdense[0], tdense[0] / t9[1], 1e3 * tdense[1], tdense[1] / t200[1], fd9 / 1e6, fd200 / 1e6);
-  printf("  whole convoy record (9 trucks, 100 km/h, %.0f s of traffic): %.2f s (median of 3)\n", 3883.0 / (100 / 3.6), trec[1]);
+  printf(
+      "  9 trucks on the deck:   %7.1f us/step (median of %d), %.2f iterations/step, %.1f kflop/step counted "
+      "(vehicles' rhs %.1f, bridge rhs %.1f, coupled solve %.1f, final pass %.1f), %.2f Gflop/s\n",
+      1e6 * t9[mid], reps, it9, f9 / 1e3, fl.vehicles_rhs / 1e3, fl.bridge_rhs / 1e3, fl.couple / 1e3,
+      fl.finish / 1e3, f9 / t9[mid] / 1e9);
+  printf("  198 mixed on the deck:  %7.1f us/step, %.2f iterations/step, ~%.0f kflop/step\n", 1e6 * t200[mid],
+         it200, f200 / 1e3);
+  printf("  dense LU of the full coupled matrix, one solve: 9 vehicles %.1f us (%.0f x), 198 vehicles %.1f "
+         "ms (%.0f x); ~%.0f / %.0f Mflop\n",
+         1e6 * tdense[0], tdense[0] / t9[mid], 1e3 * tdense[1], tdense[1] / t200[mid], fd9 / 1e6,
+         fd200 / 1e6);
+  printf("  whole convoy record (9 trucks, 100 km/h, %.0f s of traffic): %.2f s (median of %d)\n",
+         3883.0 / (100 / 3.6), trec[mid], reps);
+  bench_emit("convoy_modes", (double)nm);
+  bench_emit("convoy_poles", st->aero ? (double)st->aero->n_poles : 0);
+  bench_emit("convoy_step_us_median", 1e6 * t9[mid]);
+  bench_emit("convoy_step_us_min", 1e6 * t9[0]);
+  bench_emit("convoy_step_us_max", 1e6 * t9[reps - 1]);
+  bench_emit("convoy_iterations", it9);
+  bench_emit("convoy_flop", f9);
+  bench_emit("convoy_flop_vehicles_rhs", fl.vehicles_rhs);
+  bench_emit("convoy_flop_bridge_rhs", fl.bridge_rhs);
+  bench_emit("convoy_flop_couple", fl.couple);
+  bench_emit("convoy_flop_finish", fl.finish);
+  bench_emit("convoy_analysis_s_median", trec[mid]);
+  bench_emit("convoy_analysis_s_min", trec[0]);
+  bench_emit("convoy_analysis_s_max", trec[reps - 1]);
+  bench_emit("runs", reps);
   wvbi_study_record_free(&rec);
   wvbi_study_free(st);
   wvbi_bridge_modes_free(m);

@@ -1,7 +1,8 @@
 /* Benchmark: one record of the road surface for the whole carriageway of the
  * default bridge (6 lanes, truck wheel lines, both platforms, dr = 1 cm).
- * Prints the median of 5 runs, and the time per line-frequency (machine-
- * independent ratio against one FFT of the same length). */
+ * Prints the median of 5 runs (or WVBI_BENCH_REPS), and the time per line-
+ * frequency (machine-independent ratio against one FFT of the same length);
+ * "#bench" lines are read by scripts/bench.sh. */
 #include <fftw3.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -25,15 +26,16 @@ int main(int argc, char **argv) {
     fprintf(stderr, "%s\n", err.msg);
     return 2;
   }
-  double t[5];
-  for (int i = 0; i < 5; i++) {
+  const int reps = bench_reps(5);
+  double t[16];
+  for (int i = 0; i < reps; i++) {
     wvbi_surface *surf = NULL;
     double t0 = bench_now();
     if (wvbi_pavement_surface_generate(&sp, (uint64_t)(i + 1), &surf, &err)) { fprintf(stderr, "%s\n", err.msg); return 1; }
     t[i] = bench_now() - t0;
     wvbi_pavement_surface_free(surf);
   }
-  qsort(t, 5, sizeof t[0], bench_cmp);
+  qsort(t, (size_t)reps, sizeof t[0], bench_cmp);
   /* Reference: one complex-to-real FFT of the same length. */
   const size_t np = (size_t)((sp.x_end - sp.x_start) / sp.dr + 1.5);
   double *buf = fftw_malloc(np * sizeof *buf);
@@ -45,8 +47,14 @@ int main(int argc, char **argv) {
   const double tfft = (bench_now() - f0) / 10;
   printf("pavement record: %zu lines x %zu points (%.1f MB as float), R_W = %g m\n", sp.n_lines, np,
          wvbi_pavement_surface_bytes(&sp) / 1e6, radius);
-  printf("  median of 5: %.3f s (min %.3f, max %.3f); one FFT of that length: %.4f s; ratio %.0f FFTs\n", t[2], t[0],
-         t[4], tfft, t[2] / tfft);
+  printf("  median of %d: %.3f s (min %.3f, max %.3f); one FFT of that length: %.4f s; ratio %.0f FFTs\n",
+         reps, t[reps / 2], t[0], t[reps - 1], tfft, t[reps / 2] / tfft);
+  bench_emit("pavement_s_median", t[reps / 2]);
+  bench_emit("pavement_s_min", t[0]);
+  bench_emit("pavement_s_max", t[reps - 1]);
+  bench_emit("pavement_runs", reps);
+  bench_emit("pavement_lines", (double)sp.n_lines);
+  bench_emit("pavement_points", (double)np);
   fftw_destroy_plan(p);
   fftw_free(buf);
   fftw_free(in);

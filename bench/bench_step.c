@@ -3,11 +3,14 @@
  * at 265 nodes, 9 quarter cars 70 m apart at 100 km/h, dt = 0.01 s, still air
  * (U = 0: no deck wind forces), a perfect road. Prints the time per step
  * (median and min-max of 5 runs of 4000 steps), the coupling iterations and
- * the arithmetic of one step counted from the sizes, next to each other. */
+ * the arithmetic of one step counted from the engine's code (bench_flops.h),
+ * next to each other. usage: bench_step [STEPS [REPS]] (REPS default
+ * WVBI_BENCH_REPS, else 5); "#bench" lines are read by scripts/bench.sh. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "bench_flops.h"
 #include "bench_util.h"
 
 #include "wvbi/engine.h"
@@ -58,24 +61,43 @@ static double run(const wvbi_modes *m, const wvbi_vehicle_model *qc, int steps, 
 }
 
 int main(int argc, char **argv) {
-  const int steps = argc > 1 ? atoi(argv[1]) : 4000, reps = argc > 2 ? atoi(argv[2]) : 5;
+  const int steps = argc > 1 ? atoi(argv[1]) : 4000, reps = argc > 2 ? atoi(argv[2]) : bench_reps(5);
+  if (steps < 1 || reps < 1 || reps > 16) {
+    fprintf(stderr, "usage: bench_step [STEPS [REPS <= 16]]\n");
+    return 2;
+  }
   wvbi_modes *m = beam();
   wvbi_vehicle_model qc;
   wvbi_error err;
   if (wvbi_vehicle_model_load("quarter_car", &qc, &err)) { fprintf(stderr, "%s\n", err.msg); return 1; }
   double t[16], it = 0;
-  for (int k = 0; k < reps && k < 16; k++) t[k] = run(m, &qc, steps, &it);
+  for (int k = 0; k < reps; k++)
+    t[k] = run(m, &qc, steps, &it);
   qsort(t, (size_t)reps, sizeof *t, bench_cmp);
-  /* arithmetic of one step: per vehicle (1 contact) the shapes at the contact
-   * (h + e alpha: 4 flop per mode), the vehicle solve's projections (4 sums of
-   * 2 flop per mode) per coupling pass (iterations + the final pass) and its
-   * force on the bridge (4 flop per mode per iteration); the diagonal bridge
-   * (no deck wind: 12 flop per mode for right-hand side, solve and updates). */
-  const double nm = MODES, passes = it + 1;
-  const double flop = 9 * (4 * nm + passes * 8 * nm + it * 4 * nm + 60) + 12 * nm * (it + 1);
+  /* the arithmetic of one step counted from the engine's code (bench_flops.h):
+   * still air (no aeroelastic poles: the diagonal bridge), vertical modes only,
+   * no wind record, no road surface; every car on the deck all along */
+  const bench_flops f = bench_flops_step(&qc, 9, MODES, 0, 0, 0, 0, it);
+  const double med = t[reps / 2];
   printf("paper-scale vertical case (%d modes, %d nodes, 9 quarter cars, U = 0, perfect road, dt 0.01 s)\n", MODES, NODES);
-  printf("  %.2f us/step (median of %d x %d steps; min %.2f, max %.2f), %.2f iterations/step, %.1f kflop/step (%.2f Gflop/s)\n",
-         1e6 * t[reps / 2], reps, steps, 1e6 * t[0], 1e6 * t[reps - 1], it, flop / 1e3, flop / t[reps / 2] / 1e9);
+  printf("  %.2f us/step (median of %d x %d steps; min %.2f, max %.2f), %.2f iterations/step\n", 1e6 * med,
+         reps, steps, 1e6 * t[0], 1e6 * t[reps - 1], it);
+  printf(
+      "  %.1f kflop/step counted (vehicles' rhs %.1f, bridge rhs %.1f, coupled solve %.1f, final pass %.1f): "
+      "%.2f Gflop/s\n",
+      f.total / 1e3, f.vehicles_rhs / 1e3, f.bridge_rhs / 1e3, f.couple / 1e3, f.finish / 1e3,
+      f.total / med / 1e9);
+  bench_emit("step_us_median", 1e6 * med);
+  bench_emit("step_us_min", 1e6 * t[0]);
+  bench_emit("step_us_max", 1e6 * t[reps - 1]);
+  bench_emit("step_runs", reps);
+  bench_emit("step_steps", steps);
+  bench_emit("step_iterations", it);
+  bench_emit("step_flop", f.total);
+  bench_emit("step_flop_vehicles_rhs", f.vehicles_rhs);
+  bench_emit("step_flop_bridge_rhs", f.bridge_rhs);
+  bench_emit("step_flop_couple", f.couple);
+  bench_emit("step_flop_finish", f.finish);
   wvbi_bridge_modes_free(m);
   return 0;
 }

@@ -5,7 +5,8 @@
  * structure; with --dense the dense LAPACK path (spec.dense, what every
  * factorisation used before) is timed on the same points too, with the
  * ratios of the two and the largest difference of one record between them.
- *   bench_wind [scenario] [U] [--dense] */
+ *   bench_wind [scenario] [U] [--dense]
+ * "#bench" lines are read by scripts/bench.sh. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -86,6 +87,13 @@ int main(int argc, char **argv) {
   printf("  closed form: factors %.3f s, %.1f MB, jitter %g\n", tc.factors, tc.bytes / 1e6, tc.jitter);
   printf("  record: median %.2f s (min %.2f, max %.2f), %.1f MB as float; factors / record %.3f\n", tc.record[1],
          tc.record[0], tc.record[2], wvbi_wind_record_bytes(&sp) / 1e6, tc.factors / tc.record[1]);
+  bench_emit("wind_points", (double)sp.n_points);
+  bench_emit("wind_frequencies", (double)K);
+  bench_emit("wind_factors_s", tc.factors);
+  bench_emit("wind_factors_mb", tc.bytes / 1e6);
+  bench_emit("wind_record_s_median", tc.record[1]);
+  bench_emit("wind_record_s_min", tc.record[0]);
+  bench_emit("wind_record_s_max", tc.record[2]);
   printf("  peak resident memory: %.0f MB%s\n", ru.ru_maxrss / 1024.0, dense ? " (with record 1 kept for --dense)" : "");
   if (dense) {
     sp.dense = 1;
