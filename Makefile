@@ -8,7 +8,7 @@ JOBS     ?= $(shell nproc 2>/dev/null || echo 2)
 # Under CI warnings are errors and the unit tests also run with ASan+UBSan.
 CMAKE_FLAGS ?= $(if $(CI),-DWVBI_WERROR=ON,)
 
-.PHONY: all deps build demo test validate fuzz install clean
+.PHONY: all deps build demo test validate fuzz bench install clean
 
 all: build
 
@@ -43,6 +43,13 @@ validate: build
 FUZZ_SECONDS ?= 600
 fuzz: build
 	bash tests/fuzz/run.sh $(BUILD) . $(FUZZ_SECONDS) $(if $(FUZZ_SEED),--seed $(FUZZ_SEED),)
+
+# make bench [QUICK=1] [BEFORE=COMMIT]: every benchmark on a Release build of
+# the needed targets, docs/performance.md written from them (scripts/bench.sh;
+# BEFORE adds the figures of COMMIT built in a worktree under $TMPDIR, e.g.
+# BEFORE=aa71ac1, the commit before issue 15). Raw output in $(BUILD)/bench-logs.
+bench: deps
+	BUILD=$(BUILD) QUICK=$(QUICK) BEFORE=$(BEFORE) JOBS=$(JOBS) bash scripts/bench.sh
 
 # make install PREFIX=P: the program, libwvbi.so, headers, wvbi.pc, the CMake
 # package, the data and the Python layer (README, "Install").

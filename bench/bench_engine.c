@@ -135,6 +135,8 @@ int main(int argc, char **argv) {
   bench_emit("convoy_step_us_min", 1e6 * t9[0]);
   bench_emit("convoy_step_us_max", 1e6 * t9[reps - 1]);
   bench_emit("convoy_iterations", it9);
+  bench_emit("convoy_vehicle_dof", (double)truck->n_dof);
+  bench_emit("convoy_vehicle_contacts", (double)truck->n_contacts);
   bench_emit("convoy_flop", f9);
   bench_emit("convoy_flop_vehicles_rhs", fl.vehicles_rhs);
   bench_emit("convoy_flop_bridge_rhs", fl.bridge_rhs);
