@@ -15,6 +15,7 @@
 #   BENCH_KEEP_BEFORE=1  keep the BEFORE worktree and build for the next run
 # The raw output of every program is kept in BUILD/bench-logs/.
 set -euo pipefail
+{ # read whole before it runs: editing this file during a run does not change the run
 cd "$(dirname "$0")/.."
 root=$PWD
 
@@ -39,6 +40,8 @@ else
   reps=${BENCH_REPS:-5}; records=${FIG13_RECORDS:-20}; steps=4000
 fi
 fig_reps=${FIG13_REPS:-1}
+mkdir -p "$build"
+build=$(cd "$build" && pwd)
 jobs=${JOBS:-2}
 py=/usr/bin/python3
 [ -x "$py" ] || py=python3
@@ -225,7 +228,7 @@ side_run() { # SIDE SRC BIN
   cd "$root"
 }
 
-side_run after "$root" "$root/$build"
+side_run after "$root" "$build"
 if [ -n "$before" ]; then
   side_run before "$before_dir/src" "$before_dir/build"
 fi
@@ -246,3 +249,5 @@ cp "$res" "$logs/results.txt"
 cp "$work/machine.txt" "$logs/machine.txt"
 "$py" bench/bench_report.py "$work/machine.txt" "$res" "$work/reldiff.txt" > "$out"
 log "wrote $out ($(($(date +%s) - t_start)) s); raw output in $logs"
+exit 0
+}
