@@ -93,6 +93,8 @@ int main(int argc, char **argv) {
   bench_emit("step_runs", reps);
   bench_emit("step_steps", steps);
   bench_emit("step_iterations", it);
+  bench_emit("step_vehicle_dof", (double)qc.n_dof);
+  bench_emit("step_vehicle_contacts", (double)qc.n_contacts);
   bench_emit("step_flop", f.total);
   bench_emit("step_flop_vehicles_rhs", f.vehicles_rhs);
   bench_emit("step_flop_bridge_rhs", f.bridge_rhs);
