@@ -198,13 +198,28 @@ def main(argv):
     same = first(A, "fig13_threads_mpi_same")
     if rel.startswith("max_rel="):
         f = dict(p.split("=", 1) for p in rel.split())
-        w("The `cases.csv` of the %d-record Fig. 13 sweep (`--threads 2`) at %s and at %s, %s numbers in %s rows "
-          "compared (`bench/reldiff.py`: |a − b| / max(|a|, |b|, 1e-12), columns by name): **largest relative "
-          "difference %s** (column `%s`, row %s: %s against %s), largest absolute difference %s; tolerance "
-          "1e-6 relative (issue 15) — %s. Columns in one file only: %s."
-          % (records, m.get("before", "?"), m.get("commit", "?"), f.get("numbers"), f.get("rows"), f.get("max_rel"),
-             f.get("column"), f.get("row"), f.get("a"), f.get("b"), f.get("max_abs"),
-             "within" if float(f.get("max_rel", "inf")) <= 1e-6 else "**exceeded**", f.get("only_in_one")))
+        pb, pa = first(B, "physics_version"), first(A, "physics_version")
+        w("The `cases.csv` of the %d-record Fig. 13 sweep (`--threads 2`) at %s (physics version %s) and at %s "
+          "(physics version %s), %s numbers in %s rows compared by `bench/reldiff.py` (|a − b| / max(|a|, |b|, "
+          "1e-12), columns by name; tolerance %s relative, issue 15):"
+          % (records, m.get("before", "?"), num(pb) if pb else "?", m.get("commit", "?"), num(pa) if pa else "?",
+             f.get("numbers"), f.get("rows"), f.get("tol", "1e-6")))
+        w("")
+        w("- **largest relative difference %s** (`%s` of %s: %s before, %s after), largest absolute difference %s;"
+          % (f.get("max_rel"), f.get("column"), f.get("key", "row %s" % f.get("row")), f.get("a"), f.get("b"),
+             f.get("max_abs")))
+        if "over_tol" in f:
+            w("- %s numbers in %s rows differ by more than the tolerance;" % (f["over_tol"], f["over_tol_rows"]))
+            w("- over the rows where no vehicle had a side off the road in either run (overturning < 1 in both; "
+              "%s rows have it ≥ 1): largest relative difference %s." % (f["off_road_rows"], f["max_rel_on_road"]))
+        w("")
+        if pa and pb and pa != pb:
+            w("The physics changed between the two commits (physics version %s → %s: the unilateral tyre contact "
+              "of issue 16, a side off the road giving overturning 1 and its side-slip demand over the other side's "
+              "capacity), so results are not expected to agree where wheels lift; this comparison does not isolate "
+              "issue 15's changes. A before commit of the same physics version does." % (num(pb), num(pa)))
+            w("")
+        w("Columns in one file only: %s." % f.get("only_in_one"))
     elif rel:
         w("The `cases.csv` of the Fig. 13 sweeps before and after do not line up: `%s`." % rel)
     else:

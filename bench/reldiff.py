@@ -2,15 +2,19 @@
 """Largest relative difference between two CSV tables of one layout (the
 cases.csv of two sweeps): rows in order, columns matched by header name.
 
-    bench/reldiff.py A.csv B.csv [FLOOR]
+    bench/reldiff.py A.csv B.csv [FLOOR [TOL]]
 
 The relative difference of two numbers is |a - b| / max(|a|, |b|, FLOOR)
 (FLOOR default 1e-12: two zeros agree, a value next to zero is judged on its
 absolute difference over FLOOR). Text fields (scenario, road, ...) must be
 equal. Prints one line of KEY=VALUE fields read by scripts/bench.sh's report:
-max_rel, its column, row (1 = first data row) and values, max_abs, the numbers
-compared, and the columns found in one file only. Exit 1 when the tables do
-not line up (row counts or text fields differ).
+max_rel, its column, row (1 = first data row), the row's key fields and values,
+max_abs, the numbers compared, how many differ by more than TOL (default 1e-6)
+and in how many rows, the columns found in one file only, and max_rel_on_road:
+the same over the rows where neither table has overturning >= 1 (a side of a
+vehicle off the road: since physics version 2, unilateral tyre contact, such
+rows differ from the linear model's by design). Exit 1 when the tables do not
+line up (row counts or text fields differ).
 """
 import csv
 import sys
@@ -21,6 +25,7 @@ def main(argv):
         sys.stderr.write(__doc__)
         return 2
     floor = float(argv[3]) if len(argv) > 3 else 1e-12
+    tol = float(argv[4]) if len(argv) > 4 else 1e-6
     with open(argv[1], newline="") as f:
         a = list(csv.reader(f))
     with open(argv[2], newline="") as f:
@@ -34,7 +39,18 @@ def main(argv):
         print("error=rows_differ rows_a=%d rows_b=%d" % (len(a) - 1, len(b) - 1))
         return 1
     worst, where, max_abs, n = 0.0, ("-", 0, "", ""), 0.0, 0
+    over, over_rows, on_road, off_rows = 0, set(), 0.0, 0
+    keys = [c for c in ("wind_speed_ms", "road", "correlation", "wheel_radius_m", "speed_kmh", "record") if c in common]
+    key_of = {}
     for r, (ra, rb) in enumerate(zip(a[1:], b[1:]), start=1):
+        key_of[r] = "/".join("%s=%s" % (c, ra[ia[c]]) for c in keys) or "-"
+        off = False
+        if "overturning" in common:
+            try:
+                off = float(ra[ia["overturning"]]) >= 1 or float(rb[ib["overturning"]]) >= 1
+            except ValueError:
+                pass
+        off_rows += off
         for c in common:
             x, y = ra[ia[c]], rb[ib[c]]
             try:
@@ -48,11 +64,17 @@ def main(argv):
             d = abs(fx - fy)
             rel = d / max(abs(fx), abs(fy), floor)
             max_abs = max(max_abs, d)
+            if rel > tol:
+                over += 1
+                over_rows.add(r)
+            if not off:
+                on_road = max(on_road, rel)
             if rel > worst:
                 worst, where = rel, (c, r, x, y)
-    print("max_rel=%.3g column=%s row=%d a=%s b=%s max_abs=%.3g numbers=%d rows=%d only_in_one=%s"
-          % (worst, where[0], where[1], where[2] or "-", where[3] or "-", max_abs, n, len(a) - 1,
-             ",".join(only) or "-"))
+    print("max_rel=%.3g column=%s row=%d key=%s a=%s b=%s max_abs=%.3g numbers=%d rows=%d tol=%g over_tol=%d "
+          "over_tol_rows=%d off_road_rows=%d max_rel_on_road=%.3g only_in_one=%s"
+          % (worst, where[0], where[1], key_of.get(where[1], "-"), where[2] or "-", where[3] or "-", max_abs, n,
+             len(a) - 1, tol, over, len(over_rows), off_rows, on_road, ",".join(only) or "-"))
     return 0
 
 

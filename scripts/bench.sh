@@ -203,6 +203,7 @@ side_run() { # SIDE SRC BIN
       -v b="$(manifest_s "$d/manifest.yaml" assessment)" 'BEGIN {print a + b}')"
     put "$side" fig13_threads_factors_s "$(manifest_s "$d/manifest.yaml" wind_factors)"
     cp "$d/cases.csv" "$work/$side-cases.csv"
+    put "$side" physics_version "$(sed -n 's/^physics_version: *//p' "$d/manifest.yaml" | head -1 | grep . || echo 1)"
   done
   if command -v mpirun > /dev/null; then
     for r in $(seq "$fig_reps"); do
@@ -246,6 +247,7 @@ fi
 echo "load_end $(cut -d' ' -f1-3 /proc/loadavg)" >> "$work/machine.txt"
 echo "elapsed_s $(($(date +%s) - t_start))" >> "$work/machine.txt"
 cp "$res" "$logs/results.txt"
+cp "$work"/*cases*.csv "$logs/" 2> /dev/null || true
 cp "$work/machine.txt" "$logs/machine.txt"
 "$py" bench/bench_report.py "$work/machine.txt" "$res" "$work/reldiff.txt" > "$out"
 log "wrote $out ($(($(date +%s) - t_start)) s); raw output in $logs"
