@@ -60,6 +60,10 @@ def num(v):
     return "%.3f" % v
 
 
+def ival(v):
+    return "—" if v is None else "%d" % v
+
+
 def cells(s, scale=1.0):
     if s is None:
         return ["—", "—", "—"]
@@ -202,7 +206,7 @@ def main(argv):
         w("The `cases.csv` of the %d-record Fig. 13 sweep (`--threads 2`) at %s (physics version %s) and at %s "
           "(physics version %s), %s numbers in %s rows compared by `bench/reldiff.py` (|a − b| / max(|a|, |b|, "
           "1e-12), columns by name; tolerance %s relative, issue 15):"
-          % (records, m.get("before", "?"), num(pb) if pb else "?", m.get("commit", "?"), num(pa) if pa else "?",
+          % (records, m.get("before", "?"), "%d" % pb if pb else "?", m.get("commit", "?"), "%d" % pa if pa else "?",
              f.get("numbers"), f.get("rows"), f.get("tol", "1e-6")))
         w("")
         w("- **largest relative difference %s** (`%s` of %s: %s before, %s after), largest absolute difference %s;"
@@ -212,12 +216,31 @@ def main(argv):
             w("- %s numbers in %s rows differ by more than the tolerance;" % (f["over_tol"], f["over_tol_rows"]))
             w("- over the rows where no vehicle had a side off the road in either run (overturning < 1 in both; "
               "%s rows have it ≥ 1): largest relative difference %s." % (f["off_road_rows"], f["max_rel_on_road"]))
+        if f.get("by_wind_road", "-") != "-":
+            groups = [g.rsplit(":", 1) for g in f["by_wind_road"].split(",")]
+            roads = list(dict.fromkeys(g.split("/", 1)[1] for g, _ in groups))
+            winds = list(dict.fromkeys(g.split("/", 1)[0] for g, _ in groups))
+            cell = {g: v for g, v in groups}
+            w("")
+            w("Largest relative difference by wind speed and road:")
+            w("")
+            w("| U [m/s] | %s |" % " | ".join(roads))
+            w("|---|%s" % ("---|" * len(roads)))
+            for u in winds:
+                w("| %s | %s |" % (u[1:], " | ".join(cell.get("%s/%s" % (u, r), "—") for r in roads)))
+            tol = float(f.get("tol", "1e-6"))
+            ok = [g.replace("/", " ", 1).replace("U", "U = ", 1) for g, v in groups if float(v) <= tol]
+            w("")
+            w("Within the tolerance: %s. The others are the rough road and the high winds, where wheels can leave "
+              "the road (lift-off, modelled since physics version 2; the worst case has a side off the road), and "
+              "the difference grows with U and the road's roughness."
+              % (", ".join(ok) or "none"))
         w("")
         if pa and pb and pa != pb:
-            w("The physics changed between the two commits (physics version %s → %s: the unilateral tyre contact "
+            w("The physics changed between the two commits (physics version %d → %d: the unilateral tyre contact "
               "of issue 16, a side off the road giving overturning 1 and its side-slip demand over the other side's "
               "capacity), so results are not expected to agree where wheels lift; this comparison does not isolate "
-              "issue 15's changes. A before commit of the same physics version does." % (num(pb), num(pa)))
+              "issue 15's changes. A before commit of the same physics version does." % (pb, pa))
             w("")
         w("Columns in one file only: %s." % f.get("only_in_one"))
     elif rel:
@@ -253,14 +276,14 @@ def main(argv):
                       "contact), the bridge solve (n divisions, or K̂⁻¹ f: 2 n²)", "couple"),
                      ("final pass: vehicle solves with the converged bridge, Newmark updates of vehicles, bridge "
                       "and aeroelastic states", "finish")):
-        w("| %s | %s | %s |" % (label, num(first(A, "step_flop_" + k)), num(first(A, "convoy_flop_" + k))))
-    w("| **total per step** | **%s** | **%s** |" % (num(step_f), num(conv_f)))
+        w("| %s | %s | %s |" % (label, ival(first(A, "step_flop_" + k)), ival(first(A, "convoy_flop_" + k))))
+    w("| **total per step** | **%s** | **%s** |" % (ival(step_f), ival(conv_f)))
     w("| sizes | 82 vertical modes, 9 quarter cars (%s DOF, %s contact), U = 0 (diagonal bridge), perfect road, %s "
       "iterations/step | %s modes with lateral ones, %s aeroelastic poles, 9 truck12 (%s DOF, %s contacts), U = 20 "
-      "m/s, road A, %s iterations/step |" % (num(first(A, "step_vehicle_dof")), num(first(A, "step_vehicle_contacts")),
-                                            num(step_it), num(first(A, "convoy_modes")),
-                                            num(first(A, "convoy_poles")), num(first(A, "convoy_vehicle_dof")),
-                                            num(first(A, "convoy_vehicle_contacts")), num(conv_it)))
+      "m/s, road A, %s iterations/step |" % (ival(first(A, "step_vehicle_dof")), ival(first(A, "step_vehicle_contacts")),
+                                            num(step_it), ival(first(A, "convoy_modes")),
+                                            ival(first(A, "convoy_poles")), ival(first(A, "convoy_vehicle_dof")),
+                                            ival(first(A, "convoy_vehicle_contacts")), num(conv_it)))
     w("")
     w("## Reproduce")
     w("")
@@ -272,7 +295,9 @@ def main(argv):
     w("")
     w("Variables: `BENCH_REPS`, `FIG13_RECORDS`, `FIG13_REPS` (default 1: one 20-record workload took 15 min "
       "before issue 15), `BENCH_KEEP_BEFORE=1` (keep the before build for the next run). Run it on a quiet machine: "
-      "the figures are wall-clock times.")
+      "the figures are wall-clock times. The four 20-record Fig. 13 workloads dominate a full run: about 1 h with "
+      "BEFORE=aa71ac1 on a quiet 2-core machine (15 min for each of the old ones), 25 min without; the quick run "
+      "takes about 10 min quiet with BEFORE and took %s min here under load." % num(float(m.get("elapsed_s", "0")) / 60))
     w("")
     sys.stdout.write("\n".join(out))
     return 0

@@ -13,7 +13,8 @@ max_abs, the numbers compared, how many differ by more than TOL (default 1e-6)
 and in how many rows, the columns found in one file only, and max_rel_on_road:
 the same over the rows where neither table has overturning >= 1 (a side of a
 vehicle off the road: since physics version 2, unilateral tyre contact, such
-rows differ from the linear model's by design). Exit 1 when the tables do not
+rows differ from the linear model's by design), and by_wind_road: the largest
+relative difference per wind speed and road. Exit 1 when the tables do not
 line up (row counts or text fields differ).
 """
 import csv
@@ -41,7 +42,7 @@ def main(argv):
     worst, where, max_abs, n = 0.0, ("-", 0, "", ""), 0.0, 0
     over, over_rows, on_road, off_rows = 0, set(), 0.0, 0
     keys = [c for c in ("wind_speed_ms", "road", "correlation", "wheel_radius_m", "speed_kmh", "record") if c in common]
-    key_of = {}
+    key_of, groups = {}, {}
     for r, (ra, rb) in enumerate(zip(a[1:], b[1:]), start=1):
         key_of[r] = "/".join("%s=%s" % (c, ra[ia[c]]) for c in keys) or "-"
         off = False
@@ -51,6 +52,8 @@ def main(argv):
             except ValueError:
                 pass
         off_rows += off
+        g = "U%s/%s" % (ra[ia["wind_speed_ms"]] if "wind_speed_ms" in ia else "-", ra[ia["road"]] if "road" in ia else "-")
+        groups.setdefault(g, 0.0)
         for c in common:
             x, y = ra[ia[c]], rb[ib[c]]
             try:
@@ -69,12 +72,14 @@ def main(argv):
                 over_rows.add(r)
             if not off:
                 on_road = max(on_road, rel)
+            groups[g] = max(groups[g], rel)
             if rel > worst:
                 worst, where = rel, (c, r, x, y)
     print("max_rel=%.3g column=%s row=%d key=%s a=%s b=%s max_abs=%.3g numbers=%d rows=%d tol=%g over_tol=%d "
-          "over_tol_rows=%d off_road_rows=%d max_rel_on_road=%.3g only_in_one=%s"
+          "over_tol_rows=%d off_road_rows=%d max_rel_on_road=%.3g only_in_one=%s by_wind_road=%s"
           % (worst, where[0], where[1], key_of.get(where[1], "-"), where[2] or "-", where[3] or "-", max_abs, n,
-             len(a) - 1, tol, over, len(over_rows), off_rows, on_road, ",".join(only) or "-"))
+             len(a) - 1, tol, over, len(over_rows), off_rows, on_road, ",".join(only) or "-",
+             ",".join("%s:%.2g" % kv for kv in groups.items()) or "-"))
     return 0
 
 
