@@ -193,8 +193,9 @@ def main(argv):
     w("Targets: issue 15 (the 20-record Fig. 13 workload: ≤ 5 min wall with 2 threads, peak memory ≤ 1.1 GB). "
       "The convoy analysis times are of one core; wall-clock figures include everything the command does.")
     if quick:
-        w("In quick mode the Fig. 13 rows are of %d records; the 20-record workload costs about 10× their "
-          "analyses plus the same wind factors." % records)
+        w("In quick mode the Fig. 13 rows are of %d records; the 20-record workload costs about %g× their "
+          "analyses plus the same wind factors (and MPI shares out records: with fewer records than ranks a "
+          "rank idles)." % (records, 20 / records))
     w("")
 
     w("## Results before and after")

@@ -70,7 +70,7 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release > /dev/null
 # shellcheck disable=SC2086
 cmake --build "$build" -j "$jobs" --target $targets > /dev/null
 mkdir -p "$logs"
-rm -f "$logs"/*.log
+rm -f "$logs"/*.log "$logs"/*.txt "$logs"/*.csv
 
 if [ -n "$before" ]; then
   sha=$(git rev-parse --short=7 "$before^{commit}")
