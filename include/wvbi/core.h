@@ -84,6 +84,14 @@ WVBI_API const char *wvbi_version(void);
  * empty, -2 when there would be more than max values (nothing is dropped). */
 WVBI_API int wvbi_core_parse_list(const char *text, double *v, size_t *n, size_t max);
 
+/* Relative distance below which two values of one axis count as one: results
+ * print them alike (cases.csv, folder keys), so they would be indistinguishable. */
+#define WVBI_AXIS_REL_TOL 1e-9
+
+/* The values of one axis each once: 0 when they are, 1 when x[*j] equals
+ * x[*i] (i < j), 2 when they differ by less than WVBI_AXIS_REL_TOL relative. */
+WVBI_API int wvbi_core_axis_distinct(const double *x, size_t n, size_t *i, size_t *j);
+
 /* A 128-bit content hash (two 64-bit FNV-style lanes, finalised by
  * SplitMix64): results are keyed by what determines them, never by a name. */
 typedef struct wvbi_hash {

@@ -194,6 +194,17 @@ int wvbi_core_parse_list(const char *t, double *v, size_t *n, size_t max) {
   return *n ? 0 : -1;
 }
 
+int wvbi_core_axis_distinct(const double *x, size_t n, size_t *i, size_t *j) {
+  for (size_t b = 1; b < n; b++)
+    for (size_t a = 0; a < b; a++)
+      if (x[a] == x[b] || fabs(x[a] - x[b]) < WVBI_AXIS_REL_TOL * fmax(fabs(x[a]), fabs(x[b]))) {
+        *i = a;
+        *j = b;
+        return x[a] == x[b] ? 1 : 2;
+      }
+  return 0;
+}
+
 void wvbi_core_hash_init(wvbi_hash *h) {
   h->a = 0xcbf29ce484222325ull;
   h->b = 0x6a09e667f3bcc909ull;

@@ -1,6 +1,7 @@
 /* Scenario loading: schema check with positions (yaml_check.c), libcyaml load
  * into raw structs (schema.c), then defaults and physical validation into the
  * resolved wvbi_scenario. Defaults and units: docs/scenario.md. */
+#include <ctype.h>
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -40,6 +41,50 @@ static int need(resolve_ctx *c, int ok, const char *path, const char *fmt, ...) 
 static int in(resolve_ctx *c, double v, const char *path, double lo, int lo_open, double hi, const char *unit) {
   return need(c, isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi, path,
               "expected a value in %c%g, %g] %s (a physical range), found %g", lo_open ? '(' : '[', lo, hi, unit, v);
+}
+
+/* The values of a list axis each once, and far enough apart to be told apart in
+ * the results (as on the command line, src/sweep/request.c). */
+static void distinct(resolve_ctx *c, const char *key, const double *x, size_t n, const char *unit) {
+  size_t i = 0, j = 0;
+  const int dup = wvbi_core_axis_distinct(x, n, &i, &j);
+  if (!dup) return;
+  char p[80];
+  snprintf(p, sizeof p, "%s[%zu]", key, j);
+  need(c, dup != 1, p, "expected each value once, found %g %s a second time (also at [%zu])", x[j], unit, i);
+  need(c, dup != 2, p,
+       "expected values that differ by at least %g relative, found %.17g %s next to %.17g at [%zu]: they would be "
+       "indistinguishable in the results",
+       WVBI_AXIS_REL_TOL, x[j], unit, x[i], i);
+}
+
+static void distinct_words(resolve_ctx *c, const char *key, char *const *w, size_t n) {
+  for (size_t j = 1; j < n; j++)
+    for (size_t i = 0; i < j; i++)
+      if (!strcmp(w[i], w[j])) {
+        char p[80];
+        snprintf(p, sizeof p, "%s[%zu]", key, j);
+        need(c, 0, p, "expected each value once, found '%s' a second time (also at [%zu])", w[j], i);
+        return;
+      }
+}
+
+/* A scenario's name makes folder names (results/NAME, a sweep's cases): a
+ * plain file name, never a path, a hidden file or a line break. */
+static void check_name(resolve_ctx *c, const char *name) {
+  size_t n = 0;
+  int ok = name[0] != '.';
+  for (; name[n] && ok; n++)
+    ok = isalnum((unsigned char)name[n]) || name[n] == '.' || name[n] == '_' || name[n] == '-';
+  if (ok && n >= 1 && n <= 63) return;
+  char shown[80];
+  size_t k = 0;
+  for (const char *q = name; *q && k < 70; q++) shown[k++] = isprint((unsigned char)*q) ? *q : '?';
+  shown[k] = '\0';
+  need(c, 0, "name",
+       "expected 1 to 63 characters of A-Z, a-z, 0-9, '.', '_' and '-', not starting with '.' (it names the "
+       "results' folders), found '%s%s'",
+       shown, name[k] ? "..." : "");
 }
 
 static char *resolve_path(resolve_ctx *c, const char *p) {
@@ -564,6 +609,7 @@ static void resolve_analysis(resolve_ctx *c, const raw_analysis *a) {
     s->analysis.speeds_kmh[i] = a->speeds_kmh[i];
     need(c, a->speeds_kmh[i] > 0 && a->speeds_kmh[i] <= 300, p, "expected a speed in (0, 300] km/h, found %g", a->speeds_kmh[i]);
   }
+  distinct(c, "analysis.speeds_kmh", a->speeds_kmh, a->speeds_kmh_count, "km/h");
   in(c, (double)s->analysis.max_records, "analysis.max_records", 1, 0, WVBI_MAX_RECORDS, "records");
   in(c, s->analysis.coupling_tol, "analysis.coupling_tol", 1e-14, 0, 1e-3, "(relative)");
   in(c, (double)s->analysis.coupling_max_iter, "analysis.coupling_max_iter", 1, 0, 1000, "iterations");
@@ -622,6 +668,7 @@ static void resolve_rest(resolve_ctx *c, const raw_scenario *r) {
       in(c, w->wind_speeds_ms[i], p, 0, 0, 100, "m/s");
       s->sweep.u[i] = w->wind_speeds_ms[i];
     }
+    distinct(c, "sweep.wind_speeds_ms", w->wind_speeds_ms, w->wind_speeds_ms_count, "m/s");
     s->sweep.n_v = w->speeds_kmh_count;
     for (unsigned i = 0; i < w->speeds_kmh_count; i++) {
       char p[64];
@@ -629,6 +676,7 @@ static void resolve_rest(resolve_ctx *c, const raw_scenario *r) {
       need(c, w->speeds_kmh[i] > 0 && w->speeds_kmh[i] <= 300, p, "expected a speed in (0, 300] km/h, found %g", w->speeds_kmh[i]);
       s->sweep.v[i] = w->speeds_kmh[i];
     }
+    distinct(c, "sweep.speeds_kmh", w->speeds_kmh, w->speeds_kmh_count, "km/h");
     s->sweep.n_rw = w->wheel_radius_m_count;
     for (unsigned i = 0; i < w->wheel_radius_m_count; i++) {
       char p[64];
@@ -636,6 +684,7 @@ static void resolve_rest(resolve_ctx *c, const raw_scenario *r) {
       need(c, w->wheel_radius_m[i] >= 0 && w->wheel_radius_m[i] < 1.5, p, "expected a radius in [0, 1.5) m, found %g", w->wheel_radius_m[i]);
       s->sweep.rw[i] = w->wheel_radius_m[i];
     }
+    distinct(c, "sweep.wheel_radius_m", w->wheel_radius_m, w->wheel_radius_m_count, "m");
     s->sweep.n_roads = w->roads_count;
     for (unsigned i = 0; i < w->roads_count; i++) {
       char p[64];
@@ -645,6 +694,7 @@ static void resolve_rest(resolve_ctx *c, const raw_scenario *r) {
            "expected an ISO 8608 class A..H or perfect, found '%s'", t);
       snprintf(s->sweep.roads[i], sizeof s->sweep.roads[i], "%s", t);
     }
+    distinct_words(c, "sweep.roads", w->roads, w->roads_count);
     s->sweep.n_corr = w->correlations_count;
     for (unsigned i = 0; i < w->correlations_count; i++) {
       char p[64];
@@ -654,6 +704,7 @@ static void resolve_rest(resolve_ctx *c, const raw_scenario *r) {
       need(c, ok, p, "expected isotropic, full or none, found '%s'", t);
       s->sweep.corr[i] = !strcmp(t, "full") ? WVBI_CORR_FULL : !strcmp(t, "none") ? WVBI_CORR_NONE : WVBI_CORR_ISOTROPIC;
     }
+    distinct_words(c, "sweep.correlations", w->correlations, w->correlations_count);
   }
   s->output.history_every = 1;
   if (r->output) {
@@ -742,6 +793,7 @@ int wvbi_scenario_load(const char *path, wvbi_scenario **out, wvbi_error *err) {
   s->dir = wvbi_core_dirname(path);
   s->name = raw->name ? strdup(raw->name) : name_from_path(path);
   resolve_ctx c = {&ix, s};
+  if (raw->name) check_name(&c, raw->name);
   resolve_bridge(&c, raw->bridge);
   resolve_wind(&c, raw->wind);
   resolve_pavement(&c, raw->pavement);

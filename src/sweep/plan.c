@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "sweep/sweep_impl.h"
@@ -46,20 +47,41 @@ static void scenario_axes(const wvbi_sweep_options *o, sweep_scn *sc) {
       }
 }
 
+/* A scenario file given twice (by any path to it) would give every case twice. */
+static int distinct_files(const wvbi_sweep_options *o, wvbi_error *err) {
+  for (size_t k = 0; k < o->n_scenarios; k++) {
+    struct stat a;
+    if (stat(o->scenarios[k], &a)) continue; /* the loader names the reason */
+    for (size_t j = 0; j < k; j++) {
+      struct stat b;
+      if (!stat(o->scenarios[j], &b) && a.st_dev == b.st_dev && a.st_ino == b.st_ino)
+        return wvbi_error_set(err, WVBI_EINPUT, "sweep: the scenario %s is given twice (also as %s)", o->scenarios[k],
+                              o->scenarios[j]);
+    }
+  }
+  return WVBI_OK;
+}
+
 static int load_scenarios(const wvbi_sweep_options *o, sweep_plan *p, wvbi_error *err) {
   p->scns = calloc(o->n_scenarios, sizeof *p->scns);
   if (!p->scns) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
   p->n_scn = o->n_scenarios;
+  int rc = distinct_files(o, err);
+  if (rc) return rc;
   for (size_t k = 0; k < p->n_scn; k++) {
     sweep_scn *sc = &p->scns[k];
-    int rc = wvbi_scenario_load(o->scenarios[k], &sc->s, err);
+    rc = wvbi_scenario_load(o->scenarios[k], &sc->s, err);
+    for (size_t j = 0; !rc && j < k; j++)
+      if (!strcmp(p->scns[j].s->name, sc->s->name))
+        rc = wvbi_scenario_error(sc->s, err, WVBI_EINPUT, "name",
+                                 "'%s' is also the name of %s: the scenarios of a sweep need different names (their "
+                                 "rows in cases.csv would be told apart by nothing else)",
+                                 sc->s->name, p->scns[j].s->path);
     if (!rc) rc = wvbi_adapt_modes(sc->s, &sc->m, err);
     if (rc) return rc;
     if (o->seed_given) sc->s->analysis.seed = o->seed;
     if (sc->s->traffic.kind == WVBI_TRAFFIC_NONE)
-      return wvbi_error_set(err, WVBI_EINPUT,
-                            "%s: traffic: the analysis needs traffic (a traffic section with kind convoy, sumo or replay)",
-                            sc->s->path);
+      return wvbi_scenario_error(sc->s, err, WVBI_EINPUT, "traffic.kind", WVBI_STUDY_NO_TRAFFIC);
     scenario_axes(o, sc);
     /* every input of every case checked before anything runs */
     if ((rc = wvbi_study_check(sc->s, sc->m, sc->v, sc->n_v, err))) return rc;

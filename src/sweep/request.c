@@ -11,6 +11,7 @@
 #include <string.h>
 #include <strings.h>
 
+#include "wvbi/study.h"
 #include "wvbi/sweep.h"
 
 struct wvbi_sweep_request {
@@ -93,9 +94,14 @@ static int set_list(const char *key, const char *v, double *x, size_t *n, size_t
   for (size_t i = 0; !bad && i < *n; i++)
     bad = !(lo_open ? x[i] > lo : x[i] >= lo) || !(hi_open ? x[i] < hi : x[i] <= hi);
   if (bad) return wvbi_error_set(err, WVBI_EINPUT, "%s: expected %s, found '%s'", key, what, v);
-  for (size_t i = 0; i < *n; i++)
-    for (size_t j = 0; j < i; j++)
-      if (x[i] == x[j]) return wvbi_error_set(err, WVBI_EINPUT, "%s: the value %.17g is given twice in '%s'", key, x[i], v);
+  size_t i = 0, j = 0;
+  const int dup = wvbi_core_axis_distinct(x, *n, &i, &j);
+  if (dup == 1) return wvbi_error_set(err, WVBI_EINPUT, "%s: the value %.17g is given twice in '%s'", key, x[i], v);
+  if (dup == 2)
+    return wvbi_error_set(err, WVBI_EINPUT,
+                          "%s: the values %.17g and %.17g differ by less than %g relative: they would be "
+                          "indistinguishable in the results, found '%s'",
+                          key, x[i], x[j], WVBI_AXIS_REL_TOL, v);
   return WVBI_OK;
 }
 
@@ -126,7 +132,7 @@ int wvbi_sweep_request_set(wvbi_sweep_request *q, const char *key, const char *v
       return wvbi_error_set(err, WVBI_EINPUT, "%s: at most 16 scenarios", key);
     o->n_scenarios++;
   } else if (is(key, "wind_speeds") || is(key, "wind_speed")) {
-    rc = set_list(key, v, o->u, &o->n_u, 64, 0, 0, 200, 0, "U or A:B:STEP or U1,U2,... in m/s (0 <= U <= 200)", err);
+    rc = set_list(key, v, o->u, &o->n_u, 64, 0, 0, 100, 0, "U or A:B:STEP or U1,U2,... in m/s (0 <= U <= 100)", err);
   } else if (is(key, "speeds_kmh") || is(key, "speed_kmh")) {
     rc = set_list(key, v, o->v, &o->n_v, 64, 0, 1, 300, 0, "V or A:B:STEP in km/h (0 < V <= 300)", err);
   } else if (is(key, "wheel_radius") || is(key, "wheel_radii")) {
@@ -184,8 +190,7 @@ static int run_defaults(wvbi_sweep_request *q, const wvbi_scenario *s, wvbi_erro
   wvbi_sweep_options *o = &q->o;
   if (o->n_scenarios != 1) return wvbi_error_set(err, WVBI_EINPUT, "run: expected one scenario, found %zu", o->n_scenarios);
   if (s->traffic.kind == WVBI_TRAFFIC_NONE)
-    return wvbi_error_set(err, WVBI_EINPUT,
-                          "%s: traffic: wvbi run needs traffic (a traffic section with kind convoy, sumo or replay)", s->path);
+    return wvbi_scenario_error(s, err, WVBI_EINPUT, "traffic.kind", WVBI_STUDY_NO_TRAFFIC);
   if (o->n_u > 1) return wvbi_error_set(err, WVBI_EINPUT, "wind speed: wvbi run takes one U (a sweep takes several)");
   if (!o->n_u) o->u[o->n_u++] = s->wind.mean_speed;
   if (o->n_v && s->traffic.kind != WVBI_TRAFFIC_CONVOY)
