@@ -41,8 +41,11 @@ typedef struct wvbi_study {
 WVBI_API int wvbi_study_surface_spec(const wvbi_study *st, const char *road, wvbi_correlation corr, double wheel_radius,
                             wvbi_surface_spec *out, wvbi_error *err);
 
+/* The refusal of a scenario without traffic (check, run and sweep alike). */
+#define WVBI_STUDY_NO_TRAFFIC "the analysis needs traffic (a traffic section with kind convoy, sumo or replay)"
+
 /* Checks everything an analysis of the scenario will need before any runs:
- * the vehicle files of its traffic, a wheel line under every wheel, deck
+ * traffic, the vehicle files of its traffic, a wheel line under every wheel, deck
  * points on the deck, the wind record against the modes, the deck's
  * aerodynamics, the pedestrian curves, the convoy at each driving speed
  * within the wind record, a replay file read through, the files a SUMO

@@ -106,7 +106,9 @@ int wvbi_study_check(const wvbi_scenario *s, const wvbi_modes *m, const double *
   if (!st) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
   st->s = (wvbi_scenario *)s; /* read only */
   st->m = m;
-  int rc = check_vehicles(s, &st->reg, err);
+  int rc = s->traffic.kind == WVBI_TRAFFIC_NONE
+               ? wvbi_scenario_error(s, err, WVBI_EINPUT, "traffic.kind", WVBI_STUDY_NO_TRAFFIC)
+               : check_vehicles(s, &st->reg, err);
   /* the road has a wheel line under every wheel of every model */
   wvbi_surface_spec sp;
   if (!rc && !(rc = wvbi_study_surface_spec(st, s->pavement.road, s->pavement.correlation, s->pavement.wheel_radius, &sp, err)))

@@ -27,8 +27,33 @@ expect 2 "add --resume" -- "$wvbi" sweep short-deck.yaml --wind-speeds 10 "${sw[
 "$wvbi" sweep "$S" --wind-speeds 10,10.0000001 "${sw[@]}" --out al > /dev/null 2>&1
 [ "$(ls al/cases | wc -l)" -eq 2 ] && [ "$(tail -n +2 al/cases.csv | cut -d, -f8- | sort -u | wc -l)" -eq 2 ] \
   || { echo "FAIL: U 10 and 10.0000001 share results"; fail=1; }
-"$wvbi" sweep "$S" short-deck.yaml --wind-speeds 10 "${sw[@]}" --out nm > /dev/null 2>&1
-[ "$(ls nm/cases | wc -l)" -eq 2 ] || { echo "FAIL: two scenarios named alike share a folder"; fail=1; }
+# two scenarios of one name in a sweep, or one file twice: refused naming both, nothing written
+expect 2 "short-deck.yaml:2:7: name: 'short-deck' is also the name of $S" -- "$wvbi" sweep "$S" short-deck.yaml --wind-speeds 10 "${sw[@]}" --out nm
+expect 2 "sweep: the scenario ./short-deck.yaml is given twice (also as short-deck.yaml)" -- "$wvbi" sweep short-deck.yaml ./short-deck.yaml --wind-speeds 10 "${sw[@]}" --out nm
+[ ! -e nm ] || { echo "FAIL: a refused sweep of duplicated scenarios wrote output"; fail=1; }
+# a scenario's name is a plain folder name: no path, no line break, no hidden folder
+for n in '../../../escaped' '.hidden' '"two\nlines"' "$(printf 'x%.0s' {1..64})"; do
+  sed "s|^name: .*|name: $n|" "$S" > named.yaml
+  expect 2 "named.yaml:2:7: name: expected 1 to 63 characters of A-Z, a-z, 0-9, '.', '_' and '-'" -- "$wvbi" sweep named.yaml --wind-speeds 10 "${sw[@]}" --out nmd
+done
+[ ! -e nmd ] && [ ! -e ../escaped ] && [ ! -e ../../escaped ] || { echo "FAIL: a refused name wrote output"; fail=1; }
+sed "s|^name: .*|name: Short_deck-2.b|" "$S" > named.yaml
+expect 0 "ok" -- "$wvbi" check named.yaml
+# the values of an axis each once, and told apart in the results (scenario and command line alike)
+dup() { # KEY-IN-MESSAGE SED-EXPRESSION
+  sed "$2" "$S" > dup.yaml
+  expect 2 "dup.yaml:$1" -- "$wvbi" check dup.yaml
+}
+dup "33:24: sweep.wind_speeds_ms[1]: expected each value once, found 10 m/s a second time (also at [0])" 's/^analysis:/sweep:\n  wind_speeds_ms: [10, 10]\nanalysis:/'
+dup "33:24: analysis.speeds_kmh[2]: expected each value once, found 80 km/h a second time (also at [0])" 's/^analysis:/analysis:\n  speeds_kmh: [80, 90, 80]/'
+dup "33:20: sweep.speeds_kmh[1]: expected each value once" 's/^analysis:/sweep:\n  speeds_kmh: [80, 80]\nanalysis:/'
+dup "33:25: sweep.wheel_radius_m[1]: expected each value once" 's/^analysis:/sweep:\n  wheel_radius_m: [0.5, 0.5]\nanalysis:/'
+dup "33:14: sweep.roads[1]: expected each value once, found 'B' a second time" 's/^analysis:/sweep:\n  roads: [B, B]\nanalysis:/'
+dup "33:24: sweep.correlations[1]: expected each value once, found 'full'" 's/^analysis:/sweep:\n  correlations: [full, full]\nanalysis:/'
+dup "33:24: sweep.wind_speeds_ms[1]: expected values that differ by at least 1e-09 relative, found 10.000000000000002 m/s next to 10 at [0]: they would be indistinguishable in the results" 's/^analysis:/sweep:\n  wind_speeds_ms: [10, 10.000000000000002]\nanalysis:/'
+expect 2 "--wind-speeds: the values 10 and 10.000000000000002 differ by less than 1e-09 relative: they would be indistinguishable in the results" -- "$wvbi" sweep "$S" --wind-speeds 10,10.000000000000002 "${sw[@]}" --out c4
+expect 2 "--speeds-kmh: the values 80 and 80.000000000010004 differ by less than 1e-09 relative" -- "$wvbi" sweep "$S" --wind-speeds 10 --speeds-kmh 80,80.00000000001 --records 1 --out c4
+[ ! -e c4 ] || { echo "FAIL: a refused axis wrote output"; fail=1; }
 # 3. absurd vehicle parameters are refused before the dynamics; no result holds NaN
 mkdir -p v && sed 's/^body_mass_kg: .*/body_mass_kg: 1e300/' "$src/data/vehicles/truck12.yaml" > v/heavy.yaml
 sed 's|tyre_damping_ns_m: .*|tyre_damping_ns_m: 1e300|' "$src/data/vehicles/truck12.yaml" > v/damped.yaml
@@ -62,6 +87,12 @@ sed 's|direction: backward}|direction: backward, model: v/relative-to-the-scenar
 long="$tmp/$(printf 'a-rather-long-folder-name-%.0s' 1 2 3)"; mkdir -p "$long"; truck "$long/truck.yaml"
 sed "s|direction: backward}|direction: backward, model: $long/truck.yaml}|" "$S" > long.yaml
 expect 0 "ok" -- "$wvbi" check long.yaml
+# check refuses what run refuses: no traffic
+sed 's/  kind: convoy/  kind: none/' "$S" > none.yaml
+expect 2 "none.yaml:30:9: traffic.kind: the analysis needs traffic (a traffic section with kind convoy, sumo or replay)" -- "$wvbi" check none.yaml
+expect 2 "none.yaml:30:9: traffic.kind: the analysis needs traffic (a traffic section with kind convoy, sumo or replay)" -- "$wvbi" run none.yaml --out c9
+expect 2 "none.yaml:30:9: traffic.kind: the analysis needs traffic" -- "$wvbi" sweep none.yaml --wind-speeds 10 "${sw[@]}" --out c9
+[ ! -e c9 ] || { echo "FAIL: a scenario without traffic wrote output"; fail=1; }
 # 10. single-track models run
 for m in quarter_car moving_force; do
   sed "s|direction: backward}|direction: backward, model: $m}|" "$S" > "$m.yaml"
