@@ -30,6 +30,8 @@ void cli_warn_coupling(const char *cmd, const struct wvbi_sweep_report *rep);
 /* Parses an integer option value; exits 2 with a message when it is not one. */
 long cli_parse_long(const char *text, const char *option);
 double cli_parse_double(const char *text, const char *option);
+/* A mean wind speed in [0, 100] m/s, else exit 2 with a message. */
+double cli_parse_wind_speed(const char *text, const char *option);
 /* A master seed: every digit of an integer in [0, 2^64 - 1]; exits 2 otherwise. */
 uint64_t cli_parse_seed(const char *text, const char *option);
 /* One option of a command: its long name and whether it takes a value. */

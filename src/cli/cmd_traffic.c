@@ -56,7 +56,7 @@ int cli_traffic(int argc, char **argv) {
   int prc = cli_parse(argc - 1, argv + 1, "traffic record", opts, 3, traffic_help, val, &scenario, 1, &n_pos);
   if (prc) return prc < 0 ? CLI_OK : prc;
   const char *out = val[0];
-  double U = val[1] ? cli_parse_double(val[1], "--wind-speed") : -1;
+  double U = val[1] ? cli_parse_wind_speed(val[1], "--wind-speed") : -1;
   const int seed_given = val[2] != NULL;
   const uint64_t seed = seed_given ? cli_parse_seed(val[2], "--seed") : 0;
   if (!scenario || !out) { fputs(traffic_help, stderr); return CLI_USAGE; }

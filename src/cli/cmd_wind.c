@@ -66,7 +66,7 @@ int cli_wind(int argc, char **argv) {
   const char *out = val[O_OUT], *pts = val[O_POINTS];
   const long record = val[O_RECORD] ? cli_parse_long(val[O_RECORD], "--record") : -1;
   const int have_u = val[O_U] != NULL;
-  double U = have_u ? cli_parse_double(val[O_U], "--wind-speed") : -1;
+  double U = have_u ? cli_parse_wind_speed(val[O_U], "--wind-speed") : -1;
   if (!scenario || record < 1) {
     fprintf(stderr, "wvbi wind: %s\n\n%s", !scenario ? "a scenario is required" : "--record R (>= 1) is required", wind_help);
     return CLI_USAGE;

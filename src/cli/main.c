@@ -83,6 +83,15 @@ double cli_parse_double(const char *text, const char *option) {
   return v;
 }
 
+/* A mean wind speed U in [0, 100] m/s, the range of wind.mean_speed_ms. */
+double cli_parse_wind_speed(const char *text, const char *option) {
+  const double v = cli_parse_double(text, option);
+  if (!(v >= 0 && v <= 100)) {
+    fprintf(stderr, "wvbi: %s: expected a wind speed in [0, 100] m/s (as wind.mean_speed_ms), found '%s'\n", option, text);
+    exit(CLI_USAGE);
+  }
+  return v;
+}
 
 int cli_parse(int argc, char **argv, const char *cmd, const cli_option *opts, size_t n_opts, const char *help,
               const char **values, const char **pos, size_t max_pos, size_t *n_pos) {

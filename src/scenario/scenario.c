@@ -595,8 +595,8 @@ static void resolve_analysis(resolve_ctx *c, const raw_analysis *a) {
     } else {
       char *end = NULL;
       long v = strtol(a->records, &end, 10);
-      if (need(c, end != a->records && *end == '\0' && v >= 1 && v <= 100000, "analysis.records",
-               "expected a number of records >= 1 or auto, found '%s'", a->records))
+      if (need(c, end != a->records && *end == '\0' && v >= 1 && v <= WVBI_MAX_RECORDS, "analysis.records",
+               "expected a number of records in [1, %d] or auto, found '%s'", WVBI_MAX_RECORDS, a->records))
         s->analysis.records = (size_t)v;
     }
   }

@@ -5,11 +5,14 @@
  * section) are taken from the scenario when it runs. */
 #include <ctype.h>
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <sys/stat.h>
+
 
 #include "wvbi/study.h"
 #include "wvbi/sweep.h"
@@ -117,6 +120,20 @@ static int set_number(const char *key, const char *v, unsigned long long lo, uns
   return WVBI_OK;
 }
 
+/* The results' folder: a new one or an existing folder, never the file
+ * system's root (the results would be written all over it) nor a file. */
+static int out_folder(const char *key, const char *v, wvbi_error *err) {
+  if (!v[0]) return wvbi_error_set(err, WVBI_EINPUT, "%s: expected a folder, found ''", key);
+  char real[PATH_MAX];
+  struct stat st;
+  if (realpath(v, real) && !strcmp(real, "/"))
+    return wvbi_error_set(err, WVBI_EINPUT, "%s: expected a folder for the results, found '%s', the file system's root",
+                          key, v);
+  if (!stat(v, &st) && !S_ISDIR(st.st_mode))
+    return wvbi_error_set(err, WVBI_EINPUT, "%s: expected a folder for the results, found '%s', an existing file", key, v);
+  return WVBI_OK;
+}
+
 int wvbi_sweep_request_set(wvbi_sweep_request *q, const char *key, const char *v, wvbi_error *err) {
   wvbi_sweep_options *o = &q->o;
   unsigned long long x = 0;
@@ -171,7 +188,8 @@ int wvbi_sweep_request_set(wvbi_sweep_request *q, const char *key, const char *v
       return wvbi_error_set(err, WVBI_EINPUT, "%s: expected a size in bytes, or with K, M or G (e.g. 2G), found '%s'", key, v);
     o->max_memory = m * unit;
   } else if (is(key, "out")) {
-    if (!v[0] || !(o->out = own(q, v))) rc = wvbi_error_set(err, WVBI_EINPUT, "%s: expected a folder", key);
+    if (!(rc = out_folder(key, v, err)) && !(o->out = own(q, v)))
+      rc = wvbi_error_set(err, WVBI_EINPUT, "%s: expected a folder", key);
   } else if (is(key, "resume") || is(key, "fresh") || is(key, "details") || is(key, "stop_on_failure") || is(key, "quiet")) {
     if (boolean(v, &b)) return wvbi_error_set(err, WVBI_EINPUT, "%s: expected true or false, found '%s'", key, v);
     int *f = is(key, "resume") ? &o->resume : is(key, "fresh") ? &o->fresh : is(key, "details") ? &o->details
@@ -196,7 +214,11 @@ static int run_defaults(wvbi_sweep_request *q, const wvbi_scenario *s, wvbi_erro
   if (o->n_v && s->traffic.kind != WVBI_TRAFFIC_CONVOY)
     return wvbi_error_set(err, WVBI_EINPUT, "speed-kmh: driving speeds are SUMO's with traffic.kind %s",
                           wvbi_scenario_traffic_name(s->traffic.kind));
-  if (!o->out) o->out = own(q, s->output.dir);
+  if (!o->out) {
+    const int rc = out_folder("output.dir", s->output.dir ? s->output.dir : "", err);
+    if (rc) return rc;
+    o->out = own(q, s->output.dir);
+  }
   return WVBI_OK;
 }
 

@@ -93,6 +93,11 @@ expect 2 "none.yaml:30:9: traffic.kind: the analysis needs traffic (a traffic se
 expect 2 "none.yaml:30:9: traffic.kind: the analysis needs traffic (a traffic section with kind convoy, sumo or replay)" -- "$wvbi" run none.yaml --out c9
 expect 2 "none.yaml:30:9: traffic.kind: the analysis needs traffic" -- "$wvbi" sweep none.yaml --wind-speeds 10 "${sw[@]}" --out c9
 [ ! -e c9 ] || { echo "FAIL: a scenario without traffic wrote output"; fail=1; }
+# a convoy whose vehicles overlap: refused at the spacing, naming the model and its length
+sed 's/spacing_m: 40/spacing_m: 1/' "$S" > overlap.yaml
+expect 2 "overlap.yaml:31:33: traffic.convoy.spacing_m: expected at least the length of the convoy's vehicle, truck12, 13.45 m long" -- "$wvbi" check overlap.yaml
+sed 's/spacing_m: 40/spacing_m: 13.45/' "$S" > touching.yaml
+expect 0 "ok" -- "$wvbi" check touching.yaml
 # 10. single-track models run
 for m in quarter_car moving_force; do
   sed "s|direction: backward}|direction: backward, model: $m}|" "$S" > "$m.yaml"
@@ -124,7 +129,17 @@ expect 2 "--wheel-radius: expected wheel radii in [0, 1.5) m" -- "$wvbi" sweep "
 expect 2 "--speed-kmh: expected V or A:B:STEP in km/h (0 < V <= 300)" -- "$wvbi" run "$S" --speed-kmh 400 --out c15
 expect 2 "--speeds-kmh: the value 80 is given twice" -- "$wvbi" sweep "$S" --wind-speeds 10 --speeds-kmh 80,80 --records 1 --out c15
 expect 2 "--out: expected a folder" -- "$wvbi" run "$S" --out ""
+expect 2 "--wind-speed: expected U or A:B:STEP or U1,U2,... in m/s (0 <= U <= 100), found '200'" -- "$wvbi" run "$S" --wind-speed 200 --out c15
+expect 2 "--wind-speeds: expected U or A:B:STEP or U1,U2,... in m/s (0 <= U <= 100), found '10,101'" -- "$wvbi" sweep "$S" --wind-speeds 10,101 "${sw[@]}" --out c15
+expect 2 "--wind-speed: expected a wind speed in [0, 100] m/s (as wind.mean_speed_ms), found '200'" -- "$wvbi" wind "$S" --record 1 --wind-speed 200 --out c15
+for root in / // /. /..; do expect 2 "--out: expected a folder for the results, found '$root', the file system's root" -- "$wvbi" run "$S" --out "$root"; done
+expect 2 "--out: expected a folder for the results, found '$S', an existing file" -- "$wvbi" sweep "$S" --wind-speeds 10 "${sw[@]}" --out "$S"
 [ ! -e c15 ] || { echo "FAIL: a refused command wrote output"; fail=1; }
+# analysis.records beyond any integer: the range, not the length of a text
+sed 's/^  records: 2/  records: 18446744073709551616/' "$S" > rec.yaml
+expect 2 "rec.yaml:33:12: analysis.records: expected a number of records in [1, 100000] or auto, found '18446744073709551616'" -- "$wvbi" check rec.yaml
+sed "s/^  records: 2/  records: ''/" "$S" > rec.yaml
+expect 2 "analysis.records: expected a number of records in [1, 100000] or auto, found ''" -- "$wvbi" check rec.yaml
 # 16. a full disk: every write checked, the run exits 1 naming what is incomplete, no truncated file kept
 ( trap '' XFSZ; ulimit -f 30; "$wvbi" run "$S" --records 2 --out full > full.log 2>&1; echo $? > full.rc )
 [ "$(cat full.rc)" -eq 1 ] && grep -q "incomplete:.*not drawn" full.log || { echo "FAIL: a full disk: rc $(cat full.rc) $(tail -2 full.log)"; fail=1; }
