@@ -37,6 +37,7 @@ static const param_range ranges[] = {
     {"stiffness_n_m", 1e2, 1e9},        {"damping_ns_m", 0, 1e7},             {"force_n", 1, 1e7},
     {"reference_area_m2", 0, 200},      {"reference_height_m", 0.1, 20},     {"driver_ahead_m", -30, 30},
     {"driver_across_m", -5, 5},         {"wheel_radius_m", 0, 1.5},           {"length_m", 0, 40},
+    {"wheel_height_m", 0, 5},
 };
 
 static const param_range *range_of(const char *key) {
@@ -105,6 +106,7 @@ static int build_twelve(const void *params, const char *path, wvbi_vehicle_model
   const double mwf = need(&c, p->front_wheel_mass, "front_wheel_mass_kg", 0), mwr = need(&c, p->rear_wheel_mass, "rear_wheel_mass_kg", 0);
   const double a1 = need(&c, p->front_axle, "front_axle_m", 0), a2 = need(&c, p->rear_axle, "rear_axle_m", 0);
   const double b = need(&c, p->half_track, "half_track_m", 0), h1 = need(&c, p->suspension_height, "suspension_height_m", 1);
+  (void)opt(&c, p->wheel_height, "wheel_height_m", 0.0); /* informative: checked, not used */
   const double kuz = need(&c, p->k_uz, "upper_vertical_stiffness_n_m", 0), kuy = need(&c, p->k_uy, "upper_lateral_stiffness_n_m", 0);
   const double cuf = need(&c, p->c_u_front, "front_upper_damping_ns_m", 1), cur = need(&c, p->c_u_rear, "rear_upper_damping_ns_m", 1);
   const double klz = need(&c, p->k_lz, "tyre_vertical_stiffness_n_m", 0), kly = need(&c, p->k_ly, "tyre_lateral_stiffness_n_m", 0);
@@ -205,6 +207,21 @@ static const wvbi_vehicle_topology topologies[] = {
     {"moving-force", build_force},
 };
 
+/* An error "FILE: KEY...: message" about a key the file has: "FILE:LINE:COL: KEY...", as in scenario files. */
+static void locate(const yaml_index *ix, const char *path, wvbi_error *err) {
+  const size_t n = strlen(path);
+  if (!err || strncmp(err->msg, path, n) != 0 || strncmp(err->msg + n, ": ", 2) != 0) return;
+  const char *key = err->msg + n + 2;
+  const size_t k = strcspn(key, ": ");
+  for (size_t i = 0; i < ix->n; i++)
+    if (strlen(ix->e[i].path) == k && strncmp(ix->e[i].path, key, k) == 0) {
+      char rest[sizeof err->msg];
+      snprintf(rest, sizeof rest, "%s", key);
+      wvbi_error_set(err, err->status, "%s:%d:%d: %s", path, ix->e[i].line, ix->e[i].col, rest);
+      return;
+    }
+}
+
 /* The variants of a vehicle file, checked (docs/vehicles.md, "Variants"). */
 static int load_variants(const wvbi_vehicle_params *p, const char *path, wvbi_vehicle_model *m, wvbi_error *err) {
   double sum = 0;
@@ -274,7 +291,8 @@ int wvbi_vehicle_model_load(const char *name_or_path, wvbi_vehicle_model *m, wvb
   const char *base = strrchr(path, '/');
   snprintf(m->name, sizeof m->name, "%.*s", (int)(strlen(base ? base + 1 : path) - 5), base ? base + 1 : path);
   wvbi_vehicle_params *p = NULL;
-  int rc = wvbi_vehicle_params_load(path, &p, err);
+  yaml_index ix;
+  int rc = wvbi_vehicle_params_load(path, &p, &ix, err);
   if (rc) {
     if (access(path, R_OK) != 0)
       wvbi_error_set(err, WVBI_EINPUT, "unknown vehicle model '%s': no file %s", name_or_path, path);
@@ -322,6 +340,8 @@ int wvbi_vehicle_model_load(const char *name_or_path, wvbi_vehicle_model *m, wvb
     if (!rc && !(m->area > 0)) rc = wvbi_error_set(err, WVBI_EINPUT, "%s: reference_area_m2: required with aero", path);
   }
 done:
+  if (rc) locate(&ix, path, err);
+  wvbi_scenario_yaml_index_free(&ix);
   wvbi_vehicle_params_free(p);
   return rc;
 }

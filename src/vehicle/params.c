@@ -71,8 +71,9 @@ static void log_to_buffer(cyaml_log_t level, void *ctx, const char *fmt, va_list
   if (n < 900) vsnprintf(buf + n, 1000 - n, fmt, args);
 }
 
-int wvbi_vehicle_params_load(const char *path, wvbi_vehicle_params **out, wvbi_error *err) {
+int wvbi_vehicle_params_load(const char *path, wvbi_vehicle_params **out, yaml_index *ix, wvbi_error *err) {
   *out = NULL;
+  if (ix) memset(ix, 0, sizeof *ix);
   if (access(path, R_OK) != 0) return wvbi_error_set(err, WVBI_EINPUT, "%s: vehicle file not found", path);
   char log[1000] = "";
   cyaml_config_t cfg = {.log_fn = log_to_buffer, .log_ctx = log, .mem_fn = cyaml_mem,
@@ -82,18 +83,34 @@ int wvbi_vehicle_params_load(const char *path, wvbi_vehicle_params **out, wvbi_e
   if (!text) return err ? err->status : WVBI_EINPUT;
   cyaml_err_t ce =
       cyaml_load_data((const uint8_t *)text, len, &cfg, &param_schema, (cyaml_data_t **)out, NULL);
-  free(text);
-  if (ce != CYAML_OK) {
-    for (char *p = log; *p; p++) if (*p == '\n') *p = ' ';
-    return wvbi_error_set(err, WVBI_EINPUT, "%s: %s (%s)", path, cyaml_strerror(ce), log);
-  }
   /* libcyaml loads a stream without a document (empty, comments only) as NULL */
-  if (!*out)
+  if (ce == CYAML_OK && !*out) {
+    free(text);
     return wvbi_error_set(err, WVBI_EINPUT,
                           "%s: empty vehicle file, expected a mapping of the keys of docs/vehicles.md "
                           "(topology: twelve-dof, quarter-car or moving-force, ...)",
                           path);
-  return WVBI_OK;
+  }
+  /* the scenario's checker on the same schema: its errors name line, column and key, libcyaml's do not */
+  yaml_index own;
+  const size_t n_bad = wvbi_scenario_yaml_check(&own, path, text, len, &param_schema);
+  free(text);
+  int rc = WVBI_OK;
+  if (n_bad) {
+    size_t n = own.errors ? strlen(own.errors) : 0;
+    if (n && own.errors[n - 1] == '\n') own.errors[n - 1] = '\0';
+    rc = wvbi_error_set(err, WVBI_EINPUT, "%s", own.errors ? own.errors : "invalid vehicle file");
+  } else if (ce != CYAML_OK) {
+    for (char *p = log; *p; p++) if (*p == '\n') *p = ' ';
+    rc = wvbi_error_set(err, WVBI_EINPUT, "%s: %s (%s)", path, cyaml_strerror(ce), log);
+  }
+  if (rc) {
+    wvbi_vehicle_params_free(*out);
+    *out = NULL;
+  }
+  if (!rc && ix) *ix = own;
+  else wvbi_scenario_yaml_index_free(&own);
+  return rc;
 }
 
 void wvbi_vehicle_params_free(wvbi_vehicle_params *p) {
