@@ -42,7 +42,8 @@ WVBI_API int wvbi_study_surface_spec(const wvbi_study *st, const char *road, wvb
                             wvbi_surface_spec *out, wvbi_error *err);
 
 /* The refusal of a scenario without traffic (check, run and sweep alike). */
-#define WVBI_STUDY_NO_TRAFFIC "the analysis needs traffic (a traffic section with kind convoy, sumo or replay)"
+#define WVBI_STUDY_NO_TRAFFIC                                                                                \
+  "the analysis needs traffic (a traffic section with kind convoy, sumo or replay)"
 
 /* Checks everything an analysis of the scenario will need before any runs:
  * traffic, the vehicle files of its traffic, a wheel line under every wheel, deck

@@ -87,7 +87,8 @@ double cli_parse_double(const char *text, const char *option) {
 double cli_parse_wind_speed(const char *text, const char *option) {
   const double v = cli_parse_double(text, option);
   if (!(v >= 0 && v <= 100)) {
-    fprintf(stderr, "wvbi: %s: expected a wind speed in [0, 100] m/s (as wind.mean_speed_ms), found '%s'\n", option, text);
+    fprintf(stderr, "wvbi: %s: expected a wind speed in [0, 100] m/s (as wind.mean_speed_ms), found '%s'\n",
+            option, text);
     exit(CLI_USAGE);
   }
   return v;

@@ -53,7 +53,8 @@ static void distinct(resolve_ctx *c, const char *key, const double *x, size_t n,
   snprintf(p, sizeof p, "%s[%zu]", key, j);
   need(c, dup != 1, p, "expected each value once, found %g %s a second time (also at [%zu])", x[j], unit, i);
   need(c, dup != 2, p,
-       "expected values that differ by at least %g relative, found %.17g %s next to %.17g at [%zu]: they would be "
+       "expected values that differ by at least %g relative, found %.17g %s next to %.17g at [%zu]: they "
+       "would be "
        "indistinguishable in the results",
        WVBI_AXIS_REL_TOL, x[j], unit, x[i], i);
 }
@@ -79,7 +80,8 @@ static void check_name(resolve_ctx *c, const char *name) {
   if (ok && n >= 1 && n <= 63) return;
   char shown[80];
   size_t k = 0;
-  for (const char *q = name; *q && k < 70; q++) shown[k++] = isprint((unsigned char)*q) ? *q : '?';
+  for (const char *q = name; *q && k < 70; q++)
+    shown[k++] = isprint((unsigned char)*q) ? *q : '?';
   shown[k] = '\0';
   need(c, 0, "name",
        "expected 1 to 63 characters of A-Z, a-z, 0-9, '.', '_' and '-', not starting with '.' (it names the "

@@ -203,7 +203,8 @@ static const cyaml_schema_value_t vehicle_map_entry = {
 static const cyaml_schema_field_t analysis_fields[] = {
     CYAML_FIELD_FLOAT_PTR("dt_s", OPTP, raw_analysis, dt_s),
     CYAML_FIELD_FLOAT_PTR("duration_s", OPTP, raw_analysis, duration_s),
-    CYAML_FIELD_STRING_PTR("records", OPT, raw_analysis, records, 0, 4096), /* a number or auto: checked at resolve */
+    CYAML_FIELD_STRING_PTR("records", OPT, raw_analysis, records, 0,
+                           4096), /* a number or auto: checked at resolve */
     CYAML_FIELD_UINT_PTR("max_records", OPTP, raw_analysis, max_records),
     CYAML_FIELD_UINT_PTR("seed", OPTP, raw_analysis, seed),
     CYAML_FIELD_FLOAT_PTR("newmark_beta", OPTP, raw_analysis, newmark_beta),

@@ -19,10 +19,11 @@ static int check_vehicles(const wvbi_scenario *s, wvbi_vehicle_registry *reg, wv
     if (!m) return wvbi_scenario_error(s, err, WVBI_EINPUT, "traffic.convoy.model", "%s", e.msg);
     /* the spacing is from one vehicle's centroid to the next: shorter than a vehicle, they overlap */
     if (s->traffic.convoy.count > 1 && s->traffic.convoy.spacing < m->length)
-      return wvbi_scenario_error(s, err, WVBI_EINPUT, "traffic.convoy.spacing_m",
-                                 "expected at least the length of the convoy's vehicle, %s, %g m long (vehicles would "
-                                 "overlap), found %g",
-                                 m->name, m->length, s->traffic.convoy.spacing);
+      return wvbi_scenario_error(
+          s, err, WVBI_EINPUT, "traffic.convoy.spacing_m",
+          "expected at least the length of the convoy's vehicle, %s, %g m long (vehicles would "
+          "overlap), found %g",
+          m->name, m->length, s->traffic.convoy.spacing);
     return WVBI_OK;
   }
   for (size_t i = 0; i < s->n_vehicle_map; i++)

@@ -55,8 +55,8 @@ static int distinct_files(const wvbi_sweep_options *o, wvbi_error *err) {
     for (size_t j = 0; j < k; j++) {
       struct stat b;
       if (!stat(o->scenarios[j], &b) && a.st_dev == b.st_dev && a.st_ino == b.st_ino)
-        return wvbi_error_set(err, WVBI_EINPUT, "sweep: the scenario %s is given twice (also as %s)", o->scenarios[k],
-                              o->scenarios[j]);
+        return wvbi_error_set(err, WVBI_EINPUT, "sweep: the scenario %s is given twice (also as %s)",
+                              o->scenarios[k], o->scenarios[j]);
     }
   }
   return WVBI_OK;
@@ -73,10 +73,11 @@ static int load_scenarios(const wvbi_sweep_options *o, sweep_plan *p, wvbi_error
     rc = wvbi_scenario_load(o->scenarios[k], &sc->s, err);
     for (size_t j = 0; !rc && j < k; j++)
       if (!strcmp(p->scns[j].s->name, sc->s->name))
-        rc = wvbi_scenario_error(sc->s, err, WVBI_EINPUT, "name",
-                                 "'%s' is also the name of %s: the scenarios of a sweep need different names (their "
-                                 "rows in cases.csv would be told apart by nothing else)",
-                                 sc->s->name, p->scns[j].s->path);
+        rc = wvbi_scenario_error(
+            sc->s, err, WVBI_EINPUT, "name",
+            "'%s' is also the name of %s: the scenarios of a sweep need different names (their "
+            "rows in cases.csv would be told apart by nothing else)",
+            sc->s->name, p->scns[j].s->path);
     if (!rc) rc = wvbi_adapt_modes(sc->s, &sc->m, err);
     if (rc) return rc;
     if (o->seed_given) sc->s->analysis.seed = o->seed;

@@ -13,7 +13,6 @@
 #include <strings.h>
 #include <sys/stat.h>
 
-
 #include "wvbi/study.h"
 #include "wvbi/sweep.h"
 
@@ -99,7 +98,8 @@ static int set_list(const char *key, const char *v, double *x, size_t *n, size_t
   if (bad) return wvbi_error_set(err, WVBI_EINPUT, "%s: expected %s, found '%s'", key, what, v);
   size_t i = 0, j = 0;
   const int dup = wvbi_core_axis_distinct(x, *n, &i, &j);
-  if (dup == 1) return wvbi_error_set(err, WVBI_EINPUT, "%s: the value %.17g is given twice in '%s'", key, x[i], v);
+  if (dup == 1)
+    return wvbi_error_set(err, WVBI_EINPUT, "%s: the value %.17g is given twice in '%s'", key, x[i], v);
   if (dup == 2)
     return wvbi_error_set(err, WVBI_EINPUT,
                           "%s: the values %.17g and %.17g differ by less than %g relative: they would be "
@@ -127,10 +127,12 @@ static int out_folder(const char *key, const char *v, wvbi_error *err) {
   char real[PATH_MAX];
   struct stat st;
   if (realpath(v, real) && !strcmp(real, "/"))
-    return wvbi_error_set(err, WVBI_EINPUT, "%s: expected a folder for the results, found '%s', the file system's root",
-                          key, v);
+    return wvbi_error_set(err, WVBI_EINPUT,
+                          "%s: expected a folder for the results, found '%s', the file system's root", key,
+                          v);
   if (!stat(v, &st) && !S_ISDIR(st.st_mode))
-    return wvbi_error_set(err, WVBI_EINPUT, "%s: expected a folder for the results, found '%s', an existing file", key, v);
+    return wvbi_error_set(err, WVBI_EINPUT,
+                          "%s: expected a folder for the results, found '%s', an existing file", key, v);
   return WVBI_OK;
 }
 
@@ -149,7 +151,8 @@ int wvbi_sweep_request_set(wvbi_sweep_request *q, const char *key, const char *v
       return wvbi_error_set(err, WVBI_EINPUT, "%s: at most 16 scenarios", key);
     o->n_scenarios++;
   } else if (is(key, "wind_speeds") || is(key, "wind_speed")) {
-    rc = set_list(key, v, o->u, &o->n_u, 64, 0, 0, 100, 0, "U or A:B:STEP or U1,U2,... in m/s (0 <= U <= 100)", err);
+    rc = set_list(key, v, o->u, &o->n_u, 64, 0, 0, 100, 0,
+                  "U or A:B:STEP or U1,U2,... in m/s (0 <= U <= 100)", err);
   } else if (is(key, "speeds_kmh") || is(key, "speed_kmh")) {
     rc = set_list(key, v, o->v, &o->n_v, 64, 0, 1, 300, 0, "V or A:B:STEP in km/h (0 < V <= 300)", err);
   } else if (is(key, "wheel_radius") || is(key, "wheel_radii")) {

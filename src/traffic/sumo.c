@@ -734,12 +734,15 @@ static int replay_read(sumo_src *c, const char *csv, wvbi_error *err) {
     double d[7];
     for (int q = 0; q < 7; q++)
       if ((rc = replay_number(&t, r, ci[4 + q], csv, &d[q], err))) goto done;
-    static const char *const expect[6] = {"1 (towards A2) or -1", "a lane index >= 0",
+    static const char *const expect[6] = {"1 (towards A2) or -1",
+                                          "a lane index >= 0",
                                           "a position on this scenario's road (platforms and deck)",
                                           "an eccentricity within half the deck width",
-                                          "a speed in [0, 83.34] m/s (300 km/h)", "a length > 0"};
-    const int ok[6] = {d[0] == 1 || d[0] == -1, d[1] >= 0 && d[1] == floor(d[1]) && d[1] < 1000, d[2] >= x0 && d[2] <= x1,
-                       fabs(d[3]) <= half, d[4] >= 0 && d[4] <= REPLAY_MAX_SPEED, d[5] > 0};
+                                          "a speed in [0, 83.34] m/s (300 km/h)",
+                                          "a length > 0"};
+    const int ok[6] = {
+        d[0] == 1 || d[0] == -1, d[1] >= 0 && d[1] == floor(d[1]) && d[1] < 1000, d[2] >= x0 && d[2] <= x1,
+        fabs(d[3]) <= half,      d[4] >= 0 && d[4] <= REPLAY_MAX_SPEED,           d[5] > 0};
     for (int q = 0; q < 6; q++)
       if (!ok[q]) {
         rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: %s: expected %s, found %s", csv, line, record_cols[4 + q], expect[q],
@@ -758,15 +761,16 @@ static int replay_read(sumo_src *c, const char *csv, wvbi_error *err) {
       }
     }
     if (k->replayed) {
-      /* the distance covered since its previous row: at most the faster of the two speeds over the time between,
-         with 50 % and 1 m of slack (acceleration between SUMO steps, rounding) */
+      /* the distance covered since its previous row: at most the faster of the two speeds over the time
+         between, with 50 % and 1 m of slack (acceleration between SUMO steps, rounding) */
       const double dt = tt - k->last_t, bound = fmax(k->last_v, d[4]) * dt * 1.5 + 1.0;
       if (fabs(d[2] - k->last_x) > bound) {
-        rc = wvbi_error_set(err, WVBI_EINPUT,
-                            "%s:%zu: x_m: expected a position consistent with the previous row of vehicle '%s' (x = %.17g m "
-                            "at t = %.17g s): at most %.6g m from it (1.5 x the faster of its speeds, %.6g and %.6g m/s, "
-                            "x the time between, + 1 m), found %s",
-                            csv, line, id, k->last_x, k->last_t, bound, k->last_v, d[4], t.rows[r][ci[6]]);
+        rc = wvbi_error_set(
+            err, WVBI_EINPUT,
+            "%s:%zu: x_m: expected a position consistent with the previous row of vehicle '%s' (x = %.17g m "
+            "at t = %.17g s): at most %.6g m from it (1.5 x the faster of its speeds, %.6g and %.6g m/s, "
+            "x the time between, + 1 m), found %s",
+            csv, line, id, k->last_x, k->last_t, bound, k->last_v, d[4], t.rows[r][ci[6]]);
         goto done;
       }
     }

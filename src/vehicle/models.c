@@ -28,15 +28,32 @@ typedef struct param_range {
 } param_range;
 
 static const param_range ranges[] = {
-    {"body_mass_kg", 10, 1e5},          {"pitch_inertia_kgm2", 1, 1e7},        {"roll_inertia_kgm2", 1, 1e7},
-    {"front_wheel_mass_kg", 1, 1e4},    {"rear_wheel_mass_kg", 1, 1e4},       {"front_axle_m", 0.1, 30},
-    {"rear_axle_m", 0.1, 30},           {"half_track_m", 0.2, 2.5},           {"suspension_height_m", 0, 5},
-    {"upper_vertical_stiffness_n_m", 1e2, 1e9}, {"upper_lateral_stiffness_n_m", 1e2, 1e9},
-    {"front_upper_damping_ns_m", 0, 1e7}, {"rear_upper_damping_ns_m", 0, 1e7}, {"tyre_vertical_stiffness_n_m", 1e3, 1e9},
-    {"tyre_lateral_stiffness_n_m", 1e3, 1e9}, {"tyre_damping_ns_m", 0, 1e7}, {"mass_kg", 1, 1e5},
-    {"stiffness_n_m", 1e2, 1e9},        {"damping_ns_m", 0, 1e7},             {"force_n", 1, 1e7},
-    {"reference_area_m2", 0, 200},      {"reference_height_m", 0.1, 20},     {"driver_ahead_m", -30, 30},
-    {"driver_across_m", -5, 5},         {"wheel_radius_m", 0, 1.5},           {"length_m", 0, 40},
+    {"body_mass_kg", 10, 1e5},
+    {"pitch_inertia_kgm2", 1, 1e7},
+    {"roll_inertia_kgm2", 1, 1e7},
+    {"front_wheel_mass_kg", 1, 1e4},
+    {"rear_wheel_mass_kg", 1, 1e4},
+    {"front_axle_m", 0.1, 30},
+    {"rear_axle_m", 0.1, 30},
+    {"half_track_m", 0.2, 2.5},
+    {"suspension_height_m", 0, 5},
+    {"upper_vertical_stiffness_n_m", 1e2, 1e9},
+    {"upper_lateral_stiffness_n_m", 1e2, 1e9},
+    {"front_upper_damping_ns_m", 0, 1e7},
+    {"rear_upper_damping_ns_m", 0, 1e7},
+    {"tyre_vertical_stiffness_n_m", 1e3, 1e9},
+    {"tyre_lateral_stiffness_n_m", 1e3, 1e9},
+    {"tyre_damping_ns_m", 0, 1e7},
+    {"mass_kg", 1, 1e5},
+    {"stiffness_n_m", 1e2, 1e9},
+    {"damping_ns_m", 0, 1e7},
+    {"force_n", 1, 1e7},
+    {"reference_area_m2", 0, 200},
+    {"reference_height_m", 0.1, 20},
+    {"driver_ahead_m", -30, 30},
+    {"driver_across_m", -5, 5},
+    {"wheel_radius_m", 0, 1.5},
+    {"length_m", 0, 40},
     {"wheel_height_m", 0, 5},
 };
 
@@ -207,7 +224,8 @@ static const wvbi_vehicle_topology topologies[] = {
     {"moving-force", build_force},
 };
 
-/* An error "FILE: KEY...: message" about a key the file has: "FILE:LINE:COL: KEY...", as in scenario files. */
+/* An error "FILE: KEY...: message" about a key the file has: "FILE:LINE:COL: KEY...", as in scenario files.
+ */
 static void locate(const yaml_index *ix, const char *path, wvbi_error *err) {
   const size_t n = strlen(path);
   if (!err || strncmp(err->msg, path, n) != 0 || strncmp(err->msg + n, ": ", 2) != 0) return;

@@ -101,15 +101,18 @@ int wvbi_vehicle_params_load(const char *path, wvbi_vehicle_params **out, yaml_i
     if (n && own.errors[n - 1] == '\n') own.errors[n - 1] = '\0';
     rc = wvbi_error_set(err, WVBI_EINPUT, "%s", own.errors ? own.errors : "invalid vehicle file");
   } else if (ce != CYAML_OK) {
-    for (char *p = log; *p; p++) if (*p == '\n') *p = ' ';
+    for (char *p = log; *p; p++)
+      if (*p == '\n') *p = ' ';
     rc = wvbi_error_set(err, WVBI_EINPUT, "%s: %s (%s)", path, cyaml_strerror(ce), log);
   }
   if (rc) {
     wvbi_vehicle_params_free(*out);
     *out = NULL;
   }
-  if (!rc && ix) *ix = own;
-  else wvbi_scenario_yaml_index_free(&own);
+  if (!rc && ix)
+    *ix = own;
+  else
+    wvbi_scenario_yaml_index_free(&own);
   return rc;
 }
 

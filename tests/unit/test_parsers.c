@@ -317,18 +317,24 @@ static void test_replay_lane(void **state) {
 /* A speed of 1e6 m/s and a vehicle jumping 500 m in one step were replayed, exit 0 and absurd ratios. */
 static void test_replay_speed_position(void **state) {
   (void)state;
-  static const char head_r[] = "t_s,id,type,vclass,direction,lane,x_m,e_m,speed_ms,length_m,lat_m\n"
-                               ",lane,,,,,,-8.475,,,\n,lane,,,,,,-4.825,,,\n,lane,,,,,,4.825,,,\n,lane,,,,,,8.475,,,\n";
-  const char *sp = write_text("replay.yaml", "bridge:\n  model: queensferry-like\n  deck: {lanes_per_direction: 2}\n"
-                                             "traffic: {kind: replay, replay: r.csv}\n"
-                                             "vehicles:\n  - {match: passenger, model: car}\n");
+  static const char head_r[] =
+      "t_s,id,type,vclass,direction,lane,x_m,e_m,speed_ms,length_m,lat_m\n"
+      ",lane,,,,,,-8.475,,,\n,lane,,,,,,-4.825,,,\n,lane,,,,,,4.825,,,\n,lane,,,,,,8.475,,,\n";
+  const char *sp =
+      write_text("replay.yaml", "bridge:\n  model: queensferry-like\n  deck: {lanes_per_direction: 2}\n"
+                                "traffic: {kind: replay, replay: r.csv}\n"
+                                "vehicles:\n  - {match: passenger, model: car}\n");
   wvbi_scenario *s = NULL;
   wvbi_error err = {0};
   if (wvbi_scenario_load(sp, &s, &err)) fail_msg("%s", err.msg);
-  static const struct { const char *rows, *msg; int rc; } cases[] = {
-      {"0,a,car,passenger,1,0,4.7,8.475,1e6,4.6,0\n", "@:6: speed_ms: expected a speed in [0, 83.34] m/s (300 km/h), found 1e6",
+  static const struct {
+    const char *rows, *msg;
+    int rc;
+  } cases[] = {
+      {"0,a,car,passenger,1,0,4.7,8.475,1e6,4.6,0\n",
+       "@:6: speed_ms: expected a speed in [0, 83.34] m/s (300 km/h), found 1e6", WVBI_EINPUT},
+      {"0,a,car,passenger,1,0,4.7,8.475,83.4,4.6,0\n", "@:6: speed_ms: expected a speed in [0, 83.34] m/s",
        WVBI_EINPUT},
-      {"0,a,car,passenger,1,0,4.7,8.475,83.4,4.6,0\n", "@:6: speed_ms: expected a speed in [0, 83.34] m/s", WVBI_EINPUT},
       {"0,a,car,passenger,1,0,4.7,8.475,32.5,4.6,0\n1,a,car,passenger,1,0,104.7,8.475,32.5,4.6,0\n",
        "@:7: x_m: expected a position consistent with the previous row of vehicle 'a' (x = 4.7", WVBI_EINPUT},
       /* 1.5 x 32.5 m/s x 1 s + 1 m: 49.7 m is within, a gap of 2 s doubles it */
@@ -345,8 +351,10 @@ static void test_replay_speed_position(void **state) {
     wvbi_traffic_source src;
     const int rc = wvbi_traffic_replay_create(s, rpath, &src, &err);
     if (rc != cases[i].rc) fail_msg("case %zu: %d: %s", i, rc, err.msg);
-    if (cases[i].msg) expect_msg(&err, rpath, cases[i].msg);
-    else wvbi_traffic_source_free(&src);
+    if (cases[i].msg)
+      expect_msg(&err, rpath, cases[i].msg);
+    else
+      wvbi_traffic_source_free(&src);
   }
   wvbi_scenario_free(s);
 }
@@ -441,12 +449,19 @@ static void test_second_document(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_vehicle_empty_file), cmocka_unit_test(test_yaml_nesting_limit),
-      cmocka_unit_test(test_yaml_size_limit),    cmocka_unit_test(test_integer_range),
-      cmocka_unit_test(test_nul_in_text),        cmocka_unit_test(test_named_files),
-      cmocka_unit_test(test_csv_reader),         cmocka_unit_test(test_shapes_plausible),
-      cmocka_unit_test(test_replay_lane), cmocka_unit_test(test_replay_speed_position),        cmocka_unit_test(test_many_errors),
-      cmocka_unit_test(test_messages_one_line),  cmocka_unit_test(test_weighted_rms_time_step),
+      cmocka_unit_test(test_vehicle_empty_file),
+      cmocka_unit_test(test_yaml_nesting_limit),
+      cmocka_unit_test(test_yaml_size_limit),
+      cmocka_unit_test(test_integer_range),
+      cmocka_unit_test(test_nul_in_text),
+      cmocka_unit_test(test_named_files),
+      cmocka_unit_test(test_csv_reader),
+      cmocka_unit_test(test_shapes_plausible),
+      cmocka_unit_test(test_replay_lane),
+      cmocka_unit_test(test_replay_speed_position),
+      cmocka_unit_test(test_many_errors),
+      cmocka_unit_test(test_messages_one_line),
+      cmocka_unit_test(test_weighted_rms_time_step),
       cmocka_unit_test(test_second_document),
   };
   return cmocka_run_group_tests(tests, tmpdir_setup, tmpdir_teardown);
