@@ -268,4 +268,18 @@ WVBI_API void wvbi_scenario_free(wvbi_scenario *s);
 WVBI_API int wvbi_scenario_error(const wvbi_scenario *s, wvbi_error *err, int status, const char *key, const char *fmt, ...)
     __attribute__((format(printf, 5, 6)));
 
+/* The scenario's YAML checker for another file of the project (vehicle files):
+ * checks text against a libcyaml schema (syntax, unknown keys, types, finite
+ * numbers, required keys) with errors as `file:line:col: key: message`, and
+ * keeps the keys' positions in *keys (freed with wvbi_scenario_keys_free; it
+ * refers to file, which must outlive it). */
+struct cyaml_schema_value;
+WVBI_API int wvbi_scenario_keys_check(const char *file, const char *text, size_t len,
+                                      const struct cyaml_schema_value *schema, struct wvbi_scenario_keys **keys,
+                                      wvbi_error *err);
+/* The position of a key path written in the file (no parent fallback): 1, or 0 when absent. */
+WVBI_API int wvbi_scenario_keys_find(const struct wvbi_scenario_keys *keys, const char *key, size_t key_len, int *line,
+                                     int *col);
+WVBI_API void wvbi_scenario_keys_free(struct wvbi_scenario_keys *keys);
+
 #endif

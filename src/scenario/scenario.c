@@ -830,6 +830,38 @@ int wvbi_scenario_load(const char *path, wvbi_scenario **out, wvbi_error *err) {
   return rc;
 }
 
+int wvbi_scenario_keys_check(const char *file, const char *text, size_t len,
+                             const struct cyaml_schema_value *schema, struct wvbi_scenario_keys **keys,
+                             wvbi_error *err) {
+  *keys = calloc(1, sizeof **keys);
+  if (!*keys) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+  if (wvbi_scenario_yaml_check(&(*keys)->ix, file, text, len, schema) == 0) return WVBI_OK;
+  char *msg = (*keys)->ix.errors;
+  const size_t n = msg ? strlen(msg) : 0;
+  if (n && msg[n - 1] == '\n') msg[n - 1] = '\0';
+  const int rc = wvbi_error_set(err, WVBI_EINPUT, "%s", n ? msg : "invalid file");
+  wvbi_scenario_keys_free(*keys);
+  *keys = NULL;
+  return rc;
+}
+
+int wvbi_scenario_keys_find(const struct wvbi_scenario_keys *keys, const char *key, size_t key_len, int *line,
+                            int *col) {
+  for (size_t i = 0; keys && i < keys->ix.n; i++)
+    if (strlen(keys->ix.e[i].path) == key_len && strncmp(keys->ix.e[i].path, key, key_len) == 0) {
+      *line = keys->ix.e[i].line;
+      *col = keys->ix.e[i].col;
+      return 1;
+    }
+  return 0;
+}
+
+void wvbi_scenario_keys_free(struct wvbi_scenario_keys *keys) {
+  if (!keys) return;
+  wvbi_scenario_yaml_index_free(&keys->ix);
+  free(keys);
+}
+
 void wvbi_scenario_free(wvbi_scenario *s) {
   if (!s) return;
   if (s->keys) {

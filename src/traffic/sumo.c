@@ -639,6 +639,8 @@ int wvbi_traffic_record(const wvbi_scenario *s, double U, const char *csv, char 
 
 /* 300 km/h, the bound of every vehicle speed in wvbi (docs/scenario.md), with room for 17-digit rounding */
 #define REPLAY_MAX_SPEED (300.0 / 3.6 * (1.0 + 1e-12))
+/* the slack of a vehicle's step from row to row (docs/formats.md, "Recorded traffic") */
+#define REPLAY_SLACK_M 25.0
 
 static int replay_number(const wvbi_csv_table *t, size_t r, long col, const char *csv, double *v, wvbi_error *err) {
   int rc = wvbi_output_csv_get_double(t, r, (size_t)col, v, err);
@@ -762,14 +764,15 @@ static int replay_read(sumo_src *c, const char *csv, wvbi_error *err) {
     }
     if (k->replayed) {
       /* the distance covered since its previous row: at most the faster of the two speeds over the time
-         between, with 50 % and 1 m of slack (acceleration between SUMO steps, rounding) */
-      const double dt = tt - k->last_t, bound = fmax(k->last_v, d[4]) * dt * 1.5 + 1.0;
+         between, with 50 % (acceleration between SUMO steps) and REPLAY_SLACK_M of slack (the mapping onto
+         the deck's x jumps where a lane joins the road: 8 m seen on the test network's on-ramp) */
+      const double dt = tt - k->last_t, bound = fmax(k->last_v, d[4]) * dt * 1.5 + REPLAY_SLACK_M;
       if (fabs(d[2] - k->last_x) > bound) {
         rc = wvbi_error_set(
             err, WVBI_EINPUT,
             "%s:%zu: x_m: expected a position consistent with the previous row of vehicle '%s' (x = %.17g m "
             "at t = %.17g s): at most %.6g m from it (1.5 x the faster of its speeds, %.6g and %.6g m/s, "
-            "x the time between, + 1 m), found %s",
+            "x the time between, + 25 m), found %s",
             csv, line, id, k->last_x, k->last_t, bound, k->last_v, d[4], t.rows[r][ci[6]]);
         goto done;
       }

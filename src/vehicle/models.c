@@ -226,18 +226,15 @@ static const wvbi_vehicle_topology topologies[] = {
 
 /* An error "FILE: KEY...: message" about a key the file has: "FILE:LINE:COL: KEY...", as in scenario files.
  */
-static void locate(const yaml_index *ix, const char *path, wvbi_error *err) {
+static void locate(const struct wvbi_scenario_keys *keys, const char *path, wvbi_error *err) {
   const size_t n = strlen(path);
   if (!err || strncmp(err->msg, path, n) != 0 || strncmp(err->msg + n, ": ", 2) != 0) return;
   const char *key = err->msg + n + 2;
-  const size_t k = strcspn(key, ": ");
-  for (size_t i = 0; i < ix->n; i++)
-    if (strlen(ix->e[i].path) == k && strncmp(ix->e[i].path, key, k) == 0) {
-      char rest[sizeof err->msg];
-      snprintf(rest, sizeof rest, "%s", key);
-      wvbi_error_set(err, err->status, "%s:%d:%d: %s", path, ix->e[i].line, ix->e[i].col, rest);
-      return;
-    }
+  int line = 0, col = 0;
+  if (!wvbi_scenario_keys_find(keys, key, strcspn(key, ": "), &line, &col)) return;
+  char rest[sizeof err->msg];
+  snprintf(rest, sizeof rest, "%s", key);
+  wvbi_error_set(err, err->status, "%s:%d:%d: %s", path, line, col, rest);
 }
 
 /* The variants of a vehicle file, checked (docs/vehicles.md, "Variants"). */
@@ -309,8 +306,8 @@ int wvbi_vehicle_model_load(const char *name_or_path, wvbi_vehicle_model *m, wvb
   const char *base = strrchr(path, '/');
   snprintf(m->name, sizeof m->name, "%.*s", (int)(strlen(base ? base + 1 : path) - 5), base ? base + 1 : path);
   wvbi_vehicle_params *p = NULL;
-  yaml_index ix;
-  int rc = wvbi_vehicle_params_load(path, &p, &ix, err);
+  struct wvbi_scenario_keys *keys = NULL;
+  int rc = wvbi_vehicle_params_load(path, &p, &keys, err);
   if (rc) {
     if (access(path, R_OK) != 0)
       wvbi_error_set(err, WVBI_EINPUT, "unknown vehicle model '%s': no file %s", name_or_path, path);
@@ -358,8 +355,8 @@ int wvbi_vehicle_model_load(const char *name_or_path, wvbi_vehicle_model *m, wvb
     if (!rc && !(m->area > 0)) rc = wvbi_error_set(err, WVBI_EINPUT, "%s: reference_area_m2: required with aero", path);
   }
 done:
-  if (rc) locate(&ix, path, err);
-  wvbi_scenario_yaml_index_free(&ix);
+  if (rc) locate(keys, path, err);
+  wvbi_scenario_keys_free(keys);
   wvbi_vehicle_params_free(p);
   return rc;
 }

@@ -71,9 +71,10 @@ static void log_to_buffer(cyaml_log_t level, void *ctx, const char *fmt, va_list
   if (n < 900) vsnprintf(buf + n, 1000 - n, fmt, args);
 }
 
-int wvbi_vehicle_params_load(const char *path, wvbi_vehicle_params **out, yaml_index *ix, wvbi_error *err) {
+int wvbi_vehicle_params_load(const char *path, wvbi_vehicle_params **out, struct wvbi_scenario_keys **keys,
+                             wvbi_error *err) {
   *out = NULL;
-  if (ix) memset(ix, 0, sizeof *ix);
+  if (keys) *keys = NULL;
   if (access(path, R_OK) != 0) return wvbi_error_set(err, WVBI_EINPUT, "%s: vehicle file not found", path);
   char log[1000] = "";
   cyaml_config_t cfg = {.log_fn = log_to_buffer, .log_ctx = log, .mem_fn = cyaml_mem,
@@ -92,15 +93,10 @@ int wvbi_vehicle_params_load(const char *path, wvbi_vehicle_params **out, yaml_i
                           path);
   }
   /* the scenario's checker on the same schema: its errors name line, column and key, libcyaml's do not */
-  yaml_index own;
-  const size_t n_bad = wvbi_scenario_yaml_check(&own, path, text, len, &param_schema);
+  struct wvbi_scenario_keys *own = NULL;
+  int rc = wvbi_scenario_keys_check(path, text, len, &param_schema, &own, err);
   free(text);
-  int rc = WVBI_OK;
-  if (n_bad) {
-    size_t n = own.errors ? strlen(own.errors) : 0;
-    if (n && own.errors[n - 1] == '\n') own.errors[n - 1] = '\0';
-    rc = wvbi_error_set(err, WVBI_EINPUT, "%s", own.errors ? own.errors : "invalid vehicle file");
-  } else if (ce != CYAML_OK) {
+  if (!rc && ce != CYAML_OK) {
     for (char *p = log; *p; p++)
       if (*p == '\n') *p = ' ';
     rc = wvbi_error_set(err, WVBI_EINPUT, "%s: %s (%s)", path, cyaml_strerror(ce), log);
@@ -109,10 +105,10 @@ int wvbi_vehicle_params_load(const char *path, wvbi_vehicle_params **out, yaml_i
     wvbi_vehicle_params_free(*out);
     *out = NULL;
   }
-  if (!rc && ix)
-    *ix = own;
+  if (!rc && keys)
+    *keys = own;
   else
-    wvbi_scenario_yaml_index_free(&own);
+    wvbi_scenario_keys_free(own);
   return rc;
 }
 

@@ -18,7 +18,7 @@ cmp -s "$tmp/w.csv" "$tmp/w2.csv" || { echo "FAIL: same record, different bytes"
 "$wvbi" wind "$scn" --record 1 --wind-speed 0 --points 10 --out "$tmp/still.csv" >/dev/null 2>&1
 awk -F, 'NR>1 && ($3 != 0 || $4 != 0 || $5 != 0) {bad=1} END {exit bad}' "$tmp/still.csv" || { echo "FAIL: U = 0 is not still air"; fail=1; }
 out=$("$wvbi" wind "$scn" --record 1 --wind-speed -3 --out "$tmp/bad.csv" 2>&1); rc=$?
-{ [ $rc -eq 2 ] && grep -q "expected U >= 0" <<<"$out" && [ ! -e "$tmp/bad.csv" ]; } || { echo "FAIL: U < 0: $rc $out"; fail=1; }
+{ [ $rc -eq 2 ] && grep -qF "expected a wind speed in [0, 100] m/s" <<<"$out" && [ ! -e "$tmp/bad.csv" ]; } || { echo "FAIL: U < 0: $rc $out"; fail=1; }
 out=$("$wvbi" wind "$scn" --record 1 --points 0,9999 --out "$tmp/bad.csv" 2>&1); rc=$?
 { [ $rc -eq 2 ] && grep -q "outside the road" <<<"$out"; } || { echo "FAIL: point off the road: $rc $out"; fail=1; }
 sed 's/duration_s: 120/duration_s: 3/' "$scn" > "$tmp/short.yaml"

@@ -337,9 +337,9 @@ static void test_replay_speed_position(void **state) {
        WVBI_EINPUT},
       {"0,a,car,passenger,1,0,4.7,8.475,32.5,4.6,0\n1,a,car,passenger,1,0,104.7,8.475,32.5,4.6,0\n",
        "@:7: x_m: expected a position consistent with the previous row of vehicle 'a' (x = 4.7", WVBI_EINPUT},
-      /* 1.5 x 32.5 m/s x 1 s + 1 m: 49.7 m is within, a gap of 2 s doubles it */
+      /* 1.5 x 32.5 m/s x 1 s + 25 m: 49.7 m is within, a gap of 2 s gives 122.5 m */
       {"0,a,car,passenger,1,0,4.7,8.475,32.5,4.6,0\n1,a,car,passenger,1,0,54.4,8.475,32.5,4.6,0\n"
-       "3,a,car,passenger,1,0,152.8,8.475,32.5,4.6,0\n",
+       "3,a,car,passenger,1,0,176.8,8.475,32.5,4.6,0\n",
        NULL, 0},
   };
   for (size_t i = 0; i < sizeof cases / sizeof *cases; i++) {

@@ -146,7 +146,7 @@ static void test_value_errors(void **state) {
   expect_error("bridge:\n  model: queensferry-like\nwind:\n  mean_speed_ms: -3\n",
                "wind.mean_speed_ms: expected a value in [0, 100] m/s (a physical range), found -3");
   expect_error("bridge:\n  model: queensferry-like\nanalysis:\n  records: many\n",
-               "@:4:12: analysis.records: expected a number of records >= 1 or auto, found 'many'");
+               "@:4:12: analysis.records: expected a number of records in [1, 100000] or auto, found 'many'");
   expect_error("bridge:\n  model: import\n  import:\n    frequencies: nothere.csv\n    shapes: s.csv\n",
                "@:4:18: bridge.import.frequencies: expected a readable file, found none at");
   expect_error("bridge:\n  model: fe\n", "@:2:10: bridge.model: model: fe needs a bridge.fe section");
