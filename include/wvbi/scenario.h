@@ -275,11 +275,11 @@ WVBI_API int wvbi_scenario_error(const wvbi_scenario *s, wvbi_error *err, int st
  * refers to file, which must outlive it). */
 struct cyaml_schema_value;
 WVBI_API int wvbi_scenario_keys_check(const char *file, const char *text, size_t len,
-                                      const struct cyaml_schema_value *schema, struct wvbi_scenario_keys **keys,
-                                      wvbi_error *err);
+                                      const struct cyaml_schema_value *schema,
+                                      struct wvbi_scenario_keys **keys, wvbi_error *err);
 /* The position of a key path written in the file (no parent fallback): 1, or 0 when absent. */
-WVBI_API int wvbi_scenario_keys_find(const struct wvbi_scenario_keys *keys, const char *key, size_t key_len, int *line,
-                                     int *col);
+WVBI_API int wvbi_scenario_keys_find(const struct wvbi_scenario_keys *keys, const char *key, size_t key_len,
+                                     int *line, int *col);
 WVBI_API void wvbi_scenario_keys_free(struct wvbi_scenario_keys *keys);
 
 #endif
