@@ -71,8 +71,10 @@ static void log_to_buffer(cyaml_log_t level, void *ctx, const char *fmt, va_list
   if (n < 900) vsnprintf(buf + n, 1000 - n, fmt, args);
 }
 
-int wvbi_vehicle_params_load(const char *path, wvbi_vehicle_params **out, wvbi_error *err) {
+int wvbi_vehicle_params_load(const char *path, wvbi_vehicle_params **out, struct wvbi_scenario_keys **keys,
+                             wvbi_error *err) {
   *out = NULL;
+  if (keys) *keys = NULL;
   if (access(path, R_OK) != 0) return wvbi_error_set(err, WVBI_EINPUT, "%s: vehicle file not found", path);
   char log[1000] = "";
   cyaml_config_t cfg = {.log_fn = log_to_buffer, .log_ctx = log, .mem_fn = cyaml_mem,
@@ -82,18 +84,32 @@ int wvbi_vehicle_params_load(const char *path, wvbi_vehicle_params **out, wvbi_e
   if (!text) return err ? err->status : WVBI_EINPUT;
   cyaml_err_t ce =
       cyaml_load_data((const uint8_t *)text, len, &cfg, &param_schema, (cyaml_data_t **)out, NULL);
-  free(text);
-  if (ce != CYAML_OK) {
-    for (char *p = log; *p; p++) if (*p == '\n') *p = ' ';
-    return wvbi_error_set(err, WVBI_EINPUT, "%s: %s (%s)", path, cyaml_strerror(ce), log);
-  }
   /* libcyaml loads a stream without a document (empty, comments only) as NULL */
-  if (!*out)
+  if (ce == CYAML_OK && !*out) {
+    free(text);
     return wvbi_error_set(err, WVBI_EINPUT,
                           "%s: empty vehicle file, expected a mapping of the keys of docs/vehicles.md "
                           "(topology: twelve-dof, quarter-car or moving-force, ...)",
                           path);
-  return WVBI_OK;
+  }
+  /* the scenario's checker on the same schema: its errors name line, column and key, libcyaml's do not */
+  struct wvbi_scenario_keys *own = NULL;
+  int rc = wvbi_scenario_keys_check(path, text, len, &param_schema, &own, err);
+  free(text);
+  if (!rc && ce != CYAML_OK) {
+    for (char *p = log; *p; p++)
+      if (*p == '\n') *p = ' ';
+    rc = wvbi_error_set(err, WVBI_EINPUT, "%s: %s (%s)", path, cyaml_strerror(ce), log);
+  }
+  if (rc) {
+    wvbi_vehicle_params_free(*out);
+    *out = NULL;
+  }
+  if (!rc && keys)
+    *keys = own;
+  else
+    wvbi_scenario_keys_free(own);
+  return rc;
 }
 
 void wvbi_vehicle_params_free(wvbi_vehicle_params *p) {
