@@ -4,12 +4,14 @@
 
 #include "cli/cli.h"
 #include "wvbi/study.h"
+#include "wvbi/vehicle.h"
 
 static const char *check_help =
     "usage: wvbi check SCENARIO.yaml\n"
     "\n"
     "Validates the scenario (keys, types, values, files) and builds the bridge\n"
-    "modes, then prints what would run: bridge, modes, lengths, traffic, records.\n"
+    "modes, then prints what would run: bridge, modes, lengths, traffic (for a\n"
+    "convoy, the natural frequencies of its vehicle on a rigid road), records.\n"
     "Errors are printed as file:line:column: key: message; exit code 2.\n";
 
 static const char *model_name(wvbi_bridge_model m) {
@@ -19,6 +21,21 @@ static const char *model_name(wvbi_bridge_model m) {
   case WVBI_BRIDGE_CCX: return "ccx (CalculiX model)";
   default: return "import (CSV)";
   }
+}
+
+/* The convoy vehicle's undamped frequencies on a rigid road (paper Table 1). The
+ * study check has loaded the same model, so a failure here is only reported. */
+static void print_vehicle_frequencies(const char *model) {
+  wvbi_vehicle_model vm;
+  wvbi_error e = {0};
+  double f[WVBI_VEHICLE_MAX_DOF];
+  if (wvbi_vehicle_model_load(model, &vm, &e) || wvbi_vehicle_frequencies(&vm, f, &e)) {
+    printf("\n  vehicle  %s: frequencies not available (%s)", model, e.msg);
+    return;
+  }
+  if (vm.n_dof == 0) return;
+  printf("\n  vehicle  %s: %zu modes on a rigid road [Hz]:", model, vm.n_dof);
+  for (size_t i = 0; i < vm.n_dof; i++) printf(" %.2f", f[i]);
 }
 
 static void describe(const wvbi_scenario *s, const wvbi_modes *m) {
@@ -55,6 +72,7 @@ static void describe(const wvbi_scenario *s, const wvbi_modes *m) {
            g->lanes[(s->traffic.convoy.direction == WVBI_FORWARD ? 0 : g->lanes_per_direction) + s->traffic.convoy.lane].e);
   else if (s->traffic.kind == WVBI_TRAFFIC_SUMO)
     printf(": %s", s->traffic.sumocfg);
+  if (s->traffic.kind == WVBI_TRAFFIC_CONVOY) print_vehicle_frequencies(s->traffic.convoy.model);
   printf("\nanalysis   dt = %g s, ", s->analysis.dt);
   if (s->analysis.records_auto) printf("records auto (target W95 %.2f, at most %zu)", s->assessment.target_w95, s->analysis.max_records);
   else printf("%zu records", s->analysis.records);
