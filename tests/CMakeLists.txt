@@ -99,6 +99,19 @@ set_tests_properties(ped_curves PROPERTIES LABELS data)
 add_test(NAME cli_hardening COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_hardening.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_hardening PROPERTIES LABELS cli TIMEOUT 600)
 
+# The paper against wvbi (scripts/validate.py): the 2-record smoke version of
+# make validate, every row produced with finite numbers and a verdict (written in
+# the build tree, <build>/validate-smoke/validation.md).
+add_test(NAME cli_validate_smoke COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/validate.py --smoke
+         --wvbi $<TARGET_FILE:wvbi> --src ${PROJECT_SOURCE_DIR} --work ${PROJECT_BINARY_DIR}/validate-smoke)
+set_tests_properties(cli_validate_smoke PROPERTIES LABELS cli TIMEOUT 900)
+
 # make validate: long validations, not part of make test.
+# The paper against wvbi with N_r = 100 / 20 records: rewrites docs/validation.md
+# (about 20 min on two free cores, 45 on a busy machine; work files in <build>/validate).
+add_test(NAME validate_paper COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/validate.py
+         --wvbi $<TARGET_FILE:wvbi> --src ${PROJECT_SOURCE_DIR} --work ${PROJECT_BINARY_DIR}/validate
+         --report ${PROJECT_SOURCE_DIR}/docs/validation.md)
+set_tests_properties(validate_paper PROPERTIES LABELS validate TIMEOUT 3600)
 add_test(NAME validate_sigkill COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_sigkill.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR} 20)
 set_tests_properties(validate_sigkill PROPERTIES LABELS validate TIMEOUT 3600)
