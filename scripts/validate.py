@@ -43,6 +43,14 @@ SUPPORTS = {"A1": 0.0, "P1": 112.6, "P2": 225.2, "P3": 337.8, "P4": 450.4, "P5":
             "P7": 788.2, "P8": 898.7, "T1": 1009.2, "T2": 1659.2, "T3": 2309.2, "P9": 2419.7,
             "P10": 2530.2, "A2": 2643.0}
 SPEEDS = list(range(60, 141, 10))  # paper §4: 60-140 km/h every 10 km/h
+# The likeliest cause where a vehicle ratio differs: the vehicle's aerodynamic table is a labelled default.
+VEH_WHY = ("open question; candidate: the labelled default of the vehicle's aerodynamic coefficients "
+           "(data/vehicle_aero/README.md: C_S = 7.699 sin ψ fitted to the 36.9 kN datum, C_L, C_R assumed)")
+ROAD_WHY = ("open question; the road enters through the truck's tyres only: a candidate is the paper's Eq. 3 "
+            "(√γ, more correlated lines than the isotropic surface wvbi synthesises, reference §10)")
+DISK_WHY = ("open question: on wvbi's n^-2 road a 0.3 m disk removes only waves shorter than about 1 m, which "
+            "carry little of the cabin's vertical response (see the disk filter row of the road model); the "
+            "paper's 5 % may come from its misprinted Eq. 21 (reference §10)")
 RATIOS = ["accident", "overturning", "sideslip", "comfort_centroid", "comfort_driver", "ped_lateral",
           "ped_vertical"]
 
@@ -60,6 +68,18 @@ class Driver:
         self.rows = []  # dicts: section, quantity, paper, wvbi, n_r, run, verdict, why, values
         self.t0 = time.time()
         os.makedirs(self.work, exist_ok=True)
+        # WVBI_VALIDATE_REUSE=1: rewrite the report from the outputs of the last run (kept with their times
+        # in WORK/runs.tsv) instead of running again: for work on this script's text only.
+        self.reuse = os.environ.get("WVBI_VALIDATE_REUSE") == "1"
+        self.logged = {}
+        log = os.path.join(self.work, "runs.tsv")
+        if self.reuse and os.path.exists(log):
+            with open(log) as f:
+                for line in f:
+                    rid, cmd, dt = line.rstrip("\n").split("\t")
+                    self.logged[(rid, cmd)] = float(dt)
+        elif os.path.exists(log):
+            os.remove(log)
         env = dict(os.environ)
         env.setdefault("WVBI_CACHE", os.path.join(self.work, "cache"))  # the CalculiX run, once
         env.setdefault("SUMO_HOME", "/usr/share/sumo")
@@ -82,8 +102,8 @@ class Driver:
 
     def run(self, rid, args, what, out_dir=None):
         # WVBI_VALIDATE_REUSE=1 (for work on this script only): keep the outputs of an earlier run
-        if os.environ.get("WVBI_VALIDATE_REUSE") == "1" and out_dir and os.path.exists(out_dir):
-            self.runs.append((rid, self.shown(args), 0.0, what + " (reused)"))
+        if self.reuse and out_dir and os.path.exists(out_dir):
+            self.runs.append((rid, self.shown(args), self.logged.get((rid, self.shown(args)), float("nan")), what))
             return ""
         if out_dir and os.path.isdir(out_dir):
             subprocess.run(["rm", "-rf", out_dir], check=True)
@@ -97,6 +117,8 @@ class Driver:
             sys.stderr.write(p.stdout[-3000:] + p.stderr[-3000:])
             raise RuntimeError("[%s] exit code %d: %s" % (rid, p.returncode, self.shown(args)))
         self.runs.append((rid, self.shown(args), dt, what))
+        with open(os.path.join(self.work, "runs.tsv"), "a") as f:
+            f.write("%s\t%s\t%.3f\n" % (rid, self.shown(args), dt))
         return p.stdout
 
     def scenario(self, name, text):
@@ -302,7 +324,7 @@ def figs5_8(d, n_rec):
           "%.3f (N_r = %d); %.3f (records 1-20)" % (m100, n, m20), str(n), "R5 cases.csv",
           ("agrees within 5 %% (%s)" % pct(m100 / 1.14 - 1)) if within(m100, 1.14, 0.05) else
           "differs (%s)" % pct(m100 / 1.14 - 1),
-          "" if within(m100, 1.14, 0.05) else "open question", [m100, m20])
+          "" if within(m100, 1.14, 0.05) else VEH_WHY, [m100, m20])
     # W95 at N = 1 and 20 (wvbi's w95.csv, Eq. 20); the paper's interval 1.01-1.31 and 1.11-1.17
     w = {}
     for r in read_csv(os.path.join(out, "w95.csv")):
@@ -343,7 +365,7 @@ def figs5_8(d, n_rec):
               sum(1 for a, b in zip(cd, cc) if a > b), len(cd), above, "/".join("%.2f" % x for x in cd),
               "/".join("%.2f" % x for x in cc)), str(n), "R5 cases.csv",
           "agrees" if all(a > b for a, b in zip(cd, cc)) and above > len(cd) / 2 else "differs",
-          "" if all(a > b for a, b in zip(cd, cc)) and above > len(cd) / 2 else "open question", cd + cc)
+          "" if all(a > b for a, b in zip(cd, cc)) and above > len(cd) / 2 else VEH_WHY, cd + cc)
     pv = np.concatenate([c[key(v)][:, ipv] for v in d.speeds])
     pl = np.concatenate([c[key(v)][:, ipl] for v in d.speeds])
     d.row(sec, "pedestrian ratios (storm) < 1 in every record; lateral < vertical (Fig. 5c)", "yes",
@@ -508,8 +530,8 @@ def fig13(d, n_rec):
                                                                                          pct(v / ref - 1) if ref else "%.0f km/h" % v)),
               "" if ok else why_miss, [v])
 
-    vrow("η_a,G, U = 20 m/s, perfect road", "perfect", "accident", 20.0, 91, "open question")
-    vrow("η_a,G, U = 20 m/s, road A", "A", "accident", 20.0, 84, "open question")
+    vrow("η_a,G, U = 20 m/s, perfect road", "perfect", "accident", 20.0, 91, VEH_WHY)
+    vrow("η_a,G, U = 20 m/s, road A", "A", "accident", 20.0, 84, VEH_WHY)
     vb = cw[("B", "accident", 20.0)]
     d.row(sec, "η_a,G, U = 20 m/s, road B", "42 km/h (below the 60 km/h grid)",
           "none" if vb is None else "%.1f km/h" % vb, n, "R8 cwc.csv",
@@ -518,19 +540,19 @@ def fig13(d, n_rec):
           "42 km/h cannot come from its 60-140 km/h grid (extrapolated?); also its percentages are relative to "
           "the reduced speed, not 'with respect to the flat pavement': (91-84)/84 = 8.3 %, (91-42)/42 = 117 %",
           [vb if vb is not None else 140.0])
-    vrow("η_c,v centroid, U = 25 m/s, perfect road", "perfect", "comfort_centroid", 25.0, 115, "open question")
-    vrow("η_c,v centroid, U = 25 m/s, road A", "A", "comfort_centroid", 25.0, 106, "open question")
+    vrow("η_c,v centroid, U = 25 m/s, perfect road", "perfect", "comfort_centroid", 25.0, 115, VEH_WHY)
+    vrow("η_c,v centroid, U = 25 m/s, road A", "A", "comfort_centroid", 25.0, 106, VEH_WHY)
     vc = cw[("B", "comfort_centroid", 25.0)]
     d.row(sec, "η_c,v centroid, U = 25 m/s, road B", "36 km/h (below the 60 km/h grid)",
           "none" if vc is None else "%.1f km/h" % vc, n, "R8 cwc.csv", "differs: paper inconsistency",
           "as road B above: below the grid, and (115-36)/36 = 219 %, (115-106)/106 = 8.5 %",
           [vc if vc is not None else 140.0])
-    vrow("η_c,v driver, U = 25 m/s, perfect road", "perfect", "comfort_driver", 25.0, 70, "open question")
+    vrow("η_c,v driver, U = 25 m/s, perfect road", "perfect", "comfort_driver", 25.0, 70, VEH_WHY)
     v0 = cw[("A", "comfort_driver", 0.0)]
     ok = v0 is not None and abs(v0 - 120) <= 12
     d.row(sec, "η_c,v driver, U = 0, road A ('uncomfortable above about 120 km/h even without wind')",
           "≈ 120 km/h", "none" if v0 is None else "%.1f km/h" % v0, n, "R8 cwc.csv",
-          "agrees within 10 %" if ok else "differs", "" if ok else "open question", [v0 if v0 is not None else 140.0])
+          "agrees within 10 %" if ok else "differs", "" if ok else VEH_WHY, [v0 if v0 is not None else 140.0])
     us_all = sorted({k[2] for k in cw})
     vb_all = [cw[("B", "comfort_driver", u)] for u in us_all]
     allzero = all(v == 0 for v in vb_all)
@@ -542,7 +564,7 @@ def fig13(d, n_rec):
     ok = all(v == 0 for v in a25)
     d.row(sec, "η_a,G at U = 25 m/s: accidents at every V and road (V_C = 0)", "0, 0, 0",
           ", ".join("none" if v is None else "%.0f" % v for v in a25) + " (perfect, A, B)", n, "R8 cwc.csv",
-          "agrees" if ok else "differs", "" if ok else "open question", [v if v is not None else 140.0 for v in a25])
+          "agrees" if ok else "differs", "" if ok else VEH_WHY, [v if v is not None else 140.0 for v in a25])
     c = cases(os.path.join(out, "cases.csv"))
     return c
 
@@ -578,7 +600,7 @@ def figs14_15(d, n_rec):
               "up to %.0f %%" % (100 * paper), "up to %.0f %% (at %d km/h); %s" % (
                   100 * red[k], d.speeds[k], " ".join("%.0f" % (100 * x) for x in red)), n, "R9, R8 summary.csv",
               "agrees within 15 points" if ok else ("differs in size (same sign)" if red[k] > 0 else "differs"),
-              "" if ok else "open question", red)
+              "" if ok else ROAD_WHY, red)
         between = [min(m(s14, road, "full", 0.0, v, "overturning")[0], m(s14, road, "none", 0.0, v, "overturning")[0])
                    - 1e-9 <= m(s14, road, "isotropic", 0.0, v, "overturning")[0] <=
                    max(m(s14, road, "full", 0.0, v, "overturning")[0], m(s14, road, "none", 0.0, v, "overturning")[0])
@@ -598,7 +620,7 @@ def figs14_15(d, n_rec):
         ok = inc > 0 and abs(inc - paper_c) <= 0.15
         d.row(sec, "driver-seat η_c,v at 70 km/h: full above none, road " + road, "+%.0f %%" % (100 * paper_c),
               pct(inc, 0), n, "R9, R8 summary.csv", "agrees within 15 points" if ok else
-              ("differs in size (same sign)" if inc > 0 else "differs"), "" if ok else "open question", [inc])
+              ("differs in size (same sign)" if inc > 0 else "differs"), "" if ok else ROAD_WHY, [inc])
         dp = max(abs(m(s14, road, corr, 0.0, v, "ped_vertical")[0] / m(s14, road, "isotropic", 0.0, v,
                                                                           "ped_vertical")[0] - 1)
                  for v in d.speeds for corr in ("full", "none"))
@@ -619,7 +641,7 @@ def figs14_15(d, n_rec):
         d.row(sec, "driver-seat η_c,v reduced at every V, by about 5 %, road " + road, "≈ 5 % at every V",
               "%s on average (%s to %s; reduced at %d/%d speeds)" % (pct(mr), pct(min(red)), pct(max(red)),
                                                                      sum(1 for x in red if x > 0), len(red)), n,
-              "R10, R8 summary.csv", "agrees within 5 points" if ok else "differs", "" if ok else "open question", red)
+              "R10, R8 summary.csv", "agrees within 5 points" if ok else "differs", "" if ok else DISK_WHY, red)
         dp = max(abs(m(s15, road, "isotropic", 0.3, v, "ped_vertical")[0] / m(s15, road, "isotropic", 0.0, v,
                                                                              "ped_vertical")[0] - 1) for v in d.speeds)
         d.row(sec, "pedestrian vertical ratio not influenced, road " + road, "no influence",
@@ -723,8 +745,9 @@ def write_report(d, path, seconds):
              "listed at the end, made by that script; nothing is typed in. Do not edit by hand: rerun it.\n" %
              (" --smoke" if d.smoke else ""))
     L.append("- wvbi: %s, source commit %s%s" % (ver, git, " (with local changes)" if dirty else ""))
-    L.append("- machine: %s, %d cores; run took %.0f s (%.1f min)" % (os.uname().nodename, os.cpu_count() or 0,
-                                                                      seconds, seconds / 60))
+    L.append("- machine: %s, %d cores; the runs took %.0f s (%.1f min) in all%s" % (
+        os.uname().nodename, os.cpu_count() or 0, seconds, seconds / 60,
+        " (this report was rewritten from their outputs by WVBI_VALIDATE_REUSE=1)" if d.reuse else ""))
     L.append("- records: %s" % ("2 (smoke run: the verdicts of 2 records are not meaningful)" if d.smoke else
                                 "N_r = 100 for Figs. 5-8 (the paper's bootstrap sample, §4.1), N_r = 20 (the paper's "
                                 "N_r,ref) for Figs. 12-15 and the critical speeds"))
@@ -824,7 +847,10 @@ def main():
     # the pitch rows were made after Fig. 13 (they need its U = 0 runs): show them after Figs. 5-8
     d.rows.sort(key=lambda r: next(i for i, p in enumerate(SECTIONS) if r["section"].startswith(p)))
     report = a.report or os.path.join(d.work, "validation.md")
-    write_report(d, report, time.time() - t0)
+    total = time.time() - t0
+    if d.reuse:
+        total = sum(dt for _, _, dt, _ in d.runs if math.isfinite(dt))
+    write_report(d, report, total)
     with open(os.path.join(d.work, "validation.csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["section", "quantity", "paper", "wvbi", "n_r", "run", "verdict", "why", "finite"])
