@@ -15,11 +15,11 @@ single records, the bootstrap confidence widths), the cabin pitch resonance at
 the critical speeds of Fig. 13, and Figs. 14-15 (the transverse correlation of
 the road and the disk filter), with the road model's own checks.
 
---smoke: 2 records, 3 wind speeds for Fig. 13, 1 pavement record: every row
+--smoke: 2 records, driving speeds 60-100 km/h, 1 pavement record: every row
 is produced, with the verdicts of so few records (a plumbing check, about two
 minutes). The full run (default): N_r = 100 records for Figs. 5-8 (the
 paper's bootstrap sample) and N_r = 20 (the paper's N_r,ref) for the others,
-wind speeds 0-25 m/s for Fig. 13 (about 30-50 min on two cores).
+wind speeds 0, 20 and 25 m/s for Fig. 13 (about 25 min on two free cores, 60 on a busy machine).
 Without --report the report is written in the work folder. Also written:
 WORK/validation.csv (one line per row) for the tests. Exit code 0 when every
 row has finite numbers and a verdict, 1 otherwise, 2 on bad usage.
@@ -72,6 +72,7 @@ class Driver:
         # in WORK/runs.tsv) instead of running again: for work on this script's text only.
         self.reuse = os.environ.get("WVBI_VALIDATE_REUSE") == "1"
         self.logged = {}
+        self.n_reused = 0
         log = os.path.join(self.work, "runs.tsv")
         if self.reuse and os.path.exists(log):
             with open(log) as f:
@@ -102,8 +103,10 @@ class Driver:
 
     def run(self, rid, args, what, out_dir=None):
         # WVBI_VALIDATE_REUSE=1 (for work on this script only): keep the outputs of an earlier run
-        if self.reuse and out_dir and os.path.exists(out_dir):
-            self.runs.append((rid, self.shown(args), self.logged.get((rid, self.shown(args)), float("nan")), what))
+        if self.reuse and out_dir and complete(out_dir):
+            dt = self.logged.get((rid, self.shown(args)), manifest_seconds(out_dir))
+            self.runs.append((rid, self.shown(args), dt, what + " (made by an earlier invocation, reused)"))
+            self.n_reused += 1
             return ""
         if out_dir and os.path.isdir(out_dir):
             subprocess.run(["rm", "-rf", out_dir], check=True)
@@ -135,6 +138,23 @@ class Driver:
         """values: the numbers behind `value` (checked finite by --smoke)."""
         self.rows.append(dict(section=section, quantity=quantity, paper=paper, wvbi=value, n_r=n_r, run=run,
                               verdict=verdict, why=why, values=list(values)))
+
+
+def complete(out):
+    """A finished output: a file, a modes folder, or a run/sweep folder with its manifest (written last)."""
+    if os.path.isfile(out):
+        return True
+    return any(os.path.exists(os.path.join(out, f)) for f in ("manifest.yaml", "frequencies.csv"))
+
+
+def manifest_seconds(out):
+    """wvbi's own total time of a run or sweep (manifest.yaml, seconds: {total: ...}), else NaN."""
+    try:
+        with open(os.path.join(out, "manifest.yaml")) as f:
+            m = re.search(r"seconds: \{total: ([0-9.]+)", f.read())
+        return float(m.group(1)) if m else float("nan")
+    except OSError:
+        return float("nan")
 
 
 # -- reading wvbi's tables ------------------------------------------------------
@@ -506,7 +526,7 @@ def fig12(d, n_rec):
 def fig13(d, n_rec):
     scn = os.path.join(d.src, "scenarios/queensferry-convoy.yaml")
     out = os.path.join(d.work, "fig13")
-    us = "0,20,25" if d.smoke else "0,15,20,25"
+    us = "0,20,25"  # the wind speeds of the paper's quoted critical speeds (§5.1)
     d.run("R8", [d.wvbi, "sweep", scn, "--wind-speeds", us, "--roads", "perfect,A,B", "--speeds-kmh", d.vgrid,
                  "--records", n_rec, "--threads", d.threads, "--out", out],
           "critical wind curves: U = %s m/s, roads perfect, A, B, V = %s km/h" % (us, d.vgrid), out)
@@ -747,7 +767,9 @@ def write_report(d, path, seconds):
     L.append("- wvbi: %s, source commit %s%s" % (ver, git, " (with local changes)" if dirty else ""))
     L.append("- machine: %s, %d cores; the runs took %.0f s (%.1f min) in all%s" % (
         os.uname().nodename, os.cpu_count() or 0, seconds, seconds / 60,
-        " (this report was rewritten from their outputs by WVBI_VALIDATE_REUSE=1)" if d.reuse else ""))
+        (" (%d of the %d runs were made by an earlier invocation and reused, WVBI_VALIDATE_REUSE=1; their "
+         "times are those logged then, or wvbi's own in their manifest.yaml)" % (d.n_reused, len(d.runs)))
+        if d.n_reused else ""))
     L.append("- records: %s" % ("2 (smoke run: the verdicts of 2 records are not meaningful)" if d.smoke else
                                 "N_r = 100 for Figs. 5-8 (the paper's bootstrap sample, §4.1), N_r = 20 (the paper's "
                                 "N_r,ref) for Figs. 12-15 and the critical speeds"))
@@ -784,7 +806,8 @@ def write_report(d, path, seconds):
     L.append("| run | what | command | s |")
     L.append("|---|---|---|---|")
     for rid, cmd, dt, what in d.runs:
-        L.append("| %s | %s | `%s` | %.1f |" % (rid, cell(what), cmd.replace("|", "\\|"), dt))
+        L.append("| %s | %s | `%s` | %s |" % (rid, cell(what), cmd.replace("|", "\\|"),
+                                            "%.1f" % dt if math.isfinite(dt) else "—"))
     for name, text in getattr(d, "derived", []):
         L.append("\n`$WORK/%s`, written by the script:\n\n```yaml\n%s```" % (name, text))
     with open(path, "w") as f:
@@ -848,7 +871,7 @@ def main():
     d.rows.sort(key=lambda r: next(i for i, p in enumerate(SECTIONS) if r["section"].startswith(p)))
     report = a.report or os.path.join(d.work, "validation.md")
     total = time.time() - t0
-    if d.reuse:
+    if d.n_reused:
         total = sum(dt for _, _, dt, _ in d.runs if math.isfinite(dt))
     write_report(d, report, total)
     with open(os.path.join(d.work, "validation.csv"), "w", newline="") as f:
