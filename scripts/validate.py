@@ -420,7 +420,11 @@ def figs5_8(d, n_rec):
         v = ("N_r = %d" % n1 if n1 else "not reached at N_r = %d" % nn[-1]) + \
             " (Ŵ95 at N_r = 1: %.3f; log-log slope %.2f)" % (y[0], slope)
         if paper is None:
-            verdict, why, p = "reported", "the paper gives no number (Fig. 8: overturning below side-slip)", "—"
+            verdict, p = "reported", "—"
+            why = {"overturning": "the paper gives no number; Fig. 8(a): overturning narrower than side-slip",
+                   "sideslip": "the paper gives no number; Fig. 8(a): side-slip wider than overturning",
+                   "ped_lateral": "the paper gives no number for the lateral ratio (Fig. 8c); it is small (about "
+                                  "0.01-0.02) and varies much relatively"}[ratio]
         elif ratio == "ped_vertical":
             p = "N_r ≥ 100"
             verdict = "agrees" if n1 is None or n1 >= 50 else "differs"
@@ -519,7 +523,11 @@ def fig12(d, n_rec):
         d.row(sec, "record with the largest peak (the paper's record #19): its peak and where",
               "edges, P7-P8", "record %d: %.3f at x = %.0f m (%s), centre %.3f there" % (
                   r + 1, e1[j], x[j], wj, prof["centre"][j, r]), str(n), rid + " deck.csv",
-              "agrees" if wj == "P7-P8" else "differs", "" if wj == "P7-P8" else "as the row above", [e1[j]])
+              "agrees" if wj == "P7-P8" else "differs", "" if wj == "P7-P8" else (
+                  "labelled assumption: on the built-in deck the edges are 2-3.5 times the centre in the approach "
+                  "spans too, so a single record may peak there (uniform deck, docs/model.md)" if rid == "R6" else
+                  "open question: single records peak where the edges are largest in that record; the mean "
+                  "profile is in the row above"), [e1[j]])
 
 
 # -- Fig. 13 --------------------------------------------------------------------------
@@ -552,21 +560,22 @@ def fig13(d, n_rec):
 
     vrow("η_a,G, U = 20 m/s, perfect road", "perfect", "accident", 20.0, 91, VEH_WHY)
     vrow("η_a,G, U = 20 m/s, road A", "A", "accident", 20.0, 84, VEH_WHY)
+    rule = ("paper inconsistency: by the paper's own rule (§5.1) a case unsafe at the lowest speed of its "
+            "60-140 km/h grid gets V_C = 0, so %s km/h cannot come from that grid (extrapolated?)")
     vb = cw[("B", "accident", 20.0)]
     d.row(sec, "η_a,G, U = 20 m/s, road B", "42 km/h (below the 60 km/h grid)",
           "none" if vb is None else "%.1f km/h" % vb, n, "R8 cwc.csv",
-          "differs: paper inconsistency",
-          "by the paper's own rule (§5.1) a road that is unsafe at the lowest speed, 60 km/h, gets V_C = 0: "
-          "42 km/h cannot come from its 60-140 km/h grid (extrapolated?); also its percentages are relative to "
-          "the reduced speed, not 'with respect to the flat pavement': (91-84)/84 = 8.3 %, (91-42)/42 = 117 %",
+          "agrees with the paper's rule (V_C = 0: η > 1 at 60 km/h)" if vb == 0 else
+          "differs: paper inconsistency", (rule % 42) + "; also its percentages are relative to the reduced speed, "
+          "not 'with respect to the flat pavement': (91-84)/84 = 8.3 %, (91-42)/42 = 117 %",
           [vb if vb is not None else 140.0])
     vrow("η_c,v centroid, U = 25 m/s, perfect road", "perfect", "comfort_centroid", 25.0, 115, VEH_WHY)
     vrow("η_c,v centroid, U = 25 m/s, road A", "A", "comfort_centroid", 25.0, 106, VEH_WHY)
     vc = cw[("B", "comfort_centroid", 25.0)]
     d.row(sec, "η_c,v centroid, U = 25 m/s, road B", "36 km/h (below the 60 km/h grid)",
-          "none" if vc is None else "%.1f km/h" % vc, n, "R8 cwc.csv", "differs: paper inconsistency",
-          "as road B above: below the grid, and (115-36)/36 = 219 %, (115-106)/106 = 8.5 %",
-          [vc if vc is not None else 140.0])
+          "none" if vc is None else "%.1f km/h" % vc, n, "R8 cwc.csv",
+          "agrees with the paper's rule (V_C = 0: η > 1 at 60 km/h)" if vc == 0 else "differs: paper inconsistency",
+          (rule % 36) + "; and (115-36)/36 = 219 %, (115-106)/106 = 8.5 %", [vc if vc is not None else 140.0])
     vrow("η_c,v driver, U = 25 m/s, perfect road", "perfect", "comfort_driver", 25.0, 70, VEH_WHY)
     v0 = cw[("A", "comfort_driver", 0.0)]
     ok = v0 is not None and abs(v0 - 120) <= 12
