@@ -39,7 +39,7 @@ int wvbi_study_create(wvbi_scenario *s, const wvbi_modes *m, double U, wvbi_stud
   /* every variant too, now: the records' threads then only read the registry */
   for (size_t i = 0, n = st->reg.n; i < n; i++)
     for (size_t k = 0; k < st->reg.models[i].n_variants; k++) {
-      char name[96];
+      char name[sizeof st->reg.models[0].name + sizeof st->reg.models[0].variants[0].name + 1];
       snprintf(name, sizeof name, "%s@%s", st->reg.models[i].name, st->reg.models[i].variants[k].name);
       if (!wvbi_vehicle_registry_get(&st->reg, name, err)) { rc = WVBI_EINPUT; goto fail; }
     }
