@@ -104,8 +104,9 @@ int main(int argc, char **argv) {
   wvbi_traffic_source_free(&src);
 
   /* 3. one record of the same traffic, replayed */
-  char rec_csv[256];
-  snprintf(rec_csv, sizeof rec_csv, "/tmp/bench_traffic_%d.csv", (int)getpid());
+  char rec_csv[4200];
+  const char *tmpdir = getenv("TMPDIR");
+  snprintf(rec_csv, sizeof rec_csv, "%s/bench_traffic_%d.csv", tmpdir && tmpdir[0] ? tmpdir : P_tmpdir, (int)getpid());
   if (wvbi_traffic_record(s, s->wind.mean_speed, rec_csv, NULL, 0, &err)) die(&err);
   wvbi_scenario cp = *s;
   cp.traffic.kind = WVBI_TRAFFIC_REPLAY;
