@@ -552,27 +552,34 @@ static void contact_forces(const wvbi_engine *e, vslot *v, const double *uz, con
   }
 }
 
+/* Four doubles as one value (GNU vector extension, also in clang): the
+ * compiler maps it to the widest registers the target has, with exactly the
+ * arithmetic written, lane by lane. The aligned(8) form loads from any
+ * double's address. */
+typedef double v4d __attribute__((vector_size(32)));
+typedef double v4d_u __attribute__((vector_size(32), aligned(8)));
+
 /* The two projections of a contact on the modal vector x, (h + e alpha) . x
- * and p . x, in one pass, each summed in 4 interleaved partial sums (modes
- * j, j + 4, ...) so that the loop vectorises without reassociation: the
- * result is the same for every compiler and flag. */
+ * and p . x, in one pass, each summed in 4 interleaved partial sums (lane k
+ * holds modes j = k mod 4, the remainder added to the first lanes), then
+ * (s0 + s1) + (s2 + s3): the same order for every compiler and flag, and
+ * vector arithmetic instead of the shuffles a scalar loop was compiled to. */
 static void projections(const double *restrict pv, const double *restrict pl, const double *restrict x, size_t n,
                         int lateral, double out[2]) {
-  double s0[4] = {0}, s1[4] = {0};
+  v4d s0 = {0, 0, 0, 0}, s1 = {0, 0, 0, 0};
   size_t j = 0;
   if (lateral) {
-    for (; j + 4 <= n; j += 4)
-      for (size_t k = 0; k < 4; k++) {
-        s0[k] += pv[j + k] * x[j + k];
-        s1[k] += pl[j + k] * x[j + k];
-      }
+    for (; j + 4 <= n; j += 4) {
+      const v4d xv = *(const v4d_u *)(x + j);
+      s0 += *(const v4d_u *)(pv + j) * xv;
+      s1 += *(const v4d_u *)(pl + j) * xv;
+    }
     for (size_t k = 0; j + k < n; k++) {
       s0[k] += pv[j + k] * x[j + k];
       s1[k] += pl[j + k] * x[j + k];
     }
   } else {
-    for (; j + 4 <= n; j += 4)
-      for (size_t k = 0; k < 4; k++) s0[k] += pv[j + k] * x[j + k];
+    for (; j + 4 <= n; j += 4) s0 += *(const v4d_u *)(pv + j) * *(const v4d_u *)(x + j);
     for (size_t k = 0; j + k < n; k++) s0[k] += pv[j + k] * x[j + k];
   }
   out[0] = (s0[0] + s0[1]) + (s0[2] + s0[3]);
