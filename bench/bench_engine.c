@@ -5,6 +5,7 @@
  * matrix per step, with flop estimates (median of 3 runs, or WVBI_BENCH_REPS).
  * The 9-truck step's arithmetic is counted from the engine's code
  * (bench_flops.h); "#bench" lines are read by scripts/bench.sh. */
+#include <cblas.h>
 #include <lapacke.h>
 #include <math.h>
 #include <stdio.h>
@@ -58,6 +59,9 @@ static double per_step(wvbi_study *st, const wvbi_record *rec, size_t nveh, int 
 
 int main(int argc, char **argv) {
   const char *path = argc > 1 ? argv[1] : "scenarios/queensferry-convoy.yaml";
+  /* one BLAS thread, as wvbi run and sweep have: the engine's products are
+   * small, and threads only spin (and the sweep's workers take the cores) */
+  openblas_set_num_threads(1);
   wvbi_error err;
   wvbi_scenario *s = NULL;
   wvbi_modes *m = NULL;

@@ -48,9 +48,10 @@ typedef struct vslot {
   int cache;              /* index in the model cache */
   long line[WVBI_VEHICLE_MAX_CONTACTS]; /* road line of each contact (-1: flat) */
   int radius_index;       /* filtered profile of the surface (-1: unfiltered) */
-  double *phi_v, *phi_l;  /* contact shapes n_contacts x n_modes: h + e alpha, p */
-  int on_deck[WVBI_VEHICLE_MAX_CONTACTS];
-  size_t seg[WVBI_VEHICLE_MAX_CONTACTS]; /* deck segment of each contact at the last step */
+  long col[WVBI_VEHICLE_MAX_CONTACTS];    /* each station's first column in the engine's P this step (-1: off the deck) */
+  size_t seg[WVBI_VEHICLE_MAX_CONTACTS];  /* deck segment of each station at the last step */
+  int on_deck[WVBI_VEHICLE_MAX_CONTACTS]; /* of each contact */
+  double ecc[WVBI_VEHICLE_MAX_CONTACTS];  /* eccentricity of each contact this step */
   int touches_deck;       /* some contact is on the deck this step */
   double e_from;          /* lane change: from this eccentricity ... */
   long line_from[WVBI_VEHICLE_MAX_CONTACTS]; /* ... and these road lines */
@@ -59,7 +60,7 @@ typedef struct vslot {
   double off_z[WVBI_VEHICLE_MAX_CONTACTS];   /* what a lifted tyre takes off rhs: c_z u_c + W ... */
   double off_y[WVBI_VEHICLE_MAX_CONTACTS];   /* ... and c_y u_c laterally (u_c: Newmark velocity terms) */
   double rdot[WVBI_VEHICLE_MAX_CONTACTS];
-  double uc_v[WVBI_VEHICLE_MAX_CONTACTS], uc_l[WVBI_VEHICLE_MAX_CONTACTS]; /* the contact shapes . u_c this step */
+  double uc_v[WVBI_VEHICLE_MAX_CONTACTS], uc_l[WVBI_VEHICLE_MAX_CONTACTS]; /* (h + e alpha) . u_c, p . u_c this step */
   double uy[WVBI_VEHICLE_MAX_CONTACTS];      /* lateral contact inputs of the last solve */
   double y_patch[WVBI_VEHICLE_MAX_CONTACTS]; /* lateral offset of each tyre's patch from the road point */
   unsigned cand;          /* contact state solved for this step (bit c: wheel c off the road) */
@@ -70,6 +71,13 @@ typedef struct vslot {
 
 typedef struct model_cache {
   const wvbi_vehicle_model *model;
+  /* Stations: the distinct positions xi of its contacts along the vehicle
+   * (an axle's two wheels share one): the shapes are interpolated and
+   * projected once per station, and a wheel's vertical shape is h + e alpha
+   * with its own eccentricity e. */
+  size_t n_st;
+  double st_xi[WVBI_VEHICLE_MAX_CONTACTS];
+  int st_of[WVBI_VEHICLE_MAX_CONTACTS]; /* station of each contact */
   /* (K + a0 M + a1 C)^-1 for each contact state s, the tyres of the wheels
    * off the road (bits of s) taken out of K and C. */
   double Kinv[N_STATES][WVBI_VEHICLE_MAX_DOF * WVBI_VEHICLE_MAX_DOF];
@@ -100,7 +108,13 @@ struct wvbi_engine {
   size_t cap;
   model_cache models[MAX_MODELS];
   size_t n_models;
-  double *phi_store;
+  /* The stations on the deck this step as columns of P (n x ncol, rows_per
+   * columns each: h, alpha and, with lateral modes, p at the station), so
+   * that every projection of the bridge state on the contacts is one product
+   * P^T x and every contact load one product P w. */
+  double *P;
+  size_t ncol, rows_per;
+  double *y, *yc, *w; /* P^T qn, P^T u_c, the stations' loads (sum F_z, sum F_z e, sum F_y) */
   double rho;          /* measured contraction factor of the coupling iteration (0.5: unknown) */
   double rho_floor;
   long n_unconverged;       /* steps whose iteration stopped at max_iter above tol */
@@ -143,7 +157,7 @@ void wvbi_engine_free(wvbi_engine *e) {
   free(e->kdiag); free(e->cdiag); free(e->sh); free(e->sa); free(e->sp);
   for (int i = 0; i < WVBI_AERO_MAX_POLES; i++) free(e->z[i]);
   free(e->veh);
-  free(e->phi_store);
+  free(e->P); free(e->y); free(e->yc); free(e->w);
   free(e);
 }
 
@@ -219,15 +233,10 @@ int wvbi_engine_create(const wvbi_engine_config *cfg, wvbi_engine **out, wvbi_er
   e->Khat = calloc(nn * nn, sizeof(double)); e->Ctot = calloc(nn * nn, sizeof(double));
   e->piv = calloc(nn, sizeof(lapack_int));
   e->veh = calloc(e->cap, sizeof *e->veh);
-  e->phi_store = calloc(e->cap * 2 * WVBI_VEHICLE_MAX_CONTACTS * nn, sizeof(double));
   if (!e->q || !e->qd || !e->qdd || !e->qn || !e->qprev_iter || !e->rhs || !e->force || !e->uc || !e->Khat ||
-      !e->Ctot || !e->piv || !e->veh || !e->phi_store) {
+      !e->Ctot || !e->piv || !e->veh) {
     wvbi_engine_free(e);
     return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
-  }
-  for (size_t s = 0; s < e->cap; s++) {
-    e->veh[s].phi_v = e->phi_store + s * 2 * WVBI_VEHICLE_MAX_CONTACTS * nn;
-    e->veh[s].phi_l = e->veh[s].phi_v + WVBI_VEHICLE_MAX_CONTACTS * nn;
   }
   if (n) {
     const wvbi_deck_aero *a = c->aero;
@@ -274,6 +283,16 @@ int wvbi_engine_create(const wvbi_engine_config *cfg, wvbi_engine **out, wvbi_er
       wvbi_engine_free(e);
       return rc;
     }
+    e->rows_per = e->lateral ? 3 : 2;
+    const size_t cols = e->cap * WVBI_VEHICLE_MAX_CONTACTS * e->rows_per;
+    e->P = malloc(n * cols * sizeof *e->P);
+    e->y = malloc(cols * sizeof *e->y);
+    e->yc = malloc(cols * sizeof *e->yc);
+    e->w = malloc(cols * sizeof *e->w);
+    if (!e->P || !e->y || !e->yc || !e->w) {
+      wvbi_engine_free(e);
+      return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+    }
   }
   *out = e;
   return WVBI_OK;
@@ -317,6 +336,13 @@ static int model_cache_get(wvbi_engine *e, const wvbi_vehicle_model *m, wvbi_err
   model_cache *c = &e->models[e->n_models];
   const size_t n = m->n_dof;
   c->model = m;
+  c->n_st = 0;
+  for (size_t k = 0; k < m->n_contacts; k++) {
+    size_t st = 0;
+    while (st < c->n_st && c->st_xi[st] != m->contact[k].xi) st++;
+    if (st == c->n_st) c->st_xi[c->n_st++] = m->contact[k].xi;
+    c->st_of[k] = (int)st;
+  }
   /* Every contact state at once: 2^contacts Cholesky inversions of n x n
    * (16 of 12 x 12 for the truck), once per model and engine. a0 M keeps
    * each one positive definite, even with every wheel off the road. */
@@ -356,10 +382,7 @@ long wvbi_engine_add_vehicle(wvbi_engine *e, const wvbi_vehicle_model *m, long i
   int cache = model_cache_get(e, m, err);
   if (cache < 0) return cache;
   vslot *v = &e->veh[s];
-  double *pv = v->phi_v, *pl = v->phi_l;
   memset(v, 0, sizeof *v);
-  v->phi_v = pv;
-  v->phi_l = pl;
   v->pub.model = m;
   v->pub.id = id;
   v->pub.dir = dir >= 0 ? 1 : -1;
@@ -436,40 +459,43 @@ static size_t node_segment(const wvbi_modes *md, size_t hint, double x) {
   return wvbi_core_find_segment(md->x, md->n_nodes, x);
 }
 
-/* out = row0 + t (row1 - row0) + ec (arow0 + t (arow1 - arow0)), row1 = row0 + n
- * (node-major shapes: the two nodes' rows are contiguous). */
-static void interp_rows(const double *restrict r0, const double *restrict a0, size_t n, double t, double ec,
-                        double *restrict out) {
+/* out = row0 + t (row1 - row0), row1 = row0 + n (node-major shapes: the two
+ * nodes' rows are contiguous). */
+static void interp_row(const double *restrict r0, size_t n, double t, double *restrict out) {
   const double *r1 = r0 + n;
-  if (!a0) {
-    for (size_t j = 0; j < n; j++) out[j] = r0[j] + t * (r1[j] - r0[j]);
-    return;
-  }
-  const double *a1 = a0 + n;
-  for (size_t j = 0; j < n; j++) out[j] = (r0[j] + t * (r1[j] - r0[j])) + ec * (a0[j] + t * (a1[j] - a0[j]));
+  for (size_t j = 0; j < n; j++) out[j] = r0[j] + t * (r1[j] - r0[j]);
 }
 
-/* Contact geometry of a vehicle at the new time: shapes and road. */
+/* Contact geometry of a vehicle at the new time: the shapes at its stations
+ * on the deck (h, alpha, p as columns of P from e->ncol on) and the road
+ * under each wheel. */
 static void contacts_prepare(wvbi_engine *e, vslot *v) {
   const wvbi_vehicle_model *m = v->pub.model;
+  const model_cache *mc = &e->models[v->cache];
   const size_t n = e->nm;
   const double w = lane_weight(e, v);
   const double e_lane = w * v->pub.e + (1.0 - w) * v->e_from;
+  const wvbi_modes *md = e->cfg.modes;
+  for (size_t st = 0; st < mc->n_st; st++) {
+    const double xs = v->pub.x + v->pub.dir * mc->st_xi[st];
+    v->col[st] = -1;
+    if (!(n && xs >= 0.0 && xs <= e->L)) continue;
+    const size_t i = node_segment(md, v->seg[st], xs);
+    v->seg[st] = i;
+    const double t = (xs - md->x[i]) / (md->x[i + 1] - md->x[i]);
+    double *col = e->P + e->ncol * n;
+    interp_row(e->sh + i * n, n, t, col);
+    interp_row(e->sa + i * n, n, t, col + n);
+    if (e->lateral) interp_row(e->sp + i * n, n, t, col + 2 * n);
+    v->col[st] = (long)e->ncol;
+    e->ncol += e->rows_per;
+  }
+  v->touches_deck = 0;
   for (size_t c = 0; c < m->n_contacts; c++) {
-    const double xc = v->pub.x + v->pub.dir * m->contact[c].xi, ec = e_lane + m->contact[c].eta;
-    double *pv = v->phi_v + c * (n ? n : 1), *pl = v->phi_l + c * (n ? n : 1);
-    v->on_deck[c] = n && xc >= 0.0 && xc <= e->L;
-    if (v->on_deck[c]) {
-      /* h + e alpha and p at the contact */
-      /* h + e alpha and p at the contact: the two nodes' rows interpolated */
-      const wvbi_modes *md = e->cfg.modes;
-      const size_t i = node_segment(md, v->seg[c], xc);
-      v->seg[c] = i;
-      const double t = (xc - md->x[i]) / (md->x[i + 1] - md->x[i]);
-      interp_rows(e->sh + i * n, e->sa + i * n, n, t, ec, pv);
-      if (e->lateral) interp_rows(e->sp + i * n, NULL, n, t, 0.0, pl);
-      else memset(pl, 0, n * sizeof *pl);
-    }
+    const double xc = v->pub.x + v->pub.dir * m->contact[c].xi;
+    v->ecc[c] = e_lane + m->contact[c].eta;
+    v->on_deck[c] = v->col[mc->st_of[c]] >= 0;
+    v->touches_deck |= v->on_deck[c];
     double r = 0.0, rd = 0.0;
     if (e->cfg.surface && v->line[c] >= 0) {
       double slope;
@@ -485,8 +511,6 @@ static void contacts_prepare(wvbi_engine *e, vslot *v) {
     v->pub.road[c] = r;
     v->rdot[c] = rd;
   }
-  v->touches_deck = 0;
-  for (size_t c = 0; c < m->n_contacts; c++) v->touches_deck |= v->on_deck[c];
 }
 
 /* The vehicle's new displacements qn in contact state st given the contact
@@ -552,51 +576,30 @@ static void contact_forces(const wvbi_engine *e, vslot *v, const double *uz, con
   }
 }
 
-/* Four doubles as one value (GNU vector extension, also in clang): the
- * compiler maps it to the widest registers the target has, with exactly the
- * arithmetic written, lane by lane. The aligned(8) form loads from any
- * double's address. */
-typedef double v4d __attribute__((vector_size(32)));
-typedef double v4d_u __attribute__((vector_size(32), aligned(8)));
-
-/* The two projections of a contact on the modal vector x, (h + e alpha) . x
- * and p . x, in one pass, each summed in 4 interleaved partial sums (lane k
- * holds modes j = k mod 4, the remainder added to the first lanes), then
- * (s0 + s1) + (s2 + s3): the same order for every compiler and flag, and
- * vector arithmetic instead of the shuffles a scalar loop was compiled to. */
-static void projections(const double *restrict pv, const double *restrict pl, const double *restrict x, size_t n,
-                        int lateral, double out[2]) {
-  v4d s0 = {0, 0, 0, 0}, s1 = {0, 0, 0, 0};
-  size_t j = 0;
-  if (lateral) {
-    for (; j + 4 <= n; j += 4) {
-      const v4d xv = *(const v4d_u *)(x + j);
-      s0 += *(const v4d_u *)(pv + j) * xv;
-      s1 += *(const v4d_u *)(pl + j) * xv;
-    }
-    for (size_t k = 0; j + k < n; k++) {
-      s0[k] += pv[j + k] * x[j + k];
-      s1[k] += pl[j + k] * x[j + k];
-    }
-  } else {
-    for (; j + 4 <= n; j += 4) s0 += *(const v4d_u *)(pv + j) * *(const v4d_u *)(x + j);
-    for (size_t k = 0; j + k < n; k++) s0[k] += pv[j + k] * x[j + k];
-  }
-  out[0] = (s0[0] + s0[1]) + (s0[2] + s0[3]);
-  out[1] = (s1[0] + s1[1]) + (s1[2] + s1[3]);
+/* The projections of the bridge vector x on the stations' shapes, out =
+ * P^T x (rows_per values per station), one matrix-vector product. */
+static void stations_project(const wvbi_engine *e, const double *x, double *out) {
+  if (e->ncol)
+    cblas_dgemv(CblasColMajor, CblasTrans, (int)e->nm, (int)e->ncol, 1.0, e->P, (int)e->nm, x, 1, 0.0, out, 1);
 }
 
-/* Vehicle solve given the bridge state (q, qd at the new time); fills the
- * vehicle's new state into qn (vehicle fields are updated at the end of the
- * step) and the contact forces, resolving the contact state by the active-set
- * rule. Returns 1 when the contact state changed. */
-static int vehicle_solve(wvbi_engine *e, vslot *v, const double *qb, double *qn) {
+/* A contact's vertical and lateral motion from its station's projections:
+ * (h + e alpha) . x and p . x. */
+static void contact_projection(const wvbi_engine *e, const vslot *v, size_t c, const double *y, double d[2]) {
+  const double *ys = y + v->col[e->models[v->cache].st_of[c]];
+  d[0] = ys[0] + v->ecc[c] * ys[1];
+  d[1] = e->lateral ? ys[2] : 0.0;
+}
+
+/* Vehicle solve given the bridge state at the new time (its projections yq
+ * on the stations, P^T qn); fills the vehicle's new state into qn (vehicle
+ * fields are updated at the end of the step) and the contact forces, resolving the contact state by the
+ * active-set rule. Returns 1 when the contact state changed. */
+static int vehicle_solve(wvbi_engine *e, vslot *v, const double *yq, double *qn) {
   const wvbi_vehicle_model *m = v->pub.model;
-  const size_t nm = e->nm;
   double uz[WVBI_VEHICLE_MAX_CONTACTS], uzd[WVBI_VEHICLE_MAX_CONTACTS];
   double uy[WVBI_VEHICLE_MAX_CONTACTS], uyd[WVBI_VEHICLE_MAX_CONTACTS];
   for (size_t c = 0; c < m->n_contacts; c++) {
-    const double *pv = v->phi_v + c * (nm ? nm : 1), *pl = v->phi_l + c * (nm ? nm : 1);
     uz[c] = v->pub.road[c];
     uzd[c] = v->rdot[c];
     uy[c] = uyd[c] = 0.0;
@@ -604,7 +607,7 @@ static int vehicle_solve(wvbi_engine *e, vslot *v, const double *qb, double *qn)
       /* displacements phi . q; velocities phi . q' = a1 phi . q - phi . u_c,
        * linear in q (Newmark), phi . u_c made once per step */
       double d[2];
-      projections(pv, pl, qb, nm, e->lateral, d);
+      contact_projection(e, v, c, yq, d);
       uz[c] += d[0];
       uzd[c] += e->a1 * d[0] - v->uc_v[c];
       uy[c] = d[1];
@@ -631,6 +634,7 @@ static int vehicle_solve(wvbi_engine *e, vslot *v, const double *qb, double *qn)
 /* Stage 1 (traffic already synced): contact geometry and the vehicles'
  * right-hand sides at t1. */
 static void vehicles_rhs(wvbi_engine *e, double t1) {
+  e->ncol = 0;
   for (size_t s = 0; s < e->cap; s++) {
     vslot *v = &e->veh[s];
     if (!v->pub.active) continue;
@@ -689,10 +693,23 @@ static void bridge_rhs(wvbi_engine *e) {
   }
 }
 
-/* A contact's forces on the modes: f -= F_z (h + e alpha) + F_y p. */
-static void contact_load(const double *restrict pv, const double *restrict pl, double fz, double fy, size_t n,
-                         double *restrict f) {
-  for (size_t j = 0; j < n; j++) f[j] -= fz * pv[j] + fy * pl[j];
+/* The contacts' forces on the modes, f -= P w: per station w = (sum F_z,
+ * sum F_z e, sum F_y) over its wheels, as F_z (h + e alpha) + F_y p summed. */
+static void stations_load(wvbi_engine *e, double *f) {
+  if (!e->ncol) return;
+  memset(e->w, 0, e->ncol * sizeof *e->w);
+  for (size_t s = 0; s < e->cap; s++) {
+    const vslot *v = &e->veh[s];
+    if (!v->pub.active || !v->touches_deck) continue;
+    for (size_t c = 0; c < v->pub.model->n_contacts; c++) {
+      if (!v->on_deck[c]) continue;
+      double *ws = e->w + v->col[e->models[v->cache].st_of[c]];
+      ws[0] += v->pub.Fz[c];
+      ws[1] += v->pub.Fz[c] * v->ecc[c];
+      if (e->lateral) ws[2] += v->pub.Fy[c];
+    }
+  }
+  cblas_dgemv(CblasColMajor, CblasNoTrans, (int)e->nm, (int)e->ncol, -1.0, e->P, (int)e->nm, e->w, 1, 1.0, f, 1);
 }
 
 /* Stage 3: the partitioned iteration, vehicles on the deck given the bridge,
@@ -708,12 +725,13 @@ static int couple(wvbi_engine *e, double t1, wvbi_error *err) {
   /* Every 50 steps at least three iterations refresh the contraction estimate. */
   const int refresh = e->step % 50 == 0;
   if (!n) return 1;
+  stations_project(e, e->uc, e->yc);
   for (size_t s = 0; s < e->cap; s++) {
     vslot *v = &e->veh[s];
     if (!v->pub.active || !v->touches_deck) continue;
     for (size_t c = 0; c < v->pub.model->n_contacts; c++) {
       double d[2] = {0.0, 0.0};
-      if (v->on_deck[c]) projections(v->phi_v + c * n, v->phi_l + c * n, e->uc, n, e->lateral, d);
+      if (v->on_deck[c]) contact_projection(e, v, c, e->yc, d);
       v->uc_v[c] = d[0];
       v->uc_l[c] = d[1];
     }
@@ -723,16 +741,12 @@ static int couple(wvbi_engine *e, double t1, wvbi_error *err) {
     /* Only vehicles touching the deck take part in the iteration; the others
      * (on the platforms) are solved once in the final pass. */
     int switched = 0;
+    stations_project(e, e->qn, e->y);
     for (size_t s = 0; s < e->cap; s++)
       if (e->veh[s].pub.active && e->veh[s].touches_deck)
-        switched |= vehicle_solve(e, &e->veh[s], e->qn, qv_new);
-    for (size_t j = 0; j < n; j++) e->force[j] = e->rhs[j];
-    for (size_t s = 0; s < e->cap; s++) {
-      const vslot *v = &e->veh[s];
-      if (!v->pub.active || !v->touches_deck) continue;
-      for (size_t c = 0; c < v->pub.model->n_contacts; c++)
-        if (v->on_deck[c]) contact_load(v->phi_v + c * n, v->phi_l + c * n, v->pub.Fz[c], v->pub.Fy[c], n, e->force);
-    }
+        switched |= vehicle_solve(e, &e->veh[s], e->y, qv_new);
+    memcpy(e->force, e->rhs, n * sizeof *e->force);
+    stations_load(e, e->force);
     memcpy(e->qprev_iter, e->qn, n * sizeof *e->qn);
     if (e->diagonal)
       for (size_t j = 0; j < n; j++) e->qn[j] = e->force[j] / e->kdiag[j];
@@ -778,10 +792,11 @@ static void finish(wvbi_engine *e, double t1) {
   const size_t n = e->nm;
   const wvbi_deck_aero *a = e->cfg.aero;
   double qv_new[WVBI_VEHICLE_MAX_DOF];
+  if (n) stations_project(e, e->qn, e->y);
   for (size_t s = 0; s < e->cap; s++) {
     vslot *v = &e->veh[s];
     if (!v->pub.active) continue;
-    vehicle_solve(e, v, e->qn, qv_new);
+    vehicle_solve(e, v, e->y, qv_new);
     const wvbi_vehicle_model *m = v->pub.model;
     for (size_t i = 0; i < m->n_dof; i++) {
       const double acc = e->a0 * (qv_new[i] - v->pub.q[i]) - e->a2 * v->pub.qd[i] - e->a3 * v->pub.qdd[i];
