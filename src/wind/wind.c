@@ -22,17 +22,23 @@
  * - Points off the line (y, z offsets) or spec.dense: the dense matrix of the
  *   Euclidean distances is factorised by LAPACK dpotrf (with jitter if needed)
  *   and kept as banded float rows. */
+#define _DEFAULT_SOURCE /* madvise, MADV_HUGEPAGE (record_values) */
 #include <complex.h>
 #include <fftw3.h>
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 #include "wvbi/rng.h"
 #include "wvbi/wind.h"
 
 #define FACTOR_DROP 1e-7 /* dense factor entries below this (diagonal ~1) are dropped */
+#define HUGE_PAGE ((size_t)2 << 20) /* transparent huge page of x86-64 and arm64 (4 KiB base pages) */
+#define HUGE_MIN ((size_t)32 << 20) /* records from this size in huge pages (rounding wastes < 6 %) */
 
 struct wvbi_wind_factors {
   wvbi_wind_spec spec;  /* copy (owns x, y, z) */
@@ -267,6 +273,25 @@ void wvbi_wind_record_free(wvbi_wind_record *r) {
   free(r);
 }
 
+/* The record's n values, not zeroed (synthesis writes every one). A record
+ * of the default bridge is 238 MB, written once: faulting it in 4 KiB pages
+ * took 0.9 s a record on the benchmark VM (58 000 faults at ~15 us under its
+ * paravirtualised paging; more than the synthesis itself), 0.03 s in 2 MiB
+ * pages. Large records are therefore aligned to 2 MiB and advised as huge
+ * pages where Linux has them (transparent huge pages "madvise" or "always");
+ * the advice is only that, failing it leaves ordinary pages. free() releases
+ * either. */
+static float *record_values(size_t n) {
+  const size_t bytes = n * sizeof(float);
+  if (bytes < HUGE_MIN) return malloc(bytes + 1);
+  const size_t rounded = (bytes + HUGE_PAGE - 1) / HUGE_PAGE * HUGE_PAGE;
+  float *p = aligned_alloc(HUGE_PAGE, rounded);
+#ifdef MADV_HUGEPAGE
+  if (p) (void)madvise(p, rounded, MADV_HUGEPAGE);
+#endif
+  return p;
+}
+
 size_t wvbi_wind_record_bytes(const wvbi_wind_spec *spec) {
   return 3 * spec->n_points * (size_t)llround(spec->duration / spec->dt) * sizeof(float);
 }
@@ -331,7 +356,7 @@ int wvbi_wind_record_generate(const wvbi_wind_factors *f, uint64_t record, wvbi_
   r->n_points = M;
   r->n_steps = N;
   r->x = malloc(M * sizeof *r->x);
-  r->turb = calloc(3 * M * N, sizeof *r->turb);
+  r->turb = record_values(3 * M * N);
   /* Phasors of one point (closed form) or of all points (dense). */
   double complex *xi = malloc(((f->markov ? 1 : M) * K + 1) * sizeof *xi), *z = malloc((K + 1) * sizeof *z);
   fftw_complex *spc = fftw_malloc(nh * sizeof *spc);
@@ -342,7 +367,10 @@ int wvbi_wind_record_generate(const wvbi_wind_factors *f, uint64_t record, wvbi_
     goto done;
   }
   memcpy(r->x, f->spec.x, M * sizeof *r->x);
-  if (K == 0) goto done; /* still air */
+  if (K == 0) { /* still air */
+    memset(r->turb, 0, 3 * M * N * sizeof *r->turb);
+    goto done;
+  }
   uint64_t ubits;
   memcpy(&ubits, &f->spec.U, sizeof ubits);
   const wvbi_rng_key key = wvbi_core_rng_key_make(f->spec.seed, WVBI_RNG_WIND, record, ubits);
