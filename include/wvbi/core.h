@@ -131,4 +131,14 @@ WVBI_API void wvbi_core_fftw_unlock(void);
 WVBI_API int wvbi_core_dft_r2c(size_t n, size_t count, const double *x, size_t ldx, double *X, size_t ldX,
                                wvbi_error *err);
 
+/* The same transforms with their set-up (plans, Bluestein's chirp and its
+ * spectrum) made once for a length n >= 1 and reused: the same bits as
+ * wvbi_core_dft_r2c. A handle is used by one thread at a time (creating and
+ * freeing are thread-safe). */
+typedef struct wvbi_core_dft wvbi_core_dft;
+WVBI_API int wvbi_core_dft_create(size_t n, wvbi_core_dft **out, wvbi_error *err);
+WVBI_API void wvbi_core_dft_exec(wvbi_core_dft *d, size_t count, const double *x, size_t ldx, double *X, size_t ldX);
+WVBI_API size_t wvbi_core_dft_length(const wvbi_core_dft *d);
+WVBI_API void wvbi_core_dft_free(wvbi_core_dft *d);
+
 #endif

@@ -10,9 +10,12 @@
  * a circular convolution over a 7-smooth length M >= 2N - 1 (two FFTs of M
  * per record, the chirp's FFT made once). Two real records share one complex
  * transform (x1 + i x2), separated by X1_k = (Z_k + conj Z_{N-k}) / 2 and
- * X2_k = (Z_k - conj Z_{N-k}) / 2i. Exact up to rounding. */
+ * X2_k = (Z_k - conj Z_{N-k}) / 2i. Exact up to rounding. A wvbi_core_dft holds
+ * a length's plans and chirp, so that records of the same length reuse them
+ * (the same bits as a transform set up afresh). */
 #include <complex.h>
 #include <fftw3.h>
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -36,62 +39,98 @@ static size_t smooth_at_least(size_t n) {
   }
 }
 
-static int direct(size_t n, size_t count, const double *x, size_t ldx, double *X, size_t ldX, wvbi_error *err) {
-  const size_t nh = n / 2 + 1;
-  double *in = fftw_malloc(n * sizeof *in);
-  fftw_complex *out = fftw_malloc(nh * sizeof *out);
-  if (!in || !out) {
-    fftw_free(in);
-    fftw_free(out);
-    return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
-  }
+struct wvbi_core_dft {
+  size_t n, M; /* M = 0: FFTW directly */
+  fftw_plan p, fwd, bwd;
+  double *in;          /* direct: the plan's buffers */
+  fftw_complex *out;
+  double complex *w;   /* Bluestein: chirp w_k, conj(w)'s spectrum over M, work */
+  fftw_complex *B, *a;
+};
+
+void wvbi_core_dft_free(wvbi_core_dft *d) {
+  if (!d) return;
   wvbi_core_fftw_lock();
-  fftw_plan p = fftw_plan_dft_r2c_1d((int)n, in, out, FFTW_ESTIMATE);
+  if (d->p) fftw_destroy_plan(d->p);
+  if (d->fwd) fftw_destroy_plan(d->fwd);
+  if (d->bwd) fftw_destroy_plan(d->bwd);
   wvbi_core_fftw_unlock();
-  for (size_t r = 0; r < count; r++) {
-    memcpy(in, x + r * ldx, n * sizeof *in);
-    fftw_execute(p);
-    memcpy(X + r * ldX, out, nh * sizeof *out);
-  }
-  wvbi_core_fftw_lock();
-  fftw_destroy_plan(p);
-  wvbi_core_fftw_unlock();
-  fftw_free(in);
-  fftw_free(out);
-  return WVBI_OK;
+  fftw_free(d->in);
+  fftw_free(d->out);
+  free(d->w);
+  fftw_free(d->B);
+  fftw_free(d->a);
+  free(d);
 }
 
-static int bluestein(size_t n, size_t count, const double *x, size_t ldx, double *X, size_t ldX, wvbi_error *err) {
-  const size_t M = smooth_at_least(2 * n - 1), nh = n / 2 + 1;
-  double complex *w = malloc(n * sizeof *w);
-  fftw_complex *B = fftw_malloc(M * sizeof *B), *a = fftw_malloc(M * sizeof *a);
-  if (!w || !B || !a) {
-    free(w);
-    fftw_free(B);
-    fftw_free(a);
-    return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+size_t wvbi_core_dft_length(const wvbi_core_dft *d) { return d->n; }
+
+int wvbi_core_dft_create(size_t n, wvbi_core_dft **out, wvbi_error *err) {
+  *out = NULL;
+  if (!n || n > (size_t)INT_MAX / 2) return wvbi_error_set(err, WVBI_EINPUT, "DFT: expected a length of 1 to %d, found %zu", INT_MAX / 2, n);
+  wvbi_core_dft *d = calloc(1, sizeof *d);
+  if (!d) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+  d->n = n;
+  /* FFTW has straight-line codelets up to 13 (and 16, 32, 64) */
+  if (largest_prime_factor(n) <= 13) {
+    d->in = fftw_malloc(n * sizeof *d->in);
+    d->out = fftw_malloc((n / 2 + 1) * sizeof *d->out);
+    if (!d->in || !d->out) goto oom;
+    wvbi_core_fftw_lock();
+    d->p = fftw_plan_dft_r2c_1d((int)n, d->in, d->out, FFTW_ESTIMATE);
+    wvbi_core_fftw_unlock();
+    if (!d->p) goto oom;
+    *out = d;
+    return WVBI_OK;
   }
+  const size_t M = d->M = smooth_at_least(2 * n - 1);
+  d->w = malloc(n * sizeof *d->w);
+  d->B = fftw_malloc(M * sizeof *d->B);
+  d->a = fftw_malloc(M * sizeof *d->a);
+  if (!d->w || !d->B || !d->a) goto oom;
   /* chirp, the phase from n^2 mod 2N so that it stays exact for long records */
   for (size_t k = 0; k < n; k++) {
     const unsigned long long q = ((unsigned long long)k * k) % (2ull * n);
-    w[k] = cexp(-I * M_PI * (double)q / (double)n);
+    d->w[k] = cexp(-I * M_PI * (double)q / (double)n);
   }
   wvbi_core_fftw_lock();
-  fftw_plan fwd = fftw_plan_dft_1d((int)M, a, a, FFTW_FORWARD, FFTW_ESTIMATE);
-  fftw_plan bwd = fftw_plan_dft_1d((int)M, a, a, FFTW_BACKWARD, FFTW_ESTIMATE);
+  d->fwd = fftw_plan_dft_1d((int)M, d->a, d->a, FFTW_FORWARD, FFTW_ESTIMATE);
+  d->bwd = fftw_plan_dft_1d((int)M, d->a, d->a, FFTW_BACKWARD, FFTW_ESTIMATE);
   wvbi_core_fftw_unlock();
+  if (!d->fwd || !d->bwd) goto oom;
+  fftw_complex *B = d->B;
   memset(B, 0, M * sizeof *B);
-  for (size_t k = 0; k < n; k++) B[k] = conj(w[k]);
-  for (size_t k = 1; k < n; k++) B[M - k] = conj(w[k]);
-  fftw_execute_dft(fwd, B, B);
+  for (size_t k = 0; k < n; k++) B[k] = conj(d->w[k]);
+  for (size_t k = 1; k < n; k++) B[M - k] = conj(d->w[k]);
+  fftw_execute_dft(d->fwd, B, B);
   for (size_t k = 0; k < M; k++) B[k] /= (double)M; /* the backward transform's scale */
+  *out = d;
+  return WVBI_OK;
+oom:
+  wvbi_core_dft_free(d);
+  return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+}
+
+void wvbi_core_dft_exec(wvbi_core_dft *d, size_t count, const double *x, size_t ldx, double *X, size_t ldX) {
+  const size_t n = d->n, nh = n / 2 + 1, M = d->M;
+  if (!M) {
+    for (size_t r = 0; r < count; r++) {
+      memcpy(d->in, x + r * ldx, n * sizeof *d->in);
+      fftw_execute(d->p);
+      memcpy(X + r * ldX, d->out, nh * sizeof *d->out);
+    }
+    return;
+  }
+  const double complex *w = d->w;
+  const fftw_complex *B = d->B;
+  fftw_complex *a = d->a;
   for (size_t r = 0; r < count; r += 2) {
     const double *x1 = x + r * ldx, *x2 = r + 1 < count ? x1 + ldx : NULL;
     for (size_t k = 0; k < n; k++) a[k] = (x1[k] + I * (x2 ? x2[k] : 0.0)) * w[k];
     memset(a + n, 0, (M - n) * sizeof *a);
-    fftw_execute_dft(fwd, a, a);
+    fftw_execute_dft(d->fwd, a, a);
     for (size_t k = 0; k < M; k++) a[k] *= B[k];
-    fftw_execute_dft(bwd, a, a);
+    fftw_execute_dft(d->bwd, a, a);
     for (size_t k = 0; k < n; k++) a[k] *= w[k]; /* Z_k, k < N */
     double *X1 = X + r * ldX, *X2 = x2 ? X1 + ldX : NULL;
     for (size_t k = 0; k < nh; k++) {
@@ -106,19 +145,14 @@ static int bluestein(size_t n, size_t count, const double *x, size_t ldx, double
       }
     }
   }
-  wvbi_core_fftw_lock();
-  fftw_destroy_plan(fwd);
-  fftw_destroy_plan(bwd);
-  wvbi_core_fftw_unlock();
-  free(w);
-  fftw_free(B);
-  fftw_free(a);
-  return WVBI_OK;
 }
 
 int wvbi_core_dft_r2c(size_t n, size_t count, const double *x, size_t ldx, double *X, size_t ldX, wvbi_error *err) {
   if (!n || !count) return WVBI_OK;
-  /* FFTW has straight-line codelets up to 13 (and 16, 32, 64) */
-  if (largest_prime_factor(n) <= 13) return direct(n, count, x, ldx, X, ldX, err);
-  return bluestein(n, count, x, ldx, X, ldX, err);
+  wvbi_core_dft *d;
+  int rc = wvbi_core_dft_create(n, &d, err);
+  if (rc) return rc;
+  wvbi_core_dft_exec(d, count, x, ldx, X, ldX);
+  wvbi_core_dft_free(d);
+  return WVBI_OK;
 }
