@@ -25,6 +25,17 @@ WVBI_API double wvbi_assess_band_centre(int n);
  * Returns a_w [m/s^2]. */
 WVBI_API int wvbi_assess_weighted_rms(const double *a, size_t n, double dt, char kind, double *aw, wvbi_error *err);
 
+/* The same for many records of n samples at dt: the DFT's set-up, the bands'
+ * bins and their weights |W|^2 (both kinds) made once (the same bits as
+ * wvbi_assess_weighted_rms). One thread at a time uses a workspace. */
+typedef struct wvbi_assess_rms wvbi_assess_rms;
+WVBI_API int wvbi_assess_rms_create(size_t n, double dt, wvbi_assess_rms **out, wvbi_error *err);
+/* a_w [m/s^2] of the n samples at a. */
+WVBI_API double wvbi_assess_rms_apply(wvbi_assess_rms *w, const double *a, char kind);
+WVBI_API size_t wvbi_assess_rms_length(const wvbi_assess_rms *w);
+WVBI_API double wvbi_assess_rms_dt(const wvbi_assess_rms *w);
+WVBI_API void wvbi_assess_rms_free(wvbi_assess_rms *w);
+
 /* Accident ratios at one instant (Eq. 12, 13): overturning by the load
  * transfer ratio |F_ZL - F_ZW| / (F_ZL + F_ZW); side-slip
  * max(0, (|F_YW + F_YL| - mu F_ZW) / (mu F_ZL)) (reference §10 reading).

@@ -35,42 +35,102 @@ double wvbi_assess_weighting(char kind, double f) {
 
 double wvbi_assess_band_centre(int n) { return pow(10.0, n / 10.0); }
 
-int wvbi_assess_weighted_rms(const double *a, size_t n, double dt, char kind, double *aw, wvbi_error *err) {
-  *aw = 0.0;
+/* The bins of the one-third-octave bands 0.5 .. 80 Hz and |W(f_k)|^2 at each,
+ * for both weightings, in the order of the sum of Eq. 14 (band by band). */
+struct wvbi_assess_rms {
+  size_t n, nb;      /* record length, bins in bands */
+  double dt;
+  size_t *bin;
+  double *w2[2];     /* 'd', 'k' */
+  double *in, *X;    /* the record less its mean, its spectrum */
+  wvbi_core_dft *dft;
+};
+
+void wvbi_assess_rms_free(wvbi_assess_rms *w) {
+  if (!w) return;
+  free(w->bin);
+  free(w->w2[0]);
+  free(w->w2[1]);
+  free(w->in);
+  free(w->X);
+  wvbi_core_dft_free(w->dft);
+  free(w);
+}
+
+int wvbi_assess_rms_create(size_t n, double dt, wvbi_assess_rms **out, wvbi_error *err) {
+  *out = NULL;
   if (!(dt > 0) || !isfinite(dt))
     return wvbi_error_set(err, WVBI_EINPUT, "weighted RMS: expected a time step > 0 s, found %g", dt);
-  if (n < 4) return WVBI_OK;
+  wvbi_assess_rms *w = calloc(1, sizeof *w);
+  if (!w) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+  w->n = n;
+  w->dt = dt;
+  if (n < 4) { /* a_w = 0 */
+    *out = w;
+    return WVBI_OK;
+  }
   const size_t nh = n / 2 + 1;
-  double *in = malloc(n * sizeof *in), *X = malloc(2 * nh * sizeof *X);
-  int rc = in && X ? WVBI_OK : wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
-  double mean = 0.0;
-  for (size_t i = 0; !rc && i < n; i++) mean += a[i];
-  mean /= (double)n;
-  for (size_t i = 0; !rc && i < n; i++) in[i] = a[i] - mean;
-  if (!rc) rc = wvbi_core_dft_r2c(n, 1, in, n, X, 2 * nh, err);
+  w->bin = malloc(nh * sizeof *w->bin);
+  w->w2[0] = malloc(nh * sizeof *w->w2[0]);
+  w->w2[1] = malloc(nh * sizeof *w->w2[1]);
+  w->in = malloc(n * sizeof *w->in);
+  w->X = malloc(2 * nh * sizeof *w->X);
+  int rc = w->bin && w->w2[0] && w->w2[1] && w->in && w->X ? WVBI_OK : wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+  if (!rc) rc = wvbi_core_dft_create(n, &w->dft, err);
   if (rc) {
-    free(in);
-    free(X);
+    wvbi_assess_rms_free(w);
     return rc;
   }
-  /* One-sided PSD integral over a band = sum over its bins of 2 |X_k|^2 / n^2. */
   const double df = 1.0 / ((double)n * dt), fmax = 0.5 / dt;
-  double sum = 0.0;
   for (int band = -3; band <= 19; band++) { /* 0.5 .. 80 Hz */
     const double fc = wvbi_assess_band_centre(band), lo = fc * pow(2.0, -1.0 / 6.0), hi = fc * pow(2.0, 1.0 / 6.0);
     /* a band above the record's bins is skipped before its first bin is made an
      * integer (dt = 1e300 put it at 9e300: out of size_t's range, undefined) */
     const double k0 = ceil(lo / df);
     if (!(k0 <= (double)(n / 2))) continue;
-    for (size_t k = (size_t)k0; k <= n / 2 && (double)k * df < hi && (double)k * df < fmax; k++) {
-      const double w = wvbi_assess_weighting(kind, (double)k * df);
-      const double mag2 = (X[2 * k] * X[2 * k] + X[2 * k + 1] * X[2 * k + 1]) * ((k == n / 2 && n % 2 == 0) ? 1.0 : 2.0) / ((double)n * (double)n);
-      sum += w * w * mag2;
+    /* nh bins at most: the bands do not overlap (2^(1/3) > 10^(1/10)) */
+    for (size_t k = (size_t)k0; k <= n / 2 && (double)k * df < hi && (double)k * df < fmax && w->nb < nh; k++) {
+      const double wd = wvbi_assess_weighting('d', (double)k * df), wk = wvbi_assess_weighting('k', (double)k * df);
+      w->bin[w->nb] = k;
+      w->w2[0][w->nb] = wd * wd;
+      w->w2[1][w->nb] = wk * wk;
+      w->nb++;
     }
   }
-  *aw = sqrt(sum);
-  free(in);
-  free(X);
+  *out = w;
+  return WVBI_OK;
+}
+
+size_t wvbi_assess_rms_length(const wvbi_assess_rms *w) { return w->n; }
+double wvbi_assess_rms_dt(const wvbi_assess_rms *w) { return w->dt; }
+
+double wvbi_assess_rms_apply(wvbi_assess_rms *w, const double *a, char kind) {
+  const size_t n = w->n;
+  if (n < 4) return 0.0;
+  double mean = 0.0;
+  for (size_t i = 0; i < n; i++) mean += a[i];
+  mean /= (double)n;
+  double *in = w->in, *X = w->X;
+  for (size_t i = 0; i < n; i++) in[i] = a[i] - mean;
+  wvbi_core_dft_exec(w->dft, 1, in, n, X, 2 * (n / 2 + 1));
+  /* One-sided PSD integral over a band = sum over its bins of 2 |X_k|^2 / n^2. */
+  const double *w2 = w->w2[kind == 'k'];
+  double sum = 0.0;
+  for (size_t b = 0; b < w->nb; b++) {
+    const size_t k = w->bin[b];
+    const double mag2 = (X[2 * k] * X[2 * k] + X[2 * k + 1] * X[2 * k + 1]) * ((k == n / 2 && n % 2 == 0) ? 1.0 : 2.0) / ((double)n * (double)n);
+    sum += w2[b] * mag2;
+  }
+  return sqrt(sum);
+}
+
+int wvbi_assess_weighted_rms(const double *a, size_t n, double dt, char kind, double *aw, wvbi_error *err) {
+  *aw = 0.0;
+  wvbi_assess_rms *w;
+  int rc = wvbi_assess_rms_create(n, dt, &w, err);
+  if (rc) return rc;
+  *aw = wvbi_assess_rms_apply(w, a, kind);
+  wvbi_assess_rms_free(w);
   return WVBI_OK;
 }
 

@@ -23,6 +23,11 @@ struct wvbi_assess {
   track *tracks;
   double *qdd;   /* modal accelerations: qdd[k * max_steps + i] */
   size_t steps;
+  /* the comfort records' workspaces by length, most recently used first (the
+   * trips of a convoy differ by a step or so), and a record in double */
+  wvbi_assess_rms *rms[4];
+  double *buf;
+  size_t buf_cap;
 };
 
 void wvbi_assess_free(wvbi_assess *a) {
@@ -31,6 +36,8 @@ void wvbi_assess_free(wvbi_assess *a) {
     for (int c = 0; c < 4; c++) free(a->tracks[s].acc[c]);
   free(a->tracks);
   free(a->qdd);
+  for (size_t i = 0; i < sizeof a->rms / sizeof a->rms[0]; i++) wvbi_assess_rms_free(a->rms[i]);
+  free(a->buf);
   free(a);
 }
 
@@ -122,18 +129,39 @@ static int on_step(void *ctx, const wvbi_engine *e) {
   return 0;
 }
 
+/* The workspace of records of n steps: made on its length's first use. */
+static wvbi_assess_rms *rms_for(wvbi_assess *a, size_t n) {
+  const size_t nc = sizeof a->rms / sizeof a->rms[0];
+  size_t i = 0;
+  while (i < nc && a->rms[i] && !(wvbi_assess_rms_length(a->rms[i]) == n && wvbi_assess_rms_dt(a->rms[i]) == a->cfg.dt)) i++;
+  if (i == nc || !a->rms[i]) { /* not there: the least recently used goes */
+    if (i == nc) wvbi_assess_rms_free(a->rms[--i]);
+    a->rms[i] = NULL;
+    if (wvbi_assess_rms_create(n, a->cfg.dt, &a->rms[i], NULL)) return NULL;
+  }
+  wvbi_assess_rms *w = a->rms[i];
+  memmove(a->rms + 1, a->rms, i * sizeof a->rms[0]);
+  a->rms[0] = w;
+  return w;
+}
+
 /* Eq. 17-18: SRSS of the lateral (Wd) and vertical (Wk) weighted accelerations
  * over a_adm; a negative value when out of memory (no NaN in a result). */
-static double comfort_ratio(const wvbi_assess *a, const float *ay, const float *az, size_t n) {
+static double comfort_ratio(wvbi_assess *a, const float *ay, const float *az, size_t n) {
   if (n < 16) return 0.0;
-  double *buf = calloc(n, sizeof *buf);
-  if (!buf) return -1.0;
-  double wy = 0, wz = 0;
+  if (n > a->buf_cap) {
+    double *p = realloc(a->buf, n * sizeof *p);
+    if (!p) return -1.0;
+    a->buf = p;
+    a->buf_cap = n;
+  }
+  wvbi_assess_rms *w = rms_for(a, n);
+  if (!w) return -1.0;
+  double *buf = a->buf;
   for (size_t i = 0; i < n; i++) buf[i] = ay[i];
-  wvbi_assess_weighted_rms(buf, n, a->cfg.dt, 'd', &wy, NULL);
+  const double wy = wvbi_assess_rms_apply(w, buf, 'd');
   for (size_t i = 0; i < n; i++) buf[i] = az[i];
-  wvbi_assess_weighted_rms(buf, n, a->cfg.dt, 'k', &wz, NULL);
-  free(buf);
+  const double wz = wvbi_assess_rms_apply(w, buf, 'k');
   return sqrt(wy * wy + wz * wz) / a->cfg.a_adm;
 }
 
