@@ -121,27 +121,41 @@ void wvbi_core_dft_exec(wvbi_core_dft *d, size_t count, const double *x, size_t 
     }
     return;
   }
-  const double complex *w = d->w;
-  const fftw_complex *B = d->B;
-  fftw_complex *a = d->a;
+  /* complex products in real arithmetic, term for term those of C's complex
+   * operators (the same bits, signed zeros too), without their NaN fallback
+   * (__muldc3: only for infinite or NaN input) */
+  const double *w = (const double *)d->w, *B = (const double *)d->B;
+  double *a = (double *)d->a;
   for (size_t r = 0; r < count; r += 2) {
     const double *x1 = x + r * ldx, *x2 = r + 1 < count ? x1 + ldx : NULL;
-    for (size_t k = 0; k < n; k++) a[k] = (x1[k] + I * (x2 ? x2[k] : 0.0)) * w[k];
-    memset(a + n, 0, (M - n) * sizeof *a);
-    fftw_execute_dft(d->fwd, a, a);
-    for (size_t k = 0; k < M; k++) a[k] *= B[k];
-    fftw_execute_dft(d->bwd, a, a);
-    for (size_t k = 0; k < n; k++) a[k] *= w[k]; /* Z_k, k < N */
+    for (size_t k = 0; k < n; k++) { /* (x1 + i x2) w_k */
+      const double xi = x2 ? x2[k] : 0.0, xr = x1[k] + 0.0 * xi;
+      a[2 * k] = xr * w[2 * k] - xi * w[2 * k + 1];
+      a[2 * k + 1] = xr * w[2 * k + 1] + xi * w[2 * k];
+    }
+    memset(a + 2 * n, 0, (M - n) * 2 * sizeof *a);
+    fftw_execute_dft(d->fwd, d->a, d->a);
+    for (size_t k = 0; k < 2 * M; k += 2) {
+      const double ar = a[k], ai = a[k + 1];
+      a[k] = ar * B[k] - ai * B[k + 1];
+      a[k + 1] = ar * B[k + 1] + ai * B[k];
+    }
+    fftw_execute_dft(d->bwd, d->a, d->a);
+    for (size_t k = 0; k < 2 * n; k += 2) { /* Z_k, k < N */
+      const double ar = a[k], ai = a[k + 1];
+      a[k] = ar * w[k] - ai * w[k + 1];
+      a[k + 1] = ar * w[k + 1] + ai * w[k];
+    }
     double *X1 = X + r * ldX, *X2 = x2 ? X1 + ldX : NULL;
     for (size_t k = 0; k < nh; k++) {
-      const double complex z = a[k], zc = conj(a[(n - k) % n]);
-      const double complex y1 = 0.5 * (z + zc);
-      X1[2 * k] = creal(y1);
-      X1[2 * k + 1] = cimag(y1);
-      if (X2) {
-        const double complex y2 = -0.5 * I * (z - zc);
-        X2[2 * k] = creal(y2);
-        X2[2 * k + 1] = cimag(y2);
+      const size_t j = k ? n - k : 0;
+      const double zr = a[2 * k], zi = a[2 * k + 1], cr = a[2 * j], ci = -a[2 * j + 1];
+      X1[2 * k] = 0.5 * (zr + cr); /* (Z_k + conj Z_{N-k}) / 2 */
+      X1[2 * k + 1] = 0.5 * (zi + ci);
+      if (X2) { /* -i/2 (Z_k - conj Z_{N-k}), -i/2 as C's -0.5 * I = (-0, -0.5) */
+        const double dr = zr - cr, di = zi - ci;
+        X2[2 * k] = -0.0 * dr - -0.5 * di;
+        X2[2 * k + 1] = -0.0 * di + -0.5 * dr;
       }
     }
   }
