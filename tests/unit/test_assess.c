@@ -29,6 +29,29 @@ static void test_weighted_sinusoid(void **state) {
   free(a);
 }
 
+/* A workspace reused for records of its length gives the bits of
+ * wvbi_assess_weighted_rms (a Bluestein length: 11939 is prime). */
+static void test_weighted_workspace(void **state) {
+  (void)state;
+  const size_t n = 11939;
+  const double dt = 0.01;
+  double *a = malloc(n * sizeof *a);
+  assert_non_null(a);
+  wvbi_assess_rms *w;
+  assert_int_equal(wvbi_assess_rms_create(n, dt, &w, NULL), 0);
+  assert_int_equal(wvbi_assess_rms_length(w), n);
+  for (int r = 0; r < 4; r++) {
+    for (size_t i = 0; i < n; i++) a[i] = sin(0.37 * (double)(i * (size_t)(r + 1))) + 0.1 * cos(0.0123 * (double)i);
+    const char kind = r % 2 ? 'k' : 'd';
+    double aw;
+    assert_int_equal(wvbi_assess_weighted_rms(a, n, dt, kind, &aw, NULL), 0);
+    const double b = wvbi_assess_rms_apply(w, a, kind);
+    assert_memory_equal(&aw, &b, sizeof aw);
+  }
+  wvbi_assess_rms_free(w);
+  free(a);
+}
+
 /* The filters reproduce the ISO 2631-1 band table (reference iso2631_band_weights.csv). */
 static void test_weighting_table(void **state) {
   (void)state;
@@ -205,6 +228,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_weighted_sinusoid),
       cmocka_unit_test(test_weighting_table),
+      cmocka_unit_test(test_weighted_workspace),
       cmocka_unit_test(test_accident_ratios),
       cmocka_unit_test(test_truck_windward_lift_ratios),
       cmocka_unit_test(test_deck_from_modes),

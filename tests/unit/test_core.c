@@ -98,12 +98,40 @@ static void test_dft_any_length(void **state) {
   }
 }
 
+/* A handle reused for record after record gives the bits of a transform set up
+ * afresh (FFTW directly: 1000; Bluestein: 14002, records paired and one alone). */
+static void test_dft_handle_reuse(void **state) {
+  (void)state;
+  const size_t lengths[] = {1000, 14002};
+  for (size_t t = 0; t < 2; t++) {
+    const size_t n = lengths[t], nh = n / 2 + 1;
+    double *x = malloc(3 * n * sizeof *x), *X = malloc(3 * 2 * nh * sizeof *X), *Y = malloc(3 * 2 * nh * sizeof *Y);
+    assert_non_null(x);
+    assert_non_null(X);
+    assert_non_null(Y);
+    wvbi_core_dft *d;
+    assert_int_equal(wvbi_core_dft_create(n, &d, NULL), 0);
+    assert_int_equal(wvbi_core_dft_length(d), n);
+    for (int pass = 0; pass < 3; pass++) {
+      for (size_t i = 0; i < 3 * n; i++) x[i] = wvbi_core_rng_uniform(wvbi_core_rng_key_make(2, 0, t, 0), i, (uint64_t)pass) - 0.5;
+      assert_int_equal(wvbi_core_dft_r2c(n, 3, x, n, X, 2 * nh, NULL), 0);
+      wvbi_core_dft_exec(d, 3, x, n, Y, 2 * nh);
+      assert_memory_equal(X, Y, 3 * 2 * nh * sizeof *X);
+    }
+    wvbi_core_dft_free(d);
+    free(x);
+    free(X);
+    free(Y);
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_philox_known_answers),
       cmocka_unit_test(test_uniform),
       cmocka_unit_test(test_interp),
       cmocka_unit_test(test_dft_any_length),
+      cmocka_unit_test(test_dft_handle_reuse),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
