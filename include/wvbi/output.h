@@ -15,6 +15,7 @@ typedef struct wvbi_csv_table {
   size_t n_rows;   /* Data rows. */
   char ***rows;    /* rows[r][c], every row has n_cols fields. */
   size_t *line;    /* Line number of each data row in the file (1-based). */
+  void *pool;      /* The memory of the fields and rows (owned; freed with the table). */
 } wvbi_csv_table;
 
 /* Reads a CSV file with a header. Rows with a different number of fields are

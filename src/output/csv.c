@@ -3,10 +3,46 @@
 #include <csv.h>
 #include <errno.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "wvbi/output.h"
+
+/* The fields and rows of a table come from chunks of at least 1 MiB: a
+ * recording of a peak hour is 6 million fields, one malloc each cost more
+ * than parsing them (and 16 bytes of heap header per field). */
+typedef struct pool_chunk {
+  struct pool_chunk *next;
+  size_t used, cap;
+  max_align_t data[];
+} pool_chunk;
+
+#define POOL_CHUNK ((size_t)1 << 20)
+
+static void *pool_alloc(void **pool, size_t n) {
+  n = (n + sizeof(max_align_t) - 1) / sizeof(max_align_t) * sizeof(max_align_t);
+  pool_chunk *c = *pool;
+  if (!c || c->cap - c->used < n) {
+    const size_t cap = n > POOL_CHUNK ? n : POOL_CHUNK;
+    pool_chunk *nc = malloc(sizeof *nc + cap);
+    if (!nc) return NULL;
+    nc->next = c;
+    nc->used = 0;
+    nc->cap = cap;
+    *pool = c = nc;
+  }
+  void *p = (char *)c->data + c->used;
+  c->used += n;
+  return p;
+}
+
+static void pool_free(void *pool) {
+  for (pool_chunk *c = pool, *next; c; c = next) {
+    next = c->next;
+    free(c);
+  }
+}
 
 typedef struct csv_reader_state {
   wvbi_csv_table *t;
@@ -29,22 +65,18 @@ static void on_field(void *s, size_t len, void *data) {
     st->cur = nc;
     st->cap_cur = cap;
   }
-  char *f = malloc(len + 1);
+  char *f = pool_alloc(&st->t->pool, len + 1);
   if (!f) { st->bad = 2; return; }
   memcpy(f, s, len);
   f[len] = '\0';
   st->cur[st->n_cur++] = f;
 }
 
-static void free_fields(char **f, size_t n) {
-  for (size_t i = 0; i < n; i++) free(f[i]);
-}
-
 static void on_row(int c, void *data) {
   (void)c;
   csv_reader_state *st = data;
   wvbi_csv_table *t = st->t;
-  if (st->bad) { free_fields(st->cur, st->n_cur); st->n_cur = 0; return; }
+  if (st->bad) { st->n_cur = 0; return; }
   if (!t->header) {
     t->header = st->cur;
     t->n_cols = st->n_cur;
@@ -56,7 +88,6 @@ static void on_row(int c, void *data) {
     st->bad = 1;
     st->bad_line = st->row_line;
     st->bad_count = st->n_cur;
-    free_fields(st->cur, st->n_cur);
     st->n_cur = 0;
     return;
   }
@@ -66,11 +97,11 @@ static void on_row(int c, void *data) {
     size_t *nl = realloc(t->line, cap * sizeof *nl);
     if (nr) t->rows = nr;
     if (nl) t->line = nl;
-    if (!nr || !nl) { st->bad = 2; free_fields(st->cur, st->n_cur); st->n_cur = 0; return; }
+    if (!nr || !nl) { st->bad = 2; st->n_cur = 0; return; }
     st->cap_rows = cap;
   }
-  char **row = malloc(t->n_cols * sizeof *row);
-  if (!row) { st->bad = 2; free_fields(st->cur, st->n_cur); st->n_cur = 0; return; }
+  char **row = pool_alloc(&t->pool, t->n_cols * sizeof *row);
+  if (!row) { st->bad = 2; st->n_cur = 0; return; }
   memcpy(row, st->cur, t->n_cols * sizeof *row);
   t->rows[t->n_rows] = row;
   t->line[t->n_rows] = st->row_line;
@@ -119,7 +150,6 @@ int wvbi_output_csv_read(const char *path, wvbi_csv_table *t, wvbi_error *err) {
   if (!rc && !st.bad) csv_fini(&p, on_field, on_row, &st);
   csv_free(&p);
   free(buf);
-  free_fields(st.cur, st.n_cur);
   free(st.cur);
   if (!rc && st.bad == 1)
     rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: expected %zu fields as in the header, found %zu",
@@ -134,9 +164,9 @@ int wvbi_output_csv_read(const char *path, wvbi_csv_table *t, wvbi_error *err) {
 
 void wvbi_output_csv_table_free(wvbi_csv_table *t) {
   if (!t) return;
-  if (t->header) { free_fields(t->header, t->n_cols); free(t->header); }
-  for (size_t r = 0; r < t->n_rows; r++) { free_fields(t->rows[r], t->n_cols); free(t->rows[r]); }
+  free(t->header);
   free(t->rows);
+  pool_free(t->pool);
   free(t->line);
   free(t->path);
   memset(t, 0, sizeof *t);
