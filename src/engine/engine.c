@@ -507,6 +507,8 @@ static void contacts_prepare(wvbi_engine *e, vslot *v) {
         slope = w * slope + (1.0 - w) * s0;
       }
       rd = slope * v->pub.dir * v->pub.V;
+      wvbi_pavement_surface_prefetch(e->cfg.surface, (size_t)v->line[c], v->radius_index,
+                                     xc + v->pub.dir * v->pub.V * e->cfg.dt);
     }
     v->pub.road[c] = r;
     v->rdot[c] = rd;

@@ -261,6 +261,12 @@ double wvbi_pavement_surface_elevation_slope(const wvbi_surface *s, size_t line,
   return elevation_at(r, s->n_points, u);
 }
 
+void wvbi_pavement_surface_prefetch(const wvbi_surface *s, size_t line, int radius_index, double x) {
+  const double u = (x - s->x0) / s->dr;
+  if (!(u > 1.0 && u < (double)s->n_points - 2.0)) return;
+  __builtin_prefetch(line_profile(s, line, radius_index) + (size_t)u - 1);
+}
+
 void wvbi_pavement_disk_filter(const float *r, size_t n, double dr, double radius, float *out) {
   if (!(radius > 0)) {
     memcpy(out, r, n * sizeof *r);

@@ -40,7 +40,18 @@ void wvbi_vehicle_aero_coefficients(const wvbi_vehicle_aero *a, double psi, doub
   double deg = fabs(psi) * 180.0 / M_PI;
   double drag_sign = 1.0;
   if (deg > 90.0) { deg = 180.0 - deg; drag_sign = -1.0; } /* wind from behind */
-  for (int k = 0; k < 6; k++) c[k] = wvbi_core_interp_linear(a->psi_deg, a->c[k], a->n, deg);
+  /* the six coefficients at one angle: one search of the table, the
+   * arithmetic of wvbi_core_interp_linear for each */
+  const double *x = a->psi_deg;
+  const size_t n = a->n;
+  if (n == 1 || deg <= x[0] || deg >= x[n - 1]) {
+    const size_t i = n == 1 || deg <= x[0] ? 0 : n - 1;
+    for (int k = 0; k < 6; k++) c[k] = a->c[k][i];
+  } else {
+    const size_t i = wvbi_core_find_segment(x, n, deg);
+    const double t = (deg - x[i]) / (x[i + 1] - x[i]);
+    for (int k = 0; k < 6; k++) c[k] = a->c[k][i] + t * (a->c[k][i + 1] - a->c[k][i]);
+  }
   c[WVBI_AERO_D] *= drag_sign;
 }
 
