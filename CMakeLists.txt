@@ -142,6 +142,9 @@ include(WvbiInstall)
 
 # Benchmarks (not tests): build/bench_<name>.
 file(GLOB WVBI_BENCH_SRC bench/bench_*.c)
+if(NOT WVBI_SUMO) # bench_traffic times the SUMO shim
+  list(FILTER WVBI_BENCH_SRC EXCLUDE REGEX "/bench_traffic\\.c$")
+endif()
 foreach(src ${WVBI_BENCH_SRC})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
