@@ -754,12 +754,16 @@ static int couple(wvbi_engine *e, double t1, wvbi_error *err) {
       for (size_t j = 0; j < n; j++) e->qn[j] = e->force[j] / e->kdiag[j];
     else
       cblas_dgemv(CblasColMajor, CblasNoTrans, (int)n, (int)n, 1.0, e->Kinv, (int)n, e->force, 1, 0.0, e->qn, 1);
-    double dq = 0.0, qmax = 1e-300;
+    /* the largest change and value by comparisons (fmax is a call here);
+     * their sum carries a NaN or inf, which the comparisons would skip */
+    double dq = 0.0, qmax = 1e-300, sum = 0.0;
     for (size_t j = 0; j < n; j++) {
-      dq = fmax(dq, fabs(e->qn[j] - e->qprev_iter[j]));
-      qmax = fmax(qmax, fabs(e->qn[j]));
+      const double d = fabs(e->qn[j] - e->qprev_iter[j]), a = fabs(e->qn[j]);
+      dq = d > dq ? d : dq;
+      qmax = a > qmax ? a : qmax;
+      sum += d + a;
     }
-    if (!isfinite(dq)) return wvbi_error_set(err, WVBI_ENUMERIC, "engine: the solution diverged at t = %g s", t1);
+    if (!isfinite(sum)) return wvbi_error_set(err, WVBI_ENUMERIC, "engine: the solution diverged at t = %g s", t1);
     /* Stop when the change, or the a-posteriori error estimate of a
      * contraction with factor rho, rho/(1 - rho) dq, is below tol. */
     if (switched && it < e->cfg.max_iter) {
