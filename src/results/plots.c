@@ -128,7 +128,9 @@ int wvbi_results_plots(const wvbi_results_set *rs, const char *dir, size_t deck_
     const char *k4[4] = {"N", "TITLES", "UMIN", "UMAX"}, *v4[4] = {nbuf, tbuf, a, b};
     plot(&log, dir, "cwc", 4, k4, v4);
   }
-  plot(&log, dir, "w95", 0, NULL, NULL);
+  /* W95 against N_r needs two records at least: one gives a zero-width
+   * interval, a single point at 0 on the plot's log scale */
+  if (rs->n_records >= 2) plot(&log, dir, "w95", 0, NULL, NULL);
   if (deck_lines) {
     snprintf(nbuf, sizeof nbuf, "%zu", deck_lines + 1);
     const char *k1[1] = {"COLUMNS"}, *v1[1] = {nbuf};
