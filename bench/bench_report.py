@@ -268,15 +268,16 @@ def main(argv):
     w("")
     w("| stage | paper-scale vertical case | 9-truck convoy |")
     w("|---|---|---|")
-    for label, k in (("vehicles' right-hand sides: shapes at the contacts (8 per mode and contact, 3 more "
-                      "laterally), wind, Newmark terms, M u_m + C u_c", "vehicles_rhs"),
+    for label, k in (("vehicles' right-hand sides: shapes at the stations (an axle's wheels share one) as the "
+                      "columns of P (h, α and laterally p: 3 per mode and column), wind, Newmark terms, M u_m + C u_c",
+                      "vehicles_rhs"),
                      ("bridge's right-hand side: Newmark terms, damping (diagonal) or [C \\| E₁ … E_p] times "
                       "[u_c; z terms] (2 n² (1 + p)), predictor", "bridge_rhs"),
-                     ("coupled solve: contacts' shapes · u_c once; per iteration the vehicle solves (projections "
-                      "2 per mode and contact; the vehicle's effective inverse times its rhs, 2 n_v²), the contact loads (4 per mode and "
-                      "contact), the bridge solve (n divisions, or K̂⁻¹ f: 2 n²)", "couple"),
-                     ("final pass: vehicle solves with the converged bridge, Newmark updates of vehicles, bridge "
-                      "and aeroelastic states", "finish")):
+                     ("coupled solve: Pᵀ u_c once; per iteration the projections Pᵀ q (2 per mode and column), "
+                      "the vehicle solves (the vehicle's effective inverse times its rhs, 2 n_v²), the contact loads "
+                      "P w (2 per mode and column), the bridge solve (n divisions, or K̂⁻¹ f: 2 n²)", "couple"),
+                     ("final pass: Pᵀ q and the vehicle solves with the converged bridge, Newmark updates of "
+                      "vehicles, bridge and aeroelastic states", "finish")):
         w("| %s | %s | %s |" % (label, ival(first(A, "step_flop_" + k)), ival(first(A, "convoy_flop_" + k))))
     w("| **total per step** | **%s** | **%s** |" % (ival(step_f), ival(conv_f)))
     w("| sizes | 82 vertical modes, 9 quarter cars (%s DOF, %s contact), U = 0 (diagonal bridge), perfect road, %s "
