@@ -303,7 +303,10 @@ size_t wvbi_wind_record_bytes(const wvbi_wind_spec *spec) {
 static void phasors(wvbi_rng_key key, int c, size_t m, size_t K, double complex *xi) {
   for (size_t k = 1; k <= K; k++) {
     const double phi = 2.0 * M_PI * wvbi_core_rng_uniform(key, ((uint64_t)c << 32) | m, k);
-    xi[k - 1] = CMPLX(cos(phi), sin(phi));
+    /* a complex is an array of its real and imaginary parts (C17 6.2.5);
+     * CMPLX is not defined for every compiler (clang 14 with glibc) */
+    const double re_im[2] = {cos(phi), sin(phi)};
+    memcpy(&xi[k - 1], re_im, sizeof re_im);
   }
 }
 
