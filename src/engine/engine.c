@@ -595,8 +595,9 @@ static void contact_projection(const wvbi_engine *e, const vslot *v, size_t c, c
 
 /* Vehicle solve given the bridge state at the new time (its projections yq
  * on the stations, P^T qn); fills the vehicle's new state into qn (vehicle
- * fields are updated at the end of the step) and the contact forces, resolving the contact state by the
- * active-set rule. Returns 1 when the contact state changed. */
+ * fields are updated at the end of the step) and the contact forces,
+ * resolving the contact state by the active-set rule. Returns 1 when the
+ * contact state changed. */
 static int vehicle_solve(wvbi_engine *e, vslot *v, const double *yq, double *qn) {
   const wvbi_vehicle_model *m = v->pub.model;
   double uz[WVBI_VEHICLE_MAX_CONTACTS], uzd[WVBI_VEHICLE_MAX_CONTACTS];
@@ -798,7 +799,7 @@ static void finish(wvbi_engine *e, double t1) {
   const size_t n = e->nm;
   const wvbi_deck_aero *a = e->cfg.aero;
   double qv_new[WVBI_VEHICLE_MAX_DOF];
-  if (n) stations_project(e, e->qn, e->y);
+  stations_project(e, e->qn, e->y);
   for (size_t s = 0; s < e->cap; s++) {
     vslot *v = &e->veh[s];
     if (!v->pub.active) continue;

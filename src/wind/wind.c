@@ -283,7 +283,7 @@ void wvbi_wind_record_free(wvbi_wind_record *r) {
  * either. */
 static float *record_values(size_t n) {
   const size_t bytes = n * sizeof(float);
-  if (bytes < HUGE_MIN) return malloc(bytes + 1);
+  if (bytes < HUGE_MIN) return malloc(bytes + 1); /* + 1: no NULL for an empty record */
   const size_t rounded = (bytes + HUGE_PAGE - 1) / HUGE_PAGE * HUGE_PAGE;
   float *p = aligned_alloc(HUGE_PAGE, rounded);
 #ifdef MADV_HUGEPAGE
