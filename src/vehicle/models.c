@@ -348,6 +348,12 @@ int wvbi_vehicle_model_load(const char *name_or_path, wvbi_vehicle_model *m, wvb
     char *dir = wvbi_core_dirname(path);
     char *apath = wvbi_core_path_join(dir, p->aero);
     rc = wvbi_vehicle_aero_load(apath, &m->aero, err);
+    /* the vehicle file and its key first: the table may lie anywhere */
+    if (rc && err) {
+      char inner[sizeof err->msg];
+      snprintf(inner, sizeof inner, "%s", err->msg);
+      wvbi_error_set(err, rc, "%s: aero: %s", path, inner);
+    }
     snprintf(m->aero_file, sizeof m->aero_file, "%s", apath ? apath : "");
     m->has_aero = rc == 0;
     free(dir);

@@ -71,6 +71,11 @@ vbad "9:15: body_mass_kg: expected a value in [10, 100000] (a physical range), f
 vbad "9:15: body_mass_kg: expected a number, found '.nan'" 's/^body_mass_kg: .*/body_mass_kg: .nan/'
 vbad "9:15: body_mass_kg: expected a single value, found a list" 's/^body_mass_kg: .*/body_mass_kg: [1, 2]/'
 vbad "18:17: wheel_height_m: expected a value in [0, 5] (a physical range), found 100" 's/^wheel_height_m: .*/wheel_height_m: 100/'
+# an aero table that cannot be read: named after the vehicle file's key (the fuzzer's absolute path named no file
+# of the user's)
+sed "s|^aero: .*|aero: /./no-such-dir/lorry.csv|" "$src/data/vehicles/truck12.yaml" > v/bad.yaml
+sed "s|direction: backward}|direction: backward, model: v/bad.yaml}|" "$S" > vbad.yaml
+expect 2 "traffic.convoy.model: v/bad.yaml:32:7: aero: /./no-such-dir/lorry.csv: cannot open" -- "$wvbi" check vbad.yaml
 # 4. assess-accel assesses only what it can
 awk 'BEGIN {print "t_s,az_ms2"; for (i = 0; i < 3000; i++) {t = i * 0.01; printf "%.2f,%.9f\n", t, 1.3 * sin(2 * 3.14159265358979 * 2.385 * t)}}' > a.csv
 expect 2 "expected a time step in [1e-05, 1] s" -- "$wvbi" assess-accel a.csv --weighting Wk --dt 1e-300
