@@ -41,6 +41,19 @@
 
 #define MAX_MODELS 16
 
+/* The step's own loops (shape interpolation, the vehicles' 12 x 12 products)
+ * in AVX2 where the processor has it, chosen at load time: 4 doubles a
+ * vector instead of SSE2's 2. The same arithmetic in the same order (no FMA:
+ * AVX2 does not include it, and ISO C mode does not contract), so the same
+ * bytes on every x86-64 (docs/design.md, "The step's products"). */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(WVBI_NO_CLONES)
+#define WVBI_HOT __attribute__((target_clones("avx2", "default")))
+#define WVBI_INLINE inline __attribute__((always_inline)) /* into each clone */
+#else
+#define WVBI_HOT
+#define WVBI_INLINE inline
+#endif
+
 /* A vehicle's slot: what the observers read (wvbi_engine_vehicle) and the
  * engine's own per-vehicle state. */
 typedef struct vslot {
@@ -461,7 +474,7 @@ static size_t node_segment(const wvbi_modes *md, size_t hint, double x) {
 
 /* out = row0 + t (row1 - row0), row1 = row0 + n (node-major shapes: the two
  * nodes' rows are contiguous). */
-static void interp_row(const double *restrict r0, size_t n, double t, double *restrict out) {
+static WVBI_INLINE void interp_row(const double *restrict r0, size_t n, double t, double *restrict out) {
   const double *r1 = r0 + n;
   for (size_t j = 0; j < n; j++) out[j] = r0[j] + t * (r1[j] - r0[j]);
 }
@@ -469,7 +482,7 @@ static void interp_row(const double *restrict r0, size_t n, double t, double *re
 /* Contact geometry of a vehicle at the new time: the shapes at its stations
  * on the deck (h, alpha, p as columns of P from e->ncol on) and the road
  * under each wheel. */
-static void contacts_prepare(wvbi_engine *e, vslot *v) {
+static WVBI_INLINE void contacts_prepare(wvbi_engine *e, vslot *v) {
   const wvbi_vehicle_model *m = v->pub.model;
   const model_cache *mc = &e->models[v->cache];
   const size_t n = e->nm;
@@ -517,7 +530,7 @@ static void contacts_prepare(wvbi_engine *e, vslot *v) {
 
 /* The vehicle's new displacements qn in contact state st given the contact
  * inputs: the effective system of that state (its inverse from the cache). */
-static void vehicle_state_solve(const wvbi_engine *e, const vslot *v, unsigned st, const double *uz,
+static WVBI_INLINE void vehicle_state_solve(const wvbi_engine *e, const vslot *v, unsigned st, const double *uz,
                                 const double *uzd, const double *uy, const double *uyd, double *qn) {
   const wvbi_vehicle_model *m = v->pub.model;
   const size_t n = m->n_dof;
@@ -539,7 +552,7 @@ static void vehicle_state_solve(const wvbi_engine *e, const vslot *v, unsigned s
 }
 
 /* Newmark velocity of DOF d at the new time for the candidate qn. */
-static double new_velocity(const wvbi_engine *e, const vslot *v, int d, const double *qn) {
+static WVBI_INLINE double new_velocity(const wvbi_engine *e, const vslot *v, int d, const double *qn) {
   return e->a1 * (qn[d] - v->pub.q[d]) - e->a4 * v->pub.qd[d] - e->a5 * v->pub.qdd[d];
 }
 
@@ -547,7 +560,7 @@ static double new_velocity(const wvbi_engine *e, const vslot *v, int d, const do
  * contact rule asks for: *lift, wheels on the road whose force is tensile;
  * *land, wheels off the road (not lifted during this step) whose free path
  * meets the road with a compressive spring-damper force. */
-static void contact_forces(const wvbi_engine *e, vslot *v, const double *uz, const double *uzd,
+static WVBI_INLINE void contact_forces(const wvbi_engine *e, vslot *v, const double *uz, const double *uzd,
                            const double *uy, const double *uyd, const double *qn, unsigned *lift,
                            unsigned *land) {
   const wvbi_vehicle_model *m = v->pub.model;
@@ -587,7 +600,7 @@ static void stations_project(const wvbi_engine *e, const double *x, double *out)
 
 /* A contact's vertical and lateral motion from its station's projections:
  * (h + e alpha) . x and p . x. */
-static void contact_projection(const wvbi_engine *e, const vslot *v, size_t c, const double *y, double d[2]) {
+static WVBI_INLINE void contact_projection(const wvbi_engine *e, const vslot *v, size_t c, const double *y, double d[2]) {
   const double *ys = y + v->col[e->models[v->cache].st_of[c]];
   d[0] = ys[0] + v->ecc[c] * ys[1];
   d[1] = e->lateral ? ys[2] : 0.0;
@@ -598,7 +611,7 @@ static void contact_projection(const wvbi_engine *e, const vslot *v, size_t c, c
  * fields are updated at the end of the step) and the contact forces,
  * resolving the contact state by the active-set rule. Returns 1 when the
  * contact state changed. */
-static int vehicle_solve(wvbi_engine *e, vslot *v, const double *yq, double *qn) {
+WVBI_HOT static int vehicle_solve(wvbi_engine *e, vslot *v, const double *yq, double *qn) {
   const wvbi_vehicle_model *m = v->pub.model;
   double uz[WVBI_VEHICLE_MAX_CONTACTS], uzd[WVBI_VEHICLE_MAX_CONTACTS];
   double uy[WVBI_VEHICLE_MAX_CONTACTS], uyd[WVBI_VEHICLE_MAX_CONTACTS];
@@ -636,7 +649,7 @@ static int vehicle_solve(wvbi_engine *e, vslot *v, const double *yq, double *qn)
 
 /* Stage 1 (traffic already synced): contact geometry and the vehicles'
  * right-hand sides at t1. */
-static void vehicles_rhs(wvbi_engine *e, double t1) {
+WVBI_HOT static void vehicles_rhs(wvbi_engine *e, double t1) {
   e->ncol = 0;
   for (size_t s = 0; s < e->cap; s++) {
     vslot *v = &e->veh[s];
@@ -669,7 +682,7 @@ static void vehicles_rhs(wvbi_engine *e, double t1) {
 
 /* Stage 2: the bridge's right-hand side without the contact forces (deck
  * wind: mean, buffeting, self-excited states), and the predictor. */
-static void bridge_rhs(wvbi_engine *e) {
+WVBI_HOT static void bridge_rhs(wvbi_engine *e) {
   const size_t n = e->nm;
   const wvbi_deck_aero *a = e->cfg.aero;
   const size_t ib = e->cfg.buffeting_steps ? (size_t)((e->step + 1) % (long)e->cfg.buffeting_steps) : 0;
@@ -795,7 +808,7 @@ static int couple(wvbi_engine *e, double t1, wvbi_error *err) {
 
 /* Stage 4: the final vehicle pass with the converged bridge, the Newmark
  * updates of vehicles and bridge, and what the observers read. */
-static void finish(wvbi_engine *e, double t1) {
+WVBI_HOT static void finish(wvbi_engine *e, double t1) {
   const size_t n = e->nm;
   const wvbi_deck_aero *a = e->cfg.aero;
   double qv_new[WVBI_VEHICLE_MAX_DOF];
@@ -843,10 +856,22 @@ static void finish(wvbi_engine *e, double t1) {
 
 /* A non-finite vehicle state stops the analysis: no result may hold NaN or
  * inf, and the likely cause is a parameter out of range. */
-static int check_finite(const wvbi_engine *e, double t1, wvbi_error *err) {
+WVBI_HOT static int check_finite(const wvbi_engine *e, double t1, wvbi_error *err) {
   for (size_t s = 0; s < e->cap; s++) {
     const wvbi_engine_vehicle *v = &e->veh[s].pub;
     if (!v->active) continue;
+    /* A finite sum of the state's magnitudes and an acceleration bound met
+     * by every DOF is the common case, in one pass: a NaN or inf carries
+     * into the sum. Otherwise the checks below, value by value, find what
+     * to report. */
+    double sum = fabs(v->x) + fabs(v->V), amax = 0.0;
+    for (size_t i = 0; i < v->model->n_dof; i++) {
+      const double a = fabs(v->qdd[i]);
+      sum += fabs(v->q[i]) + fabs(v->qd[i]) + a;
+      amax = a > amax ? a : amax;
+    }
+    for (size_t c = 0; c < v->model->n_contacts; c++) sum += fabs(v->Fz[c]) + fabs(v->Fy[c]);
+    if (isfinite(sum) && amax <= 1e4) continue;
     int ok = isfinite(v->x) && isfinite(v->V);
     for (size_t i = 0; ok && i < v->model->n_dof; i++) ok = isfinite(v->q[i]) && isfinite(v->qd[i]) && isfinite(v->qdd[i]);
     for (size_t c = 0; ok && c < v->model->n_contacts; c++) ok = isfinite(v->Fz[c]) && isfinite(v->Fy[c]);
