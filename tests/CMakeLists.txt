@@ -21,6 +21,7 @@ wvbi_unit_test(test_stats)
 wvbi_unit_test(test_traffic)
 wvbi_unit_test(test_vehicle)
 wvbi_unit_test(test_parsers) # hostile input (issue 13, tests/fuzz)
+wvbi_unit_test(test_output)
 
 add_test(NAME cli_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_errors.sh $<TARGET_FILE:wvbi>
          ${CMAKE_CURRENT_SOURCE_DIR})
