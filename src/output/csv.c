@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "output/output_impl.h"
 #include "wvbi/output.h"
 
 /* The fields and rows of a table come from chunks of at least 1 MiB: a
@@ -212,14 +213,20 @@ int wvbi_output_csv_open(wvbi_csv_writer *w, const char *path, wvbi_error *err) 
   return WVBI_OK;
 }
 
+/* A writer's FILE is used by one thread: the unlocked putc, and the numbers
+ * formatted here, not by fprintf (a peak-hour recording is 3.4 million doubles). */
+static void put(wvbi_csv_writer *w, const char *s, size_t n) {
+  for (size_t i = 0; i < n; i++) putc_unlocked(s[i], w->f);
+}
+
 static void sep(wvbi_csv_writer *w) {
-  if (w->col++ > 0) fputc(',', w->f);
+  if (w->col++ > 0) putc_unlocked(',', w->f);
 }
 
 void wvbi_output_csv_field_str(wvbi_csv_writer *w, const char *s) {
   sep(w);
   if (strpbrk(s, ",\"\n\r")) csv_fwrite(w->f, s, strlen(s));
-  else fputs(s, w->f);
+  else put(w, s, strlen(s));
 }
 
 void wvbi_output_csv_field_double(wvbi_csv_writer *w, double v) { wvbi_output_csv_field_double_prec(w, v, 17); }
@@ -232,16 +239,22 @@ void wvbi_output_csv_field_double_prec(wvbi_csv_writer *w, double v, int digits)
   }
   sep(w);
   if (v == 0.0) v = 0.0; /* no "-0" */
-  fprintf(w->f, "%.*g", digits, v);
+  if (digits < 1 || digits > 17) {
+    fprintf(w->f, "%.*g", digits, v);
+    return;
+  }
+  char b[WVBI_OUTPUT_NUMBER_LEN];
+  put(w, b, wvbi_output_format_double(b, v, digits));
 }
 
 void wvbi_output_csv_field_long(wvbi_csv_writer *w, long v) {
   sep(w);
-  fprintf(w->f, "%ld", v);
+  char b[WVBI_OUTPUT_NUMBER_LEN];
+  put(w, b, wvbi_output_format_long(b, v));
 }
 
 void wvbi_output_csv_end_row(wvbi_csv_writer *w) {
-  fputc('\n', w->f);
+  putc_unlocked('\n', w->f);
   w->col = 0;
   w->row++;
 }
