@@ -21,7 +21,8 @@
 
 
 /* Time per step with n vehicles placed on the deck, all lanes. */
-static double per_step(wvbi_study *st, const wvbi_record *rec, size_t nveh, int steps, double *iters) {
+static double per_step(wvbi_study *st, const wvbi_record *rec, size_t nveh, int steps, double *iters,
+                       double *settled) {
   const char *models[3] = {"car", "truck12", "bus"};
   wvbi_engine_config cfg = {.modes = st->m, .aero = st->aero, .buffeting = rec->buffeting,
                             .buffeting_steps = rec->wind->n_steps, .wind = rec->wind, .surface = rec->surface,
@@ -45,14 +46,16 @@ static double per_step(wvbi_study *st, const wvbi_record *rec, size_t nveh, int 
     slots[i] = wvbi_engine_add_vehicle(e, m, (long)i, g->lanes[lane].e, dir[i], x[i], V[i], &err);
     if (slots[i] < 0) { fprintf(stderr, "%s\n", err.msg); exit(1); }
   }
-  double it = 0, t0 = bench_now();
+  double it = 0, se = 0, t0 = bench_now();
   for (int s = 1; s <= steps; s++) {
     for (size_t i = 0; i < nveh; i++) wvbi_engine_move_vehicle(e, slots[i], x[i] + dir[i] * V[i] * s * 0.01, V[i], g->lanes[0].e * 0 + wvbi_engine_vehicle_at(e, slots[i])->e);
     if (wvbi_engine_step(e, &err)) { fprintf(stderr, "%s\n", err.msg); exit(1); }
     it += wvbi_engine_last_iterations(e);
+    se += wvbi_engine_last_settled(e);
   }
   const double t = (bench_now() - t0) / steps;
   *iters = it / steps;
+  *settled = se / steps;
   wvbi_engine_free(e);
   return t;
 }
@@ -81,10 +84,10 @@ int main(int argc, char **argv) {
   if (wvbi_study_record_make(st, 1, &rec, &err)) { fprintf(stderr, "%s\n", err.msg); return 1; }
   const size_t nm = m->n_modes;
   const int reps = bench_reps(3);
-  double t9[16], t200[16], it9 = 0, it200 = 0, trec[16];
+  double t9[16], t200[16], it9 = 0, it200 = 0, se9 = 0, se200 = 0, trec[16];
   for (int k = 0; k < reps; k++) {
-    t9[k] = per_step(st, &rec, 9, 2000, &it9);
-    t200[k] = per_step(st, &rec, 198, 300, &it200);
+    t9[k] = per_step(st, &rec, 9, 2000, &it9, &se9);
+    t200[k] = per_step(st, &rec, 198, 300, &it200, &se200);
     wvbi_analysis_result res;
     double t0 = bench_now();
     if (wvbi_study_analyse(st, &rec, 100.0, NULL, &res, &err)) { fprintf(stderr, "%s\n", err.msg); return 1; }
@@ -115,15 +118,15 @@ int main(int argc, char **argv) {
   for (size_t i = 0; i < m->n_nodes * nm; i++)
     lateral |= m->phi[3 * i] != 0.0;
   const wvbi_vehicle_model *truck = wvbi_vehicle_registry_get(&st->reg, "truck12", &err);
-  const bench_flops fl = bench_flops_step(truck, 9, nm, st->aero ? st->aero->n_poles : 0, lateral, 1, 1, it9);
+  const bench_flops fl = bench_flops_step(truck, 9, nm, st->aero ? st->aero->n_poles : 0, lateral, 1, 1, it9, se9);
   const double f9 = fl.total;
   const double f200 = it200 * (198 * (8 * 2 * 2.0 * nm + 144) + 2.0 * nm * nm) + 6.0 * nm * nm;
   const double fd9 = 2.0 / 3.0 * pow((double)(nm + 108), 3), fd200 = 2.0 / 3.0 * pow((double)(nm + 12 * 198), 3);
   printf("coupled solve, default bridge (%zu modes), U = 20 m/s, road A, record 1, dt 0.01 s\n", nm);
   printf(
-      "  9 trucks on the deck:   %7.1f us/step (median of %d), %.2f iterations/step, %.1f kflop/step counted "
+      "  9 trucks on the deck:   %7.1f us/step (median of %d), %.2f iterations/step (%.0f %% settled), %.1f kflop/step counted "
       "(vehicles' rhs %.1f, bridge rhs %.1f, coupled solve %.1f, final pass %.1f), %.2f Gflop/s\n",
-      1e6 * t9[mid], reps, it9, f9 / 1e3, fl.vehicles_rhs / 1e3, fl.bridge_rhs / 1e3, fl.couple / 1e3,
+      1e6 * t9[mid], reps, it9, 100 * se9, f9 / 1e3, fl.vehicles_rhs / 1e3, fl.bridge_rhs / 1e3, fl.couple / 1e3,
       fl.finish / 1e3, f9 / t9[mid] / 1e9);
   printf("  198 mixed on the deck:  %7.1f us/step, %.2f iterations/step, ~%.0f kflop/step\n", 1e6 * t200[mid],
          it200, f200 / 1e3);

@@ -1,7 +1,7 @@
 /* The arithmetic of one wvbi_engine_step, counted from the code of
  * src/engine/engine.c stage by stage (vehicles' right-hand sides -> bridge's
  * -> coupled solve -> final pass and updates) for the sizes of a case and the
- * measured coupling iterations. Convention: +, -, *, / one flop each (a fused
+ * measured coupling iterations and share of settled steps. Convention: +, -, *, / one flop each (a fused
  * multiply-add two), loop-invariant products counted once; comparisons,
  * fabs, fmax, copies, searches and index arithmetic are not flop. The
  * per-vehicle scalar work (wind sample, vehicle wind load with its atan2
@@ -53,7 +53,8 @@ static inline double bench_flops_vehicle_solve(const wvbi_vehicle_model *m, int 
  * wind: a wind record is sampled; surface: a road surface is looked up;
  * iters: mean coupling iterations per step. */
 static inline bench_flops bench_flops_step(const wvbi_vehicle_model *m, size_t n_veh, size_t nm_,
-                                           size_t n_poles, int lateral, int wind, int surface, double iters) {
+                                           size_t n_poles, int lateral, int wind, int surface, double iters,
+                                           double settled) {
   const double nm = (double)nm_, nv = (double)m->n_dof, nc = (double)m->n_contacts, V = (double)n_veh;
   const double np = (double)n_poles;
   const int diagonal = n_poles == 0;
@@ -81,10 +82,12 @@ static inline bench_flops bench_flops_step(const wvbi_vehicle_model *m, size_t n
   const double per_iter = proj + V * (bench_flops_vehicle_solve(m, lateral) + 3 * nc) + proj +
                           (diagonal ? nm : 2 * nm * nm) + nm;
   f.couple = proj + V * nc * 2 + iters * per_iter;
-  /* Stage 4: P^T qn and the final vehicle pass, the vehicles' Newmark updates
-   * (11 per DOF) and observers (6), the bridge's (11 per mode) and the
-   * aeroelastic states (4 per mode and pole). */
-  f.finish = proj + V * (bench_flops_vehicle_solve(m, lateral) + 11 * nv + 6) + 11 * nm + 4 * nm * np;
+  /* Stage 4: P^T qn and the final vehicle pass in the steps that did not
+   * settle (a share 1 - settled), the vehicles' Newmark updates (11 per DOF)
+   * and observers (6), the bridge's (11 per mode) and the aeroelastic states
+   * (4 per mode and pole). */
+  f.finish = (1.0 - settled) * (proj + V * bench_flops_vehicle_solve(m, lateral)) + V * (11 * nv + 6) + 11 * nm +
+             4 * nm * np;
   f.total = f.vehicles_rhs + f.bridge_rhs + f.couple + f.finish;
   return f;
 }

@@ -35,7 +35,7 @@ static wvbi_modes *beam(void) {
   return m;
 }
 
-static double run(const wvbi_modes *m, const wvbi_vehicle_model *qc, int steps, double *iters) {
+static double run(const wvbi_modes *m, const wvbi_vehicle_model *qc, int steps, double *iters, double *settled) {
   wvbi_engine_config cfg = {.modes = m, .dt = 0.01, .max_vehicles = 10};
   wvbi_engine *e = NULL;
   wvbi_error err;
@@ -47,15 +47,17 @@ static double run(const wvbi_modes *m, const wvbi_vehicle_model *qc, int steps, 
     slot[i] = wvbi_engine_add_vehicle(e, qc, i + 1, -11.3, +1, 200.0 + 70.0 * i, V, &err);
     if (slot[i] < 0) { fprintf(stderr, "%s\n", err.msg); exit(1); }
   }
-  double it = 0;
+  double it = 0, se = 0;
   const double t0 = bench_now();
   for (int s = 1; s <= steps; s++) {
     for (int i = 0; i < 9; i++) wvbi_engine_move_vehicle(e, slot[i], 200.0 + 70.0 * i + V * s * 0.01, V, -11.3);
     if (wvbi_engine_step(e, &err)) { fprintf(stderr, "%s\n", err.msg); exit(1); }
     it += wvbi_engine_last_iterations(e);
+    se += wvbi_engine_last_settled(e);
   }
   const double t = (bench_now() - t0) / steps;
   *iters = it / steps;
+  *settled = se / steps;
   wvbi_engine_free(e);
   return t;
 }
@@ -70,18 +72,18 @@ int main(int argc, char **argv) {
   wvbi_vehicle_model qc;
   wvbi_error err;
   if (wvbi_vehicle_model_load("quarter_car", &qc, &err)) { fprintf(stderr, "%s\n", err.msg); return 1; }
-  double t[16], it = 0;
+  double t[16], it = 0, se = 0;
   for (int k = 0; k < reps; k++)
-    t[k] = run(m, &qc, steps, &it);
+    t[k] = run(m, &qc, steps, &it, &se);
   qsort(t, (size_t)reps, sizeof *t, bench_cmp);
   /* the arithmetic of one step counted from the engine's code (bench_flops.h):
    * still air (no aeroelastic poles: the diagonal bridge), vertical modes only,
    * no wind record, no road surface; every car on the deck all along */
-  const bench_flops f = bench_flops_step(&qc, 9, MODES, 0, 0, 0, 0, it);
+  const bench_flops f = bench_flops_step(&qc, 9, MODES, 0, 0, 0, 0, it, se);
   const double med = t[reps / 2];
   printf("paper-scale vertical case (%d modes, %d nodes, 9 quarter cars, U = 0, perfect road, dt 0.01 s)\n", MODES, NODES);
-  printf("  %.2f us/step (median of %d x %d steps; min %.2f, max %.2f), %.2f iterations/step\n", 1e6 * med,
-         reps, steps, 1e6 * t[0], 1e6 * t[reps - 1], it);
+  printf("  %.2f us/step (median of %d x %d steps; min %.2f, max %.2f), %.2f iterations/step, %.0f %% settled\n",
+         1e6 * med, reps, steps, 1e6 * t[0], 1e6 * t[reps - 1], it, 100 * se);
   printf(
       "  %.1f kflop/step counted (vehicles' rhs %.1f, bridge rhs %.1f, coupled solve %.1f, final pass %.1f): "
       "%.2f Gflop/s\n",

@@ -112,7 +112,7 @@ WVBI_API void wvbi_core_hash_hex(const wvbi_hash *h, char out[33]);
 /* The version of the physics: bumped by every change that changes results, so
  * that analyses of an earlier version are never reused (tests/golden checks
  * that the golden results and this number change together). */
-#define WVBI_PHYSICS_VERSION 5
+#define WVBI_PHYSICS_VERSION 6
 
 /* Monotonic wall-clock time [s] (for timings and progress). */
 WVBI_API double wvbi_core_now(void);

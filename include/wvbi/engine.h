@@ -91,6 +91,10 @@ WVBI_API const double *wvbi_engine_bridge_qd(const wvbi_engine *e);
 WVBI_API const double *wvbi_engine_bridge_qdd(const wvbi_engine *e);
 /* Iterations of the coupled solve in the last step. */
 WVBI_API int wvbi_engine_last_iterations(const wvbi_engine *e);
+/* 1 when the last step's final iteration settled (changed the bridge state by
+ * at most tol |q|): the vehicles on the deck kept its solves, the final pass
+ * did not solve them again (docs/model.md, "Coupled solve"). */
+WVBI_API int wvbi_engine_last_settled(const wvbi_engine *e);
 /* Steps whose coupling iteration stopped at max_iter with its error estimate
  * above tol, and (worst, may be NULL) the largest such estimate relative to
  * |q|_inf (INFINITY when the iteration did not contract). */

@@ -78,6 +78,7 @@ typedef struct vslot {
   double y_patch[WVBI_VEHICLE_MAX_CONTACTS]; /* lateral offset of each tyre's patch from the road point */
   unsigned cand;          /* contact state solved for this step (bit c: wheel c off the road) */
   unsigned frozen;        /* wheels that lifted during this step: they do not land before it ends */
+  double qn[WVBI_VEHICLE_MAX_DOF]; /* the new displacements of its last solve this step */
 } vslot;
 
 #define N_STATES (1u << WVBI_VEHICLE_MAX_CONTACTS)
@@ -130,6 +131,7 @@ struct wvbi_engine {
   double *y, *yc, *w; /* P^T qn, P^T u_c, the stations' loads (sum F_z, sum F_z e, sum F_y) */
   double rho;          /* measured contraction factor of the coupling iteration (0.5: unknown) */
   double rho_floor;
+  int settled;         /* the last iteration changed q by at most tol |q|: the vehicles solved in it stand */
   long n_unconverged;       /* steps whose iteration stopped at max_iter above tol */
   double worst_unconverged; /* their largest error estimate relative to |q|_inf */
 };
@@ -157,6 +159,7 @@ const double *wvbi_engine_bridge_q(const wvbi_engine *e) { return e->q; }
 const double *wvbi_engine_bridge_qd(const wvbi_engine *e) { return e->qd; }
 const double *wvbi_engine_bridge_qdd(const wvbi_engine *e) { return e->qdd; }
 int wvbi_engine_last_iterations(const wvbi_engine *e) { return e->last_iter; }
+int wvbi_engine_last_settled(const wvbi_engine *e) { return e->settled; }
 long wvbi_engine_unconverged_steps(const wvbi_engine *e, double *worst) {
   if (worst) *worst = e->worst_unconverged;
   return e->n_unconverged;
@@ -735,11 +738,11 @@ static void stations_load(wvbi_engine *e, double *f) {
  * iterations, or a negative status when the solution diverged. */
 static int couple(wvbi_engine *e, double t1, wvbi_error *err) {
   const size_t n = e->nm;
-  double qv_new[WVBI_VEHICLE_MAX_DOF];
   int it = 0;
   double dq_prev = 0.0;
   /* Every 50 steps at least three iterations refresh the contraction estimate. */
   const int refresh = e->step % 50 == 0;
+  e->settled = 0;
   if (!n) return 1;
   stations_project(e, e->uc, e->yc);
   for (size_t s = 0; s < e->cap; s++) {
@@ -760,7 +763,7 @@ static int couple(wvbi_engine *e, double t1, wvbi_error *err) {
     stations_project(e, e->qn, e->y);
     for (size_t s = 0; s < e->cap; s++)
       if (e->veh[s].pub.active && e->veh[s].touches_deck)
-        switched |= vehicle_solve(e, &e->veh[s], e->y, qv_new);
+        switched |= vehicle_solve(e, &e->veh[s], e->y, e->veh[s].qn);
     memcpy(e->force, e->rhs, n * sizeof *e->force);
     stations_load(e, e->force);
     memcpy(e->qprev_iter, e->qn, n * sizeof *e->qn);
@@ -794,6 +797,10 @@ static int couple(wvbi_engine *e, double t1, wvbi_error *err) {
      * |q|_inf (docs/model.md, "Coupled solve"). rho unknown counts as 0.5
      * (the estimate is then dq itself); a measured rho >= 1 gives no bound. */
     const double est = e->rho < 1.0 ? dq * e->rho / (1.0 - e->rho) : INFINITY;
+    /* The vehicles of this iteration were solved against the bridge state
+     * before it; when that differs from the new one by at most tol |q|, they
+     * stand (the final pass does not solve them again) */
+    e->settled = dq <= e->cfg.tol * qmax;
     if (est <= e->cfg.tol * qmax && !(refresh && it < 3 && dq > e->cfg.tol * qmax)) break;
     if (it >= e->cfg.max_iter) {
       /* stopped without meeting tol: counted, and reported in the manifest */
@@ -807,16 +814,20 @@ static int couple(wvbi_engine *e, double t1, wvbi_error *err) {
 }
 
 /* Stage 4: the final vehicle pass with the converged bridge, the Newmark
- * updates of vehicles and bridge, and what the observers read. */
+ * updates of vehicles and bridge, and what the observers read. The vehicles
+ * on the deck keep their last iteration's solve when it settled (the bridge
+ * state it saw is within tol |q| of the final one, and the bridge carries
+ * exactly those contact forces); the others, and all after an iteration that
+ * did not settle, are solved with the final bridge state. */
 WVBI_HOT static void finish(wvbi_engine *e, double t1) {
   const size_t n = e->nm;
   const wvbi_deck_aero *a = e->cfg.aero;
-  double qv_new[WVBI_VEHICLE_MAX_DOF];
-  stations_project(e, e->qn, e->y);
+  if (!e->settled) stations_project(e, e->qn, e->y);
   for (size_t s = 0; s < e->cap; s++) {
     vslot *v = &e->veh[s];
     if (!v->pub.active) continue;
-    vehicle_solve(e, v, e->y, qv_new);
+    double *qv_new = v->qn;
+    if (!(e->settled && v->touches_deck)) vehicle_solve(e, v, e->y, qv_new);
     const wvbi_vehicle_model *m = v->pub.model;
     for (size_t i = 0; i < m->n_dof; i++) {
       const double acc = e->a0 * (qv_new[i] - v->pub.q[i]) - e->a2 * v->pub.qd[i] - e->a3 * v->pub.qdd[i];
