@@ -22,8 +22,20 @@ typedef struct wvbi_csv_table {
  * an error naming the line. */
 WVBI_API int wvbi_output_csv_read(const char *path, wvbi_csv_table *t, wvbi_error *err);
 WVBI_API void wvbi_output_csv_table_free(wvbi_csv_table *t);
+/* The rows of CSV text buf[0..len) (a file's bytes, named path in the
+ * messages) one by one, the header first: row(ctx, line, fields, n) with the
+ * line the row starts on and its n NUL-terminated fields, valid during the
+ * call; a nonzero return is out of memory. The same checks and messages as
+ * wvbi_output_csv_read (which reads through it), reported after the last row:
+ * a caller that checks rows itself reports its own errors only when this
+ * returns WVBI_OK. */
+typedef int (*wvbi_csv_row_fn)(void *ctx, size_t line, char **fields, size_t n);
+WVBI_API int wvbi_output_csv_scan(const char *path, const char *buf, size_t len, wvbi_csv_row_fn row, void *ctx,
+                                  wvbi_error *err);
 /* Column index of a header name, -1 when absent. */
 WVBI_API long wvbi_output_csv_column(const wvbi_csv_table *t, const char *name);
+/* s as a finite double (strtod; trailing blanks allowed): 0, or -1 when it is not one. */
+WVBI_API int wvbi_output_csv_parse_double(const char *s, double *out);
 /* Parses field (r, c) as a finite double; error names file, line and column. */
 WVBI_API int wvbi_output_csv_get_double(const wvbi_csv_table *t, size_t r, size_t c, double *out, wvbi_error *err);
 

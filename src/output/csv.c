@@ -1,5 +1,6 @@
-/* CSV tables with libcsv: reading whole files with line numbers, and
- * atomic writing (temporary file renamed into place). */
+/* CSV tables with libcsv: reading whole files with line numbers (as a table,
+ * or row by row without keeping them), and atomic writing (temporary file
+ * renamed into place). */
 #include <csv.h>
 #include <errno.h>
 #include <math.h>
@@ -9,9 +10,10 @@
 
 #include "wvbi/output.h"
 
-/* The fields and rows of a table come from chunks of at least 1 MiB: a
- * recording of a peak hour is 6 million fields, one malloc each cost more
- * than parsing them (and 16 bytes of heap header per field). */
+/* The rows of a table (pointers and text in one block) come from chunks of at
+ * least 1 MiB: a recording of a peak hour is 561 000 rows of 11 fields, one
+ * malloc per field cost more than parsing them (and 16 bytes of heap header
+ * per field). */
 typedef struct pool_chunk {
   struct pool_chunk *next;
   size_t used, cap;
@@ -44,76 +46,78 @@ static void pool_free(void *pool) {
   }
 }
 
-typedef struct csv_reader_state {
-  wvbi_csv_table *t;
-  char **cur;       /* Fields of the row being parsed. */
+/* ---- reading ---------------------------------------------------------------- */
+
+/* The row being parsed: its fields one after the other in buf, each
+ * NUL-terminated, at offsets off[]; reused from row to row, so that a file is
+ * read without an allocation per field or per row. */
+typedef struct csv_scan_state {
+  char *buf;
+  size_t n_buf, cap_buf;
+  size_t *off;
+  char **fields;    /* off[] as pointers, for the callback */
   size_t n_cur, cap_cur;
+  size_t n_cols;    /* Fields of the header. */
+  int have_header;
   size_t row_line;  /* Line where the current row started. */
   size_t line;      /* Current line (counted from newlines seen). */
-  size_t cap_rows;
+  size_t n_rows;    /* Rows passed to the callback, the header included. */
   int bad;          /* 1 wrong count, 2 out of memory */
   size_t bad_line, bad_count;
-} csv_reader_state;
+  wvbi_csv_row_fn row;
+  void *ctx;
+} csv_scan_state;
 
 static void on_field(void *s, size_t len, void *data) {
-  csv_reader_state *st = data;
+  csv_scan_state *st = data;
   if (st->bad) return;
   if (st->n_cur == st->cap_cur) {
     size_t cap = st->cap_cur ? st->cap_cur * 2 : 16;
-    char **nc = realloc(st->cur, cap * sizeof *nc);
-    if (!nc) { st->bad = 2; return; }
-    st->cur = nc;
+    size_t *no = realloc(st->off, cap * sizeof *no);
+    if (no) st->off = no;
+    char **nf = realloc(st->fields, cap * sizeof *nf);
+    if (nf) st->fields = nf;
+    if (!no || !nf) { st->bad = 2; return; }
     st->cap_cur = cap;
   }
-  char *f = pool_alloc(&st->t->pool, len + 1);
-  if (!f) { st->bad = 2; return; }
-  memcpy(f, s, len);
-  f[len] = '\0';
-  st->cur[st->n_cur++] = f;
+  if (st->cap_buf - st->n_buf < len + 1) {
+    size_t cap = st->cap_buf ? st->cap_buf : 256;
+    while (cap - st->n_buf < len + 1) cap *= 2;
+    char *nb = realloc(st->buf, cap);
+    if (!nb) { st->bad = 2; return; }
+    st->buf = nb;
+    st->cap_buf = cap;
+  }
+  memcpy(st->buf + st->n_buf, s, len);
+  st->buf[st->n_buf + len] = '\0';
+  st->off[st->n_cur++] = st->n_buf;
+  st->n_buf += len + 1;
 }
 
 static void on_row(int c, void *data) {
   (void)c;
-  csv_reader_state *st = data;
-  wvbi_csv_table *t = st->t;
-  if (st->bad) { st->n_cur = 0; return; }
-  if (!t->header) {
-    t->header = st->cur;
-    t->n_cols = st->n_cur;
-    st->cur = NULL;
-    st->n_cur = st->cap_cur = 0;
-    return;
-  }
-  if (st->n_cur != t->n_cols) {
+  csv_scan_state *st = data;
+  const size_t n = st->n_cur;
+  st->n_cur = 0;
+  st->n_buf = 0;
+  if (st->bad) return;
+  if (st->have_header && n != st->n_cols) {
     st->bad = 1;
     st->bad_line = st->row_line;
-    st->bad_count = st->n_cur;
-    st->n_cur = 0;
+    st->bad_count = n;
     return;
   }
-  if (t->n_rows == st->cap_rows) {
-    size_t cap = st->cap_rows ? st->cap_rows * 2 : 64;
-    char ***nr = realloc(t->rows, cap * sizeof *nr);
-    size_t *nl = realloc(t->line, cap * sizeof *nl);
-    if (nr) t->rows = nr;
-    if (nl) t->line = nl;
-    if (!nr || !nl) { st->bad = 2; st->n_cur = 0; return; }
-    st->cap_rows = cap;
+  if (!st->have_header) {
+    st->have_header = 1;
+    st->n_cols = n;
   }
-  char **row = pool_alloc(&t->pool, t->n_cols * sizeof *row);
-  if (!row) { st->bad = 2; st->n_cur = 0; return; }
-  memcpy(row, st->cur, t->n_cols * sizeof *row);
-  t->rows[t->n_rows] = row;
-  t->line[t->n_rows] = st->row_line;
-  t->n_rows++;
-  st->n_cur = 0;
+  for (size_t k = 0; k < n; k++) st->fields[k] = st->buf + st->off[k];
+  st->n_rows++;
+  if (st->row(st->ctx, st->row_line, st->fields, n)) st->bad = 2;
 }
 
-int wvbi_output_csv_read(const char *path, wvbi_csv_table *t, wvbi_error *err) {
-  memset(t, 0, sizeof *t);
-  size_t len = 0;
-  char *buf = wvbi_core_read_file(path, &len, err);
-  if (!buf) return err ? err->status : WVBI_EINPUT;
+int wvbi_output_csv_scan(const char *path, const char *buf, size_t len, wvbi_csv_row_fn row, void *ctx,
+                         wvbi_error *err) {
   /* A UTF-8 byte-order mark (spreadsheet exports) is not part of the first name. */
   size_t pos = len >= 3 && memcmp(buf, "\xef\xbb\xbf", 3) == 0 ? 3 : 0;
   /* Fields are C strings: a NUL would cut one short ("0.15\0garbage" read as 0.15). */
@@ -122,42 +126,95 @@ int wvbi_output_csv_read(const char *path, wvbi_csv_table *t, wvbi_error *err) {
     size_t line = 1, col = 1;
     for (const char *c = buf + pos; c < nul; c++, col++)
       if (*c == '\n' || (*c == '\r' && c[1] != '\n')) line++, col = 0;
-    free(buf);
     return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu:%zu: a NUL byte, expected text", path, line, col);
   }
-  t->path = strdup(path);
   struct csv_parser p;
   csv_init(&p, CSV_APPEND_NULL);
-  csv_reader_state st = {.t = t, .line = 1, .row_line = 1};
+  csv_scan_state st = {.line = 1, .row_line = 1, .row = row, .ctx = ctx};
   /* Feed line by line so each row knows the line it started on: a line ends
    * with LF, CRLF or a lone CR (libcsv ends rows at any of them). */
   int rc = WVBI_OK;
   while (pos < len && !st.bad) {
-    size_t end = pos;
-    while (end < len && buf[end] != '\n' && !(buf[end] == '\r' && (end + 1 == len || buf[end + 1] != '\n')))
-      end++;
+    /* the first LF, or a lone CR before it (memchr: the common case of no CR costs one scan) */
+    const char *lf = memchr(buf + pos, '\n', len - pos);
+    size_t end = lf ? (size_t)(lf - buf) : len;
+    const char *cr = memchr(buf + pos, '\r', end - pos);
+    if (cr && cr + 1 < buf + end) end = (size_t)(cr - buf);
     if (end < len) end++;
-    size_t rows_before = t->n_rows + (t->header ? 1 : 0);
+    const size_t rows_before = st.n_rows;
     if (csv_parse(&p, buf + pos, end - pos, on_field, on_row, &st) != end - pos) {
-      rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: malformed CSV: %s", path, st.line,
-                          csv_strerror(csv_error(&p)));
+      rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: malformed CSV: %s", path, st.line, csv_strerror(csv_error(&p)));
       break;
     }
     st.line++;
-    if (t->n_rows + (t->header ? 1 : 0) != rows_before || p.pstate == 0) st.row_line = st.line;
+    if (st.n_rows != rows_before || p.pstate == 0) st.row_line = st.line;
     pos = end;
   }
   if (!rc && !st.bad) csv_fini(&p, on_field, on_row, &st);
   csv_free(&p);
-  free(buf);
-  free(st.cur);
+  free(st.buf);
+  free(st.off);
+  free(st.fields);
   if (!rc && st.bad == 1)
-    rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: expected %zu fields as in the header, found %zu",
-                        path, st.bad_line, t->n_cols, st.bad_count);
+    rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: expected %zu fields as in the header, found %zu", path, st.bad_line,
+                        st.n_cols, st.bad_count);
   else if (!rc && st.bad == 2)
     rc = wvbi_error_set(err, WVBI_ENOMEM, "%s: out of memory", path);
-  else if (!rc && !t->header)
+  else if (!rc && !st.have_header)
     rc = wvbi_error_set(err, WVBI_EINPUT, "%s:1: empty file, expected a header row", path);
+  return rc;
+}
+/* A table: every row copied into the pool (one block for its pointers and text). */
+typedef struct table_state {
+  wvbi_csv_table *t;
+  size_t cap_rows;
+} table_state;
+
+static int table_row(void *ctx, size_t line, char **fields, size_t n) {
+  table_state *ts = ctx;
+  wvbi_csv_table *t = ts->t;
+  size_t bytes = 0;
+  for (size_t k = 0; k < n; k++) bytes += strlen(fields[k]) + 1;
+  char **row;
+  if (!t->header) {
+    row = malloc(n * sizeof *row + bytes);
+    if (!row) return -1;
+    t->header = row;
+    t->n_cols = n;
+  } else {
+    if (t->n_rows == ts->cap_rows) {
+      size_t cap = ts->cap_rows ? ts->cap_rows * 2 : 64;
+      char ***nr = realloc(t->rows, cap * sizeof *nr);
+      size_t *nl = realloc(t->line, cap * sizeof *nl);
+      if (nr) t->rows = nr;
+      if (nl) t->line = nl;
+      if (!nr || !nl) return -1;
+      ts->cap_rows = cap;
+    }
+    if (!(row = pool_alloc(&t->pool, n * sizeof *row + bytes))) return -1;
+    t->rows[t->n_rows] = row;
+    t->line[t->n_rows] = line;
+    t->n_rows++;
+  }
+  char *text = (char *)(row + n);
+  for (size_t k = 0; k < n; k++) {
+    const size_t len = strlen(fields[k]) + 1;
+    memcpy(text, fields[k], len);
+    row[k] = text;
+    text += len;
+  }
+  return 0;
+}
+
+int wvbi_output_csv_read(const char *path, wvbi_csv_table *t, wvbi_error *err) {
+  memset(t, 0, sizeof *t);
+  size_t len = 0;
+  char *buf = wvbi_core_read_file(path, &len, err);
+  if (!buf) return err ? err->status : WVBI_EINPUT;
+  int rc = (t->path = strdup(path)) ? WVBI_OK : wvbi_error_set(err, WVBI_ENOMEM, "%s: out of memory", path);
+  table_state ts = {t, 0};
+  if (!rc) rc = wvbi_output_csv_scan(path, buf, len, table_row, &ts, err);
+  free(buf);
   if (rc) wvbi_output_csv_table_free(t);
   return rc;
 }
@@ -178,16 +235,21 @@ long wvbi_output_csv_column(const wvbi_csv_table *t, const char *name) {
   return -1;
 }
 
-int wvbi_output_csv_get_double(const wvbi_csv_table *t, size_t r, size_t c, double *out, wvbi_error *err) {
-  const char *s = t->rows[r][c];
+int wvbi_output_csv_parse_double(const char *s, double *out) {
   char *end = NULL;
   errno = 0;
   double v = strtod(s, &end);
   while (end && (*end == ' ' || *end == '\t' || *end == '\r')) end++;
-  if (end == s || *end != '\0' || errno == ERANGE || !isfinite(v))
+  if (end == s || *end != '\0' || errno == ERANGE || !isfinite(v)) return -1;
+  *out = v;
+  return 0;
+}
+
+int wvbi_output_csv_get_double(const wvbi_csv_table *t, size_t r, size_t c, double *out, wvbi_error *err) {
+  const char *s = t->rows[r][c];
+  if (wvbi_output_csv_parse_double(s, out))
     return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: column '%s': expected a finite number, found '%s'",
                           t->path, t->line[r], t->header[c], s);
-  *out = v;
   return WVBI_OK;
 }
 
