@@ -4,6 +4,7 @@
 
 #include <dlfcn.h>
 #include <limits.h>
+#include <stdint.h>
 #include <unistd.h>
 
 #include <errno.h>
@@ -48,7 +49,10 @@ char *wvbi_core_read_file_max(const char *path, size_t max, const char *what, si
     wvbi_error_set(err, WVBI_EINPUT, "%s: a folder, expected a file", path);
     return NULL;
   }
+  /* a regular file in one read (the size and the byte after it, to see the end); others grow */
   size_t cap = 4096, n = 0;
+  if (fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0 && (uintmax_t)st.st_size < max)
+    cap = (size_t)st.st_size + 2;
   char *buf = malloc(cap);
   while (buf && n <= max) {
     size_t got = fread(buf + n, 1, cap - n - 1, f);
