@@ -21,6 +21,7 @@ wvbi_unit_test(test_stats)
 wvbi_unit_test(test_traffic)
 wvbi_unit_test(test_vehicle)
 wvbi_unit_test(test_parsers) # hostile input (issue 13, tests/fuzz)
+wvbi_unit_test(test_recording) # recordings parsed once per process (src/traffic/recording.c)
 
 add_test(NAME cli_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_errors.sh $<TARGET_FILE:wvbi>
          ${CMAKE_CURRENT_SOURCE_DIR})
@@ -29,6 +30,7 @@ add_test(NAME cli_modes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_modes.sh $<
 set_tests_properties(cli_errors cli_modes PROPERTIES LABELS cli)
 target_compile_definitions(test_scenario PRIVATE WVBI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_definitions(test_bridge_ccx PRIVATE WVBI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(test_recording PRIVATE WVBI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME cli_pavement COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_pavement.sh $<TARGET_FILE:wvbi>
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_pavement PROPERTIES LABELS cli)

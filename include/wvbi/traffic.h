@@ -66,8 +66,13 @@ WVBI_API int wvbi_traffic_record(const wvbi_scenario *s, double U, const char *c
  * the scenario's configuration (its options, network and first routes read). */
 WVBI_API int wvbi_traffic_sumo_check(const wvbi_scenario *s, wvbi_error *err);
 
-/* Replays a recorded file: the same vehicles and interpolation as live. */
+/* Replays a recorded file: the same vehicles and interpolation as live. The
+ * file is parsed once per process: replays of the same bytes (in any thread)
+ * share it, and so does the recording wvbi_traffic_record just wrote. */
 WVBI_API int wvbi_traffic_replay_create(const wvbi_scenario *s, const char *csv, wvbi_traffic_source *out, wvbi_error *err);
+/* Frees the parsed recordings no replay is using (they are otherwise kept
+ * until the process ends): for a long-lived caller done with a scenario. */
+WVBI_API void wvbi_traffic_recording_cache_clear(void);
 
 /* ---- the bridge in the SUMO network (src/traffic/map.c) ----
  * The scenario's bridge.axis declares where the deck lies in the network;

@@ -13,37 +13,22 @@
 #include <string.h>
 #include <time.h>
 
+#include "traffic/recording_impl.h"
 #include "traffic/sumo_shim.h"
 #include "wvbi/output.h"
 #include "wvbi/rng.h"
 #include "wvbi/traffic.h"
 #include "wvbi/vehicle.h"
 
-typedef struct snap_vehicle {
-  long id;      /* known id (1-based) */
-  int prev;     /* index in the previous snapshot, -1 when new */
-  int dir, lane;
-  double x, front, e, speed, length, lat;
-} snap_vehicle;
-
-typedef struct snapshot {
-  double t;
+/* The vehicles seen so far, by name: open addressing on the names gives the known id or 0. */
+typedef struct id_table {
+  known *v; /* v[id - 1] */
   size_t n, cap;
-  snap_vehicle *v;
-} snapshot;
+  long *hash;
+  size_t hash_cap;
+} id_table;
 
-typedef struct known {
-  char name[64];
-  char type[64], vclass[32];
-  long id;
-  char *model; /* "<model>[@<variant>]" (owned); NULL until mapped */
-  double first, last;
-  int removed, done, turned_away;
-  long seen;      /* serial of the last snapshot it was in */
-  int pos;        /* its index there */
-  int replayed;   /* replay: read before; its last row's time, x and speed follow */
-  double last_t, last_x, last_v;
-} known;
+typedef struct replay_build replay_build;
 
 typedef struct sumo_src {
   const wvbi_scenario *s;
@@ -51,17 +36,15 @@ typedef struct sumo_src {
   int started;
   wvbi_traffic_map *map;     /* live */
   wvbi_csv_writer *rec;      /* recording (wvbi_traffic_record) */
-  /* replay */
-  snapshot *all;
-  size_t n_all, next;
+  replay_build *build;       /* recording: the rows written, read as a replay reads them */
+  size_t build_line;         /* the line of the file they are on */
+  const wvbi_recording *recording; /* replay: shared, read only (recording.c) */
+  size_t next;               /* replay: the next of its snapshots */
   snapshot prev, cur;
   long serial;               /* of cur */
   double t_end;
   size_t max_veh;
-  known *ids;
-  size_t n_ids, cap_ids;
-  long *hash;                /* open addressing on the names: known id or 0 */
-  size_t hash_cap;
+  id_table ids;              /* live: as SUMO's vehicles appear; replay: a copy of the recording's */
   int closing;               /* the policy turns classes away */
   wvbi_sumo_state *buf;
   wvbi_vehicle_registry *reg; /* the mapped models, for their variants */
@@ -69,8 +52,6 @@ typedef struct sumo_src {
   size_t cap_names;
   char demand_dir[4200];     /* the counts' demand, removed with the source */
   char demand_report[512];
-  size_t n_road_lanes;       /* replay: the road's lanes of the recording */
-  double road_e[WVBI_MAX_ROAD_LANES];
   double sumo_seconds;       /* time spent in SUMO */
   double map_seconds;        /* time spent mapping vehicles onto the road */
   double deck_sum;           /* vehicles on the deck, summed over snapshots */
@@ -95,44 +76,44 @@ static size_t name_hash(const char *s) {
   return (size_t)h;
 }
 
-static int hash_grow(sumo_src *c) {
-  size_t cap = c->hash_cap ? 2 * c->hash_cap : 1024;
+static int hash_grow(id_table *t) {
+  size_t cap = t->hash_cap ? 2 * t->hash_cap : 1024;
   long *h = calloc(cap, sizeof *h);
   if (!h) return -1;
-  for (size_t i = 0; i < c->n_ids; i++) {
-    size_t k = name_hash(c->ids[i].name) & (cap - 1);
+  for (size_t i = 0; i < t->n; i++) {
+    size_t k = name_hash(t->v[i].name) & (cap - 1);
     while (h[k]) k = (k + 1) & (cap - 1);
-    h[k] = c->ids[i].id;
+    h[k] = t->v[i].id;
   }
-  free(c->hash);
-  c->hash = h;
-  c->hash_cap = cap;
+  free(t->hash);
+  t->hash = h;
+  t->hash_cap = cap;
   return 0;
 }
 
-static known *lookup(sumo_src *c, const char *name, int create) {
-  if (c->hash_cap) {
-    for (size_t k = name_hash(name) & (c->hash_cap - 1); c->hash[k]; k = (k + 1) & (c->hash_cap - 1))
-      if (strcmp(c->ids[c->hash[k] - 1].name, name) == 0) return &c->ids[c->hash[k] - 1];
+static known *lookup(id_table *t, const char *name, int create) {
+  if (t->hash_cap) {
+    for (size_t k = name_hash(name) & (t->hash_cap - 1); t->hash[k]; k = (k + 1) & (t->hash_cap - 1))
+      if (strcmp(t->v[t->hash[k] - 1].name, name) == 0) return &t->v[t->hash[k] - 1];
   }
   if (!create) return NULL;
-  if (c->n_ids == c->cap_ids) {
-    size_t cap = c->cap_ids ? 2 * c->cap_ids : 256;
-    known *n = realloc(c->ids, cap * sizeof *n);
+  if (t->n == t->cap) {
+    size_t cap = t->cap ? 2 * t->cap : 256;
+    known *n = realloc(t->v, cap * sizeof *n);
     if (!n) return NULL;
-    c->ids = n;
-    c->cap_ids = cap;
+    t->v = n;
+    t->cap = cap;
   }
-  if (2 * (c->n_ids + 1) > c->hash_cap && hash_grow(c)) return NULL;
-  known *k = &c->ids[c->n_ids];
+  if (2 * (t->n + 1) > t->hash_cap && hash_grow(t)) return NULL;
+  known *k = &t->v[t->n];
   memset(k, 0, sizeof *k);
   snprintf(k->name, sizeof k->name, "%s", name);
-  k->id = (long)++c->n_ids;
+  k->id = (long)++t->n;
   k->first = -1;
   k->seen = -1;
-  size_t h = name_hash(name) & (c->hash_cap - 1);
-  while (c->hash[h]) h = (h + 1) & (c->hash_cap - 1);
-  c->hash[h] = k->id;
+  size_t h = name_hash(name) & (t->hash_cap - 1);
+  while (t->hash[h]) h = (h + 1) & (t->hash_cap - 1);
+  t->hash[h] = k->id;
   return k;
 }
 
@@ -187,6 +168,351 @@ static int is_closed(const sumo_src *c, const char *vclass) {
 static const char *const record_cols[N_COLS] = {"t_s",  "id",  "type",     "vclass",   "direction", "lane",
                                                 "x_m",  "e_m", "speed_ms", "length_m", "lat_m"};
 
+/* ---- recordings read ---------------------------------------------------------- */
+
+/* 300 km/h, the bound of every vehicle speed in wvbi (docs/scenario.md), with room for 17-digit rounding */
+#define REPLAY_MAX_SPEED (300.0 / 3.6 * (1.0 + 1e-12))
+/* the slack of a vehicle's step from row to row (docs/formats.md, "Recorded traffic") */
+#define REPLAY_SLACK_M 25.0
+
+/* One row of a recording: its fields in the order of record_cols, as the file
+ * gives them back, and from the recorder the numbers it wrote (by column;
+ * NULL: parsed from the fields). */
+typedef struct replay_row {
+  size_t line;
+  const char *f[N_COLS];
+  const double *num;
+} replay_row;
+
+/* A recording read row by row into r, with what the checks of its rows follow. */
+struct replay_build {
+  const char *csv;             /* the file, for the messages */
+  double half, x0, x1;         /* the scenario's road (replay_bounds) */
+  wvbi_recording *r;
+  size_t cap_all;
+  id_table ids;                /* r's vehicles while they are read, by name */
+  long serial;                 /* of the last snapshot */
+  long ci[N_COLS];             /* scan: the file's column of each of record_cols */
+  int have_header;
+  int failed;                  /* the status of the first error in a row (in *err): no more rows */
+  wvbi_error *err;
+  /* scan: the last text of each number column and its value (a step's rows share t_s, most rows
+     lat_m, many direction, lane, e_m and length_m: one strtod each saved) */
+  char memo[N_COLS][24];
+  double memo_v[N_COLS];
+};
+
+/* The road a recording's rows are checked against: |e| <= half, x in [x0, x1] (1 m of slack at the ends). */
+static void replay_bounds(const wvbi_scenario *s, double *half, double *x0, double *x1) {
+  *half = 0.5 * s->deck.width;
+  *x0 = -s->deck.platform_upstream - 1.0;
+  *x1 = s->deck.length + s->deck.platform_downstream + 1.0;
+}
+
+/* err: where the rows' errors go (NULL: the recorder's build, which only gives up). */
+static replay_build *replay_build_new(const wvbi_scenario *s, const char *csv, wvbi_error *err) {
+  replay_build *b = calloc(1, sizeof *b);
+  if (b && !(b->r = calloc(1, sizeof *b->r))) {
+    free(b);
+    b = NULL;
+  }
+  if (!b) return NULL;
+  b->csv = csv;
+  b->err = err;
+  replay_bounds(s, &b->half, &b->x0, &b->x1);
+  return b;
+}
+
+static void replay_build_free(replay_build *b) {
+  if (!b) return;
+  if (b->r) {
+    b->r->ids = b->ids.v;
+    b->r->n_ids = b->ids.n;
+    wvbi_traffic_recording_free(b->r);
+  }
+  free(b->ids.hash);
+  free(b);
+}
+
+static int replay_number(replay_build *b, const replay_row *row, int k, double *v, wvbi_error *err) {
+  if (row->num) {
+    *v = row->num[k];
+    return WVBI_OK;
+  }
+  const char *s = row->f[k];
+  if (b->memo[k][0] && strcmp(s, b->memo[k]) == 0) {
+    *v = b->memo_v[k];
+    return WVBI_OK;
+  }
+  if (wvbi_output_csv_parse_double(s, v))
+    return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: column '%s': expected a finite number, found '%s'", b->csv,
+                          row->line, record_cols[k], s);
+  if (strlen(s) < sizeof b->memo[k]) {
+    strcpy(b->memo[k], s);
+    b->memo_v[k] = *v;
+  }
+  return WVBI_OK;
+}
+
+/* A row of the road's lanes: no time, id "lane", before the first step. */
+static int replay_lane(replay_build *b, const replay_row *row, wvbi_error *err) {
+  wvbi_recording *r = b->r;
+  double e;
+  if (r->n_all || strcmp(row->f[1], "lane") != 0)
+    return wvbi_error_set(err, WVBI_EINPUT,
+                          "%s:%zu: t_s: expected a time (only the road's lanes, id \"lane\", come without one, before "
+                          "the first step)",
+                          b->csv, row->line);
+  int rc = replay_number(b, row, 7, &e, err);
+  if (rc) return rc;
+  if (fabs(e) > b->half)
+    return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: e_m: expected an eccentricity within half the deck width, found %s",
+                          b->csv, row->line, row->f[7]);
+  if (r->n_road_lanes == WVBI_MAX_ROAD_LANES)
+    return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: more than %d road lanes", b->csv, row->line, WVBI_MAX_ROAD_LANES);
+  r->road_e[r->n_road_lanes++] = e;
+  return WVBI_OK;
+}
+
+/* The checks of a vehicle's row against the scenario's road and its previous row. */
+static int replay_vehicle_check(replay_build *b, const replay_row *row, const known *k, double tt, const double *d,
+                                wvbi_error *err) {
+  const wvbi_recording *r = b->r;
+  static const char *const expect[6] = {"1 (towards A2) or -1",
+                                        "a lane index >= 0",
+                                        "a position on this scenario's road (platforms and deck)",
+                                        "an eccentricity within half the deck width",
+                                        "a speed in [0, 83.34] m/s (300 km/h)",
+                                        "a length > 0"};
+  const int ok[6] = {d[0] == 1 || d[0] == -1,    d[1] >= 0 && d[1] == floor(d[1]) && d[1] < 1000,
+                     d[2] >= b->x0 && d[2] <= b->x1, fabs(d[3]) <= b->half,
+                     d[4] >= 0 && d[4] <= REPLAY_MAX_SPEED, d[5] > 0};
+  for (int q = 0; q < 6; q++)
+    if (!ok[q])
+      return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: %s: expected %s, found %s", b->csv, row->line, record_cols[4 + q],
+                            expect[q], row->f[4 + q]);
+  if (r->n_road_lanes) {
+    size_t q = 0;
+    while (q < r->n_road_lanes && fabs(r->road_e[q] - d[3]) >= 1e-3) q++;
+    if (q == r->n_road_lanes)
+      return wvbi_error_set(err, WVBI_EINPUT,
+                            "%s:%zu: e_m: expected the eccentricity of one of the road's lanes (the rows with id lane), "
+                            "found %s",
+                            b->csv, row->line, row->f[7]);
+  }
+  if (k->replayed) {
+    /* the distance covered since its previous row: at most the faster of the two speeds over the time
+       between, with 50 % (acceleration between SUMO steps) and REPLAY_SLACK_M of slack (the mapping onto
+       the deck's x jumps where a lane joins the road: 8 m seen on the test network's on-ramp) */
+    const double dt = tt - k->last_t, bound = fmax(k->last_v, d[4]) * dt * 1.5 + REPLAY_SLACK_M;
+    if (fabs(d[2] - k->last_x) > bound)
+      return wvbi_error_set(
+          err, WVBI_EINPUT,
+          "%s:%zu: x_m: expected a position consistent with the previous row of vehicle '%s' (x = %.17g m "
+          "at t = %.17g s): at most %.6g m from it (1.5 x the faster of its speeds, %.6g and %.6g m/s, "
+          "x the time between, + 25 m), found %s",
+          b->csv, row->line, k->name, k->last_x, k->last_t, bound, k->last_v, d[4], row->f[6]);
+  }
+  return WVBI_OK;
+}
+
+/* One row into the recording, checked (file:line, what was expected): the
+ * one reading of a row, for the file's rows and for the recorder's. */
+static int replay_row_add(replay_build *b, const replay_row *row, wvbi_error *err) {
+  wvbi_recording *r = b->r;
+  if (!row->f[0][0]) return replay_lane(b, row, err);
+  double tt;
+  int rc = replay_number(b, row, 0, &tt, err);
+  if (rc) return rc;
+  if (r->n_all && tt < r->all[r->n_all - 1].t)
+    return wvbi_error_set(err, WVBI_EINPUT,
+                          "%s:%zu: t_s: expected rows in the order of wvbi traffic record, time never going back; found "
+                          "t = %.17g s after t = %.17g s",
+                          b->csv, row->line, tt, r->all[r->n_all - 1].t);
+  if (!r->n_all || r->all[r->n_all - 1].t != tt) {
+    if (r->n_all == b->cap_all) {
+      const size_t cap = b->cap_all ? 2 * b->cap_all : 1024;
+      snapshot *na = realloc(r->all, cap * sizeof *na);
+      if (!na) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+      r->all = na;
+      b->cap_all = cap;
+    }
+    memset(&r->all[r->n_all], 0, sizeof *r->all);
+    r->all[r->n_all++].t = tt;
+    b->serial++;
+  }
+  const char *id = row->f[1];
+  if (strcmp(id, "-") == 0) return WVBI_OK;
+  if (!id[0])
+    return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: id: expected a vehicle id or -, found nothing", b->csv, row->line);
+  known *k = lookup(&b->ids, id, 1);
+  if (!k) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+  if (k->seen == b->serial)
+    return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: id: vehicle '%s' is a second time in the step at t = %.17g s",
+                          b->csv, row->line, id, tt);
+  k->seen = b->serial;
+  if (!k->type[0]) {
+    snprintf(k->type, sizeof k->type, "%s", row->f[2]);
+    snprintf(k->vclass, sizeof k->vclass, "%s", row->f[3]);
+  }
+  double d[7];
+  for (int q = 0; q < 7; q++)
+    if ((rc = replay_number(b, row, 4 + q, &d[q], err))) return rc;
+  if ((rc = replay_vehicle_check(b, row, k, tt, d, err))) return rc;
+  k->replayed = 1;
+  k->last_t = tt;
+  k->last_x = d[2];
+  k->last_v = d[4];
+  snap_vehicle v;
+  memset(&v, 0, sizeof v);
+  v.id = k->id;
+  v.dir = (int)d[0];
+  v.lane = (int)d[1];
+  v.x = d[2];
+  v.e = d[3];
+  v.speed = d[4];
+  v.length = d[5];
+  v.lat = d[6];
+  v.front = v.x + v.dir * 0.5 * v.length;
+  if (snap_push(&r->all[r->n_all - 1], &v)) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+  return WVBI_OK;
+}
+
+/* The recording read, its memory trimmed to what it holds: b->r, or NULL
+ * and an error. */
+static wvbi_recording *replay_build_finish(replay_build *b, wvbi_error *err) {
+  wvbi_recording *r = b->r;
+  if (!r->n_all) {
+    wvbi_error_set(err, WVBI_EINPUT, "%s: no SUMO steps", b->csv);
+    return NULL;
+  }
+  snapshot *all = realloc(r->all, r->n_all * sizeof *all);
+  if (all) r->all = all;
+  size_t bytes = sizeof *r + r->n_all * sizeof *r->all;
+  for (size_t i = 0; i < r->n_all; i++) {
+    snapshot *s = &r->all[i];
+    snap_vehicle *v = s->n ? realloc(s->v, s->n * sizeof *v) : NULL;
+    if (v) s->v = v, s->cap = s->n;
+    bytes += s->cap * sizeof *s->v;
+  }
+  /* the checks used the serials: a replay starts the snapshots afresh */
+  for (size_t i = 0; i < b->ids.n; i++) b->ids.v[i].seen = -1;
+  known *ids = b->ids.n ? realloc(b->ids.v, b->ids.n * sizeof *ids) : NULL;
+  if (ids) b->ids.v = ids, b->ids.cap = b->ids.n;
+  r->ids = b->ids.v;
+  r->n_ids = b->ids.n;
+  r->bytes = bytes + b->ids.cap * sizeof *r->ids;
+  b->ids.v = NULL;
+  b->ids.n = b->ids.cap = 0;
+  b->r = NULL;
+  return r;
+}
+
+/* scan: the header's columns, then every row until the first error */
+static int replay_scan_row(void *ctx, size_t line, char **fields, size_t n) {
+  replay_build *b = ctx;
+  if (b->failed) return 0;
+  if (!b->have_header) {
+    b->have_header = 1;
+    long edge = -1;
+    for (int k = 0; k < N_COLS; k++) b->ci[k] = -1;
+    for (size_t c = n; c-- > 0;) {
+      if (strcmp(fields[c], "edge") == 0) edge = (long)c;
+      for (int k = 0; k < N_COLS; k++)
+        if (strcmp(fields[c], record_cols[k]) == 0) b->ci[k] = (long)c;
+    }
+    if (edge >= 0 && b->ci[6] < 0)
+      b->failed = wvbi_error_set(
+          b->err, WVBI_EINPUT,
+          "%s:1: a recording of the earlier format (edge, pos_m: tied to the shipped network's edge names): "
+          "record it again with `wvbi traffic record`, or convert it with scripts/convert-recording.py "
+          "(docs/formats.md, \"Recorded traffic\")",
+          b->csv);
+    for (int k = 0; k < N_COLS && !b->failed; k++)
+      if (b->ci[k] < 0)
+        b->failed = wvbi_error_set(b->err, WVBI_EINPUT,
+                                   "%s:1: expected the columns of wvbi traffic record (missing %s)", b->csv,
+                                   record_cols[k]);
+    return 0;
+  }
+  replay_row row = {.line = line};
+  for (int k = 0; k < N_COLS; k++) row.f[k] = fields[b->ci[k]];
+  b->failed = replay_row_add(b, &row, b->err);
+  return 0;
+}
+
+/* The recording in buf (the bytes of file csv) read and checked against the
+ * scenario's road (file:line, what was expected). */
+static int replay_parse(const wvbi_scenario *s, const char *csv, const char *buf, size_t len, wvbi_recording **out,
+                        wvbi_error *err) {
+  *out = NULL;
+  replay_build *b = replay_build_new(s, csv, err);
+  if (!b) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+  int rc = wvbi_output_csv_scan(csv, buf, len, replay_scan_row, b, err);
+  if (!rc) rc = b->failed; /* the CSV's own errors first, as when it was read whole before its rows */
+  if (!rc && !(*out = replay_build_finish(b, err))) rc = err ? err->status : WVBI_EINPUT;
+  replay_build_free(b);
+  return rc;
+}
+
+/* The recording in file csv as this scenario reads it: from the process's
+ * cache when the same bytes were read (or recorded) before, else parsed
+ * once for every thread. A reference for the caller (release it). */
+static int replay_get(const wvbi_scenario *s, const char *csv, const wvbi_recording **out, wvbi_error *err) {
+  *out = NULL;
+  size_t len = 0;
+  char *buf = wvbi_core_read_file(csv, &len, err);
+  if (!buf) return err && err->status ? err->status : WVBI_EINPUT;
+  wvbi_recording_key key;
+  double half, x0, x1;
+  replay_bounds(s, &half, &x0, &x1);
+  wvbi_traffic_recording_key(buf, len, half, x0, x1, &key);
+  int rc = WVBI_OK;
+  const wvbi_recording *r = wvbi_traffic_recording_acquire(&key);
+  if (!r) {
+    wvbi_recording *parsed = NULL;
+    rc = replay_parse(s, csv, buf, len, &parsed, err);
+    r = wvbi_traffic_recording_loaded(&key, parsed);
+  }
+  if (!rc && !r) rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+  free(buf);
+  *out = r;
+  return rc;
+}
+
+/* ---- recordings written ------------------------------------------------------ */
+
+/* A string the file gives back as it was written: unquoted (none of ,"
+ * CR LF) and without blanks at its ends (libcsv trims those of unquoted
+ * fields). */
+static int plain(const char *s) {
+  size_t n = 0;
+  for (; s[n]; n++)
+    if ((unsigned char)s[n] < 0x20 || s[n] == ',' || s[n] == '"') return 0;
+  return !n || (s[0] != ' ' && s[n - 1] != ' ');
+}
+
+/* A number as the file gives it back: field_double writes 17 significant
+ * digits, which read back to the same double, and -0 as 0. */
+static double written(double v) { return v == 0.0 ? 0.0 : v; }
+
+/* The row just written, into the recording's build as a replay reads it:
+ * the numbers written and the fields' strings ("#" stands for a number).
+ * A string that might not come back the same, or a row the replay refuses,
+ * gives the build up: the replay then reads the file (and reports the row). */
+static void build_row(sumo_src *c, const char *const *f, const double *num) {
+  replay_build *b = c->build;
+  c->build_line++;
+  if (!b || b->failed) return;
+  if (!plain(f[1]) || !plain(f[2]) || !plain(f[3])) {
+    b->failed = WVBI_EINPUT;
+    return;
+  }
+  replay_row row = {.line = c->build_line, .num = num};
+  memcpy(row.f, f, sizeof row.f);
+  b->failed = replay_row_add(b, &row, NULL);
+}
+
 /* One SUMO step of a recording: a row per vehicle, or a row with id "-" when
  * the road is empty. */
 static void record_snapshot(sumo_src *c, const snapshot *s) {
@@ -196,10 +522,13 @@ static void record_snapshot(sumo_src *c, const snapshot *s) {
     wvbi_output_csv_field_str(w, "-");
     for (int k = 2; k < N_COLS; k++) wvbi_output_csv_field_str(w, "");
     wvbi_output_csv_end_row(w);
+    const char *f[N_COLS] = {"#", "-", "", "", "", "", "", "", "", "", ""};
+    const double num[N_COLS] = {written(s->t)};
+    build_row(c, f, num);
   }
   for (size_t i = 0; i < s->n; i++) {
     const snap_vehicle *v = &s->v[i];
-    const known *k = &c->ids[v->id - 1];
+    const known *k = &c->ids.v[v->id - 1];
     wvbi_output_csv_field_double(w, s->t);
     wvbi_output_csv_field_str(w, k->name);
     wvbi_output_csv_field_str(w, k->type);
@@ -209,7 +538,31 @@ static void record_snapshot(sumo_src *c, const snapshot *s) {
     const double x[5] = {v->x, v->e, v->speed, v->length, v->lat};
     for (int q = 0; q < 5; q++) wvbi_output_csv_field_double(w, x[q]);
     wvbi_output_csv_end_row(w);
+    const char *f[N_COLS] = {"#", k->name, k->type, k->vclass, "#", "#", "#", "#", "#", "#", "#"};
+    const double num[N_COLS] = {written(s->t), 0, 0, 0, v->dir, v->lane, written(v->x), written(v->e),
+                                written(v->speed), written(v->length), written(v->lat)};
+    build_row(c, f, num);
   }
+}
+
+/* The recording just written, into the process's cache as its replays would
+ * read it, keyed by the bytes read back from the file (one read of a file in
+ * the page cache: tens of ms for a peak hour, against seconds to parse it). */
+static void build_offer(const wvbi_scenario *s, const char *csv, replay_build *b) {
+  if (!b || b->failed) return;
+  wvbi_recording *r = replay_build_finish(b, NULL);
+  size_t len = 0;
+  char *buf = r ? wvbi_core_read_file(csv, &len, NULL) : NULL;
+  if (buf) {
+    wvbi_recording_key key;
+    double half, x0, x1;
+    replay_bounds(s, &half, &x0, &x1);
+    wvbi_traffic_recording_key(buf, len, half, x0, x1, &key);
+    wvbi_traffic_recording_offer(&key, r);
+  } else {
+    wvbi_traffic_recording_free(r);
+  }
+  free(buf);
 }
 
 /* ---- live ------------------------------------------------------------------- */
@@ -234,11 +587,11 @@ static int live_snapshot(sumo_src *c, snapshot *out, wvbi_error *err) {
       const wvbi_sumo_state *st = &c->buf[i];
       wvbi_traffic_mapped mv;
       if (!wvbi_traffic_map_vehicle(m, g, st->lane, st->xyz, st->angle, st->length, &mv)) continue;
-      known *kn = lookup(c, st->id, 0);
+      known *kn = lookup(&c->ids, st->id, 0);
       if (kn && kn->turned_away) continue;
       /* Operator policy: classes closed to the deck are turned away on the approach platform. */
       if (c->closing && (mv.direction > 0 ? mv.x < 0.0 : mv.x > m->road.length) && is_closed(c, st->vclass)) {
-        if (!kn && !(kn = lookup(c, st->id, 1))) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+        if (!kn && !(kn = lookup(&c->ids, st->id, 1))) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
         kn->turned_away = 1;
         c->api->remove(st->id, msg, sizeof msg);
         continue;
@@ -250,7 +603,7 @@ static int live_snapshot(sumo_src *c, snapshot *out, wvbi_error *err) {
   }
   for (size_t i = 0; i < out->n; i++) {
     if (out->v[i].id) continue;
-    known *kn = lookup(c, c->names[i].id, 1);
+    known *kn = lookup(&c->ids, c->names[i].id, 1);
     if (!kn) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
     snprintf(kn->type, sizeof kn->type, "%s", c->names[i].type);
     snprintf(kn->vclass, sizeof kn->vclass, "%s", c->names[i].vclass);
@@ -265,7 +618,7 @@ static int index_snapshot(sumo_src *c, snapshot *cur, const snapshot *prev, wvbi
   const long serial = ++c->serial;
   for (size_t i = 0; i < cur->n; i++) {
     snap_vehicle *v = &cur->v[i];
-    known *k = &c->ids[v->id - 1];
+    known *k = &c->ids.v[v->id - 1];
     if (k->seen == serial)
       return wvbi_error_set(err, WVBI_EINPUT, "traffic: vehicle '%s' is twice on the road at t = %.17g s", k->name, cur->t);
     if (!k->model) {
@@ -281,7 +634,7 @@ static int index_snapshot(sumo_src *c, snapshot *cur, const snapshot *prev, wvbi
   /* Vehicles that disappeared: finished at the end of the road, or removed. */
   const double x_start = -c->s->deck.platform_upstream, x_end = c->s->deck.length + c->s->deck.platform_downstream;
   for (size_t j = 0; j < prev->n; j++) {
-    known *k = &c->ids[prev->v[j].id - 1];
+    known *k = &c->ids.v[prev->v[j].id - 1];
     if (k->seen == serial) continue;
     const snap_vehicle *p = &prev->v[j];
     const double left = p->dir > 0 ? x_end - p->front : p->front - x_start;
@@ -306,11 +659,11 @@ static int advance(sumo_src *c, wvbi_error *err) {
     int rc = live_snapshot(c, &c->cur, err);
     if (rc) return rc;
   } else {
-    if (c->next >= c->n_all) {
+    if (c->next >= c->recording->n_all) {
       c->cur.t = c->prev.t + 1e9; /* no more traffic */
       return WVBI_OK;
     }
-    const snapshot *s = &c->all[c->next++];
+    const snapshot *s = &c->recording->all[c->next++];
     c->cur.t = s->t;
     for (size_t i = 0; i < s->n; i++)
       if (snap_push(&c->cur, &s->v[i])) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
@@ -337,7 +690,7 @@ static long sumo_at(void *state, double t, wvbi_traffic_vehicle *out, size_t cap
     const snap_vehicle *a = b->prev >= 0 ? &c->prev.v[b->prev] : NULL;
     if (!a && t < c->cur.t - 1e-9) continue; /* appears at the snapshot's time */
     if (k == cap) return wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.max_vehicles: more than %zu vehicles on the road", c->s->path, cap);
-    const known *kn = &c->ids[b->id - 1];
+    const known *kn = &c->ids.v[b->id - 1];
     const double xa = a ? a->x : b->x, va = a ? a->speed : b->speed;
     /* lane changes take effect at the snapshot */
     const snap_vehicle *lane_src = a && t < c->cur.t - 1e-9 ? a : b;
@@ -364,15 +717,15 @@ static size_t sumo_max(const void *state) { return ((const sumo_src *)state)->ma
 
 static int sumo_removed(void *state, long id) {
   sumo_src *c = state;
-  return (id >= 1 && (size_t)id <= c->n_ids) ? c->ids[id - 1].removed : 0;
+  return (id >= 1 && (size_t)id <= c->ids.n) ? c->ids.v[id - 1].removed : 0;
 }
 
 static void sumo_report(void *state, char *buf, size_t n) {
   sumo_src *c = state;
   size_t served = 0, removed = 0, turned = 0;
   double tt = 0;
-  for (size_t i = 0; i < c->n_ids; i++) {
-    const known *k = &c->ids[i];
+  for (size_t i = 0; i < c->ids.n; i++) {
+    const known *k = &c->ids.v[i];
     if (k->turned_away) turned++;
     else if (k->done && !k->removed) { served++; tt += k->last - k->first; }
     else if (k->removed) removed++;
@@ -392,13 +745,13 @@ static void sumo_free(void *state) {
   if (!c) return;
   if (c->api && c->started) c->api->close();
   if (c->rec) wvbi_output_csv_abort(c->rec); /* a recording not finished leaves no file */
-  for (size_t i = 0; i < c->n_all; i++) free(c->all[i].v);
-  free(c->all);
+  replay_build_free(c->build);
+  wvbi_traffic_recording_release(c->recording);
   free(c->prev.v);
   free(c->cur.v);
-  for (size_t i = 0; i < c->n_ids; i++) free(c->ids[i].model);
-  free(c->ids);
-  free(c->hash);
+  for (size_t i = 0; i < c->ids.n; i++) free(c->ids.v[i].model);
+  free(c->ids.v);
+  free(c->ids.hash);
   free(c->buf);
   free(c->names);
   free(c->reg);
@@ -604,6 +957,8 @@ static int sumo_create(const wvbi_scenario *s, double U, wvbi_csv_writer *rec, w
     c->rec = rec;
     for (int k = 0; k < N_COLS; k++) wvbi_output_csv_field_str(rec, record_cols[k]);
     wvbi_output_csv_end_row(rec);
+    c->build = replay_build_new(s, rec->path, NULL); /* none without memory: the replay reads the file */
+    c->build_line = 1;
     /* the road's lanes first (the wheel lines of a replay): no time, id "lane" */
     for (size_t i = 0; i < c->map->n_road_lanes; i++) {
       for (int k = 0; k < N_COLS; k++)
@@ -611,6 +966,9 @@ static int sumo_create(const wvbi_scenario *s, double U, wvbi_csv_writer *rec, w
         else if (k == 7) wvbi_output_csv_field_double(rec, c->map->road_e[i]);
         else wvbi_output_csv_field_str(rec, "");
       wvbi_output_csv_end_row(rec);
+      const char *f[N_COLS] = {"", "lane", "", "", "", "", "", "#", "", "", ""};
+      const double num[N_COLS] = {[7] = written(c->map->road_e[i])};
+      build_row(c, f, num);
     }
   }
   if (!rc) rc = live_snapshot(c, &c->cur, err);
@@ -655,187 +1013,38 @@ int wvbi_traffic_record(const wvbi_scenario *s, double U, const char *csv, char 
   free(buf);
   if (report && n) sumo_report(c, report, n);
   c->rec = NULL;
+  replay_build *b = c->build;
+  c->build = NULL;
   if (!rc) rc = wvbi_output_csv_close(w, err);
   else wvbi_output_csv_abort(w);
   free(w);
+  /* its replays (a run's, a sweep's) then read no file */
+  if (!rc) build_offer(s, csv, b);
+  replay_build_free(b);
   wvbi_traffic_source_free(&src);
   return rc;
 }
 
 /* ---- replay ----------------------------------------------------------------- */
 
-/* 300 km/h, the bound of every vehicle speed in wvbi (docs/scenario.md), with room for 17-digit rounding */
-#define REPLAY_MAX_SPEED (300.0 / 3.6 * (1.0 + 1e-12))
-/* the slack of a vehicle's step from row to row (docs/formats.md, "Recorded traffic") */
-#define REPLAY_SLACK_M 25.0
-
-static int replay_number(const wvbi_csv_table *t, size_t r, long col, const char *csv, double *v, wvbi_error *err) {
-  int rc = wvbi_output_csv_get_double(t, r, (size_t)col, v, err);
-  if (!rc && !isfinite(*v))
-    rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: %s: expected a finite number, found %s", csv, t->line[r],
-                        t->header[col], t->rows[r][col]);
-  return rc;
-}
-
-/* Reads a recording into c->all, checking every row (file:line, what was expected). */
-static int replay_read(sumo_src *c, const char *csv, wvbi_error *err) {
-  const wvbi_scenario *s = c->s;
-  wvbi_csv_table t;
-  int rc = wvbi_output_csv_read(csv, &t, err);
-  if (rc) return rc;
-  long ci[N_COLS];
-  if (wvbi_output_csv_column(&t, "edge") >= 0 && wvbi_output_csv_column(&t, "x_m") < 0) {
-    rc = wvbi_error_set(err, WVBI_EINPUT,
-                        "%s:1: a recording of the earlier format (edge, pos_m: tied to the shipped network's edge names): "
-                        "record it again with `wvbi traffic record`, or convert it with scripts/convert-recording.py "
-                        "(docs/formats.md, \"Recorded traffic\")",
-                        csv);
-    goto done;
-  }
-  for (int k = 0; k < N_COLS; k++)
-    if ((ci[k] = wvbi_output_csv_column(&t, record_cols[k])) < 0) {
-      rc = wvbi_error_set(err, WVBI_EINPUT, "%s:1: expected the columns of wvbi traffic record (missing %s)", csv,
-                          record_cols[k]);
-      goto done;
-    }
-  const double half = 0.5 * s->deck.width, x0 = -s->deck.platform_upstream - 1.0,
-               x1 = s->deck.length + s->deck.platform_downstream + 1.0;
-  long serial = 0;
-  for (size_t r = 0; r < t.n_rows; r++) {
-    const size_t line = t.line[r];
-    double tt;
-    if (!t.rows[r][ci[0]][0]) { /* a road lane */
-      double e;
-      if (c->n_all || strcmp(t.rows[r][ci[1]], "lane") != 0) {
-        rc = wvbi_error_set(err, WVBI_EINPUT,
-                            "%s:%zu: t_s: expected a time (only the road's lanes, id \"lane\", come without one, before "
-                            "the first step)",
-                            csv, line);
-        goto done;
-      }
-      if ((rc = replay_number(&t, r, ci[7], csv, &e, err))) goto done;
-      if (fabs(e) > half) {
-        rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: e_m: expected an eccentricity within half the deck width, found %s",
-                            csv, line, t.rows[r][ci[7]]);
-        goto done;
-      }
-      if (c->n_road_lanes == WVBI_MAX_ROAD_LANES) {
-        rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: more than %d road lanes", csv, line, WVBI_MAX_ROAD_LANES);
-        goto done;
-      }
-      c->road_e[c->n_road_lanes++] = e;
-      continue;
-    }
-    if ((rc = replay_number(&t, r, ci[0], csv, &tt, err))) goto done;
-    if (c->n_all && tt < c->all[c->n_all - 1].t) {
-      rc = wvbi_error_set(err, WVBI_EINPUT,
-                          "%s:%zu: t_s: expected rows in the order of wvbi traffic record, time never going back; found "
-                          "t = %.17g s after t = %.17g s",
-                          csv, line, tt, c->all[c->n_all - 1].t);
-      goto done;
-    }
-    if (!c->n_all || c->all[c->n_all - 1].t != tt) {
-      snapshot *na = realloc(c->all, (c->n_all + 1) * sizeof *na);
-      if (!na) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto done; }
-      c->all = na;
-      memset(&c->all[c->n_all], 0, sizeof *c->all);
-      c->all[c->n_all++].t = tt;
-      serial++;
-    }
-    const char *id = t.rows[r][ci[1]];
-    if (strcmp(id, "-") == 0) continue;
-    if (!id[0]) { rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: id: expected a vehicle id or -, found nothing", csv, line); goto done; }
-    known *k = lookup(c, id, 1);
-    if (!k) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto done; }
-    if (k->seen == serial) {
-      rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: id: vehicle '%s' is a second time in the step at t = %.17g s", csv,
-                          line, id, tt);
-      goto done;
-    }
-    k->seen = serial;
-    if (!k->type[0]) {
-      snprintf(k->type, sizeof k->type, "%s", t.rows[r][ci[2]]);
-      snprintf(k->vclass, sizeof k->vclass, "%s", t.rows[r][ci[3]]);
-    }
-    snap_vehicle v;
-    memset(&v, 0, sizeof v);
-    v.id = k->id;
-    double d[7];
-    for (int q = 0; q < 7; q++)
-      if ((rc = replay_number(&t, r, ci[4 + q], csv, &d[q], err))) goto done;
-    static const char *const expect[6] = {"1 (towards A2) or -1",
-                                          "a lane index >= 0",
-                                          "a position on this scenario's road (platforms and deck)",
-                                          "an eccentricity within half the deck width",
-                                          "a speed in [0, 83.34] m/s (300 km/h)",
-                                          "a length > 0"};
-    const int ok[6] = {
-        d[0] == 1 || d[0] == -1, d[1] >= 0 && d[1] == floor(d[1]) && d[1] < 1000, d[2] >= x0 && d[2] <= x1,
-        fabs(d[3]) <= half,      d[4] >= 0 && d[4] <= REPLAY_MAX_SPEED,           d[5] > 0};
-    for (int q = 0; q < 6; q++)
-      if (!ok[q]) {
-        rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: %s: expected %s, found %s", csv, line, record_cols[4 + q], expect[q],
-                            t.rows[r][ci[4 + q]]);
-        goto done;
-      }
-    if (c->n_road_lanes) {
-      size_t q = 0;
-      while (q < c->n_road_lanes && fabs(c->road_e[q] - d[3]) >= 1e-3) q++;
-      if (q == c->n_road_lanes) {
-        rc = wvbi_error_set(err, WVBI_EINPUT,
-                            "%s:%zu: e_m: expected the eccentricity of one of the road's lanes (the rows with id lane), "
-                            "found %s",
-                            csv, line, t.rows[r][ci[7]]);
-        goto done;
-      }
-    }
-    if (k->replayed) {
-      /* the distance covered since its previous row: at most the faster of the two speeds over the time
-         between, with 50 % (acceleration between SUMO steps) and REPLAY_SLACK_M of slack (the mapping onto
-         the deck's x jumps where a lane joins the road: 8 m seen on the test network's on-ramp) */
-      const double dt = tt - k->last_t, bound = fmax(k->last_v, d[4]) * dt * 1.5 + REPLAY_SLACK_M;
-      if (fabs(d[2] - k->last_x) > bound) {
-        rc = wvbi_error_set(
-            err, WVBI_EINPUT,
-            "%s:%zu: x_m: expected a position consistent with the previous row of vehicle '%s' (x = %.17g m "
-            "at t = %.17g s): at most %.6g m from it (1.5 x the faster of its speeds, %.6g and %.6g m/s, "
-            "x the time between, + 25 m), found %s",
-            csv, line, id, k->last_x, k->last_t, bound, k->last_v, d[4], t.rows[r][ci[6]]);
-        goto done;
-      }
-    }
-    k->replayed = 1;
-    k->last_t = tt;
-    k->last_x = d[2];
-    k->last_v = d[4];
-    v.dir = (int)d[0];
-    v.lane = (int)d[1];
-    v.x = d[2];
-    v.e = d[3];
-    v.speed = d[4];
-    v.length = d[5];
-    v.lat = d[6];
-    v.front = v.x + v.dir * 0.5 * v.length;
-    if (snap_push(&c->all[c->n_all - 1], &v)) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto done; }
-  }
-  if (!c->n_all) rc = wvbi_error_set(err, WVBI_EINPUT, "%s: no SUMO steps", csv);
-done:
-  wvbi_output_csv_table_free(&t);
-  /* the checks above used the serials: start the snapshots afresh */
-  for (size_t i = 0; i < c->n_ids; i++) c->ids[i].seen = -1;
-  return rc;
-}
-
 int wvbi_traffic_replay_create(const wvbi_scenario *s, const char *csv, wvbi_traffic_source *out, wvbi_error *err) {
   out->ops = NULL;
   out->state = NULL;
   sumo_src *c = src_new(s);
   if (!c) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
-  int rc = replay_read(c, csv, err);
+  int rc = replay_get(s, csv, &c->recording, err);
   if (rc) goto fail;
-  c->cur.t = c->all[0].t;
-  for (size_t i = 0; i < c->all[0].n; i++)
-    if (snap_push(&c->cur, &c->all[0].v[i])) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto fail; }
+  const wvbi_recording *r = c->recording;
+  /* the vehicles as the replay starts them, this analysis's to map and follow */
+  if (!(c->ids.v = calloc(r->n_ids ? r->n_ids : 1, sizeof *c->ids.v))) {
+    rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+    goto fail;
+  }
+  if (r->n_ids) memcpy(c->ids.v, r->ids, r->n_ids * sizeof *c->ids.v);
+  c->ids.n = c->ids.cap = r->n_ids;
+  c->cur.t = r->all[0].t;
+  for (size_t i = 0; i < r->all[0].n; i++)
+    if (snap_push(&c->cur, &r->all[0].v[i])) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto fail; }
   c->next = 1;
   if ((rc = index_snapshot(c, &c->cur, &c->prev, err))) goto fail;
   c->prev.t = c->cur.t;
@@ -884,20 +1093,22 @@ int wvbi_traffic_lanes(const wvbi_scenario *s, double *e, size_t cap, size_t *n,
     return rc;
   }
   case WVBI_TRAFFIC_REPLAY: {
-    sumo_src *c = src_new(s);
-    if (!c) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
-    rc = replay_read(c, s->traffic.replay, err);
-    if (!rc && !c->n_road_lanes) /* a recording that does not list them: the lanes its vehicles use */
-      for (size_t a = 0; !rc && a < c->n_all; a++)
-        for (size_t i = 0; !rc && i < c->all[a].n; i++) {
+    const wvbi_recording *r = NULL;
+    if ((rc = replay_get(s, s->traffic.replay, &r, err))) return rc;
+    double road[WVBI_MAX_ROAD_LANES];
+    size_t n_road = r->n_road_lanes;
+    memcpy(road, r->road_e, sizeof road);
+    if (!n_road) /* a recording that does not list them: the lanes its vehicles use */
+      for (size_t a = 0; !rc && a < r->n_all; a++)
+        for (size_t i = 0; !rc && i < r->all[a].n; i++) {
           size_t k = 0;
-          while (k < c->n_road_lanes && c->road_e[k] != c->all[a].v[i].e) k++;
-          if (k < c->n_road_lanes) continue;
+          while (k < n_road && road[k] != r->all[a].v[i].e) k++;
+          if (k < n_road) continue;
           if (k == WVBI_MAX_ROAD_LANES) rc = wvbi_error_set(err, WVBI_EINPUT, "%s: more than %d lane positions", s->traffic.replay, WVBI_MAX_ROAD_LANES);
-          else c->road_e[c->n_road_lanes++] = c->all[a].v[i].e;
+          else road[n_road++] = r->all[a].v[i].e;
         }
-    if (!rc) rc = canonical(s, c->road_e, c->n_road_lanes, e, cap, n, s->traffic.replay, err);
-    sumo_free(c);
+    if (!rc) rc = canonical(s, road, n_road, e, cap, n, s->traffic.replay, err);
+    wvbi_traffic_recording_release(r);
     return rc;
   }
   default:
