@@ -83,5 +83,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   src.ops->report(src.state, report, sizeof report);
   free(buf);
   wvbi_traffic_source_free(&src);
+  /* the process keeps every recording it parsed until it ends: not one per input */
+  wvbi_traffic_recording_cache_clear();
   return 0;
 }
