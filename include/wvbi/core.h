@@ -56,6 +56,11 @@ WVBI_API double wvbi_core_interp_linear(const double *x, const double *y, size_t
  * an input error, a read error an I/O error with its reason. */
 #define WVBI_CORE_MAX_FILE_BYTES ((size_t)1 << 30)
 WVBI_API char *wvbi_core_read_file(const char *path, size_t *len, wvbi_error *err);
+/* A large array read at scattered places (wind records, road profiles): from
+ * 32 MiB on, 2 MiB-aligned and advised as transparent huge pages where Linux
+ * has them, so that lookups do not miss the TLB; not zeroed; free() releases
+ * it. NULL when out of memory. */
+WVBI_API void *wvbi_core_alloc_large(size_t bytes);
 /* The same for at most max bytes; a larger file is the input error
  * "PATH: larger than MAX bytes, the limit of WHAT". */
 WVBI_API char *wvbi_core_read_file_max(const char *path, size_t max, const char *what, size_t *len,

@@ -3,6 +3,9 @@
 #include "wvbi/core.h"
 
 #include <dlfcn.h>
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 #include <limits.h>
 #include <stdint.h>
 #include <unistd.h>
@@ -256,4 +259,18 @@ static uint64_t splitmix(uint64_t x) {
 void wvbi_core_hash_hex(const wvbi_hash *h, char out[33]) {
   snprintf(out, 33, "%016llx%016llx", (unsigned long long)splitmix(h->a ^ splitmix(h->b)),
            (unsigned long long)splitmix(h->b + h->a));
+}
+
+#define HUGE_PAGE ((size_t)2 << 20) /* transparent huge page of x86-64 and arm64 (4 KiB base pages) */
+#define HUGE_MIN ((size_t)32 << 20) /* from this size in huge pages (rounding wastes < 6 %) */
+
+/* The advice is only that: failing it leaves ordinary pages. */
+void *wvbi_core_alloc_large(size_t bytes) {
+  if (bytes < HUGE_MIN) return malloc(bytes + 1); /* + 1: no NULL for an empty array */
+  const size_t rounded = (bytes + HUGE_PAGE - 1) / HUGE_PAGE * HUGE_PAGE;
+  void *p = aligned_alloc(HUGE_PAGE, rounded);
+#ifdef MADV_HUGEPAGE
+  if (p) (void)madvise(p, rounded, MADV_HUGEPAGE);
+#endif
+  return p;
 }

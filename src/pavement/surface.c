@@ -19,6 +19,7 @@
 #include <fftw3.h>
 #include <lapacke.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -188,8 +189,12 @@ int wvbi_pavement_surface_generate(const wvbi_surface_spec *sp, uint64_t record,
   s->dr = sp->dr;
   s->n_radii = sp->n_radii;
   memcpy(s->radii, sp->radii, sizeof s->radii);
-  s->r = calloc(nl * np, sizeof *s->r);
-  if (sp->n_radii) s->r_filtered = malloc(sp->n_radii * nl * np * sizeof *s->r_filtered);
+  /* the wheels read the lines at scattered places every step: huge pages
+   * where the profiles are large (a peak hour's lines), so that the lookups
+   * do not miss the TLB */
+  s->r = wvbi_core_alloc_large(nl * np * sizeof *s->r);
+  if (s->r) memset(s->r, 0, nl * np * sizeof *s->r);
+  if (sp->n_radii) s->r_filtered = wvbi_core_alloc_large(sp->n_radii * nl * np * sizeof *s->r_filtered);
   if (!s->r || (sp->n_radii && !s->r_filtered)) {
     wvbi_pavement_surface_free(s);
     return wvbi_error_set(err, WVBI_ENOMEM, "out of memory for a surface of %zu lines x %zu points", nl, np);

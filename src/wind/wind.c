@@ -22,23 +22,17 @@
  * - Points off the line (y, z offsets) or spec.dense: the dense matrix of the
  *   Euclidean distances is factorised by LAPACK dpotrf (with jitter if needed)
  *   and kept as banded float rows. */
-#define _DEFAULT_SOURCE /* madvise, MADV_HUGEPAGE (record_values) */
 #include <complex.h>
 #include <fftw3.h>
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#ifdef __linux__
-#include <sys/mman.h>
-#endif
 
 #include "wvbi/rng.h"
 #include "wvbi/wind.h"
 
 #define FACTOR_DROP 1e-7 /* dense factor entries below this (diagonal ~1) are dropped */
-#define HUGE_PAGE ((size_t)2 << 20) /* transparent huge page of x86-64 and arm64 (4 KiB base pages) */
-#define HUGE_MIN ((size_t)32 << 20) /* records from this size in huge pages (rounding wastes < 6 %) */
 
 struct wvbi_wind_factors {
   wvbi_wind_spec spec;  /* copy (owns x, y, z) */
@@ -277,20 +271,8 @@ void wvbi_wind_record_free(wvbi_wind_record *r) {
  * of the default bridge is 238 MB, written once: faulting it in 4 KiB pages
  * took 0.9 s a record on the benchmark VM (58 000 faults at ~15 us under its
  * paravirtualised paging; more than the synthesis itself), 0.03 s in 2 MiB
- * pages. Large records are therefore aligned to 2 MiB and advised as huge
- * pages where Linux has them (transparent huge pages "madvise" or "always");
- * the advice is only that, failing it leaves ordinary pages. free() releases
- * either. */
-static float *record_values(size_t n) {
-  const size_t bytes = n * sizeof(float);
-  if (bytes < HUGE_MIN) return malloc(bytes + 1); /* + 1: no NULL for an empty record */
-  const size_t rounded = (bytes + HUGE_PAGE - 1) / HUGE_PAGE * HUGE_PAGE;
-  float *p = aligned_alloc(HUGE_PAGE, rounded);
-#ifdef MADV_HUGEPAGE
-  if (p) (void)madvise(p, rounded, MADV_HUGEPAGE);
-#endif
-  return p;
-}
+ * pages (wvbi_core_alloc_large). */
+static float *record_values(size_t n) { return wvbi_core_alloc_large(n * sizeof(float)); }
 
 size_t wvbi_wind_record_bytes(const wvbi_wind_spec *spec) {
   return 3 * spec->n_points * (size_t)llround(spec->duration / spec->dt) * sizeof(float);
