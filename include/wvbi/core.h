@@ -47,6 +47,9 @@ WVBI_API int wvbi_error_set(wvbi_error *err, int status, const char *fmt, ...)
 /* Index i of the segment [x[i], x[i+1]] holding xq in a strictly increasing
  * grid of n >= 2 points, clamped to [0, n-2]. Bisection, O(log n). */
 WVBI_API size_t wvbi_core_find_segment(const double *x, size_t n, double xq);
+/* The same segment, looked for first at hint and its neighbours (a point that
+ * moves little between calls), else by bisection. */
+WVBI_API size_t wvbi_core_find_segment_near(const double *x, size_t n, double xq, size_t hint);
 
 /* Linear interpolation of y(x) at xq; constant extrapolation outside. */
 WVBI_API double wvbi_core_interp_linear(const double *x, const double *y, size_t n, double xq);

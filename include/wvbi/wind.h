@@ -73,5 +73,8 @@ WVBI_API size_t wvbi_wind_record_bytes(const wvbi_wind_spec *spec);
  * (along x between consecutive points, whatever their offsets) and time;
  * constant beyond the first and last points; t wraps with the record's period. */
 WVBI_API void wvbi_wind_sample(const wvbi_wind_record *r, double x, double t, double out[3]);
+/* The same, the record's segment looked for first at *seg and its neighbours
+ * (a vehicle's from its previous sample), *seg updated: the same values. */
+WVBI_API void wvbi_wind_sample_near(const wvbi_wind_record *r, double x, double t, double out[3], size_t *seg);
 
 #endif

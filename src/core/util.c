@@ -30,6 +30,14 @@ size_t wvbi_core_find_segment(const double *x, size_t n, double xq) {
   return lo;
 }
 
+size_t wvbi_core_find_segment_near(const double *x, size_t n, double xq, size_t hint) {
+  if (n < 3) return wvbi_core_find_segment(x, n, xq);
+  const size_t last = n - 2;
+  for (size_t i = hint > 0 ? hint - 1 : 0; i <= hint + 1 && i <= last; i++)
+    if ((i == 0 || xq >= x[i]) && (i == last || xq < x[i + 1])) return i; /* as wvbi_core_find_segment */
+  return wvbi_core_find_segment(x, n, xq);
+}
+
 double wvbi_core_interp_linear(const double *x, const double *y, size_t n, double xq) {
   if (n == 1) return y[0];
   if (xq <= x[0]) return y[0];

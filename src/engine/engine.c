@@ -66,6 +66,7 @@ typedef struct vslot {
   int on_deck[WVBI_VEHICLE_MAX_CONTACTS]; /* of each contact */
   double ecc[WVBI_VEHICLE_MAX_CONTACTS];  /* eccentricity of each contact this step */
   int touches_deck;       /* some contact is on the deck this step */
+  size_t wind_seg;        /* the wind record's segment at the last sample */
   double e_from;          /* lane change: from this eccentricity ... */
   long line_from[WVBI_VEHICLE_MAX_CONTACTS]; /* ... and these road lines */
   double lc_time;         /* time since the lane change started [s]; < 0: none */
@@ -383,10 +384,10 @@ static int model_cache_get(wvbi_engine *e, const wvbi_vehicle_model *m, wvbi_err
 }
 
 /* Wind on the vehicle body at its position and the current time. */
-static double vehicle_wind(const wvbi_engine *e, const vslot *v, double t, double *f) {
+static double vehicle_wind(const wvbi_engine *e, vslot *v, double t, double *f) {
   for (size_t i = 0; i < v->pub.model->n_dof; i++) f[i] = 0.0;
   double w[3] = {0.0, 0.0, 0.0}; /* no record: still air, the vehicle's own motion only */
-  if (e->cfg.wind) wvbi_wind_sample(e->cfg.wind, v->pub.x, t, w);
+  if (e->cfg.wind) wvbi_wind_sample_near(e->cfg.wind, v->pub.x, t, w, &v->wind_seg);
   return wvbi_vehicle_wind_load(v->pub.model, e->cfg.rho, w[0], w[1], v->pub.V, v->pub.dir, f);
 }
 
@@ -468,11 +469,7 @@ static double road_at(const wvbi_engine *e, const vslot *v, long line, double x,
  * or a neighbour (vehicles move by much less than a segment per step), else
  * a search. */
 static size_t node_segment(const wvbi_modes *md, size_t hint, double x) {
-  if (md->n_nodes < 3) return wvbi_core_find_segment(md->x, md->n_nodes, x);
-  const size_t last = md->n_nodes - 2;
-  for (size_t i = hint > 0 ? hint - 1 : 0; i <= hint + 1 && i <= last; i++)
-    if ((i == 0 || x >= md->x[i]) && (i == last || x < md->x[i + 1])) return i; /* as wvbi_core_find_segment */
-  return wvbi_core_find_segment(md->x, md->n_nodes, x);
+  return wvbi_core_find_segment_near(md->x, md->n_nodes, x, hint);
 }
 
 /* out = row0 + t (row1 - row0), row1 = row0 + n (node-major shapes: the two

@@ -376,12 +376,13 @@ done:
   return rc;
 }
 
-void wvbi_wind_sample(const wvbi_wind_record *r, double x, double t, double out[3]) {
+static void sample(const wvbi_wind_record *r, double x, double t, double out[3], size_t *seg) {
   const size_t M = r->n_points, N = r->n_steps;
   size_t j = 0;
   double fx = 0.0;
   if (M > 1) {
-    j = wvbi_core_find_segment(r->x, M, x);
+    j = seg ? wvbi_core_find_segment_near(r->x, M, x, *seg) : wvbi_core_find_segment(r->x, M, x);
+    if (seg) *seg = j;
     fx = (x - r->x[j]) / (r->x[j + 1] - r->x[j]);
     if (fx < 0) fx = 0;
     if (fx > 1) fx = 1;
@@ -401,4 +402,10 @@ void wvbi_wind_sample(const wvbi_wind_record *r, double x, double t, double out[
     out[c] = (1 - fx) * va + fx * vb;
   }
   out[0] += r->U;
+}
+
+void wvbi_wind_sample(const wvbi_wind_record *r, double x, double t, double out[3]) { sample(r, x, t, out, NULL); }
+
+void wvbi_wind_sample_near(const wvbi_wind_record *r, double x, double t, double out[3], size_t *seg) {
+  sample(r, x, t, out, seg);
 }
