@@ -276,7 +276,8 @@ def main(argv):
                      ("coupled solve: Pᵀ u_c once; per iteration the projections Pᵀ q (2 per mode and column), "
                       "the vehicle solves (the vehicle's effective inverse times its rhs, 2 n_v²), the contact loads "
                       "P w (2 per mode and column), the bridge solve (n divisions, or K̂⁻¹ f: 2 n²)", "couple"),
-                     ("final pass: Pᵀ q and the vehicle solves with the converged bridge, Newmark updates of "
+                     ("final pass: in the steps whose last iteration did not settle (changed q by more than "
+                      "tol |q|), Pᵀ q and the vehicle solves with the converged bridge; Newmark updates of "
                       "vehicles, bridge and aeroelastic states", "finish")):
         w("| %s | %s | %s |" % (label, ival(first(A, "step_flop_" + k)), ival(first(A, "convoy_flop_" + k))))
     w("| **total per step** | **%s** | **%s** |" % (ival(step_f), ival(conv_f)))
