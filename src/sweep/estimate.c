@@ -51,7 +51,7 @@ static void duration(double s, char *buf, size_t n) {
 int sweep_estimate(const sweep_plan *p, wvbi_error *err) {
   const wvbi_sweep_options *o = p->o;
   const int threads = o->threads > 0 ? o->threads : 1;
-  double worker = 0, shared = 0, seconds = 0;
+  double worker = 0, shared = 0, seconds = 0, serial = 0;
   for (size_t k = 0; k < p->n_scn; k++) {
     const sweep_scn *sc = &p->scns[k];
     const wvbi_scenario *s = sc->s;
@@ -73,17 +73,29 @@ int sweep_estimate(const sweep_plan *p, wvbi_error *err) {
      * and frequency, 3 components) */
     const double K = s->wind.cutoff_hz * s->wind.duration;
     shared += nn * nm * 3 * 8 + (double)o->n_u * (6 * nm * nm * 8 + 3 * K * M * 8 + 2 * nn * nm * 8);
-    /* time: the dynamics of every case on every record, the wind of every (U, record) */
-    const double cases = (double)o->n_u * (double)sc->n_opt * (double)sc->n_v, records = (double)o->records;
-    const double per_step = 1e-9 * (nm * nm + 40.0 * fmin(vehicles, 50.0) * nm) + 2e-7;
-    seconds += records * (cases * steps * per_step + (double)o->n_u * 1.1e-8 * 3 * M * N);
+    /* time: the dynamics of every case on every record, the wind of every (U, record); a convoy's analysis
+     * lasts until its last vehicle leaves the road (convoy.c), at most the analysis' duration */
+    double case_steps = (double)sc->n_v * steps;
+    if (s->traffic.kind == WVBI_TRAFFIC_CONVOY) {
+      case_steps = 0;
+      const double len = road * s->pavement.dr + (vehicles - 1) * s->traffic.convoy.spacing;
+      for (size_t i = 0; i < sc->n_v; i++) case_steps += fmin(steps, len / (sc->v[i] / 3.6) / s->analysis.dt);
+    }
+    const double records = (double)o->records;
+    /* per step with the assessment, the default scenario's convoy (docs/performance.md, issue 15): 12.7 us for
+     * 59 modes and 9 trucks */
+    const double per_step = 0.55e-9 * (nm * nm + 40.0 * fmin(vehicles, 100.0) * nm) + 1e-7;
+    seconds += records * ((double)o->n_u * (double)sc->n_opt * case_steps * per_step +
+                          (double)o->n_u * 1.1e-8 * 3 * M * N);
+    /* SUMO's recording, once and before the analyses: ~3 s for the 600 s peak hour (74 vehicles on the deck) */
+    if (s->traffic.kind == WVBI_TRAFFIC_SUMO) serial += 5e-7 * fmin(vehicles, 100.0) * steps;
   }
   const double total = shared + (double)threads * worker;
   const double limit = o->max_memory > 0 ? o->max_memory : machine_bytes();
   char a[32], b[32], c[32];
   human(total, a, sizeof a);
   human(limit, b, sizeof b);
-  duration(seconds / (double)(threads * p->size), c, sizeof c);
+  duration(serial + seconds / (double)(threads * p->size), c, sizeof c);
   if (p->rank == 0 && !o->quiet)
     fprintf(stderr, "wvbi: estimate: %s of memory (%d worker%s), about %s%s\n", a, threads, threads > 1 ? "s" : "", c,
             p->size > 1 ? " with every rank" : "");
