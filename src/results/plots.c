@@ -136,7 +136,13 @@ int wvbi_results_plots(const wvbi_results_set *rs, const char *dir, size_t deck_
     const char *k1[1] = {"COLUMNS"}, *v1[1] = {nbuf};
     plot(&log, dir, "deck_profile", 1, k1, v1);
   }
-  if (comparison) plot(&log, dir, "comparison", 0, NULL, NULL);
+  if (comparison) {
+    /* one wind speed: the U axis given (autoscaling a single U warned of an empty x range) */
+    char xr[128] = "";
+    if (rs->n_u == 1) snprintf(xr, sizeof xr, "set xrange [%g:%g]", rs->u[0] - 2.5, rs->u[0] + 2.5);
+    const char *k1[1] = {"XRANGE"}, *v1[1] = {xr};
+    plot(&log, dir, "comparison", 1, k1, v1);
+  }
   if (log.n) return wvbi_error_set(err, WVBI_EIO, "%s: incomplete: %s not drawn", dir, log.failed);
   return WVBI_OK;
 }
