@@ -465,13 +465,6 @@ static double road_at(const wvbi_engine *e, const vslot *v, long line, double x,
   return wvbi_pavement_surface_elevation_slope(e->cfg.surface, (size_t)line, v->radius_index, x, slope);
 }
 
-/* The deck segment [x_i, x_i+1] holding x: the vehicle's previous segment
- * or a neighbour (vehicles move by much less than a segment per step), else
- * a search. */
-static size_t node_segment(const wvbi_modes *md, size_t hint, double x) {
-  return wvbi_core_find_segment_near(md->x, md->n_nodes, x, hint);
-}
-
 /* out = row0 + t (row1 - row0), row1 = row0 + n (node-major shapes: the two
  * nodes' rows are contiguous). */
 static WVBI_INLINE void interp_row(const double *restrict r0, size_t n, double t, double *restrict out) {
@@ -493,7 +486,8 @@ static WVBI_INLINE void contacts_prepare(wvbi_engine *e, vslot *v) {
     const double xs = v->pub.x + v->pub.dir * mc->st_xi[st];
     v->col[st] = -1;
     if (!(n && xs >= 0.0 && xs <= e->L)) continue;
-    const size_t i = node_segment(md, v->seg[st], xs);
+    /* its previous segment or a neighbour first: vehicles move by much less than a segment per step */
+    const size_t i = wvbi_core_find_segment_near(md->x, md->n_nodes, xs, v->seg[st]);
     v->seg[st] = i;
     const double t = (xs - md->x[i]) / (md->x[i + 1] - md->x[i]);
     double *col = e->P + e->ncol * n;

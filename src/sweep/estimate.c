@@ -61,7 +61,8 @@ int sweep_estimate(const sweep_plan *p, wvbi_error *err) {
     const double M = (double)ws.n_points, N = s->wind.duration / s->analysis.dt;
     wvbi_wind_spec_free(&ws);
     const double steps = (s->analysis.duration > 0 ? s->analysis.duration : s->wind.duration) / s->analysis.dt;
-    const double road = (s->deck.platform_upstream + s->deck.length + s->deck.platform_downstream) / s->pavement.dr;
+    const double road_m = s->deck.platform_upstream + s->deck.length + s->deck.platform_downstream;
+    const double road = road_m / s->pavement.dr; /* profile points of a line */
     const double lines = 4.0 * (double)s->deck.n_lanes; /* a few half tracks per lane */
     const double vehicles = s->traffic.kind == WVBI_TRAFFIC_CONVOY ? (double)s->traffic.convoy.count : (double)s->traffic.max_vehicles;
     const double cap = s->traffic.kind == WVBI_TRAFFIC_CONVOY ? vehicles + 1 : (double)s->traffic.max_vehicles + 1;
@@ -78,7 +79,7 @@ int sweep_estimate(const sweep_plan *p, wvbi_error *err) {
     double case_steps = (double)sc->n_v * steps;
     if (s->traffic.kind == WVBI_TRAFFIC_CONVOY) {
       case_steps = 0;
-      const double len = road * s->pavement.dr + (vehicles - 1) * s->traffic.convoy.spacing;
+      const double len = road_m + (vehicles - 1) * s->traffic.convoy.spacing;
       for (size_t i = 0; i < sc->n_v; i++) case_steps += fmin(steps, len / (sc->v[i] / 3.6) / s->analysis.dt);
     }
     const double records = (double)o->records;

@@ -209,6 +209,13 @@ static void replay_bounds(const wvbi_scenario *s, double *half, double *x0, doub
   *x1 = s->deck.length + s->deck.platform_downstream + 1.0;
 }
 
+/* The cache key of a recording's bytes as this scenario reads them (its road). */
+static void replay_key(const wvbi_scenario *s, const char *buf, size_t len, wvbi_recording_key *key) {
+  double half, x0, x1;
+  replay_bounds(s, &half, &x0, &x1);
+  wvbi_traffic_recording_key(buf, len, half, x0, x1, key);
+}
+
 /* err: where the rows' errors go (NULL: the recorder's build, which only gives up). */
 static replay_build *replay_build_new(const wvbi_scenario *s, const char *csv, wvbi_error *err) {
   replay_build *b = calloc(1, sizeof *b);
@@ -464,9 +471,7 @@ static int replay_get(const wvbi_scenario *s, const char *csv, const wvbi_record
   char *buf = wvbi_core_read_file(csv, &len, err);
   if (!buf) return err && err->status ? err->status : WVBI_EINPUT;
   wvbi_recording_key key;
-  double half, x0, x1;
-  replay_bounds(s, &half, &x0, &x1);
-  wvbi_traffic_recording_key(buf, len, half, x0, x1, &key);
+  replay_key(s, buf, len, &key);
   int rc = WVBI_OK;
   const wvbi_recording *r = wvbi_traffic_recording_acquire(&key);
   if (!r) {
@@ -555,9 +560,7 @@ static void build_offer(const wvbi_scenario *s, const char *csv, replay_build *b
   char *buf = r ? wvbi_core_read_file(csv, &len, NULL) : NULL;
   if (buf) {
     wvbi_recording_key key;
-    double half, x0, x1;
-    replay_bounds(s, &half, &x0, &x1);
-    wvbi_traffic_recording_key(buf, len, half, x0, x1, &key);
+    replay_key(s, buf, len, &key);
     wvbi_traffic_recording_offer(&key, r);
   } else {
     wvbi_traffic_recording_free(r);
