@@ -61,9 +61,17 @@ WVBI_API double wvbi_core_interp_linear(const double *x, const double *y, size_t
 WVBI_API char *wvbi_core_read_file(const char *path, size_t *len, wvbi_error *err);
 /* A large array read at scattered places (wind records, road profiles): from
  * 32 MiB on, 2 MiB-aligned and advised as transparent huge pages where Linux
- * has them, so that lookups do not miss the TLB; not zeroed; free() releases
- * it. NULL when out of memory. */
+ * has them, so that lookups do not miss the TLB; not zeroed (possibly a block
+ * freed before, with its old values). NULL when out of memory. Released by
+ * wvbi_core_free_large with the same size (or by free(), without reuse). */
 WVBI_API void *wvbi_core_alloc_large(size_t bytes);
+/* Releases a block of wvbi_core_alloc_large(bytes); a block of 32 MiB or more
+ * is kept (a few at most) for the next allocation of the same size, which
+ * then finds its pages in memory; an allocation of another size frees the
+ * kept ones first. */
+WVBI_API void wvbi_core_free_large(void *p, size_t bytes);
+/* Frees the kept blocks (at the end of a sweep). */
+WVBI_API void wvbi_core_large_release(void);
 /* The same for at most max bytes; a larger file is the input error
  * "PATH: larger than MAX bytes, the limit of WHAT". */
 WVBI_API char *wvbi_core_read_file_max(const char *path, size_t max, const char *what, size_t *len,
@@ -116,6 +124,23 @@ WVBI_API void wvbi_core_hash_double(wvbi_hash *h, double v);
 WVBI_API int wvbi_core_hash_file(wvbi_hash *h, const char *path, wvbi_error *err);
 /* 32 hexadecimal digits and a NUL. */
 WVBI_API void wvbi_core_hash_hex(const wvbi_hash *h, char out[33]);
+
+/* A 2 x 64-bit digest of bytes (two-seed XXH64, ~10 x faster than
+ * wvbi_core_hash_bytes): what a large input (a recording) is keyed by.
+ * Streaming: init, add in any pieces, final gives the digest of all of them. */
+typedef struct wvbi_digest {
+  uint64_t v[2][4];
+  unsigned char tail[32];
+  size_t n_tail;
+  uint64_t len;
+} wvbi_digest;
+
+WVBI_API void wvbi_core_digest_init(wvbi_digest *d);
+WVBI_API void wvbi_core_digest_add(wvbi_digest *d, const void *p, size_t n);
+WVBI_API void wvbi_core_digest_final(const wvbi_digest *d, uint64_t out[2]);
+WVBI_API void wvbi_core_digest(const void *p, size_t n, uint64_t out[2]);
+/* The digest of a file's bytes and their number, read in pieces. */
+WVBI_API int wvbi_core_digest_file(const char *path, uint64_t out[2], size_t *len, wvbi_error *err);
 
 /* The version of the physics: bumped by every change that changes results, so
  * that analyses of an earlier version are never reused (tests/golden checks

@@ -272,13 +272,68 @@ void wvbi_core_hash_hex(const wvbi_hash *h, char out[33]) {
 #define HUGE_PAGE ((size_t)2 << 20) /* transparent huge page of x86-64 and arm64 (4 KiB base pages) */
 #define HUGE_MIN ((size_t)32 << 20) /* from this size in huge pages (rounding wastes < 6 %) */
 
+/* Freed large blocks kept for the next allocation of the same size: a sweep
+ * makes a wind record of the same size for every (U, record), and faulting in
+ * and zeroing a fresh 238 MB block cost 0.09 s of a record's 0.32 s on the
+ * benchmark VM (perf: clear_page and the paravirtualised page faults). An
+ * allocation of another size releases every kept block first, so no more
+ * memory is held than without them while blocks are in use. */
+#define KEPT_MAX 8
+static struct kept_block { void *p; size_t bytes; } kept[KEPT_MAX];
+static size_t n_kept;
+static pthread_mutex_t kept_lock = PTHREAD_MUTEX_INITIALIZER;
+
+static size_t large_rounded(size_t bytes) { return (bytes + HUGE_PAGE - 1) / HUGE_PAGE * HUGE_PAGE; }
+
+/* The kept blocks taken out under the lock (freed by the caller, outside it). */
+static size_t kept_take_all(struct kept_block *out) {
+  const size_t n = n_kept;
+  memcpy(out, kept, n * sizeof *out);
+  n_kept = 0;
+  return n;
+}
+
 /* The advice is only that: failing it leaves ordinary pages. */
 void *wvbi_core_alloc_large(size_t bytes) {
   if (bytes < HUGE_MIN) return malloc(bytes + 1); /* + 1: no NULL for an empty array */
-  const size_t rounded = (bytes + HUGE_PAGE - 1) / HUGE_PAGE * HUGE_PAGE;
-  void *p = aligned_alloc(HUGE_PAGE, rounded);
+  const size_t rounded = large_rounded(bytes);
+  void *p = NULL;
+  struct kept_block drop[KEPT_MAX];
+  size_t n_drop = 0;
+  pthread_mutex_lock(&kept_lock);
+  for (size_t i = 0; i < n_kept && !p; i++)
+    if (kept[i].bytes == rounded) {
+      p = kept[i].p;
+      kept[i] = kept[--n_kept];
+    }
+  if (!p) n_drop = kept_take_all(drop);
+  pthread_mutex_unlock(&kept_lock);
+  for (size_t i = 0; i < n_drop; i++) free(drop[i].p);
+  if (p) return p;
+  p = aligned_alloc(HUGE_PAGE, rounded);
 #ifdef MADV_HUGEPAGE
   if (p) (void)madvise(p, rounded, MADV_HUGEPAGE);
 #endif
   return p;
+}
+
+void wvbi_core_free_large(void *p, size_t bytes) {
+  if (p && bytes >= HUGE_MIN) {
+    pthread_mutex_lock(&kept_lock);
+    if (n_kept < KEPT_MAX) {
+      kept[n_kept].p = p;
+      kept[n_kept++].bytes = large_rounded(bytes);
+      p = NULL;
+    }
+    pthread_mutex_unlock(&kept_lock);
+  }
+  free(p);
+}
+
+void wvbi_core_large_release(void) {
+  struct kept_block drop[KEPT_MAX];
+  pthread_mutex_lock(&kept_lock);
+  const size_t n = kept_take_all(drop);
+  pthread_mutex_unlock(&kept_lock);
+  for (size_t i = 0; i < n; i++) free(drop[i].p);
 }

@@ -73,8 +73,8 @@ size_t wvbi_pavement_surface_bytes(const wvbi_surface_spec *spec) {
 
 void wvbi_pavement_surface_free(wvbi_surface *s) {
   if (!s) return;
-  free(s->r);
-  free(s->r_filtered);
+  wvbi_core_free_large(s->r, s->n_lines * s->n_points * sizeof *s->r);
+  wvbi_core_free_large(s->r_filtered, s->n_radii * s->n_lines * s->n_points * sizeof *s->r_filtered);
   free(s);
 }
 

@@ -473,6 +473,7 @@ int sweep_exec(sweep_plan *p, wvbi_sweep_report *rep, wvbi_error *err) {
     first = n_rec + 1;
     n_rec = n_rec + workers > o->records ? o->records : n_rec + workers;
   }
+  wvbi_core_large_release(); /* the wind records' blocks kept for reuse */
   if (c.tty && !o->quiet) fprintf(stderr, "\n");
   rep->n_failed = (size_t)sweep_sum(p, c.failed);
   rep->n_records = n_rec;

@@ -263,7 +263,7 @@ fail:
 void wvbi_wind_record_free(wvbi_wind_record *r) {
   if (!r) return;
   free(r->x);
-  free(r->turb);
+  wvbi_core_free_large(r->turb, 3 * r->n_points * r->n_steps * sizeof *r->turb);
   free(r);
 }
 
