@@ -44,6 +44,17 @@ static int scenario_hash(const sweep_scn *sc, wvbi_hash *h, wvbi_error *err) {
   return rc;
 }
 
+/* The recording of policy state pol of a SUMO scenario by its content: its
+ * digest (once per file, not once per case: a peak hour's is 68 MB). */
+static int recording_digest(const sweep_scn *sc, int pol, uint64_t dig[2][3], int *made, wvbi_error *err) {
+  if (made[pol]) return WVBI_OK;
+  size_t len = 0;
+  const int rc = wvbi_core_digest_file(sc->replay[pol], dig[pol], &len, err);
+  dig[pol][2] = (uint64_t)len;
+  made[pol] = !rc;
+  return rc;
+}
+
 int sweep_case_keys(sweep_plan *p, wvbi_error *err) {
   const wvbi_sweep_options *o = p->o;
   int rc = WVBI_OK;
@@ -51,6 +62,8 @@ int sweep_case_keys(sweep_plan *p, wvbi_error *err) {
     const sweep_scn *sc = &p->scns[k];
     wvbi_hash base;
     if ((rc = scenario_hash(sc, &base, err))) break;
+    uint64_t dig[2][3];
+    int made[2] = {0, 0};
     for (size_t i = 0; i < p->n_cases && !rc; i++) {
       sweep_case *cs = &p->cases[i];
       if (cs->scn != k) continue;
@@ -62,8 +75,13 @@ int sweep_case_keys(sweep_plan *p, wvbi_error *err) {
       wvbi_core_hash_str(&h, wvbi_scenario_correlation_name(op->corr));
       wvbi_core_hash_double(&h, op->rw);
       wvbi_core_hash_double(&h, cs->V);
-      if (sc->s->traffic.kind == WVBI_TRAFFIC_SUMO)
-        rc = wvbi_core_hash_file(&h, sc->study[cs->iu]->s->traffic.replay, err); /* the recording it replays */
+      if (sc->s->traffic.kind == WVBI_TRAFFIC_SUMO) { /* the recording it replays */
+        const int pol = sc->study[cs->iu]->s->traffic.replay == sc->replay[1];
+        if (!(rc = recording_digest(sc, pol, dig, made, err))) {
+          wvbi_core_hash_str(&h, "recording");
+          wvbi_core_hash_bytes(&h, dig[pol], sizeof dig[pol]);
+        }
+      }
       char hex[33];
       wvbi_core_hash_hex(&h, hex);
       snprintf(cs->dir, sizeof cs->dir, "%s/cases/%s_%s", o->out, cs->label, hex);

@@ -3,10 +3,8 @@
  * immutable parsed recording, found by the content of the file, never by its
  * name (docs/design.md, "Recordings parsed once per process").
  *
- * The key is a 2 x 64-bit hash of the bytes (the XXH64 rounds of Y. Collet,
- * xxHash, with two seeds over the same stripes), the length, and the road the
- * rows were checked against. It lives in memory only: it is not
- * wvbi_core_hash_*, which names the sweep's case folders on disk. */
+ * The key is the bytes' digest (wvbi_core_digest: 2 x 64 bits), their
+ * length, and the road the rows were checked against. */
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
@@ -16,74 +14,22 @@
 
 /* ---- the key ----------------------------------------------------------------- */
 
-#define P1 11400714785074694791ull
-#define P2 14029467366897019727ull
-#define P3 1609587929392839161ull
-#define P4 9650029242287828579ull
-#define P5 2870177450012600261ull
-
-static uint64_t rotl(uint64_t x, int r) { return (x << r) | (x >> (64 - r)); }
-static uint64_t round64(uint64_t acc, uint64_t in) { return rotl(acc + in * P2, 31) * P1; }
-static uint64_t merge64(uint64_t h, uint64_t v) { return (h ^ round64(0, v)) * P1 + P4; }
-
-static uint64_t read64(const char *p) {
-  uint64_t v;
-  memcpy(&v, p, sizeof v);
-  return v;
-}
-
-static uint64_t read32(const char *p) {
-  uint32_t v;
-  memcpy(&v, p, sizeof v);
-  return v;
-}
-
-/* XXH64 of the bytes after the stripes, from the lanes' state v[4]. */
-static uint64_t xxh64_tail(const uint64_t *v, uint64_t seed, const char *p, const char *end, size_t len) {
-  uint64_t h;
-  if (len >= 32) {
-    h = rotl(v[0], 1) + rotl(v[1], 7) + rotl(v[2], 12) + rotl(v[3], 18);
-    for (int i = 0; i < 4; i++) h = merge64(h, v[i]);
-  } else {
-    h = seed + P5;
-  }
-  h += (uint64_t)len;
-  for (; p + 8 <= end; p += 8) h = rotl(h ^ round64(0, read64(p)), 27) * P1 + P4;
-  if (p + 4 <= end) {
-    h = rotl(h ^ read32(p) * P1, 23) * P2 + P3;
-    p += 4;
-  }
-  for (; p < end; p++) h = rotl(h ^ (unsigned char)*p * P5, 11) * P1;
-  h ^= h >> 33;
-  h *= P2;
-  h ^= h >> 29;
-  h *= P3;
-  return h ^ (h >> 32);
-}
-
-void wvbi_traffic_recording_key(const char *buf, size_t len, double half_width, double x0, double x1,
-                                wvbi_recording_key *k) {
-  static const uint64_t seed[2] = {0, 0x9e3779b97f4a7c15ull};
-  uint64_t v[2][4];
-  for (int s = 0; s < 2; s++) {
-    v[s][0] = seed[s] + P1 + P2;
-    v[s][1] = seed[s] + P2;
-    v[s][2] = seed[s];
-    v[s][3] = seed[s] - P1;
-  }
-  const char *p = buf, *end = buf + len;
-  for (; p + 32 <= end; p += 32)
-    for (int i = 0; i < 4; i++) {
-      const uint64_t w = read64(p + 8 * i);
-      v[0][i] = round64(v[0][i], w);
-      v[1][i] = round64(v[1][i], w);
-    }
+void wvbi_traffic_recording_key_of(const uint64_t h[2], size_t len, double half_width, double x0, double x1,
+                                   wvbi_recording_key *k) {
   memset(k, 0, sizeof *k);
-  for (int s = 0; s < 2; s++) k->h[s] = xxh64_tail(v[s], seed[s], p, end, len);
+  k->h[0] = h[0];
+  k->h[1] = h[1];
   k->len = len;
   k->half_width = half_width;
   k->x0 = x0;
   k->x1 = x1;
+}
+
+void wvbi_traffic_recording_key(const char *buf, size_t len, double half_width, double x0, double x1,
+                                wvbi_recording_key *k) {
+  uint64_t h[2];
+  wvbi_core_digest(buf, len, h);
+  wvbi_traffic_recording_key_of(h, len, half_width, x0, x1, k);
 }
 
 static int key_equal(const wvbi_recording_key *a, const wvbi_recording_key *b) {

@@ -57,6 +57,9 @@ typedef struct wvbi_recording_key {
 
 void wvbi_traffic_recording_key(const char *buf, size_t len, double half_width, double x0, double x1,
                                 wvbi_recording_key *k);
+/* The same from the bytes' digest (wvbi_core_digest) and length. */
+void wvbi_traffic_recording_key_of(const uint64_t h[2], size_t len, double half_width, double x0, double x1,
+                                   wvbi_recording_key *k);
 /* The cached recording of k, with a reference for the caller; NULL when it is
  * not cached: the caller then parses it and must pass the result (or NULL
  * when the parse failed) to wvbi_traffic_recording_loaded. Callers asking for

@@ -209,11 +209,20 @@ static void replay_bounds(const wvbi_scenario *s, double *half, double *x0, doub
   *x1 = s->deck.length + s->deck.platform_downstream + 1.0;
 }
 
-/* The cache key of a recording's bytes as this scenario reads them (its road). */
-static void replay_key(const wvbi_scenario *s, const char *buf, size_t len, wvbi_recording_key *key) {
+/* The cache key of a recording's bytes as this scenario reads them (its
+ * road): of the bytes in buf, or (buf NULL) of file csv read in pieces. */
+static int replay_key(const wvbi_scenario *s, const char *csv, const char *buf, size_t len, wvbi_recording_key *key,
+                      wvbi_error *err) {
   double half, x0, x1;
   replay_bounds(s, &half, &x0, &x1);
-  wvbi_traffic_recording_key(buf, len, half, x0, x1, key);
+  if (buf) {
+    wvbi_traffic_recording_key(buf, len, half, x0, x1, key);
+    return WVBI_OK;
+  }
+  uint64_t h[2];
+  const int rc = wvbi_core_digest_file(csv, h, &len, err);
+  if (!rc) wvbi_traffic_recording_key_of(h, len, half, x0, x1, key);
+  return rc;
 }
 
 /* err: where the rows' errors go (NULL: the recorder's build, which only gives up). */
@@ -467,17 +476,30 @@ static int replay_parse(const wvbi_scenario *s, const char *csv, const char *buf
  * once for every thread. A reference for the caller (release it). */
 static int replay_get(const wvbi_scenario *s, const char *csv, const wvbi_recording **out, wvbi_error *err) {
   *out = NULL;
+  /* the file's digest first (read in pieces): a recording already parsed is
+   * not read whole again (68 MB for a peak hour) */
+  wvbi_recording_key key;
+  int rc = replay_key(s, csv, NULL, 0, &key, err);
+  if (rc) return rc;
+  const wvbi_recording *r = wvbi_traffic_recording_acquire(&key);
+  if (r) {
+    *out = r;
+    return WVBI_OK;
+  }
   size_t len = 0;
   char *buf = wvbi_core_read_file(csv, &len, err);
-  if (!buf) return err && err->status ? err->status : WVBI_EINPUT;
-  wvbi_recording_key key;
-  replay_key(s, buf, len, &key);
-  int rc = WVBI_OK;
-  const wvbi_recording *r = wvbi_traffic_recording_acquire(&key);
-  if (!r) {
-    wvbi_recording *parsed = NULL;
-    rc = replay_parse(s, csv, buf, len, &parsed, err);
-    r = wvbi_traffic_recording_loaded(&key, parsed);
+  wvbi_recording *parsed = NULL;
+  if (!buf) rc = err && err->status ? err->status : WVBI_EINPUT;
+  else rc = replay_parse(s, csv, buf, len, &parsed, err);
+  wvbi_recording_key read_key;
+  if (buf) replay_key(s, csv, buf, len, &read_key, NULL);
+  if (!rc && memcmp(&read_key, &key, sizeof key) != 0) {
+    /* the file changed between its digest and its reading: what was parsed
+     * is the recording of the bytes read, cached under their key */
+    wvbi_traffic_recording_loaded(&key, NULL);
+    r = wvbi_traffic_recording_loaded(&read_key, parsed);
+  } else {
+    r = wvbi_traffic_recording_loaded(&key, rc ? NULL : parsed);
   }
   if (!rc && !r) rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
   free(buf);
@@ -556,16 +578,9 @@ static void record_snapshot(sumo_src *c, const snapshot *s) {
 static void build_offer(const wvbi_scenario *s, const char *csv, replay_build *b) {
   if (!b || b->failed) return;
   wvbi_recording *r = replay_build_finish(b, NULL);
-  size_t len = 0;
-  char *buf = r ? wvbi_core_read_file(csv, &len, NULL) : NULL;
-  if (buf) {
-    wvbi_recording_key key;
-    replay_key(s, buf, len, &key);
-    wvbi_traffic_recording_offer(&key, r);
-  } else {
-    wvbi_traffic_recording_free(r);
-  }
-  free(buf);
+  wvbi_recording_key key;
+  if (r && replay_key(s, csv, NULL, 0, &key, NULL) == WVBI_OK) wvbi_traffic_recording_offer(&key, r);
+  else wvbi_traffic_recording_free(r);
 }
 
 /* ---- live ------------------------------------------------------------------- */

@@ -1,11 +1,13 @@
 /* Core: Philox4x32-10 known answers (Random123 kat_vectors), uniform range and
  * independence of keys, interpolation, segment search, DFTs of any length
- * against the O(n^2) sum. */
+ * against the O(n^2) sum, the content digest. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <cmocka.h>
 
 #include "test_util.h"
@@ -125,6 +127,60 @@ static void test_dft_handle_reuse(void **state) {
   }
 }
 
+/* The digest's first lane is XXH64 with seed 0 (known answers of xxHash's
+ * reference and its Python binding); streaming in pieces of any size gives
+ * the one-shot digest, and so does a file read in 1 MiB pieces. */
+static void test_digest(void **state) {
+  (void)state;
+  const char *txt[3] = {"", "abc", "Nobody inspects the spammish repetition"};
+  const uint64_t xxh64[3] = {0xef46db3751d8e999ull, 0x44bc2cf5ad770999ull, 0xfbcea83c8a378bf1ull};
+  for (int i = 0; i < 3; i++) {
+    uint64_t h[2];
+    wvbi_core_digest(txt[i], strlen(txt[i]), h);
+    assert_true(h[0] == xxh64[i]);
+  }
+  const size_t n = (3u << 20) + 77; /* more than one piece of a file, and a tail */
+  unsigned char *b = malloc(n);
+  assert_non_null(b);
+  uint64_t x = 12345;
+  for (size_t i = 0; i < n; i++) {
+    x = x * 6364136223846793005ull + 1442695040888963407ull;
+    b[i] = (unsigned char)(x >> 56);
+  }
+  uint64_t whole[2], part[2];
+  const size_t lens[] = {0, 1, 31, 32, 33, 64, 100, 1000};
+  for (size_t L = 0; L < sizeof lens / sizeof lens[0]; L++) {
+    wvbi_core_digest(b, lens[L], whole);
+    for (size_t piece = 1; piece <= 40; piece += 3) {
+      wvbi_digest d;
+      wvbi_core_digest_init(&d);
+      for (size_t o = 0; o < lens[L]; o += piece) wvbi_core_digest_add(&d, b + o, lens[L] - o < piece ? lens[L] - o : piece);
+      wvbi_core_digest_final(&d, part);
+      assert_memory_equal(whole, part, sizeof whole);
+    }
+  }
+  wvbi_core_digest(b, n, whole);
+  char path[] = "/tmp/wvbi-test-digest-XXXXXX";
+  const int fd = mkstemp(path);
+  assert_true(fd >= 0);
+  FILE *f = fdopen(fd, "wb");
+  assert_non_null(f);
+  assert_int_equal(fwrite(b, 1, n, f), n);
+  assert_int_equal(fclose(f), 0);
+  size_t len = 0;
+  assert_int_equal(wvbi_core_digest_file(path, part, &len, NULL), WVBI_OK);
+  assert_int_equal(len, n);
+  assert_memory_equal(whole, part, sizeof whole);
+  b[n / 2] ^= 1; /* one bit changes both lanes */
+  wvbi_core_digest(b, n, part);
+  assert_true(part[0] != whole[0] && part[1] != whole[1]);
+  wvbi_error err = {0};
+  remove(path);
+  assert_int_equal(wvbi_core_digest_file(path, part, &len, &err), WVBI_EINPUT);
+  assert_non_null(strstr(err.msg, "cannot open"));
+  free(b);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_philox_known_answers),
@@ -132,6 +188,7 @@ int main(void) {
       cmocka_unit_test(test_interp),
       cmocka_unit_test(test_dft_any_length),
       cmocka_unit_test(test_dft_handle_reuse),
+      cmocka_unit_test(test_digest),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
