@@ -6,6 +6,7 @@
 #ifndef WVBI_RNG_H
 #define WVBI_RNG_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 #include "wvbi/core.h"
@@ -31,6 +32,9 @@ WVBI_API void wvbi_core_rng_philox(wvbi_rng_key key, const uint32_t ctr[4], uint
 
 /* Uniform double in [0, 1) for counter (a, b): 53 random bits. */
 WVBI_API double wvbi_core_rng_uniform(wvbi_rng_key key, uint64_t a, uint64_t b);
+/* u[j] = wvbi_core_rng_uniform(key, a, b0 + j) for j < n, bit for bit, several
+ * counters at a time (about 4 x faster than one by one with AVX2). */
+WVBI_API void wvbi_core_rng_uniform_run(wvbi_rng_key key, uint64_t a, uint64_t b0, size_t n, double *u);
 
 /* 64-bit FNV-1a hash of a text (stable stream ids from names). */
 WVBI_API uint64_t wvbi_core_rng_hash_str(const char *s);

@@ -184,42 +184,58 @@ static void w95_sizes(size_t n, unsigned char *use) {
 static int write_w95(const wvbi_results_set *rs, size_t n, const char *dir, wvbi_error *err) {
   wvbi_csv_writer w;
   double *wmax = calloc((n + 1) * WVBI_N_RATIOS, sizeof *wmax);
+  /* every case's and ratio's normalised widths first, w95[(i R + k) (n + 1) + q]:
+   * the bootstraps in threads over the cases (each case and ratio has its own
+   * random stream: the same numbers with any number of threads; 6 s of one
+   * core for the 20-record Fig. 13 sweep), then the files in order */
+  const size_t per = (n + 1) * WVBI_N_RATIOS;
+  double *w95 = malloc((rs->n_cases * per + 1) * sizeof *w95);
   unsigned char *use = calloc(n + 1, 1), *seen = calloc(n + 1, 1);
-  if (!wmax || !use || !seen) {
+  int rc = !wmax || !w95 || !use || !seen ? WVBI_ENOMEM : WVBI_OK;
+  if (!rc) w95_sizes(n, use);
+#pragma omp parallel for schedule(dynamic, 1)
+  for (size_t i = 0; i < (rc ? 0 : rs->n_cases); i++) {
+    const size_t m = wvbi_results_count(rs, i, n);
+    for (int k = 0; k < WVBI_N_RATIOS; k++)
+      for (size_t q = 1; q <= m; q++) {
+        if (!use[q] && q != m) continue;
+        wvbi_stats st;
+        const int r = wvbi_results_stats(rs, i, k, n, q, &st);
+        if (r) {
+#pragma omp atomic write
+          rc = r;
+        }
+        w95[i * per + (size_t)k * (n + 1) + q] = r ? 0.0 : st.w95;
+      }
+  }
+  if (!rc) rc = open_in(&w, dir, "w95.csv", err);
+  else rc = wvbi_error_set(err, rc, "w95: out of memory");
+  if (rc) {
     free(wmax);
+    free(w95);
     free(use);
     free(seen);
-    return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+    return rc;
   }
-  w95_sizes(n, use);
-  int rc = open_in(&w, dir, "w95.csv", err);
-  if (rc) { free(wmax); return rc; }
   static const char *cols[] = {"scenario", "wind_speed_ms", "road", "correlation", "wheel_radius_m", "speed_kmh", "ratio",
                                "n_records", "w95_normalised"};
   header(&w, cols, 9, 0);
-  for (size_t i = 0; i < rs->n_cases && !rc; i++) {
+  for (size_t i = 0; i < rs->n_cases; i++) {
     const size_t m = wvbi_results_count(rs, i, n);
-    for (int k = 0; k < WVBI_N_RATIOS && !rc; k++)
-      for (size_t q = 1; q <= m && !rc; q++) {
+    for (int k = 0; k < WVBI_N_RATIOS; k++)
+      for (size_t q = 1; q <= m; q++) {
         if (!use[q] && q != m) continue;
         seen[q] = 1;
-        wvbi_stats st;
-        if ((rc = wvbi_results_stats(rs, i, k, n, q, &st))) break;
+        const double v = w95[i * per + (size_t)k * (n + 1) + q];
         case_columns(&w, rs, i);
         wvbi_output_csv_field_str(&w, wvbi_scenario_ratio_name((wvbi_ratio)k));
         wvbi_output_csv_field_long(&w, (long)q);
-        wvbi_output_csv_field_double_prec(&w, st.w95, 10);
+        wvbi_output_csv_field_double_prec(&w, v, 10);
         wvbi_output_csv_end_row(&w);
-        wmax[q * WVBI_N_RATIOS + (size_t)k] = fmax(wmax[q * WVBI_N_RATIOS + (size_t)k], st.w95);
+        wmax[q * WVBI_N_RATIOS + (size_t)k] = fmax(wmax[q * WVBI_N_RATIOS + (size_t)k], v);
       }
   }
-  if (rc) {
-    wvbi_output_csv_abort(&w);
-    free(wmax);
-    free(use);
-    free(seen);
-    return wvbi_error_set(err, rc, "w95: out of memory");
-  }
+  free(w95);
   if (!(rc = wvbi_output_csv_close(&w, err)) && !(rc = open_in(&w, dir, "w95_max.csv", err))) {
     static const char *c1[] = {"n_records"};
     header(&w, c1, 1, 1);

@@ -31,14 +31,19 @@ int wvbi_stats_bootstrap(const double *x, size_t n, size_t size, size_t reps, ui
   for (size_t i = 0; i < n; i++) s2 += (x[i] - out->mean) * (x[i] - out->mean);
   out->std = n > 1 ? sqrt(s2 / (double)(n - 1)) : 0.0;
   if (!size) size = n;
-  double *means = malloc(reps * sizeof *means);
-  if (!means) return WVBI_ENOMEM;
+  double *means = malloc(reps * sizeof *means), *u = malloc(size * sizeof *u);
+  if (!means || !u) {
+    free(means);
+    free(u);
+    return WVBI_ENOMEM;
+  }
   const wvbi_rng_key key = wvbi_core_rng_key_make(seed, WVBI_RNG_BOOTSTRAP, stream, size);
   double mm = 0;
   for (size_t b = 0; b < reps; b++) {
     double acc = 0;
+    wvbi_core_rng_uniform_run(key, b, 0, size, u); /* draw k: uniform (b, k) */
     for (size_t k = 0; k < size; k++) {
-      size_t i = (size_t)(wvbi_core_rng_uniform(key, b, k) * (double)n);
+      size_t i = (size_t)(u[k] * (double)n);
       if (i >= n) i = n - 1;
       acc += x[i];
     }
@@ -51,6 +56,7 @@ int wvbi_stats_bootstrap(const double *x, size_t n, size_t size, size_t reps, ui
   out->ci_high = wvbi_stats_percentile(means, reps, 0.975);
   out->w95 = mm != 0 ? (out->ci_high - out->ci_low) / fabs(mm) : 0.0;
   free(means);
+  free(u);
   return WVBI_OK;
 }
 

@@ -282,9 +282,10 @@ size_t wvbi_wind_record_bytes(const wvbi_wind_spec *spec) {
  * (cos phi, sin phi): what cexp(i phi) returns bit for bit (glibc's cexp is
  * sincos(phi) scaled by exp(0) = 1), without its classification and exp; GCC
  * makes the pair one sincos call. 6 % fewer instructions in a record. */
-static void phasors(wvbi_rng_key key, int c, size_t m, size_t K, double complex *xi) {
+static void phasors(wvbi_rng_key key, int c, size_t m, size_t K, double *u, double complex *xi) {
+  wvbi_core_rng_uniform_run(key, ((uint64_t)c << 32) | m, 1, K, u); /* counters k = 1..K */
   for (size_t k = 1; k <= K; k++) {
-    const double phi = 2.0 * M_PI * wvbi_core_rng_uniform(key, ((uint64_t)c << 32) | m, k);
+    const double phi = 2.0 * M_PI * u[k - 1];
     /* a complex is an array of its real and imaginary parts (C17 6.2.5);
      * CMPLX is not defined for every compiler (clang 14 with glibc) */
     const double re_im[2] = {cos(phi), sin(phi)};
@@ -304,11 +305,11 @@ static void synth_point(const wvbi_wind_factors *f, const double *amp, const dou
 
 /* Points on one line: z_j = r_j z_{j-1} + s_j xi_j per frequency, s_j =
  * sqrt(1 - r_j^2) as (1 - r)(1 + r) (1 - r is exact for r >= 1/2). */
-static void synth_markov(const wvbi_wind_factors *f, wvbi_rng_key key, int c, double complex *xi,
+static void synth_markov(const wvbi_wind_factors *f, wvbi_rng_key key, int c, double *u, double complex *xi,
                          double complex *z, fftw_complex *spc, double *buf, float *out) {
   const size_t M = f->spec.n_points, K = f->n_freq, N = f->n_steps, g = (size_t)f->group[c];
   for (size_t j = 0; j < M; j++) {
-    phasors(key, c, j, K, xi);
+    phasors(key, c, j, K, u, xi);
     const double *rj = f->r + (g * M + j) * K;
     for (size_t k = 0; k < K; k++) {
       const double r = rj[k], s = sqrt((1.0 - r) * (1.0 + r));
@@ -319,10 +320,10 @@ static void synth_markov(const wvbi_wind_factors *f, wvbi_rng_key key, int c, do
 }
 
 /* Dense factors: z_j = sum_{m <= j} L_jm xi_m over the kept band of row j. */
-static void synth_dense(const wvbi_wind_factors *f, wvbi_rng_key key, int c, double complex *xi,
+static void synth_dense(const wvbi_wind_factors *f, wvbi_rng_key key, int c, double *u, double complex *xi,
                         double complex *z, fftw_complex *spc, double *buf, float *out) {
   const size_t M = f->spec.n_points, K = f->n_freq, N = f->n_steps, g = (size_t)f->group[c];
-  for (size_t m = 0; m < M; m++) phasors(key, c, m, K, xi + m * K);
+  for (size_t m = 0; m < M; m++) phasors(key, c, m, K, u, xi + m * K);
   for (size_t j = 0; j < M; j++) {
     for (size_t k = 1; k <= K; k++) {
       const size_t id = (g * K + k - 1) * M + j, first = f->first[id];
@@ -349,10 +350,11 @@ int wvbi_wind_record_generate(const wvbi_wind_factors *f, uint64_t record, wvbi_
   r->turb = record_values(3 * M * N);
   /* Phasors of one point (closed form) or of all points (dense). */
   double complex *xi = malloc(((f->markov ? 1 : M) * K + 1) * sizeof *xi), *z = malloc((K + 1) * sizeof *z);
+  double *u = malloc((K + 1) * sizeof *u);
   fftw_complex *spc = fftw_malloc(nh * sizeof *spc);
   double *buf = fftw_malloc(N * sizeof *buf);
   int rc = WVBI_OK;
-  if (!r->x || !r->turb || !xi || !z || !spc || !buf) {
+  if (!r->x || !r->turb || !xi || !z || !u || !spc || !buf) {
     rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory for a wind record of %zu points x %zu steps", M, N);
     goto done;
   }
@@ -365,8 +367,9 @@ int wvbi_wind_record_generate(const wvbi_wind_factors *f, uint64_t record, wvbi_
   memcpy(&ubits, &f->spec.U, sizeof ubits);
   const wvbi_rng_key key = wvbi_core_rng_key_make(f->spec.seed, WVBI_RNG_WIND, record, ubits);
   for (int c = 0; c < 3; c++)
-    (f->markov ? synth_markov : synth_dense)(f, key, c, xi, z, spc, buf, r->turb);
+    (f->markov ? synth_markov : synth_dense)(f, key, c, u, xi, z, spc, buf, r->turb);
 done:
+  free(u);
   free(xi);
   free(z);
   fftw_free(spc);

@@ -54,6 +54,20 @@ static void test_uniform(void **state) {
   assert_true(wvbi_core_rng_uniform(a, 12345, 3) == wvbi_core_rng_uniform(wvbi_core_rng_key_make(7, WVBI_RNG_PAVEMENT, 1, 0), 12345, 3));
 }
 
+/* A run of uniforms is wvbi_core_rng_uniform counter by counter, bit for bit,
+ * for every length around the vector blocks and counters crossing 2^32. */
+static void test_uniform_run(void **state) {
+  (void)state;
+  const wvbi_rng_key k = wvbi_core_rng_key_make(42, 7, 3, 0x1234);
+  double u[300];
+  const uint64_t a[3] = {0, 0x123456789abcull, ~0ull}, b0[3] = {0, 1, 0xfffffff0ull};
+  for (int i = 0; i < 3; i++)
+    for (size_t n = 0; n <= 300; n += (n < 20 ? 1 : 37)) {
+      wvbi_core_rng_uniform_run(k, a[i], b0[i], n, u);
+      for (size_t j = 0; j < n; j++) assert_true(u[j] == wvbi_core_rng_uniform(k, a[i], b0[i] + j));
+    }
+}
+
 static void test_interp(void **state) {
   (void)state;
   const double x[4] = {0.0, 1.5, 4.2, 9.7}, y[4] = {2.0, -1.0, 3.5, 0.25};
@@ -185,6 +199,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_philox_known_answers),
       cmocka_unit_test(test_uniform),
+      cmocka_unit_test(test_uniform_run),
       cmocka_unit_test(test_interp),
       cmocka_unit_test(test_dft_any_length),
       cmocka_unit_test(test_dft_handle_reuse),
