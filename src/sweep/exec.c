@@ -14,6 +14,10 @@
 #include <string.h>
 #include <unistd.h>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include "sweep/sweep_impl.h"
 #include "wvbi/output.h"
 #include "wvbi/traffic.h"
@@ -41,6 +45,7 @@ typedef struct exec_ctx {
   size_t failed;
   int abort;              /* stop_on_failure: the first failure stops every worker */
   wvbi_error first;       /* ... and is reported */
+  struct unit_inputs *pre; /* the first unit's inputs, made while SUMO records */
 } exec_ctx;
 
 static void progress(exec_ctx *c) {
@@ -239,8 +244,64 @@ static int pending(const sweep_plan *p, size_t k, size_t iu, size_t r, size_t i)
   return !sweep_exists(path);
 }
 
-/* One unit: scenario k, record r, every case of that scenario. */
-static void run_unit(exec_ctx *c, size_t k, size_t r) {
+/* A unit's inputs that do not depend on the traffic: the pavement surfaces of
+ * its scenario's options and the wind record (with its buffeting forces) of
+ * one U; made ahead for the first unit while SUMO records (sweep_exec). */
+typedef struct unit_inputs {
+  size_t k, r, n_opt;
+  wvbi_surface_spec *specs;
+  wvbi_surface **surf;
+  size_t iu;        /* the U of wind (n_u: none made) */
+  wvbi_record wind; /* its wind and buffeting */
+  int made;
+} unit_inputs;
+
+static void inputs_free(unit_inputs *in) {
+  for (size_t q = 0; q < in->n_opt; q++) {
+    if (in->surf) wvbi_pavement_surface_free(in->surf[q]);
+    if (in->specs) wvbi_pavement_spec_free(&in->specs[q]);
+  }
+  free(in->surf);
+  free(in->specs);
+  wvbi_study_record_free(&in->wind);
+  memset(in, 0, sizeof *in);
+}
+
+/* The surfaces of scenario k's options on record r. */
+static int inputs_surfaces(sweep_plan *p, size_t k, size_t r, unit_inputs *in, wvbi_error *err) {
+  sweep_scn *sc = &p->scns[k];
+  memset(in, 0, sizeof *in);
+  in->k = k;
+  in->r = r;
+  in->iu = p->o->n_u;
+  in->n_opt = sc->n_opt;
+  in->specs = calloc(sc->n_opt, sizeof *in->specs);
+  in->surf = calloc(sc->n_opt, sizeof *in->surf);
+  int rc = (!in->specs || !in->surf) ? wvbi_error_set(err, WVBI_ENOMEM, "out of memory") : WVBI_OK;
+  const double t0 = wvbi_core_now();
+  for (size_t q = 0; q < sc->n_opt && !rc; q++) {
+    rc = wvbi_study_surface_spec(sc->study[0], sc->opt[q].road, sc->opt[q].corr, sc->opt[q].rw, &in->specs[q], err);
+    /* a flat road (perfect, no joint step) needs no surface at all */
+    const int flat = in->specs[q].gd0 == 0 && in->specs[q].misalignment == 0;
+    if (!rc && !flat) rc = wvbi_pavement_surface_generate(&in->specs[q], r, &in->surf[q], err);
+  }
+  add_seconds(p, 3, wvbi_core_now() - t0);
+  return rc;
+}
+
+/* The wind record and buffeting forces of (U iu, record r) into rec: once per
+ * (U, record); none in still air. */
+static int inputs_wind(sweep_plan *p, const wvbi_study *st, size_t r, wvbi_record *rec, wvbi_error *err) {
+  const double t1 = wvbi_core_now();
+  int rc = wvbi_wind_record_generate(st->wind_factors, r, &rec->wind, err);
+  if (!rc) rc = wvbi_aero_deck_buffeting(st->aero, st->m, rec->wind, &rec->buffeting, err);
+  add_seconds(p, 2, wvbi_core_now() - t1);
+  return rc;
+}
+
+/* One unit: scenario k, record r, every case of that scenario; its inputs
+ * from `pre` when they were made ahead. */
+static void run_unit(exec_ctx *c, size_t k, size_t r, unit_inputs *pre) {
   sweep_plan *p = c->p;
   sweep_scn *sc = &p->scns[k];
   size_t todo = 0;
@@ -252,45 +313,38 @@ static void run_unit(exec_ctx *c, size_t k, size_t r) {
       c->done++;
     }
   }
-  if (!todo) return;
-  wvbi_error err = {0};
-  wvbi_surface_spec *specs = calloc(sc->n_opt, sizeof *specs);
-  wvbi_surface **surf = calloc(sc->n_opt, sizeof *surf);
-  int rc = (!specs || !surf) ? wvbi_error_set(&err, WVBI_ENOMEM, "out of memory") : WVBI_OK;
-  const double t0 = wvbi_core_now();
-  for (size_t q = 0; q < sc->n_opt && !rc; q++) {
-    rc = wvbi_study_surface_spec(sc->study[0], sc->opt[q].road, sc->opt[q].corr, sc->opt[q].rw, &specs[q], &err);
-    /* a flat road (perfect, no joint step) needs no surface at all */
-    const int flat = specs[q].gd0 == 0 && specs[q].misalignment == 0;
-    if (!rc && !flat) rc = wvbi_pavement_surface_generate(&specs[q], r, &surf[q], &err);
+  unit_inputs in = {0};
+#pragma omp critical(wvbi_sweep_pre)
+  if (pre && pre->made && pre->k == k && pre->r == r) {
+    in = *pre;
+    memset(pre, 0, sizeof *pre);
   }
-  add_seconds(p, 3, wvbi_core_now() - t0);
+  if (!todo) { /* resumed: done before */
+    inputs_free(&in);
+    return;
+  }
+  wvbi_error err = {0};
+  int rc = WVBI_OK;
+  if (!in.made) rc = inputs_surfaces(p, k, r, &in, &err);
   for (size_t iu = 0; iu < p->o->n_u && !rc && !stopping(c); iu++) {
     wvbi_study *st = sc->study[iu];
     wvbi_record rec = {.r = r};
+    if (in.iu == iu) { /* made ahead */
+      rec.wind = in.wind.wind;
+      rec.buffeting = in.wind.buffeting;
+      memset(&in.wind, 0, sizeof in.wind);
+    }
     for (size_t i = 0; i < p->n_cases && !rc && !stopping(c); i++) {
       if (!pending(p, k, iu, r, i)) continue;
-      if (!rec.wind && st->wind_factors) {
-        /* wind record and buffeting forces: once per (U, record); none in still air */
-        const double t1 = wvbi_core_now();
-        rc = wvbi_wind_record_generate(st->wind_factors, r, &rec.wind, &err);
-        if (!rc) rc = wvbi_aero_deck_buffeting(st->aero, st->m, rec.wind, &rec.buffeting, &err);
-        add_seconds(p, 2, wvbi_core_now() - t1);
-        if (rc) break;
-      }
-      rec.surface = surf[p->cases[i].opt];
-      rec.surface_spec = &specs[p->cases[i].opt];
+      if (!rec.wind && st->wind_factors && (rc = inputs_wind(p, st, r, &rec, &err))) break;
+      rec.surface = in.surf[p->cases[i].opt];
+      rec.surface_spec = &in.specs[p->cases[i].opt];
       analyse(c, i, r, st, &rec);
     }
-    rec.surface = NULL; /* owned by surf[] */
+    rec.surface = NULL; /* owned by in.surf[] */
     wvbi_study_record_free(&rec);
   }
-  for (size_t q = 0; q < sc->n_opt; q++) {
-    if (surf) wvbi_pavement_surface_free(surf[q]);
-    if (specs) wvbi_pavement_spec_free(&specs[q]);
-  }
-  free(surf);
-  free(specs);
+  inputs_free(&in);
   if (rc) {
     /* the unit's inputs failed: every pending case of the unit fails */
     for (size_t i = 0; i < p->n_cases; i++)
@@ -298,6 +352,28 @@ static void run_unit(exec_ctx *c, size_t k, size_t r) {
     if (!p->o->stop_on_failure && !p->o->quiet)
       fprintf(stderr, "\nwvbi sweep: scenario %s, record %zu: %s\n", sc->s->name, r, err.msg);
   }
+}
+
+/* The first unit's inputs (scenario 0, record `first`): its surfaces and the
+ * wind of its first U in moving air. A failure leaves nothing made: the unit
+ * then makes them itself and reports the error. */
+static void inputs_ahead(sweep_plan *p, size_t first, unit_inputs *pre) {
+  wvbi_error e = {0};
+  if (inputs_surfaces(p, 0, first, pre, &e)) {
+    inputs_free(pre);
+    return;
+  }
+  for (size_t iu = 0; iu < p->o->n_u; iu++) {
+    const wvbi_study *st = p->scns[0].study[iu];
+    if (!st->wind_factors) continue;
+    if (inputs_wind(p, st, first, &pre->wind, &e)) {
+      inputs_free(pre);
+      return;
+    }
+    pre->iu = iu;
+    break;
+  }
+  pre->made = 1;
 }
 
 /* The next unit from the counter file, or -1. */
@@ -421,7 +497,7 @@ static int run_round(exec_ctx *c, size_t first, size_t n_rec, int threads, wvbi_
     u = next_unit(counter);
     if (u < 0 || (size_t)u >= n_units || stopping(c)) break;
     /* records outermost, so that every process and thread works on low records first */
-    run_unit(c, (size_t)u % p->n_scn, (size_t)u / p->n_scn + 1);
+    run_unit(c, (size_t)u % p->n_scn, (size_t)u / p->n_scn + 1, c->pre);
   }
   sweep_barrier(p);
   return WVBI_OK;
@@ -440,6 +516,21 @@ static int targets_met(const sweep_plan *p, size_t n_rec, wvbi_error *err) {
   return met;
 }
 
+/* SUMO's recording overlaps the set-up where it is worth it and safe: a
+ * scenario records, one process (no MPI calls from a second thread), OpenMP
+ * and a second core (whatever the analyses' thread count: the recording is
+ * one thread). */
+static int overlap_recording(const sweep_plan *p) {
+#ifdef _OPENMP
+  if (p->o->comm || sysconf(_SC_NPROCESSORS_ONLN) < 2) return 0;
+  for (size_t k = 0; k < p->n_scn; k++)
+    if (p->scns[k].s->traffic.kind == WVBI_TRAFFIC_SUMO) return 1;
+#else
+  (void)p;
+#endif
+  return 0;
+}
+
 int sweep_exec(sweep_plan *p, wvbi_sweep_report *rep, wvbi_error *err) {
   const wvbi_sweep_options *o = p->o;
   int threads = o->threads > 0 ? o->threads : 1;
@@ -447,18 +538,34 @@ int sweep_exec(sweep_plan *p, wvbi_sweep_report *rep, wvbi_error *err) {
   if (threads > 1 && !o->quiet && p->rank == 0) fprintf(stderr, "wvbi: built without OpenMP (WVBI_OPENMP=OFF): 1 thread\n");
   threads = 1;
 #endif
-  exec_ctx c = {.p = p, .t0 = wvbi_core_now(), .tty = p->rank == 0 && isatty(STDERR_FILENO)};
-  int rc = record_traffic(p, err);
-  if (!rc) rc = make_studies(p, threads, err);
+  unit_inputs pre = {0};
+  exec_ctx c = {.p = p, .t0 = wvbi_core_now(), .tty = p->rank == 0 && isatty(STDERR_FILENO), .pre = &pre};
+  /* the studies first: a SUMO scenario's lanes come from its network through
+   * libsumo, which cannot serve two threads at once */
+  int rc = make_studies(p, threads, err);
+  if (!rc && overlap_recording(p)) {
+    /* SUMO records in this thread; meanwhile another makes the first unit's
+     * surfaces and wind record (1.9 s of a peak hour) */
+#pragma omp parallel num_threads(2)
+    {
+      if (omp_get_thread_num() == 0) rc = record_traffic(p, err); /* libsumo's options are its thread's */
+      else inputs_ahead(p, 1, &pre);
+    }
+  } else if (!rc) {
+    rc = record_traffic(p, err);
+  }
   if (!rc) rc = replaying_studies(p, err);
   if (!rc) rc = sweep_case_keys(p, err);
-  if (rc) return rc;
+  if (rc) {
+    inputs_free(&pre);
+    return rc;
+  }
   /* records: auto in rounds of one record per worker (at least 2 to start) */
   const size_t workers = (size_t)threads * (size_t)p->size;
   size_t n_rec = o->records_auto ? (workers > 2 ? workers : 2) : o->records;
   if (n_rec > o->records) n_rec = o->records;
   for (size_t first = 1;;) {
-    if ((rc = run_round(&c, first, n_rec, threads, err))) return rc;
+    if ((rc = run_round(&c, first, n_rec, threads, err))) break;
     int stop = stopping(&c);
     sweep_bcast(p, &stop);
     if (stop || !o->records_auto) break;
@@ -473,7 +580,9 @@ int sweep_exec(sweep_plan *p, wvbi_sweep_report *rep, wvbi_error *err) {
     first = n_rec + 1;
     n_rec = n_rec + workers > o->records ? o->records : n_rec + workers;
   }
+  inputs_free(&pre); /* made ahead for a unit that had nothing left to do */
   wvbi_core_large_release(); /* the wind records' blocks kept for reuse */
+  if (rc) return rc;
   if (c.tty && !o->quiet) fprintf(stderr, "\n");
   rep->n_failed = (size_t)sweep_sum(p, c.failed);
   rep->n_records = n_rec;
