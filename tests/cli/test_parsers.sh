@@ -52,7 +52,7 @@ expect 2 "accel.csv: a folder, expected a file" -- "$wvbi" assess-accel accel.cs
 "$wvbi" modes "$src/tests/data/short-deck.yaml" --out modes --no-plot > /dev/null
 printf 'bridge:\n  model: import\n  import:\n    frequencies: modes/frequencies.csv\n    shapes: big.csv\n' > big.yaml
 awk -F, -v OFS=, 'NR == 1 {print; next} {for (i = 2; i <= NF; i++) $i = $i * 1e300; print}' modes/shapes.csv > big.csv
-expect 2 "big.csv:3: column 'p_1'" -- "$wvbi" check big.yaml
+expect 2 "big.csv:3: column 'h_1'" -- "$wvbi" check big.yaml
 awk -F, -v OFS=, 'NR > 1 {$2 = $3 = $4 = 0} {print}' modes/shapes.csv > big.csv
 expect 2 "big.csv: mode 1 (p_1, h_1, alpha_1) is zero at every node" -- "$wvbi" check big.yaml
 
