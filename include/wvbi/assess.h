@@ -32,6 +32,12 @@ typedef struct wvbi_assess_rms wvbi_assess_rms;
 WVBI_API int wvbi_assess_rms_create(size_t n, double dt, wvbi_assess_rms **out, wvbi_error *err);
 /* a_w [m/s^2] of the n samples at a. */
 WVBI_API double wvbi_assess_rms_apply(wvbi_assess_rms *w, const double *a, char kind);
+/* a_w of two records of n samples, a (weighting kind_a) and b (kind_b), into
+ * aw[0], aw[1]: the values of wvbi_assess_rms_apply up to rounding, at the
+ * cost of one record when the length goes through Bluestein's algorithm
+ * (wvbi_core_dft_exec: one complex transform of a + i b). */
+WVBI_API void wvbi_assess_rms_apply_pair(wvbi_assess_rms *w, const double *a, char kind_a, const double *b,
+                                         char kind_b, double aw[2]);
 WVBI_API size_t wvbi_assess_rms_length(const wvbi_assess_rms *w);
 WVBI_API double wvbi_assess_rms_dt(const wvbi_assess_rms *w);
 WVBI_API void wvbi_assess_rms_free(wvbi_assess_rms *w);

@@ -42,7 +42,7 @@ struct wvbi_assess_rms {
   double dt;
   size_t *bin;
   double *w2[2];     /* 'd', 'k' */
-  double *in, *X;    /* the record less its mean, its spectrum */
+  double *in, *X;    /* two records less their means, their spectra */
   wvbi_core_dft *dft;
 };
 
@@ -73,8 +73,8 @@ int wvbi_assess_rms_create(size_t n, double dt, wvbi_assess_rms **out, wvbi_erro
   w->bin = malloc(nh * sizeof *w->bin);
   w->w2[0] = malloc(nh * sizeof *w->w2[0]);
   w->w2[1] = malloc(nh * sizeof *w->w2[1]);
-  w->in = malloc(n * sizeof *w->in);
-  w->X = malloc(2 * nh * sizeof *w->X);
+  w->in = malloc(2 * n * sizeof *w->in);
+  w->X = malloc(4 * nh * sizeof *w->X);
   int rc = w->bin && w->w2[0] && w->w2[1] && w->in && w->X ? WVBI_OK : wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
   if (!rc) rc = wvbi_core_dft_create(n, &w->dft, err);
   if (rc) {
@@ -104,16 +104,18 @@ int wvbi_assess_rms_create(size_t n, double dt, wvbi_assess_rms **out, wvbi_erro
 size_t wvbi_assess_rms_length(const wvbi_assess_rms *w) { return w->n; }
 double wvbi_assess_rms_dt(const wvbi_assess_rms *w) { return w->dt; }
 
-double wvbi_assess_rms_apply(wvbi_assess_rms *w, const double *a, char kind) {
-  const size_t n = w->n;
-  if (n < 4) return 0.0;
+/* The n samples at a less their mean, into x. */
+static void demean(const double *a, size_t n, double *x) {
   double mean = 0.0;
   for (size_t i = 0; i < n; i++) mean += a[i];
   mean /= (double)n;
-  double *in = w->in, *X = w->X;
-  for (size_t i = 0; i < n; i++) in[i] = a[i] - mean;
-  wvbi_core_dft_exec(w->dft, 1, in, n, X, 2 * (n / 2 + 1));
-  /* One-sided PSD integral over a band = sum over its bins of 2 |X_k|^2 / n^2. */
+  for (size_t i = 0; i < n; i++) x[i] = a[i] - mean;
+}
+
+/* Eq. 14, 16: a_w from the spectrum X of a record. The one-sided PSD
+ * integral over a band = sum over its bins of 2 |X_k|^2 / n^2. */
+static double band_rms(const wvbi_assess_rms *w, const double *X, char kind) {
+  const size_t n = w->n;
   const double *w2 = w->w2[kind == 'k'];
   double sum = 0.0;
   for (size_t b = 0; b < w->nb; b++) {
@@ -122,6 +124,27 @@ double wvbi_assess_rms_apply(wvbi_assess_rms *w, const double *a, char kind) {
     sum += w2[b] * mag2;
   }
   return sqrt(sum);
+}
+
+double wvbi_assess_rms_apply(wvbi_assess_rms *w, const double *a, char kind) {
+  const size_t n = w->n;
+  if (n < 4) return 0.0;
+  demean(a, n, w->in);
+  wvbi_core_dft_exec(w->dft, 1, w->in, n, w->X, 2 * (n / 2 + 1));
+  return band_rms(w, w->X, kind);
+}
+
+void wvbi_assess_rms_apply_pair(wvbi_assess_rms *w, const double *a, char kind_a, const double *b,
+                                char kind_b, double aw[2]) {
+  const size_t n = w->n, ldX = 2 * (n / 2 + 1);
+  aw[0] = aw[1] = 0.0;
+  if (n < 4) return;
+  demean(a, n, w->in);
+  demean(b, n, w->in + n);
+  /* one complex transform of a + i b when the length goes through Bluestein */
+  wvbi_core_dft_exec(w->dft, 2, w->in, n, w->X, ldX);
+  aw[0] = band_rms(w, w->X, kind_a);
+  aw[1] = band_rms(w, w->X + ldX, kind_b);
 }
 
 int wvbi_assess_weighted_rms(const double *a, size_t n, double dt, char kind, double *aw, wvbi_error *err) {

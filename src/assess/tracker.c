@@ -24,7 +24,7 @@ struct wvbi_assess {
   double *qdd;   /* modal accelerations: qdd[k * max_steps + i] */
   size_t steps;
   /* the comfort records' workspaces by length, most recently used first (the
-   * trips of a convoy differ by a step or so), and a record in double */
+   * trips of a convoy differ by a step or so), and a pair of records in double */
   wvbi_assess_rms *rms[4];
   double *buf;
   size_t buf_cap;
@@ -145,24 +145,34 @@ static wvbi_assess_rms *rms_for(wvbi_assess *a, size_t n) {
   return w;
 }
 
-/* Eq. 17-18: SRSS of the lateral (Wd) and vertical (Wk) weighted accelerations
- * over a_adm; a negative value when out of memory (no NaN in a result). */
-static double comfort_ratio(wvbi_assess *a, const float *ay, const float *az, size_t n) {
-  if (n < 16) return 0.0;
-  if (n > a->buf_cap) {
-    double *p = realloc(a->buf, n * sizeof *p);
-    if (!p) return -1.0;
+/* Eq. 17-18 at the centroid and at the driver's seat, into eta[0], eta[1]: the
+ * SRSS of the lateral (Wd) and vertical (Wk) weighted accelerations over
+ * a_adm. The two lateral records share one transform, the two vertical ones
+ * another (records of like size: the rounding of a + i b goes with the larger).
+ * Returns -1 when out of memory. */
+static int comfort_ratios(wvbi_assess *a, const track *t, double eta[2]) {
+  const size_t n = t->n;
+  eta[0] = eta[1] = 0.0;
+  if (n < 16) return 0;
+  if (2 * n > a->buf_cap) {
+    double *p = realloc(a->buf, 2 * n * sizeof *p);
+    if (!p) return -1;
     a->buf = p;
-    a->buf_cap = n;
+    a->buf_cap = 2 * n;
   }
   wvbi_assess_rms *w = rms_for(a, n);
-  if (!w) return -1.0;
-  double *buf = a->buf;
-  for (size_t i = 0; i < n; i++) buf[i] = ay[i];
-  const double wy = wvbi_assess_rms_apply(w, buf, 'd');
-  for (size_t i = 0; i < n; i++) buf[i] = az[i];
-  const double wz = wvbi_assess_rms_apply(w, buf, 'k');
-  return sqrt(wy * wy + wz * wz) / a->cfg.a_adm;
+  if (!w) return -1;
+  double *buf = a->buf, aw[2][2]; /* [lateral, vertical][centroid, driver] */
+  for (int d = 0; d < 2; d++) {
+    for (size_t i = 0; i < n; i++) {
+      buf[i] = t->acc[d][i];
+      buf[n + i] = t->acc[2 + d][i];
+    }
+    const char kind = d ? 'k' : 'd';
+    wvbi_assess_rms_apply_pair(w, buf, kind, buf + n, kind, aw[d]);
+  }
+  for (int p = 0; p < 2; p++) eta[p] = sqrt(aw[0][p] * aw[0][p] + aw[1][p] * aw[1][p]) / a->cfg.a_adm;
+  return 0;
 }
 
 static int on_exit(void *ctx, const wvbi_engine *e, long slot, int removed) {
@@ -173,10 +183,10 @@ static int on_exit(void *ctx, const wvbi_engine *e, long slot, int removed) {
   t->r.t_exit = wvbi_engine_time(e);
   t->r.removed = removed;
   if (t->r.eta_accident < 0) t->r.eta_overturning = t->r.eta_sideslip = t->r.eta_accident = 0.0;
-  t->r.eta_comfort_centroid = comfort_ratio(a, t->acc[0], t->acc[1], t->n);
-  t->r.eta_comfort_driver = comfort_ratio(a, t->acc[2], t->acc[3], t->n);
-  /* out of memory: stop the run */
-  if (t->r.eta_comfort_centroid < 0 || t->r.eta_comfort_driver < 0) return 1;
+  double eta[2];
+  if (comfort_ratios(a, t, eta)) return 1; /* out of memory: stop the run */
+  t->r.eta_comfort_centroid = eta[0];
+  t->r.eta_comfort_driver = eta[1];
   return a->cfg.on_vehicle ? a->cfg.on_vehicle(a->cfg.ctx, &t->r) : 0;
 }
 

@@ -1,7 +1,8 @@
 /* Assessment against analytic values: ISO 2631 weighted RMS of a sinusoid,
  * accident ratios from prescribed contact forces (wheels off the road
  * included), the ratios of a truck whose windward wheels lift, pedestrian RMS
- * at deck points from a modal vibration. */
+ * at deck points from a modal vibration; and records in pairs against one at
+ * a time. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -12,6 +13,15 @@
 
 #include "test_util.h"
 #include "wvbi/assess.h"
+#include "wvbi/core.h"
+
+/* Deterministic uniform numbers in [-0.5, 0.5) (xorshift64). */
+static double uniform(uint64_t *s) {
+  *s ^= *s << 13;
+  *s ^= *s >> 7;
+  *s ^= *s << 17;
+  return (double)(*s >> 11) / 9007199254740992.0 - 0.5;
+}
 
 /* A sinusoid of 1.3 m/s^2 at 2.385 Hz: a_w = |W(f)| A / sqrt(2) within 2 %. */
 static void test_weighted_sinusoid(void **state) {
@@ -50,6 +60,52 @@ static void test_weighted_workspace(void **state) {
   }
   wvbi_assess_rms_free(w);
   free(a);
+}
+
+/* Two records in one transform (wvbi_assess_rms_apply_pair) give the values
+ * of one record at a time within 1e-12 relative: lengths with small prime
+ * factors (14000 = 2^4 5^3 7: FFTW directly, the same bits), with a large one
+ * (14002 = 2 x 7001, 11939 prime: Bluestein, a + i b), short ones (31 prime,
+ * 17, 16, 5) and the degenerate n < 4 (zeros). The records differ in mean and
+ * scale up to 85 times (the pairs of the comfort path are of like size). */
+static void test_weighted_pair(void **state) {
+  (void)state;
+  const size_t lengths[] = {14000, 14002, 11939, 31, 17, 16, 5, 3};
+  const double dt = 0.01;
+  uint64_t seed = 0x2385u;
+  for (size_t t = 0; t < sizeof lengths / sizeof lengths[0]; t++) {
+    const size_t n = lengths[t];
+    double *a = malloc(n * sizeof *a), *b = malloc(n * sizeof *b);
+    assert_non_null(a);
+    assert_non_null(b);
+    wvbi_assess_rms *w;
+    assert_int_equal(wvbi_assess_rms_create(n, dt, &w, NULL), 0);
+    for (int r = 0; r < 3; r++) {
+      const double sa = r == 2 ? 0.02 : 0.37, sb = 1.7;
+      for (size_t i = 0; i < n; i++) {
+        a[i] = 0.11 + sa * uniform(&seed) + 0.2 * sa * sin(0.0123 * (double)i);
+        b[i] = -9.81 + sb * uniform(&seed);
+      }
+      const char ka = r == 1 ? 'k' : 'd', kb = r == 1 ? 'd' : 'k';
+      double aw[2];
+      wvbi_assess_rms_apply_pair(w, a, ka, b, kb, aw);
+      const double ra = wvbi_assess_rms_apply(w, a, ka), rb = wvbi_assess_rms_apply(w, b, kb);
+      if (n < 4) {
+        assert_true(aw[0] == 0.0 && aw[1] == 0.0 && ra == 0.0 && rb == 0.0);
+        continue;
+      }
+      assert_true(ra > 0 && rb > 0);
+      assert_rel(aw[0], ra, 1e-12);
+      assert_rel(aw[1], rb, 1e-12);
+      if (n == 14000) { /* no Bluestein: the records go through FFTW one by one */
+        assert_memory_equal(&aw[0], &ra, sizeof ra);
+        assert_memory_equal(&aw[1], &rb, sizeof rb);
+      }
+    }
+    wvbi_assess_rms_free(w);
+    free(a);
+    free(b);
+  }
 }
 
 /* The filters reproduce the ISO 2631-1 band table (reference iso2631_band_weights.csv). */
@@ -229,6 +285,7 @@ int main(void) {
       cmocka_unit_test(test_weighted_sinusoid),
       cmocka_unit_test(test_weighting_table),
       cmocka_unit_test(test_weighted_workspace),
+      cmocka_unit_test(test_weighted_pair),
       cmocka_unit_test(test_accident_ratios),
       cmocka_unit_test(test_truck_windward_lift_ratios),
       cmocka_unit_test(test_deck_from_modes),
