@@ -1,14 +1,15 @@
 /* The assessment observer: running accident ratios and acceleration records
  * per vehicle while it is on the road (memory grows with the vehicles present
  * and their trip length only), and the modal accelerations of the deck from
- * which pedestrian comfort is computed over the whole deck (Eq. 15) as modal
- * band cross-spectra projected on every point: memory ~ modes x steps, not
- * points x steps. */
+ * which pedestrian comfort is computed over the whole deck (Eq. 15) as band
+ * mean squares of the modal spectra projected on the shapes p, h, alpha of
+ * every node: memory ~ modes x steps, not points x steps. */
 #include <cblas.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "assess/assess_impl.h"
 #include "wvbi/assess.h"
 
 typedef struct track {
@@ -90,6 +91,12 @@ static int grow(track *t) {
   return 0;
 }
 
+void wvbi_assess_deck_record(wvbi_assess *a, const double *qdd) {
+  if (!a->qdd || a->steps >= a->cfg.max_steps) return;
+  for (size_t k = 0; k < a->cfg.modes->n_modes; k++) a->qdd[k * a->cfg.max_steps + a->steps] = qdd[k];
+  a->steps++;
+}
+
 static int on_step(void *ctx, const wvbi_engine *e) {
   wvbi_assess *a = ctx;
   for (size_t s = 0; s < a->cfg.max_vehicles; s++) {
@@ -121,11 +128,7 @@ static int on_step(void *ctx, const wvbi_engine *e) {
     t->acc[3][t->n] = (float)v->a_driver[1];
     t->n++;
   }
-  if (a->qdd && a->steps < a->cfg.max_steps) {
-    const double *qdd = wvbi_engine_bridge_qdd(e);
-    for (size_t k = 0; k < a->cfg.modes->n_modes; k++) a->qdd[k * a->cfg.max_steps + a->steps] = qdd[k];
-    a->steps++;
-  }
+  if (a->qdd && a->steps < a->cfg.max_steps) wvbi_assess_deck_record(a, wvbi_engine_bridge_qdd(e));
   return 0;
 }
 
@@ -205,25 +208,63 @@ static void curve_at(const wvbi_ped_curves *c, double f, double *vert, double *l
   *lat = c->lateral[best];
 }
 
+/* The band's quadratic forms at every node i (Eq. 15): q[i] = p S p^T,
+ * q[nn + i] = h S h^T, q[2 nn + i] = a S a^T, q[3 nn + i] = h S a^T, with p, h,
+ * a the rows i, nn + i, 2 nn + i of the shapes V (nv = 3 nn rows, nm columns)
+ * and S = c Xb^T Xb the band cross-spectrum of the modal accelerations (Xb:
+ * the w = 2 x bins re and im parts of each mode's band, a column per mode,
+ * leading dimension ldX). Two exact evaluations: directly, Y = V Xb^T
+ * (nv x w) and the sums over its rows, nv nm w products; or through S
+ * (nm^2 w / 2) and T = V L, L the lower triangle of S with its diagonal
+ * halved (nv nm^2 / 2), as v S v^T = 2 t_v.v and v S u^T = t_v.u + t_u.v.
+ * The first is faster while w < nm (measured with 263 nodes and 20 to 120
+ * modes, and with 21 nodes and 59 modes). */
+static void band_forms(size_t nn, size_t nm, const double *V, const double *Xb, size_t ldX, size_t w,
+                       double c, double *S, double *T, double *q) {
+  const size_t nv = 3 * nn;
+  memset(q, 0, 4 * nn * sizeof *q);
+  if (w < nm) { /* Y in T (nv x nm) */
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasTrans, (int)nv, (int)w, (int)nm, 1.0, V, (int)nv, Xb,
+                (int)ldX, 0.0, T, (int)nv);
+    for (size_t j = 0; j < w; j++) {
+      const double *y = T + j * nv;
+      for (size_t r = 0; r < nv; r++) q[r] += y[r] * y[r];
+      for (size_t i = 0; i < nn; i++) q[nv + i] += y[nn + i] * y[2 * nn + i];
+    }
+    for (size_t r = 0; r < 4 * nn; r++) q[r] *= c;
+    return;
+  }
+  cblas_dsyrk(CblasColMajor, CblasLower, CblasTrans, (int)nm, (int)w, c, Xb, (int)ldX, 0.0, S, (int)nm);
+  for (size_t k = 0; k < nm; k++) S[k + k * nm] *= 0.5;
+  memcpy(T, V, nv * nm * sizeof *T);
+  cblas_dtrmm(CblasColMajor, CblasRight, CblasLower, CblasNoTrans, CblasNonUnit, (int)nv, (int)nm, 1.0, S,
+              (int)nm, T, (int)nv);
+  for (size_t j = 0; j < nm; j++) {
+    const double *v = V + j * nv, *t = T + j * nv;
+    for (size_t r = 0; r < nv; r++) q[r] += v[r] * t[r];
+    for (size_t i = 0; i < nn; i++) q[nv + i] += v[nn + i] * t[2 * nn + i] + v[2 * nn + i] * t[nn + i];
+  }
+  for (size_t r = 0; r < nv; r++) q[r] *= 2.0;
+}
+
 int wvbi_assess_deck(wvbi_assess *a, double *out, wvbi_error *err) {
   const wvbi_modes *m = a->cfg.modes;
   const size_t nm = m->n_modes, nn = m->n_nodes, N = a->steps, nl = a->cfg.n_lines;
   memset(out, 0, nl * nn * 4 * sizeof *out);
   if (N < 16) return WVBI_OK;
-  const size_t nh = N / 2 + 1, nr = nn * (1 + nl); /* rows: p at each node, then h + e alpha per line */
+  const size_t nh = N / 2 + 1, nv = 3 * nn; /* rows: p, h, alpha at each node */
   double *X = malloc(nm * 2 * nh * sizeof *X); /* the modes' spectra, re and im pairs */
-  double *S = malloc(nm * nm * sizeof *S), *V = malloc(nr * nm * sizeof *V), *T = malloc(nr * nm * sizeof *T);
+  double *S = malloc(nm * nm * sizeof *S), *V = malloc(nv * nm * sizeof *V), *T = malloc(nv * nm * sizeof *T);
+  double *q = malloc(4 * nn * sizeof *q);
   int rc = WVBI_OK;
-  if (!X || !S || !V || !T) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto done; }
+  if (!X || !S || !V || !T || !q) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto done; }
   if ((rc = wvbi_core_dft_r2c(N, nm, a->qdd, a->cfg.max_steps, X, 2 * nh, err))) goto done;
-  /* The shapes of every point, V[r + j nr]: the lateral p once per node (it
-   * does not depend on the line), the vertical h + e alpha per line. */
+  /* The shape families, V[r + j nv]: the vertical shape of line l is h + e_l alpha,
+   * so its mean square is hSh + 2 e_l hSa + e_l^2 aSa (Eq. 15) and the lines
+   * need no rows of their own. */
   for (size_t j = 0; j < nm; j++)
-    for (size_t i = 0; i < nn; i++) {
-      const double *ph = m->phi + (j * nn + i) * 3;
-      V[i + j * nr] = ph[0];
-      for (size_t l = 0; l < nl; l++) V[(1 + l) * nn + i + j * nr] = ph[1] + a->cfg.line_e[l] * ph[2];
-    }
+    for (size_t i = 0; i < nn; i++)
+      for (size_t k = 0; k < 3; k++) V[k * nn + i + j * nv] = m->phi[(j * nn + i) * 3 + k];
   const double df = 1.0 / ((double)N * a->cfg.dt), fnyq = 0.5 / a->cfg.dt;
   for (int band = -10; band <= 19; band++) { /* one-third octaves 0.1 .. 80 Hz */
     const double fc = wvbi_assess_band_centre(band), lo = fc * pow(2.0, -1.0 / 6.0), hi = fc * pow(2.0, 1.0 / 6.0);
@@ -232,34 +273,29 @@ int wvbi_assess_deck(wvbi_assess *a, double *out, wvbi_error *err) {
     if (f0 == 0) f0 = f1 = 1;
     while (f1 < nh && (double)f1 * df < hi) f1++;
     if (f1 <= f0) continue;
-    /* Band cross-spectrum of the modal accelerations, S_jk = sum_f 2 Re(X_jf conj X_kf) / N^2
-     * over the band's bins: the re and im parts of the bins of mode j are the
-     * 2 (f1 - f0) contiguous doubles of row j (leading dimension 2 nh), so S
-     * is one symmetric rank-k update (lower triangle). */
-    cblas_dsyrk(CblasColMajor, CblasLower, CblasTrans, (int)nm, (int)(2 * (f1 - f0)), 2.0 / ((double)N * (double)N),
-                X + 2 * f0, (int)(2 * nh), 0.0, S, (int)nm);
-    /* Mean squares of every point, diag(V S V^T): T = V S, then row dots. */
-    cblas_dsymm(CblasColMajor, CblasRight, CblasLower, (int)nr, (int)nm, 1.0, S, (int)nm, V, (int)nr, 0.0, T, (int)nr);
+    /* S_jk = sum_f 2 Re(X_jf conj X_kf) / N^2 over the band's bins: the re and
+     * im parts of the bins of mode j are the 2 (f1 - f0) contiguous doubles of
+     * row j (leading dimension 2 nh) */
+    band_forms(nn, nm, V, X + 2 * f0, 2 * nh, 2 * (f1 - f0), 2.0 / ((double)N * (double)N), S, T, q);
     double bv, bl;
     curve_at(a->cfg.curves, fc, &bv, &bl);
-    for (size_t r = 0; r < nr; r++) {
-      double s = 0.0;
-      for (size_t j = 0; j < nm; j++) s += T[r + j * nr] * V[r + j * nr];
-      T[r] = sqrt(fmax(s, 0.0)); /* column 0 of T is no longer read */
-    }
-    for (size_t l = 0; l < nl; l++)
+    for (size_t l = 0; l < nl; l++) {
+      const double e = a->cfg.line_e[l];
       for (size_t i = 0; i < nn; i++) {
-        const double ml = T[i], mv = T[(1 + l) * nn + i];
+        const double ml = sqrt(fmax(q[i], 0.0));
+        const double mv = sqrt(fmax(q[nn + i] + 2.0 * e * q[3 * nn + i] + e * e * q[2 * nn + i], 0.0));
         double *o = out + (l * nn + i) * 4;
         const double r[4] = {ml / (a->cfg.factor[1] * bl), mv / (a->cfg.factor[1] * bv), ml / (a->cfg.factor[0] * bl),
                              mv / (a->cfg.factor[0] * bv)};
         for (int k = 0; k < 4; k++) o[k] = fmax(o[k], r[k]);
       }
+    }
   }
 done:
   free(X);
   free(S);
   free(V);
   free(T);
+  free(q);
   return rc;
 }

@@ -1,8 +1,9 @@
 /* Assessment against analytic values: ISO 2631 weighted RMS of a sinusoid,
  * accident ratios from prescribed contact forces (wheels off the road
  * included), the ratios of a truck whose windward wheels lift, pedestrian RMS
- * at deck points from a modal vibration; and records in pairs against one at
- * a time. */
+ * at deck points from a modal vibration; and the fast paths against plain
+ * ones: records in pairs against one at a time, the deck's band mean squares
+ * against a triple loop over the band cross-spectrum. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -11,6 +12,7 @@
 #include <string.h>
 #include <cmocka.h>
 
+#include "assess/assess_impl.h"
 #include "test_util.h"
 #include "wvbi/assess.h"
 #include "wvbi/core.h"
@@ -280,6 +282,153 @@ static void test_deck_from_modes(void **state) {
   wvbi_bridge_modes_free(m);
 }
 
+/* The admissible base value at a band centre as the assessment takes it:
+ * the table's value at the nearest centre on a log scale. */
+static void ref_curve_at(const wvbi_ped_curves *c, double f, double *vert, double *lat) {
+  size_t best = 0;
+  for (size_t i = 1; i < c->n; i++)
+    if (fabs(log(c->fc[i] / f)) < fabs(log(c->fc[best] / f))) best = i;
+  *vert = c->vertical[best];
+  *lat = c->lateral[best];
+}
+
+/* Eq. 15 the plain way: per band the cross-spectrum S_jk = sum 2 Re(X_j conj X_k) / N^2
+ * over its bins, then v S v^T for the shape v of every point (p; h + e alpha per
+ * line), each by loops; the ratios as wvbi_assess_deck defines them. */
+static void ref_deck(const wvbi_modes *m, const double *qdd, size_t N, double dt, const wvbi_ped_curves *cv,
+                     const double factor[2], size_t nl, const double *line_e, double *out) {
+  const size_t nm = m->n_modes, nn = m->n_nodes, nh = N / 2 + 1;
+  double *X = malloc(nm * 2 * nh * sizeof *X), *S = malloc(nm * nm * sizeof *S), *v = malloc(nm * sizeof *v);
+  assert_non_null(X);
+  assert_non_null(S);
+  assert_non_null(v);
+  assert_int_equal(wvbi_core_dft_r2c(N, nm, qdd, N, X, 2 * nh, NULL), 0);
+  memset(out, 0, nl * nn * 4 * sizeof *out);
+  const double df = 1.0 / ((double)N * dt);
+  for (int band = -10; band <= 19; band++) {
+    const double fc = pow(10.0, band / 10.0), lo = fc * pow(2.0, -1.0 / 6.0), hi = fc * pow(2.0, 1.0 / 6.0);
+    if (lo >= 0.5 / dt) break;
+    size_t f0 = (size_t)ceil(lo / df), f1 = f0;
+    if (f0 == 0) f0 = f1 = 1;
+    while (f1 < nh && (double)f1 * df < hi) f1++;
+    if (f1 <= f0) continue;
+    for (size_t j = 0; j < nm; j++)
+      for (size_t k = 0; k < nm; k++) {
+        double s = 0.0;
+        for (size_t f = f0; f < f1; f++) {
+          const double *xj = X + j * 2 * nh + 2 * f, *xk = X + k * 2 * nh + 2 * f;
+          s += xj[0] * xk[0] + xj[1] * xk[1];
+        }
+        S[j + k * nm] = 2.0 * s / ((double)N * (double)N);
+      }
+    double bv, bl;
+    ref_curve_at(cv, fc, &bv, &bl);
+    for (size_t l = 0; l < nl; l++)
+      for (size_t i = 0; i < nn; i++) {
+        double ms[2]; /* lateral, vertical */
+        for (int c = 0; c < 2; c++) {
+          for (size_t j = 0; j < nm; j++) {
+            const double *ph = m->phi + (j * nn + i) * 3;
+            v[j] = c == 0 ? ph[0] : ph[1] + line_e[l] * ph[2];
+          }
+          double s = 0.0;
+          for (size_t j = 0; j < nm; j++)
+            for (size_t k = 0; k < nm; k++) s += v[j] * S[j + k * nm] * v[k];
+          ms[c] = sqrt(fmax(s, 0.0));
+        }
+        const double r[4] = {ms[0] / (factor[1] * bl), ms[1] / (factor[1] * bv), ms[0] / (factor[0] * bl),
+                             ms[1] / (factor[0] * bv)};
+        double *o = out + (l * nn + i) * 4;
+        for (int k = 0; k < 4; k++) o[k] = fmax(o[k], r[k]);
+      }
+  }
+  free(X);
+  free(S);
+  free(v);
+}
+
+/* wvbi_assess_deck on random modal histories (modes of amplitudes over four
+ * decades, random shapes with e alpha ~ h, four lines) against ref_deck within
+ * 1e-10 relative at every point and ratio: with flat admissible values (the
+ * many-bin bands dominate: the path through S), and with the admissible value
+ * of one band made tiny so that it decides every maximum: the 0.1 Hz band of
+ * one bin, the 0.40 Hz band of 5 bins (w = 10 < 12 modes: Y = V Xb^T) and the
+ * 0.50 Hz band of 7 (w = 14: through S), either side of the crossover. */
+static void test_deck_against_reference(void **state) {
+  (void)state;
+  const size_t nn = 15, nm = 12, N = 6000, nl = 4;
+  const double dt = 0.01, line_e[4] = {0.0, 18.5, -18.5, 7.3}, factor[2] = {60.0, 180.0};
+  wvbi_modes *m = wvbi_bridge_modes_alloc(nn, nm);
+  uint64_t seed = 0x9e3779b97f4a7c15u;
+  for (size_t i = 0; i < nn; i++) m->x[i] = 12.5 * (double)i;
+  for (size_t j = 0; j < nm; j++) {
+    m->freq_hz[j] = 0.2 * (double)(j + 1);
+    for (size_t i = 0; i < nn; i++) {
+      double *ph = m->phi + (j * nn + i) * 3;
+      ph[0] = 1e-4 * uniform(&seed);
+      ph[1] = 3e-4 * uniform(&seed);
+      ph[2] = 2e-5 * uniform(&seed);
+    }
+  }
+  double *qdd = malloc(nm * N * sizeof *qdd), *step = malloc(nm * sizeof *step);
+  assert_non_null(qdd);
+  assert_non_null(step);
+  double amp[12];
+  for (size_t j = 0; j < nm; j++) amp[j] = pow(10.0, 4.0 * (uniform(&seed) + 0.5));
+  for (size_t i = 0; i < N; i++)
+    for (size_t j = 0; j < nm; j++) /* noise and a modal tone */
+      qdd[j * N + i] = amp[j] * (uniform(&seed) + 0.3 * sin(2 * M_PI * m->freq_hz[j] * (double)i * dt));
+  wvbi_ped_curves flat = {.n = 1, .fc = {1.0}, .vertical = {0.02}, .lateral = {0.01}};
+  wvbi_assess_config ac = {.friction = 0.9, .a_adm = 1.2, .dt = dt, .max_vehicles = 1, .max_steps = N,
+                           .modes = m, .curves = &flat, .factor = {factor[0], factor[1]}, .n_lines = nl};
+  memcpy(ac.line_e, line_e, sizeof line_e);
+  wvbi_assess *as = NULL;
+  assert_int_equal(wvbi_assess_create(&ac, &as, NULL), 0);
+  for (size_t i = 0; i < N; i++) {
+    for (size_t j = 0; j < nm; j++) step[j] = qdd[j * N + i];
+    wvbi_assess_deck_record(as, step);
+  }
+  wvbi_assess_deck_record(as, step); /* the record is full: ignored */
+  const int isolated[] = {99, -10, -4, -3};
+  double *out = malloc(nl * nn * 4 * sizeof *out), *ref = malloc(nl * nn * 4 * sizeof *ref);
+  assert_non_null(out);
+  assert_non_null(ref);
+  for (size_t t = 0; t < sizeof isolated / sizeof isolated[0]; t++) {
+    wvbi_ped_curves cv = flat;
+    if (isolated[t] != 99) { /* every band centre, the isolated band 10^6 times stricter */
+      cv.n = 30;
+      for (int b = -10; b < 20; b++) {
+        cv.fc[b + 10] = pow(10.0, b / 10.0);
+        cv.vertical[b + 10] = b == isolated[t] ? 2e-8 : 0.02;
+        cv.lateral[b + 10] = b == isolated[t] ? 1e-8 : 0.01;
+      }
+    }
+    wvbi_assess_free(as); /* a fresh assessment with these curves, the same record */
+    ac.curves = &cv;
+    assert_int_equal(wvbi_assess_create(&ac, &as, NULL), 0);
+    for (size_t i = 0; i < N; i++) {
+      for (size_t j = 0; j < nm; j++) step[j] = qdd[j * N + i];
+      wvbi_assess_deck_record(as, step);
+    }
+    assert_int_equal(wvbi_assess_deck(as, out, NULL), 0);
+    ref_deck(m, qdd, N, dt, &cv, factor, nl, line_e, ref);
+    size_t worst = 0;
+    for (size_t k = 0; k < nl * nn * 4; k++) {
+      assert_true(ref[k] > 0);
+      if (fabs(out[k] / ref[k] - 1.0) > fabs(out[worst] / ref[worst] - 1.0)) worst = k;
+    }
+    print_message("deck, isolated band %d: largest relative difference %.2e\n", isolated[t],
+                  fabs(out[worst] / ref[worst] - 1.0));
+    assert_rel(out[worst], ref[worst], 1e-10);
+  }
+  wvbi_assess_free(as);
+  wvbi_bridge_modes_free(m);
+  free(qdd);
+  free(step);
+  free(out);
+  free(ref);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_weighted_sinusoid),
@@ -289,6 +438,7 @@ int main(void) {
       cmocka_unit_test(test_accident_ratios),
       cmocka_unit_test(test_truck_windward_lift_ratios),
       cmocka_unit_test(test_deck_from_modes),
+      cmocka_unit_test(test_deck_against_reference),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
