@@ -1,14 +1,15 @@
 /* The assessment observer: running accident ratios and acceleration records
  * per vehicle while it is on the road (memory grows with the vehicles present
  * and their trip length only), and the modal accelerations of the deck from
- * which pedestrian comfort is computed over the whole deck (Eq. 15) as modal
- * band cross-spectra projected on every point: memory ~ modes x steps, not
- * points x steps. */
+ * which pedestrian comfort is computed over the whole deck (Eq. 15) as band
+ * mean squares of the modal spectra projected on the shapes p, h, alpha of
+ * every node: memory ~ modes x steps, not points x steps. */
 #include <cblas.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "assess/assess_impl.h"
 #include "wvbi/assess.h"
 
 typedef struct track {
@@ -24,7 +25,7 @@ struct wvbi_assess {
   double *qdd;   /* modal accelerations: qdd[k * max_steps + i] */
   size_t steps;
   /* the comfort records' workspaces by length, most recently used first (the
-   * trips of a convoy differ by a step or so), and a record in double */
+   * trips of a convoy differ by a step or so), and a pair of records in double */
   wvbi_assess_rms *rms[4];
   double *buf;
   size_t buf_cap;
@@ -90,6 +91,12 @@ static int grow(track *t) {
   return 0;
 }
 
+void wvbi_assess_deck_record(wvbi_assess *a, const double *qdd) {
+  if (!a->qdd || a->steps >= a->cfg.max_steps) return;
+  for (size_t k = 0; k < a->cfg.modes->n_modes; k++) a->qdd[k * a->cfg.max_steps + a->steps] = qdd[k];
+  a->steps++;
+}
+
 static int on_step(void *ctx, const wvbi_engine *e) {
   wvbi_assess *a = ctx;
   for (size_t s = 0; s < a->cfg.max_vehicles; s++) {
@@ -121,11 +128,7 @@ static int on_step(void *ctx, const wvbi_engine *e) {
     t->acc[3][t->n] = (float)v->a_driver[1];
     t->n++;
   }
-  if (a->qdd && a->steps < a->cfg.max_steps) {
-    const double *qdd = wvbi_engine_bridge_qdd(e);
-    for (size_t k = 0; k < a->cfg.modes->n_modes; k++) a->qdd[k * a->cfg.max_steps + a->steps] = qdd[k];
-    a->steps++;
-  }
+  if (a->qdd && a->steps < a->cfg.max_steps) wvbi_assess_deck_record(a, wvbi_engine_bridge_qdd(e));
   return 0;
 }
 
@@ -145,24 +148,34 @@ static wvbi_assess_rms *rms_for(wvbi_assess *a, size_t n) {
   return w;
 }
 
-/* Eq. 17-18: SRSS of the lateral (Wd) and vertical (Wk) weighted accelerations
- * over a_adm; a negative value when out of memory (no NaN in a result). */
-static double comfort_ratio(wvbi_assess *a, const float *ay, const float *az, size_t n) {
-  if (n < 16) return 0.0;
-  if (n > a->buf_cap) {
-    double *p = realloc(a->buf, n * sizeof *p);
-    if (!p) return -1.0;
+/* Eq. 17-18 at the centroid and at the driver's seat, into eta[0], eta[1]: the
+ * SRSS of the lateral (Wd) and vertical (Wk) weighted accelerations over
+ * a_adm. The two lateral records share one transform, the two vertical ones
+ * another (records of like size: the rounding of a + i b goes with the larger).
+ * Returns -1 when out of memory. */
+static int comfort_ratios(wvbi_assess *a, const track *t, double eta[2]) {
+  const size_t n = t->n;
+  eta[0] = eta[1] = 0.0;
+  if (n < 16) return 0;
+  if (2 * n > a->buf_cap) {
+    double *p = realloc(a->buf, 2 * n * sizeof *p);
+    if (!p) return -1;
     a->buf = p;
-    a->buf_cap = n;
+    a->buf_cap = 2 * n;
   }
   wvbi_assess_rms *w = rms_for(a, n);
-  if (!w) return -1.0;
-  double *buf = a->buf;
-  for (size_t i = 0; i < n; i++) buf[i] = ay[i];
-  const double wy = wvbi_assess_rms_apply(w, buf, 'd');
-  for (size_t i = 0; i < n; i++) buf[i] = az[i];
-  const double wz = wvbi_assess_rms_apply(w, buf, 'k');
-  return sqrt(wy * wy + wz * wz) / a->cfg.a_adm;
+  if (!w) return -1;
+  double *buf = a->buf, aw[2][2]; /* [lateral, vertical][centroid, driver] */
+  for (int d = 0; d < 2; d++) {
+    for (size_t i = 0; i < n; i++) {
+      buf[i] = t->acc[d][i];
+      buf[n + i] = t->acc[2 + d][i];
+    }
+    const char kind = d ? 'k' : 'd';
+    wvbi_assess_rms_apply_pair(w, buf, kind, buf + n, kind, aw[d]);
+  }
+  for (int p = 0; p < 2; p++) eta[p] = sqrt(aw[0][p] * aw[0][p] + aw[1][p] * aw[1][p]) / a->cfg.a_adm;
+  return 0;
 }
 
 static int on_exit(void *ctx, const wvbi_engine *e, long slot, int removed) {
@@ -173,10 +186,10 @@ static int on_exit(void *ctx, const wvbi_engine *e, long slot, int removed) {
   t->r.t_exit = wvbi_engine_time(e);
   t->r.removed = removed;
   if (t->r.eta_accident < 0) t->r.eta_overturning = t->r.eta_sideslip = t->r.eta_accident = 0.0;
-  t->r.eta_comfort_centroid = comfort_ratio(a, t->acc[0], t->acc[1], t->n);
-  t->r.eta_comfort_driver = comfort_ratio(a, t->acc[2], t->acc[3], t->n);
-  /* out of memory: stop the run */
-  if (t->r.eta_comfort_centroid < 0 || t->r.eta_comfort_driver < 0) return 1;
+  double eta[2];
+  if (comfort_ratios(a, t, eta)) return 1; /* out of memory: stop the run */
+  t->r.eta_comfort_centroid = eta[0];
+  t->r.eta_comfort_driver = eta[1];
   return a->cfg.on_vehicle ? a->cfg.on_vehicle(a->cfg.ctx, &t->r) : 0;
 }
 
@@ -195,25 +208,63 @@ static void curve_at(const wvbi_ped_curves *c, double f, double *vert, double *l
   *lat = c->lateral[best];
 }
 
+/* The band's quadratic forms at every node i (Eq. 15): q[i] = p S p^T,
+ * q[nn + i] = h S h^T, q[2 nn + i] = a S a^T, q[3 nn + i] = h S a^T, with p, h,
+ * a the rows i, nn + i, 2 nn + i of the shapes V (nv = 3 nn rows, nm columns)
+ * and S = c Xb^T Xb the band cross-spectrum of the modal accelerations (Xb:
+ * the w = 2 x bins re and im parts of each mode's band, a column per mode,
+ * leading dimension ldX). Two exact evaluations: directly, Y = V Xb^T
+ * (nv x w) and the sums over its rows, nv nm w products; or through S
+ * (nm^2 w / 2) and T = V L, L the lower triangle of S with its diagonal
+ * halved (nv nm^2 / 2), as v S v^T = 2 t_v.v and v S u^T = t_v.u + t_u.v.
+ * The first is faster while w < nm (measured with 263 nodes and 20 to 120
+ * modes, and with 21 nodes and 59 modes). */
+static void band_forms(size_t nn, size_t nm, const double *V, const double *Xb, size_t ldX, size_t w,
+                       double c, double *S, double *T, double *q) {
+  const size_t nv = 3 * nn;
+  memset(q, 0, 4 * nn * sizeof *q);
+  if (w < nm) { /* Y in T (nv x nm) */
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasTrans, (int)nv, (int)w, (int)nm, 1.0, V, (int)nv, Xb,
+                (int)ldX, 0.0, T, (int)nv);
+    for (size_t j = 0; j < w; j++) {
+      const double *y = T + j * nv;
+      for (size_t r = 0; r < nv; r++) q[r] += y[r] * y[r];
+      for (size_t i = 0; i < nn; i++) q[nv + i] += y[nn + i] * y[2 * nn + i];
+    }
+    for (size_t r = 0; r < 4 * nn; r++) q[r] *= c;
+    return;
+  }
+  cblas_dsyrk(CblasColMajor, CblasLower, CblasTrans, (int)nm, (int)w, c, Xb, (int)ldX, 0.0, S, (int)nm);
+  for (size_t k = 0; k < nm; k++) S[k + k * nm] *= 0.5;
+  memcpy(T, V, nv * nm * sizeof *T);
+  cblas_dtrmm(CblasColMajor, CblasRight, CblasLower, CblasNoTrans, CblasNonUnit, (int)nv, (int)nm, 1.0, S,
+              (int)nm, T, (int)nv);
+  for (size_t j = 0; j < nm; j++) {
+    const double *v = V + j * nv, *t = T + j * nv;
+    for (size_t r = 0; r < nv; r++) q[r] += v[r] * t[r];
+    for (size_t i = 0; i < nn; i++) q[nv + i] += v[nn + i] * t[2 * nn + i] + v[2 * nn + i] * t[nn + i];
+  }
+  for (size_t r = 0; r < nv; r++) q[r] *= 2.0;
+}
+
 int wvbi_assess_deck(wvbi_assess *a, double *out, wvbi_error *err) {
   const wvbi_modes *m = a->cfg.modes;
   const size_t nm = m->n_modes, nn = m->n_nodes, N = a->steps, nl = a->cfg.n_lines;
   memset(out, 0, nl * nn * 4 * sizeof *out);
   if (N < 16) return WVBI_OK;
-  const size_t nh = N / 2 + 1, nr = nn * (1 + nl); /* rows: p at each node, then h + e alpha per line */
+  const size_t nh = N / 2 + 1, nv = 3 * nn; /* rows: p, h, alpha at each node */
   double *X = malloc(nm * 2 * nh * sizeof *X); /* the modes' spectra, re and im pairs */
-  double *S = malloc(nm * nm * sizeof *S), *V = malloc(nr * nm * sizeof *V), *T = malloc(nr * nm * sizeof *T);
+  double *S = malloc(nm * nm * sizeof *S), *V = malloc(nv * nm * sizeof *V), *T = malloc(nv * nm * sizeof *T);
+  double *q = malloc(4 * nn * sizeof *q);
   int rc = WVBI_OK;
-  if (!X || !S || !V || !T) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto done; }
+  if (!X || !S || !V || !T || !q) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto done; }
   if ((rc = wvbi_core_dft_r2c(N, nm, a->qdd, a->cfg.max_steps, X, 2 * nh, err))) goto done;
-  /* The shapes of every point, V[r + j nr]: the lateral p once per node (it
-   * does not depend on the line), the vertical h + e alpha per line. */
+  /* The shape families, V[r + j nv]: the vertical shape of line l is h + e_l alpha,
+   * so its mean square is hSh + 2 e_l hSa + e_l^2 aSa (Eq. 15) and the lines
+   * need no rows of their own. */
   for (size_t j = 0; j < nm; j++)
-    for (size_t i = 0; i < nn; i++) {
-      const double *ph = m->phi + (j * nn + i) * 3;
-      V[i + j * nr] = ph[0];
-      for (size_t l = 0; l < nl; l++) V[(1 + l) * nn + i + j * nr] = ph[1] + a->cfg.line_e[l] * ph[2];
-    }
+    for (size_t i = 0; i < nn; i++)
+      for (size_t k = 0; k < 3; k++) V[k * nn + i + j * nv] = m->phi[(j * nn + i) * 3 + k];
   const double df = 1.0 / ((double)N * a->cfg.dt), fnyq = 0.5 / a->cfg.dt;
   for (int band = -10; band <= 19; band++) { /* one-third octaves 0.1 .. 80 Hz */
     const double fc = wvbi_assess_band_centre(band), lo = fc * pow(2.0, -1.0 / 6.0), hi = fc * pow(2.0, 1.0 / 6.0);
@@ -222,34 +273,29 @@ int wvbi_assess_deck(wvbi_assess *a, double *out, wvbi_error *err) {
     if (f0 == 0) f0 = f1 = 1;
     while (f1 < nh && (double)f1 * df < hi) f1++;
     if (f1 <= f0) continue;
-    /* Band cross-spectrum of the modal accelerations, S_jk = sum_f 2 Re(X_jf conj X_kf) / N^2
-     * over the band's bins: the re and im parts of the bins of mode j are the
-     * 2 (f1 - f0) contiguous doubles of row j (leading dimension 2 nh), so S
-     * is one symmetric rank-k update (lower triangle). */
-    cblas_dsyrk(CblasColMajor, CblasLower, CblasTrans, (int)nm, (int)(2 * (f1 - f0)), 2.0 / ((double)N * (double)N),
-                X + 2 * f0, (int)(2 * nh), 0.0, S, (int)nm);
-    /* Mean squares of every point, diag(V S V^T): T = V S, then row dots. */
-    cblas_dsymm(CblasColMajor, CblasRight, CblasLower, (int)nr, (int)nm, 1.0, S, (int)nm, V, (int)nr, 0.0, T, (int)nr);
+    /* S_jk = sum_f 2 Re(X_jf conj X_kf) / N^2 over the band's bins: the re and
+     * im parts of the bins of mode j are the 2 (f1 - f0) contiguous doubles of
+     * row j (leading dimension 2 nh) */
+    band_forms(nn, nm, V, X + 2 * f0, 2 * nh, 2 * (f1 - f0), 2.0 / ((double)N * (double)N), S, T, q);
     double bv, bl;
     curve_at(a->cfg.curves, fc, &bv, &bl);
-    for (size_t r = 0; r < nr; r++) {
-      double s = 0.0;
-      for (size_t j = 0; j < nm; j++) s += T[r + j * nr] * V[r + j * nr];
-      T[r] = sqrt(fmax(s, 0.0)); /* column 0 of T is no longer read */
-    }
-    for (size_t l = 0; l < nl; l++)
+    for (size_t l = 0; l < nl; l++) {
+      const double e = a->cfg.line_e[l];
       for (size_t i = 0; i < nn; i++) {
-        const double ml = T[i], mv = T[(1 + l) * nn + i];
+        const double ml = sqrt(fmax(q[i], 0.0));
+        const double mv = sqrt(fmax(q[nn + i] + 2.0 * e * q[3 * nn + i] + e * e * q[2 * nn + i], 0.0));
         double *o = out + (l * nn + i) * 4;
         const double r[4] = {ml / (a->cfg.factor[1] * bl), mv / (a->cfg.factor[1] * bv), ml / (a->cfg.factor[0] * bl),
                              mv / (a->cfg.factor[0] * bv)};
         for (int k = 0; k < 4; k++) o[k] = fmax(o[k], r[k]);
       }
+    }
   }
 done:
   free(X);
   free(S);
   free(V);
   free(T);
+  free(q);
   return rc;
 }
