@@ -354,6 +354,7 @@ static void run_unit(exec_ctx *c, size_t k, size_t r, unit_inputs *pre) {
   }
 }
 
+#ifdef _OPENMP
 /* The first unit's inputs (scenario 0, record `first`): its surfaces and the
  * wind of its first U in moving air. A failure leaves nothing made: the unit
  * then makes them itself and reports the error. */
@@ -375,6 +376,7 @@ static void inputs_ahead(sweep_plan *p, size_t first, unit_inputs *pre) {
   }
   pre->made = 1;
 }
+#endif
 
 /* The next unit from the counter file, or -1. */
 static long next_unit(const char *path) {
@@ -546,11 +548,13 @@ int sweep_exec(sweep_plan *p, wvbi_sweep_report *rep, wvbi_error *err) {
   if (!rc && overlap_recording(p)) {
     /* SUMO records in this thread; meanwhile another makes the first unit's
      * surfaces and wind record (1.9 s of a peak hour) */
+#ifdef _OPENMP
 #pragma omp parallel num_threads(2)
     {
       if (omp_get_thread_num() == 0) rc = record_traffic(p, err); /* libsumo's options are its thread's */
       else inputs_ahead(p, 1, &pre);
     }
+#endif
   } else if (!rc) {
     rc = record_traffic(p, err);
   }
