@@ -67,6 +67,7 @@ typedef struct vslot {
   double ecc[WVBI_VEHICLE_MAX_CONTACTS];  /* eccentricity of each contact this step */
   int touches_deck;       /* some contact is on the deck this step */
   size_t wind_seg;        /* the wind record's segment at the last sample */
+  size_t aero_seg;        /* the aerodynamic table's segment at the last incidence */
   double e_from;          /* lane change: from this eccentricity ... */
   long line_from[WVBI_VEHICLE_MAX_CONTACTS]; /* ... and these road lines */
   double lc_time;         /* time since the lane change started [s]; < 0: none */
@@ -388,7 +389,7 @@ static double vehicle_wind(const wvbi_engine *e, vslot *v, double t, double *f) 
   for (size_t i = 0; i < v->pub.model->n_dof; i++) f[i] = 0.0;
   double w[3] = {0.0, 0.0, 0.0}; /* no record: still air, the vehicle's own motion only */
   if (e->cfg.wind) wvbi_wind_sample_near(e->cfg.wind, v->pub.x, t, w, &v->wind_seg);
-  return wvbi_vehicle_wind_load(v->pub.model, e->cfg.rho, w[0], w[1], v->pub.V, v->pub.dir, f);
+  return wvbi_vehicle_wind_load_near(v->pub.model, e->cfg.rho, w[0], w[1], v->pub.V, v->pub.dir, f, &v->aero_seg);
 }
 
 long wvbi_engine_add_vehicle(wvbi_engine *e, const wvbi_vehicle_model *m, long id, double lane_e, int dir, double x,

@@ -36,7 +36,8 @@ done:
   return rc;
 }
 
-void wvbi_vehicle_aero_coefficients(const wvbi_vehicle_aero *a, double psi, double c[6]) {
+/* seg: the table's segment of the last call (NULL: none), updated. */
+static void coefficients(const wvbi_vehicle_aero *a, double psi, double c[6], size_t *seg) {
   double deg = fabs(psi) * 180.0 / M_PI;
   double drag_sign = 1.0;
   if (deg > 90.0) { deg = 180.0 - deg; drag_sign = -1.0; } /* wind from behind */
@@ -48,22 +49,35 @@ void wvbi_vehicle_aero_coefficients(const wvbi_vehicle_aero *a, double psi, doub
     const size_t i = n == 1 || deg <= x[0] ? 0 : n - 1;
     for (int k = 0; k < 6; k++) c[k] = a->c[k][i];
   } else {
-    const size_t i = wvbi_core_find_segment(x, n, deg);
+    /* the incidence changes little from one step to the next: the last segment first */
+    const size_t i = seg ? wvbi_core_find_segment_near(x, n, deg, *seg) : wvbi_core_find_segment(x, n, deg);
+    if (seg) *seg = i;
     const double t = (deg - x[i]) / (x[i + 1] - x[i]);
     for (int k = 0; k < 6; k++) c[k] = a->c[k][i] + t * (a->c[k][i + 1] - a->c[k][i]);
   }
   c[WVBI_AERO_D] *= drag_sign;
 }
 
+void wvbi_vehicle_aero_coefficients(const wvbi_vehicle_aero *a, double psi, double c[6]) { coefficients(a, psi, c, NULL); }
+
+void wvbi_vehicle_aero_coefficients_near(const wvbi_vehicle_aero *a, double psi, double c[6], size_t *seg) {
+  coefficients(a, psi, c, seg);
+}
+
 double wvbi_vehicle_wind_load(const wvbi_vehicle_model *m, double rho, double u, double v, double V, int dir,
                               double *out) {
+  return wvbi_vehicle_wind_load_near(m, rho, u, v, V, dir, out, NULL);
+}
+
+double wvbi_vehicle_wind_load_near(const wvbi_vehicle_model *m, double rho, double u, double v, double V, int dir,
+                                   double *out, size_t *seg) {
   if (!m->has_aero) return 0.0;
   const double head = V - dir * v;             /* relative air speed along the vehicle (Eq. 7) */
   const double vr2 = u * u + head * head;
   if (vr2 <= 0) return 0.0;
   const double psi = atan2(fabs(u), head);    /* incidence (Eq. 8) */
   double c[6];
-  wvbi_vehicle_aero_coefficients(&m->aero, psi, c);
+  coefficients(&m->aero, psi, c, seg);
   const double q = 0.5 * rho * vr2 * m->area; /* Eq. 6 */
   const double side = (u >= 0 ? 1.0 : -1.0) * q * c[WVBI_AERO_S];
   if (m->dof_y >= 0) out[m->dof_y] += side;
