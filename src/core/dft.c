@@ -17,6 +17,7 @@
 #include <fftw3.h>
 #include <limits.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -48,7 +49,18 @@ struct wvbi_core_dft {
   fftw_complex *B, *a;
 };
 
-void wvbi_core_dft_free(wvbi_core_dft *d) {
+/* Freed handles are kept (at most POOL_MAX, the most recent) for the next
+ * handle of the same length: every analysis transforms its deck and its
+ * vehicles' records, mostly of the lengths of the analysis before (a sweep's
+ * speeds repeat), and a Bluestein set-up (chirp, its transform, two plans
+ * under the planner's lock) was 1.6 % of a convoy analysis. A handle's
+ * transforms do not depend on its history: the same bits as a new one. */
+#define POOL_MAX 16
+static wvbi_core_dft *pool[POOL_MAX];
+static size_t n_pool;
+static pthread_mutex_t pool_lock = PTHREAD_MUTEX_INITIALIZER;
+
+static void dft_destroy(wvbi_core_dft *d) {
   if (!d) return;
   wvbi_core_fftw_lock();
   if (d->p) fftw_destroy_plan(d->p);
@@ -63,13 +75,43 @@ void wvbi_core_dft_free(wvbi_core_dft *d) {
   free(d);
 }
 
+void wvbi_core_dft_free(wvbi_core_dft *d) {
+  if (!d) return;
+  wvbi_core_dft *gone = NULL;
+  pthread_mutex_lock(&pool_lock);
+  if (n_pool == POOL_MAX) gone = pool[--n_pool]; /* the least recently freed */
+  memmove(pool + 1, pool, n_pool * sizeof *pool);
+  pool[0] = d;
+  n_pool++;
+  pthread_mutex_unlock(&pool_lock);
+  dft_destroy(gone);
+}
+
+/* A kept handle of length n, taken out of the pool, or NULL. */
+static wvbi_core_dft *pool_take(size_t n) {
+  wvbi_core_dft *d = NULL;
+  pthread_mutex_lock(&pool_lock);
+  for (size_t i = 0; i < n_pool && !d; i++)
+    if (pool[i]->n == n) {
+      d = pool[i];
+      memmove(pool + i, pool + i + 1, (n_pool - i - 1) * sizeof *pool);
+      n_pool--;
+    }
+  pthread_mutex_unlock(&pool_lock);
+  return d;
+}
+
 size_t wvbi_core_dft_length(const wvbi_core_dft *d) { return d->n; }
 
 int wvbi_core_dft_create(size_t n, wvbi_core_dft **out, wvbi_error *err) {
   *out = NULL;
   if (!n || n > (size_t)INT_MAX / 2) return wvbi_error_set(err, WVBI_EINPUT, "DFT: expected a length of 1 to %d, found %zu", INT_MAX / 2, n);
-  wvbi_core_dft *d = calloc(1, sizeof *d);
-  if (!d) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+  wvbi_core_dft *d = pool_take(n);
+  if (d) {
+    *out = d;
+    return WVBI_OK;
+  }
+  if (!(d = calloc(1, sizeof *d))) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
   d->n = n;
   /* FFTW has straight-line codelets up to 13 (and 16, 32, 64) */
   if (largest_prime_factor(n) <= 13) {
@@ -107,7 +149,7 @@ int wvbi_core_dft_create(size_t n, wvbi_core_dft **out, wvbi_error *err) {
   *out = d;
   return WVBI_OK;
 oom:
-  wvbi_core_dft_free(d);
+  dft_destroy(d);
   return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
 }
 
