@@ -331,6 +331,21 @@ size_t wvbi_scenario_yaml_check(yaml_index *idx, const char *file, const char *t
   if (!root) append_error(idx, 1, 1, "", "empty scenario file, expected a mapping with a 'bridge' section");
   else walk(idx, &doc, root, schema, "");
   yaml_document_delete(&doc);
+  /* One document: what follows it (after a '...' or '---') is an error here,
+   * at its place; libcyaml would report it without one. */
+  yaml_document_t more;
+  if (!yaml_parser_load(&parser, &more)) {
+    char msg[600];
+    snprintf(msg, sizeof msg, "malformed YAML: %s%s%s", parser.problem ? parser.problem : "syntax error",
+             parser.context ? " " : "", parser.context ? parser.context : "");
+    append_error(idx, (int)parser.problem_mark.line + 1, (int)parser.problem_mark.column + 1, "", msg);
+  } else {
+    const yaml_node_t *next = yaml_document_get_root_node(&more);
+    if (next)
+      append_error(idx, (int)next->start_mark.line + 1, (int)next->start_mark.column + 1, "",
+                   "a second YAML document, expected one in a scenario file");
+    yaml_document_delete(&more);
+  }
   yaml_parser_delete(&parser);
   return idx->n_errors;
 }
