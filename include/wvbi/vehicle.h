@@ -28,9 +28,6 @@ enum { WVBI_AERO_D = 0, WVBI_AERO_S, WVBI_AERO_L, WVBI_AERO_R, WVBI_AERO_P, WVBI
 WVBI_API int wvbi_vehicle_aero_load(const char *csv, wvbi_vehicle_aero *a, wvbi_error *err);
 /* Coefficients at psi (rad), linear in the table; psi beyond 90 deg mirrors. */
 WVBI_API void wvbi_vehicle_aero_coefficients(const wvbi_vehicle_aero *a, double psi, double c[6]);
-/* The same, the table's segment looked for first at *seg (that of the last
- * call: the incidence moves little between steps), updated. */
-WVBI_API void wvbi_vehicle_aero_coefficients_near(const wvbi_vehicle_aero *a, double psi, double c[6], size_t *seg);
 
 /* A wheel contact: where it is on the vehicle and how it touches the road. */
 typedef struct wvbi_contact_def {
@@ -98,8 +95,8 @@ WVBI_API int wvbi_vehicle_frequencies(const wvbi_vehicle_model *m, double *f, wv
  * speed [m/s]; dir: +1 or -1. Returns the side force [N]. */
 WVBI_API double wvbi_vehicle_wind_load(const wvbi_vehicle_model *m, double rho, double u, double v, double V,
                               int dir, double *out);
-/* The same with the coefficient table's segment hint of
- * wvbi_vehicle_aero_coefficients_near. */
+/* The same, the coefficient table's segment looked for first at *seg (that of
+ * the last call: the incidence moves little between steps), updated. */
 WVBI_API double wvbi_vehicle_wind_load_near(const wvbi_vehicle_model *m, double rho, double u, double v, double V,
                                             int dir, double *out, size_t *seg);
 

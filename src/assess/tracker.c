@@ -128,7 +128,7 @@ static int on_step(void *ctx, const wvbi_engine *e) {
     t->acc[3][t->n] = (float)v->a_driver[1];
     t->n++;
   }
-  if (a->qdd && a->steps < a->cfg.max_steps) wvbi_assess_deck_record(a, wvbi_engine_bridge_qdd(e));
+  wvbi_assess_deck_record(a, wvbi_engine_bridge_qdd(e));
   return 0;
 }
 

@@ -2,13 +2,9 @@
  * cache) and for large inputs folded into the case keys: the XXH64 rounds of
  * Y. Collet's xxHash with two seeds over the same 32-byte stripes, about
  * 2 GB/s, against ~0.2 GB/s for wvbi_core_hash_bytes, whose byte-wise lanes
- * name the case folders and stay as they are. Streaming (a file in 1 MiB
- * pieces, never whole in memory) gives the digest of the bytes at once. */
-#include <errno.h>
-#include <stdio.h>
-#include <stdlib.h>
+ * name the case folders and stay as they are. Streaming gives the digest of
+ * all the pieces (a file in 1 MiB pieces, wvbi_core_digest_file in util.c). */
 #include <string.h>
-#include <sys/stat.h>
 
 #include "wvbi/core.h"
 
@@ -107,31 +103,4 @@ void wvbi_core_digest(const void *p, size_t n, uint64_t out[2]) {
   wvbi_core_digest_init(&d);
   wvbi_core_digest_add(&d, p, n);
   wvbi_core_digest_final(&d, out);
-}
-
-int wvbi_core_digest_file(const char *path, uint64_t out[2], size_t *len, wvbi_error *err) {
-  FILE *f = fopen(path, "rb");
-  if (!f) return wvbi_error_set(err, WVBI_EINPUT, "%s: cannot open: %s", path, strerror(errno));
-  struct stat st;
-  if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
-    fclose(f);
-    return wvbi_error_set(err, WVBI_EINPUT, "%s: a folder, expected a file", path);
-  }
-  enum { PIECE = 1 << 20 };
-  unsigned char *buf = malloc(PIECE);
-  if (!buf) {
-    fclose(f);
-    return wvbi_error_set(err, WVBI_ENOMEM, "%s: out of memory", path);
-  }
-  wvbi_digest d;
-  wvbi_core_digest_init(&d);
-  size_t got;
-  while ((got = fread(buf, 1, PIECE, f)) > 0) wvbi_core_digest_add(&d, buf, got);
-  const int bad = ferror(f), e = errno;
-  fclose(f);
-  free(buf);
-  if (bad) return wvbi_error_set(err, WVBI_EIO, "%s: cannot read: %s", path, strerror(e));
-  wvbi_core_digest_final(&d, out);
-  if (len) *len = (size_t)d.len;
-  return WVBI_OK;
 }

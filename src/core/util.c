@@ -47,7 +47,8 @@ double wvbi_core_interp_linear(const double *x, const double *y, size_t n, doubl
   return y[i] + t * (y[i + 1] - y[i]);
 }
 
-char *wvbi_core_read_file_max(const char *path, size_t max, const char *what, size_t *len, wvbi_error *err) {
+/* The file at path opened for reading, or NULL with the error set. */
+static FILE *open_input(const char *path, wvbi_error *err) {
   FILE *f = fopen(path, "rb");
   if (!f) {
     wvbi_error_set(err, WVBI_EINPUT, "%s: cannot open: %s", path, strerror(errno));
@@ -60,6 +61,13 @@ char *wvbi_core_read_file_max(const char *path, size_t max, const char *what, si
     wvbi_error_set(err, WVBI_EINPUT, "%s: a folder, expected a file", path);
     return NULL;
   }
+  return f;
+}
+
+char *wvbi_core_read_file_max(const char *path, size_t max, const char *what, size_t *len, wvbi_error *err) {
+  FILE *f = open_input(path, err);
+  if (!f) return NULL;
+  struct stat st;
   /* a regular file in one read (the size and the byte after it, to see the end); others grow */
   size_t cap = 4096, n = 0;
   if (fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0 && (uintmax_t)st.st_size < max)
@@ -95,6 +103,28 @@ char *wvbi_core_read_file_max(const char *path, size_t max, const char *what, si
 
 char *wvbi_core_read_file(const char *path, size_t *len, wvbi_error *err) {
   return wvbi_core_read_file_max(path, WVBI_CORE_MAX_FILE_BYTES, "an input file", len, err);
+}
+
+int wvbi_core_digest_file(const char *path, uint64_t out[2], size_t *len, wvbi_error *err) {
+  FILE *f = open_input(path, err);
+  if (!f) return WVBI_EINPUT; /* cannot open, or a folder */
+  enum { PIECE = 1 << 20 }; /* read in pieces: a recording is never whole in memory */
+  unsigned char *buf = malloc(PIECE);
+  if (!buf) {
+    fclose(f);
+    return wvbi_error_set(err, WVBI_ENOMEM, "%s: out of memory", path);
+  }
+  wvbi_digest d;
+  wvbi_core_digest_init(&d);
+  size_t got;
+  while ((got = fread(buf, 1, PIECE, f)) > 0) wvbi_core_digest_add(&d, buf, got);
+  const int bad = ferror(f), e = errno;
+  fclose(f);
+  free(buf);
+  if (bad) return wvbi_error_set(err, WVBI_EIO, "%s: cannot read: %s", path, strerror(e));
+  wvbi_core_digest_final(&d, out);
+  if (len) *len = (size_t)d.len;
+  return WVBI_OK;
 }
 
 char *wvbi_core_path_join(const char *dir, const char *path) {

@@ -308,6 +308,14 @@ static void walk(yaml_index *idx, yaml_document_t *doc, yaml_node_t *node,
   }
 }
 
+/* libyaml's error, at its place. */
+static void parser_error(yaml_index *idx, const yaml_parser_t *parser) {
+  char msg[600];
+  snprintf(msg, sizeof msg, "malformed YAML: %s%s%s", parser->problem ? parser->problem : "syntax error",
+           parser->context ? " " : "", parser->context ? parser->context : "");
+  append_error(idx, (int)parser->problem_mark.line + 1, (int)parser->problem_mark.column + 1, "", msg);
+}
+
 size_t wvbi_scenario_yaml_check(yaml_index *idx, const char *file, const char *text, size_t len,
                        const cyaml_schema_value_t *schema) {
   memset(idx, 0, sizeof *idx);
@@ -320,10 +328,7 @@ size_t wvbi_scenario_yaml_check(yaml_index *idx, const char *file, const char *t
   }
   yaml_parser_set_input_string(&parser, (const unsigned char *)text, len);
   if (!yaml_parser_load(&parser, &doc)) {
-    char msg[600];
-    snprintf(msg, sizeof msg, "malformed YAML: %s%s%s", parser.problem ? parser.problem : "syntax error",
-             parser.context ? " " : "", parser.context ? parser.context : "");
-    append_error(idx, (int)parser.problem_mark.line + 1, (int)parser.problem_mark.column + 1, "", msg);
+    parser_error(idx, &parser);
     yaml_parser_delete(&parser);
     return idx->n_errors;
   }
@@ -335,10 +340,7 @@ size_t wvbi_scenario_yaml_check(yaml_index *idx, const char *file, const char *t
    * at its place; libcyaml would report it without one. */
   yaml_document_t more;
   if (!yaml_parser_load(&parser, &more)) {
-    char msg[600];
-    snprintf(msg, sizeof msg, "malformed YAML: %s%s%s", parser.problem ? parser.problem : "syntax error",
-             parser.context ? " " : "", parser.context ? parser.context : "");
-    append_error(idx, (int)parser.problem_mark.line + 1, (int)parser.problem_mark.column + 1, "", msg);
+    parser_error(idx, &parser);
   } else {
     const yaml_node_t *next = yaml_document_get_root_node(&more);
     if (next)

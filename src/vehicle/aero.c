@@ -60,10 +60,6 @@ static void coefficients(const wvbi_vehicle_aero *a, double psi, double c[6], si
 
 void wvbi_vehicle_aero_coefficients(const wvbi_vehicle_aero *a, double psi, double c[6]) { coefficients(a, psi, c, NULL); }
 
-void wvbi_vehicle_aero_coefficients_near(const wvbi_vehicle_aero *a, double psi, double c[6], size_t *seg) {
-  coefficients(a, psi, c, seg);
-}
-
 double wvbi_vehicle_wind_load(const wvbi_vehicle_model *m, double rho, double u, double v, double V, int dir,
                               double *out) {
   return wvbi_vehicle_wind_load_near(m, rho, u, v, V, dir, out, NULL);

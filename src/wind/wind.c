@@ -267,13 +267,6 @@ void wvbi_wind_record_free(wvbi_wind_record *r) {
   free(r);
 }
 
-/* The record's n values, not zeroed (synthesis writes every one). A record
- * of the default bridge is 238 MB, written once: faulting it in 4 KiB pages
- * took 0.9 s a record on the benchmark VM (58 000 faults at ~15 us under its
- * paravirtualised paging; more than the synthesis itself), 0.03 s in 2 MiB
- * pages (wvbi_core_alloc_large). */
-static float *record_values(size_t n) { return wvbi_core_alloc_large(n * sizeof(float)); }
-
 size_t wvbi_wind_record_bytes(const wvbi_wind_spec *spec) {
   return 3 * spec->n_points * (size_t)llround(spec->duration / spec->dt) * sizeof(float);
 }
@@ -347,7 +340,11 @@ int wvbi_wind_record_generate(const wvbi_wind_factors *f, uint64_t record, wvbi_
   r->n_points = M;
   r->n_steps = N;
   r->x = malloc(M * sizeof *r->x);
-  r->turb = record_values(3 * M * N);
+  /* not zeroed (synthesis writes every value); 238 MB for the default bridge:
+   * faulting it in 4 KiB pages took 0.9 s a record on the benchmark VM (58 000
+   * faults at ~15 us under its paravirtualised paging; more than the synthesis
+   * itself), 0.03 s in the 2 MiB pages of wvbi_core_alloc_large */
+  r->turb = wvbi_core_alloc_large(3 * M * N * sizeof *r->turb);
   /* Phasors of one point (closed form) or of all points (dense). */
   double complex *xi = malloc(((f->markov ? 1 : M) * K + 1) * sizeof *xi), *z = malloc((K + 1) * sizeof *z);
   double *u = malloc((K + 1) * sizeof *u);

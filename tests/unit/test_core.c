@@ -174,10 +174,9 @@ static void test_digest(void **state) {
     }
   }
   wvbi_core_digest(b, n, whole);
-  char path[] = "/tmp/wvbi-test-digest-XXXXXX";
-  const int fd = mkstemp(path);
-  assert_true(fd >= 0);
-  FILE *f = fdopen(fd, "wb");
+  char path[128];
+  snprintf(path, sizeof path, "%s/digest.bin", test_tmpdir);
+  FILE *f = fopen(path, "wb");
   assert_non_null(f);
   assert_int_equal(fwrite(b, 1, n, f), n);
   assert_int_equal(fclose(f), 0);
@@ -205,5 +204,5 @@ int main(void) {
       cmocka_unit_test(test_dft_handle_reuse),
       cmocka_unit_test(test_digest),
   };
-  return cmocka_run_group_tests(tests, NULL, NULL);
+  return cmocka_run_group_tests(tests, tmpdir_setup, tmpdir_teardown);
 }
