@@ -99,6 +99,14 @@ WVBI_API int wvbi_assess_create(const wvbi_assess_config *cfg, wvbi_assess **out
 WVBI_API void wvbi_assess_free(wvbi_assess *a);
 /* The observer to pass to wvbi_traffic_run. */
 WVBI_API wvbi_traffic_observer wvbi_assess_observer(wvbi_assess *a);
+/* The comfort of each trip (its records' transforms, 2-3 ms of a 100 s
+ * trip) as an OpenMP task of the enclosing parallel region, another thread
+ * of its team taking it, and the trips passed on to on_vehicle in the order
+ * of their exits (the same results as without). Call in that region's
+ * thread that runs the traffic; wvbi_assess_flush waits for the tasks and
+ * passes on the rest (returns 1 when on_vehicle stopped or memory ran out). */
+WVBI_API int wvbi_assess_defer(wvbi_assess *a);
+WVBI_API int wvbi_assess_flush(wvbi_assess *a);
 /* Clears the deck record for a new analysis. */
 WVBI_API void wvbi_assess_reset(wvbi_assess *a);
 

@@ -87,6 +87,7 @@ typedef struct wvbi_analysis_hooks {
   void *ctx;
   const char *history_prefix; /* time histories written as <prefix>vehicle_history.csv ... (NULL: none) */
   volatile int *stop;         /* set non-zero to stop (signals) */
+  int threads;                /* 2: a second thread assesses the comfort of the trips that ended (wvbi_assess_defer) */
 } wvbi_analysis_hooks;
 
 /* Runs the scenario's traffic at driving speed V on a record. */

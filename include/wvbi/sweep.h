@@ -40,7 +40,10 @@ typedef struct wvbi_sweep_options {
   const char *out;                       /* output folder (required) */
   int resume;                            /* keep the recorded SUMO traffic of an earlier sweep */
   int fresh;                             /* recompute: remove earlier analyses of these cases first */
-  int threads;                           /* OpenMP threads (< 1: 1) */
+  int threads;                           /* OpenMP threads (< 1: 1): workers, one analysis each */
+  int analysis_threads;                  /* 2: a worker's analysis takes a second thread (the comfort of its trips) when
+                                            the process has a core to spare for it (one process, cores >= 2 x
+                                            threads); else one. wvbi run: 2 */
   int stop_on_failure;                   /* 1: a failed analysis stops the sweep with its error; 0: recorded, the sweep goes on */
   int details;                           /* 1: also vehicles.csv, deck.csv, the deck profile and time histories (wvbi run) */
   int quiet;                             /* 1: no progress on stderr */

@@ -6,39 +6,84 @@
  * every node: memory ~ modes x steps, not points x steps. */
 #include <cblas.h>
 #include <math.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+#include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "assess/assess_impl.h"
 #include "wvbi/assess.h"
 
+/* A vehicle's records: the acceleration at the centroid y, z and at the
+ * driver's seat y, z, one float per step. */
+typedef struct records {
+  float *acc[4];
+  size_t n, cap;
+} records;
+
 typedef struct track {
   int active;
   wvbi_vehicle_result r;
-  float *acc[4];  /* centroid y, z; driver y, z */
-  size_t n, cap;
+  records rec;
 } track;
+
+/* A finished trip whose comfort is assessed by an OpenMP task
+ * (wvbi_assess_defer); its result is passed on in the order of the exits. */
+typedef struct trip {
+  wvbi_vehicle_result r;
+  records rec;
+  int rc;
+  _Atomic int done;
+} trip;
+
+/* What a comfort assessment works in: the records' workspaces by length, most
+ * recently used first (the trips of a convoy differ by a step or so), and a
+ * pair of records in double. One per thread. */
+typedef struct workspace {
+  wvbi_assess_rms *rms[4];
+  double *buf;
+  size_t buf_cap;
+} workspace;
+
+#define N_WORKSPACES 2
 
 struct wvbi_assess {
   wvbi_assess_config cfg;
   track *tracks;
   double *qdd;   /* modal accelerations: qdd[k * max_steps + i] */
   size_t steps;
-  /* the comfort records' workspaces by length, most recently used first (the
-   * trips of a convoy differ by a step or so), and a pair of records in double */
-  wvbi_assess_rms *rms[4];
-  double *buf;
-  size_t buf_cap;
+  workspace ws[N_WORKSPACES];
+  int defer;
+  trip **fifo;   /* the trips whose comfort is under way, in the order of their exits: [head, tail) of cap */
+  size_t head, tail, fifo_cap;
+  records *spare; /* records of passed-on trips, for the next vehicles */
+  size_t n_spare, spare_cap;
+  int failed;    /* a task ran out of memory, or on_vehicle stopped the run */
 };
+
+static void records_free(records *r) {
+  for (int c = 0; c < 4; c++) free(r->acc[c]);
+  memset(r, 0, sizeof *r);
+}
 
 void wvbi_assess_free(wvbi_assess *a) {
   if (!a) return;
-  for (size_t s = 0; a->tracks && s < a->cfg.max_vehicles; s++)
-    for (int c = 0; c < 4; c++) free(a->tracks[s].acc[c]);
+  for (size_t s = 0; a->tracks && s < a->cfg.max_vehicles; s++) records_free(&a->tracks[s].rec);
   free(a->tracks);
   free(a->qdd);
-  for (size_t i = 0; i < sizeof a->rms / sizeof a->rms[0]; i++) wvbi_assess_rms_free(a->rms[i]);
-  free(a->buf);
+  for (int k = 0; k < N_WORKSPACES; k++) {
+    for (size_t i = 0; i < sizeof a->ws[k].rms / sizeof a->ws[k].rms[0]; i++) wvbi_assess_rms_free(a->ws[k].rms[i]);
+    free(a->ws[k].buf);
+  }
+  for (size_t i = a->head; i < a->tail; i++) { /* after a failed run */
+    records_free(&a->fifo[i % a->fifo_cap]->rec);
+    free(a->fifo[i % a->fifo_cap]);
+  }
+  free(a->fifo);
+  for (size_t i = 0; i < a->n_spare; i++) records_free(&a->spare[i]);
+  free(a->spare);
   free(a);
 }
 
@@ -66,7 +111,6 @@ static int on_enter(void *ctx, const wvbi_engine *e, long slot, const wvbi_traff
   wvbi_assess *a = ctx;
   track *t = &a->tracks[slot];
   t->active = 1;
-  t->n = 0;
   memset(&t->r, 0, sizeof t->r);
   t->r.id = tv->id;
   snprintf(t->r.name, sizeof t->r.name, "%s", tv->name);
@@ -77,17 +121,21 @@ static int on_enter(void *ctx, const wvbi_engine *e, long slot, const wvbi_traff
   t->r.speed_kmh = tv->speed * 3.6;
   t->r.t_enter = wvbi_engine_time(e);
   t->r.eta_overturning = t->r.eta_sideslip = t->r.eta_accident = -1.0;
+  if (!t->rec.cap && a->n_spare) t->rec = a->spare[--a->n_spare]; /* a passed-on trip's records */
+  t->rec.n = 0;
   return 0;
 }
 
-static int grow(track *t) {
-  size_t cap = t->cap ? 2 * t->cap : 8192;
+static int pass_on(wvbi_assess *a, int all);
+
+static int grow(records *r) {
+  size_t cap = r->cap ? 2 * r->cap : 8192;
   for (int c = 0; c < 4; c++) {
-    float *p = realloc(t->acc[c], cap * sizeof *p);
+    float *p = realloc(r->acc[c], cap * sizeof *p);
     if (!p) return -1;
-    t->acc[c] = p;
+    r->acc[c] = p;
   }
-  t->cap = cap;
+  r->cap = cap;
   return 0;
 }
 
@@ -121,30 +169,31 @@ static int on_step(void *ctx, const wvbi_engine *e) {
     }
     if (v->lost_contact) t->r.lost_contact = 1;
     if (v->lifted) t->r.t_wheel_off += wvbi_engine_dt(e);
-    if (t->n == t->cap && grow(t)) return 1;
-    t->acc[0][t->n] = (float)v->a_centroid[0];
-    t->acc[1][t->n] = (float)v->a_centroid[1];
-    t->acc[2][t->n] = (float)v->a_driver[0];
-    t->acc[3][t->n] = (float)v->a_driver[1];
-    t->n++;
+    records *rc = &t->rec;
+    if (rc->n == rc->cap && grow(rc)) return 1;
+    rc->acc[0][rc->n] = (float)v->a_centroid[0];
+    rc->acc[1][rc->n] = (float)v->a_centroid[1];
+    rc->acc[2][rc->n] = (float)v->a_driver[0];
+    rc->acc[3][rc->n] = (float)v->a_driver[1];
+    rc->n++;
   }
   wvbi_assess_deck_record(a, wvbi_engine_bridge_qdd(e));
-  return 0;
+  return a->defer ? pass_on(a, 0) : 0;
 }
 
 /* The workspace of records of n steps: made on its length's first use. */
-static wvbi_assess_rms *rms_for(wvbi_assess *a, size_t n) {
-  const size_t nc = sizeof a->rms / sizeof a->rms[0];
+static wvbi_assess_rms *rms_for(workspace *ws, size_t n, double dt) {
+  const size_t nc = sizeof ws->rms / sizeof ws->rms[0];
   size_t i = 0;
-  while (i < nc && a->rms[i] && !(wvbi_assess_rms_length(a->rms[i]) == n && wvbi_assess_rms_dt(a->rms[i]) == a->cfg.dt)) i++;
-  if (i == nc || !a->rms[i]) { /* not there: the least recently used goes */
-    if (i == nc) wvbi_assess_rms_free(a->rms[--i]);
-    a->rms[i] = NULL;
-    if (wvbi_assess_rms_create(n, a->cfg.dt, &a->rms[i], NULL)) return NULL;
+  while (i < nc && ws->rms[i] && !(wvbi_assess_rms_length(ws->rms[i]) == n && wvbi_assess_rms_dt(ws->rms[i]) == dt)) i++;
+  if (i == nc || !ws->rms[i]) { /* not there: the least recently used goes */
+    if (i == nc) wvbi_assess_rms_free(ws->rms[--i]);
+    ws->rms[i] = NULL;
+    if (wvbi_assess_rms_create(n, dt, &ws->rms[i], NULL)) return NULL;
   }
-  wvbi_assess_rms *w = a->rms[i];
-  memmove(a->rms + 1, a->rms, i * sizeof a->rms[0]);
-  a->rms[0] = w;
+  wvbi_assess_rms *w = ws->rms[i];
+  memmove(ws->rms + 1, ws->rms, i * sizeof ws->rms[0]);
+  ws->rms[0] = w;
   return w;
 }
 
@@ -153,23 +202,23 @@ static wvbi_assess_rms *rms_for(wvbi_assess *a, size_t n) {
  * a_adm. The two lateral records share one transform, the two vertical ones
  * another (records of like size: the rounding of a + i b goes with the larger).
  * Returns -1 when out of memory. */
-static int comfort_ratios(wvbi_assess *a, const track *t, double eta[2]) {
-  const size_t n = t->n;
+static int comfort_ratios(const wvbi_assess *a, workspace *ws, const records *rec, double eta[2]) {
+  const size_t n = rec->n;
   eta[0] = eta[1] = 0.0;
   if (n < 16) return 0;
-  if (2 * n > a->buf_cap) {
-    double *p = realloc(a->buf, 2 * n * sizeof *p);
+  if (2 * n > ws->buf_cap) {
+    double *p = realloc(ws->buf, 2 * n * sizeof *p);
     if (!p) return -1;
-    a->buf = p;
-    a->buf_cap = 2 * n;
+    ws->buf = p;
+    ws->buf_cap = 2 * n;
   }
-  wvbi_assess_rms *w = rms_for(a, n);
+  wvbi_assess_rms *w = rms_for(ws, n, a->cfg.dt);
   if (!w) return -1;
-  double *buf = a->buf, aw[2][2]; /* [lateral, vertical][centroid, driver] */
+  double *buf = ws->buf, aw[2][2]; /* [lateral, vertical][centroid, driver] */
   for (int d = 0; d < 2; d++) {
     for (size_t i = 0; i < n; i++) {
-      buf[i] = t->acc[d][i];
-      buf[n + i] = t->acc[2 + d][i];
+      buf[i] = rec->acc[d][i];
+      buf[n + i] = rec->acc[2 + d][i];
     }
     const char kind = d ? 'k' : 'd';
     wvbi_assess_rms_apply_pair(w, buf, kind, buf + n, kind, aw[d]);
@@ -178,19 +227,115 @@ static int comfort_ratios(wvbi_assess *a, const track *t, double eta[2]) {
   return 0;
 }
 
+/* The trip's result complete but its comfort ratios. */
+static void trip_close(const wvbi_engine *e, wvbi_vehicle_result *r, int removed) {
+  r->t_exit = wvbi_engine_time(e);
+  r->removed = removed;
+  if (r->eta_accident < 0) r->eta_overturning = r->eta_sideslip = r->eta_accident = 0.0;
+}
+
+static int deliver(wvbi_assess *a, wvbi_vehicle_result *r, int rc, const double eta[2]) {
+  if (rc) return 1; /* out of memory: stop the run */
+  r->eta_comfort_centroid = eta[0];
+  r->eta_comfort_driver = eta[1];
+  return a->cfg.on_vehicle ? a->cfg.on_vehicle(a->cfg.ctx, r) : 0;
+}
+
+/* The deferred trips whose comfort is done, passed on from the oldest until
+ * one is still under way (all: wait for each). Their records are kept for
+ * the next vehicles. Returns 1 when a trip failed or on_vehicle stopped. */
+static int pass_on(wvbi_assess *a, int all) {
+  while (!a->failed && a->head < a->tail) {
+    trip *j = a->fifo[a->head % a->fifo_cap];
+    if (!atomic_load_explicit(&j->done, memory_order_acquire)) {
+      if (!all) break;
+#ifdef _OPENMP
+#pragma omp taskyield
+#endif
+      continue;
+    }
+    a->head++;
+    const double eta[2] = {j->r.eta_comfort_centroid, j->r.eta_comfort_driver};
+    a->failed = deliver(a, &j->r, j->rc, eta);
+    if (a->n_spare < a->spare_cap) a->spare[a->n_spare++] = j->rec;
+    else records_free(&j->rec);
+    free(j);
+  }
+  return a->failed;
+}
+
+static void trip_comfort(wvbi_assess *a, trip *j) {
+  int k = 0;
+#ifdef _OPENMP
+  k = omp_get_thread_num() % N_WORKSPACES;
+#endif
+  double eta[2];
+  j->rc = comfort_ratios(a, &a->ws[k], &j->rec, eta);
+  j->r.eta_comfort_centroid = eta[0];
+  j->r.eta_comfort_driver = eta[1];
+  atomic_store_explicit(&j->done, 1, memory_order_release);
+}
+
+/* Deferred: the trip and its records go to a task (the slot's next vehicle
+ * gets other records), and its result is passed on once it and every trip
+ * before it are done. */
+static int defer_exit(wvbi_assess *a, track *t) {
+  if (a->tail - a->head == a->fifo_cap) { /* grow the ring, in order */
+    const size_t cap = a->fifo_cap ? 2 * a->fifo_cap : 64;
+    trip **f = malloc(cap * sizeof *f);
+    if (!f) return 1;
+    for (size_t i = a->head; i < a->tail; i++) f[i - a->head] = a->fifo[i % a->fifo_cap];
+    free(a->fifo);
+    a->fifo = f;
+    a->tail -= a->head;
+    a->head = 0;
+    a->fifo_cap = cap;
+  }
+  trip *j = calloc(1, sizeof *j);
+  if (!j) return 1;
+  j->r = t->r;
+  j->rec = t->rec;
+  memset(&t->rec, 0, sizeof t->rec);
+  a->fifo[a->tail++ % a->fifo_cap] = j;
+#ifdef _OPENMP
+#pragma omp task firstprivate(j, a)
+#endif
+  trip_comfort(a, j);
+  return pass_on(a, 0);
+}
+
 static int on_exit(void *ctx, const wvbi_engine *e, long slot, int removed) {
   wvbi_assess *a = ctx;
   track *t = &a->tracks[slot];
   if (!t->active) return 0;
   t->active = 0;
-  t->r.t_exit = wvbi_engine_time(e);
-  t->r.removed = removed;
-  if (t->r.eta_accident < 0) t->r.eta_overturning = t->r.eta_sideslip = t->r.eta_accident = 0.0;
+  trip_close(e, &t->r, removed);
+  if (a->defer) return defer_exit(a, t);
   double eta[2];
-  if (comfort_ratios(a, t, eta)) return 1; /* out of memory: stop the run */
-  t->r.eta_comfort_centroid = eta[0];
-  t->r.eta_comfort_driver = eta[1];
-  return a->cfg.on_vehicle ? a->cfg.on_vehicle(a->cfg.ctx, &t->r) : 0;
+  const int rc = comfort_ratios(a, &a->ws[0], &t->rec, eta);
+  return deliver(a, &t->r, rc, eta);
+}
+
+int wvbi_assess_defer(wvbi_assess *a) {
+#ifdef _OPENMP
+  if (!a->spare) {
+    a->spare_cap = a->cfg.max_vehicles;
+    a->spare = calloc(a->spare_cap, sizeof *a->spare);
+    if (!a->spare) return WVBI_ENOMEM;
+  }
+  a->defer = 1;
+#endif
+  return WVBI_OK;
+}
+
+int wvbi_assess_flush(wvbi_assess *a) {
+  if (!a->defer) return 0;
+#ifdef _OPENMP
+#pragma omp taskwait
+#endif
+  const int rc = pass_on(a, 1);
+  a->defer = 0;
+  return rc;
 }
 
 wvbi_traffic_observer wvbi_assess_observer(wvbi_assess *a) {

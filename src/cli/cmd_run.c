@@ -28,6 +28,8 @@ static const char *run_help =
     "  manifest.yaml  resolved scenario, versions, seeds, timings\n"
     "  plots: ratios_vs_speed.png (Fig. 5), w95.png (Fig. 8), deck_profile.png (Fig. 12a)\n"
     "Finished analyses are kept in DIR/cases/; Ctrl-C stops after writing them.\n"
+    "With a second core, a second thread assesses the comfort of the vehicles that\n"
+    "left the road while the dynamics go on (the same results).\n"
     "Before it starts, it prints the memory and the order of the time it needs and\n"
     "refuses (exit 2) when the memory exceeds what the machine has, or --max-memory\n"
     "(bytes, or with K, M, G).\n"

@@ -300,7 +300,19 @@ int wvbi_study_analyse(wvbi_study *st, const wvbi_record *rec, double speed_kmh,
   }
   if (hooks && hooks->stop) obs[n_obs++] = (wvbi_traffic_observer){(void *)hooks->stop, NULL, stop_check, NULL};
   double t0 = wvbi_core_now();
-  rc = wvbi_traffic_run(e, &src, &st->reg, t_end, obs, n_obs, err);
+#ifdef _OPENMP
+  if (hooks && hooks->threads > 1 && s->traffic.kind != WVBI_TRAFFIC_SUMO && !(rc = wvbi_assess_defer(as))) {
+    /* this thread runs the traffic (a live SUMO stays in its own thread: not
+     * here), the other assesses the comfort of the trips that ended */
+#pragma omp parallel num_threads(2)
+#pragma omp master
+    {
+      rc = wvbi_traffic_run(e, &src, &st->reg, t_end, obs, n_obs, err);
+      if (wvbi_assess_flush(as) && !rc) rc = wvbi_error_set(err, WVBI_EIO, "an observer stopped the run");
+    }
+  } else
+#endif
+  if (!rc) rc = wvbi_traffic_run(e, &src, &st->reg, t_end, obs, n_obs, err);
   out->seconds[0] = wvbi_core_now() - t0;
   if (rc) goto done;
   out->steps_at_max_iter = wvbi_engine_unconverged_steps(e, NULL);

@@ -46,6 +46,7 @@ typedef struct exec_ctx {
   int abort;              /* stop_on_failure: the first failure stops every worker */
   wvbi_error first;       /* ... and is reported */
   struct unit_inputs *pre; /* the first unit's inputs, made while SUMO records */
+  int analysis_threads;   /* threads of one analysis (wvbi_analysis_hooks) */
 } exec_ctx;
 
 static void progress(exec_ctx *c) {
@@ -209,7 +210,7 @@ static void analyse(exec_ctx *c, size_t i, size_t r, wvbi_study *st, const wvbi_
     snprintf(prefix, sizeof prefix, "%s/histories/%s_r%zu_", p->o->out, label, r);
   }
   vrow_buf vb = {0};
-  wvbi_analysis_hooks hooks = {keep_vehicle, &vb, prefix[0] ? prefix : NULL, p->o->stop};
+  wvbi_analysis_hooks hooks = {keep_vehicle, &vb, prefix[0] ? prefix : NULL, p->o->stop, c->analysis_threads};
   wvbi_analysis_result res;
   wvbi_error e = {0};
   int rc = wvbi_study_analyse(st, rec, p->cases[i].V, &hooks, &res, &e);
@@ -533,6 +534,19 @@ static int overlap_recording(const sweep_plan *p) {
   return 0;
 }
 
+/* A second thread inside each analysis where asked for and a core is there
+ * for it: one process (ranks may share a machine's cores), OpenMP, and 2
+ * cores per worker. */
+static int analysis_threads(const sweep_plan *p, int threads) {
+#ifdef _OPENMP
+  if (p->o->analysis_threads > 1 && !p->o->comm && sysconf(_SC_NPROCESSORS_ONLN) >= 2L * threads) return 2;
+#else
+  (void)p;
+  (void)threads;
+#endif
+  return 1;
+}
+
 int sweep_exec(sweep_plan *p, wvbi_sweep_report *rep, wvbi_error *err) {
   const wvbi_sweep_options *o = p->o;
   int threads = o->threads > 0 ? o->threads : 1;
@@ -541,7 +555,8 @@ int sweep_exec(sweep_plan *p, wvbi_sweep_report *rep, wvbi_error *err) {
   threads = 1;
 #endif
   unit_inputs pre = {0};
-  exec_ctx c = {.p = p, .t0 = wvbi_core_now(), .tty = p->rank == 0 && isatty(STDERR_FILENO), .pre = &pre};
+  exec_ctx c = {.p = p, .t0 = wvbi_core_now(), .tty = p->rank == 0 && isatty(STDERR_FILENO), .pre = &pre,
+                .analysis_threads = analysis_threads(p, threads)};
   /* the studies first: a SUMO scenario's lanes come from its network through
    * libsumo, which cannot serve two threads at once */
   int rc = make_studies(p, threads, err);

@@ -145,6 +145,7 @@ int wvbi_sweep_request_set(wvbi_sweep_request *q, const char *key, const char *v
     if (strcmp(v, "run") && strcmp(v, "sweep")) return wvbi_error_set(err, WVBI_EINPUT, "%s: expected run or sweep, found '%s'", key, v);
     q->run = !strcmp(v, "run");
     o->details = o->fresh = o->stop_on_failure = q->run;
+    o->analysis_threads = q->run ? 2 : 1; /* a run's one worker and its spare core */
     o->command = q->run ? "run" : "sweep";
   } else if (is(key, "scenario")) {
     if (o->n_scenarios == sizeof o->scenarios / sizeof o->scenarios[0] || !(o->scenarios[o->n_scenarios] = own(q, v)))

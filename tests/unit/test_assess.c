@@ -3,13 +3,18 @@
  * included), the ratios of a truck whose windward wheels lift, pedestrian RMS
  * at deck points from a modal vibration; and the fast paths against plain
  * ones: records in pairs against one at a time, the deck's band mean squares
- * against a triple loop over the band cross-spectrum. */
+ * against a triple loop over the band cross-spectrum, the comfort of trips
+ * assessed in tasks against the same trips assessed at their exits. */
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <cmocka.h>
 
 #include "assess/assess_impl.h"
@@ -429,6 +434,111 @@ static void test_deck_against_reference(void **state) {
   free(ref);
 }
 
+
+/* Trips kept in the order on_vehicle gets them, with the number of exits
+ * seen by then. */
+typedef struct trips {
+  wvbi_vehicle_result r[16];
+  size_t n, exits_then[16], exits;
+} trips;
+
+static int keep_trip(void *ctx, const wvbi_vehicle_result *r) {
+  trips *t = ctx;
+  if (t->n == 16) return 1;
+  t->exits_then[t->n] = t->exits;
+  t->r[t->n++] = *r;
+  return 0;
+}
+
+/* Ten trucks of different trip lengths through three slots, on a wind record
+ * with turbulence: the slots' records go from trip to trip. */
+static void drive_trips(wvbi_assess *as, trips *out) {
+  wvbi_vehicle_model tr;
+  assert_int_equal(wvbi_vehicle_model_load("truck12", &tr, NULL), 0);
+  wvbi_wind_record w = {.U = 25.0, .dt = 0.01, .n_points = 2, .n_steps = 4000};
+  double xs[2] = {-1000, 5000};
+  w.x = xs;
+  w.turb = malloc(3 * 2 * 4000 * sizeof(float));
+  uint64_t seed = 7;
+  for (size_t i = 0; i < 3 * 2 * 4000; i++) w.turb[i] = (float)(3.0 * uniform(&seed));
+  wvbi_engine_config cfg = {.wind = &w, .dt = 0.01, .rho = 1.25, .max_vehicles = 3};
+  wvbi_engine *e = NULL;
+  assert_int_equal(wvbi_engine_create(&cfg, &e, NULL), 0);
+  wvbi_engine_init(e, 0.0, NULL, NULL);
+  wvbi_traffic_observer o = wvbi_assess_observer(as);
+  long slot[3] = {-1, -1, -1};
+  int left[3] = {0};
+  const double V = 90 / 3.6;
+  int next = 0;
+  for (int s = 1; s <= 3000 && (next < 10 || slot[0] >= 0 || slot[1] >= 0 || slot[2] >= 0); s++) {
+    for (int k = 0; k < 3; k++) {
+      if (slot[k] < 0 && next < 10 && s % 37 == 0) { /* a new trip of 150 + 40 next steps */
+        slot[k] = wvbi_engine_add_vehicle(e, &tr, next, 12.125, +1, 0.0, V, NULL);
+        assert_true(slot[k] >= 0);
+        wvbi_traffic_vehicle tv = {.id = next, .model = "truck12", .vclass = "truck", .direction = 1, .e = 12.125, .speed = V};
+        assert_int_equal(o.on_enter(o.ctx, e, slot[k], &tv), 0);
+        left[k] = 150 + 40 * next++;
+      } else if (slot[k] >= 0 && --left[k] == 0) {
+        out->exits++;
+        assert_int_equal(o.on_exit(o.ctx, e, slot[k], 0), 0);
+        /* every other exit, time for its task to finish: its records pass to
+         * the slot's next truck (the others' are still in their tasks then) */
+        if (out->exits % 2) nanosleep(&(struct timespec){0, 30000000}, NULL);
+        wvbi_engine_remove_vehicle(e, slot[k]);
+        slot[k] = -1;
+      } else if (slot[k] >= 0) {
+        const wvbi_engine_vehicle *v = wvbi_engine_vehicle_at(e, slot[k]);
+        wvbi_engine_move_vehicle(e, slot[k], v->x + V * 0.01, V, 12.125);
+      }
+    }
+    assert_int_equal(wvbi_engine_step(e, NULL), 0);
+    assert_int_equal(o.on_step(o.ctx, e), 0);
+  }
+  wvbi_engine_free(e);
+  free(w.turb);
+}
+
+static void test_deferred_trips(void **state) {
+  (void)state;
+  trips inline_t = {0}, task_t = {0};
+  wvbi_assess_config ac = {.friction = 0.9, .a_adm = 1.2, .dt = 0.01, .max_vehicles = 3, .on_vehicle = keep_trip};
+  wvbi_assess *as = NULL;
+  ac.ctx = &inline_t;
+  assert_int_equal(wvbi_assess_create(&ac, &as, NULL), 0);
+  drive_trips(as, &inline_t);
+  wvbi_assess_free(as);
+  ac.ctx = &task_t;
+  assert_int_equal(wvbi_assess_create(&ac, &as, NULL), 0);
+  int team = 1;
+#ifdef _OPENMP
+#pragma omp parallel num_threads(2)
+#pragma omp master
+  {
+    team = omp_get_num_threads();
+    assert_int_equal(wvbi_assess_defer(as), 0);
+    drive_trips(as, &task_t);
+    assert_int_equal(wvbi_assess_flush(as), 0);
+  }
+#else
+  drive_trips(as, &task_t);
+#endif
+  wvbi_assess_free(as);
+  assert_int_equal(inline_t.n, 10);
+  assert_int_equal(task_t.n, 10);
+  size_t later = 0;
+  for (size_t i = 0; i < 10; i++) {
+    /* at its exit inline; in exit order, bit for bit, when deferred */
+    assert_int_equal(inline_t.exits_then[i], i + 1);
+    later += task_t.exits_then[i] > i + 1;
+    assert_true(inline_t.r[i].eta_comfort_driver > 0);
+    assert_memory_equal(&inline_t.r[i], &task_t.r[i], sizeof inline_t.r[i]);
+  }
+  print_message("deferred comfort: %d threads, %zu of 10 trips passed on after a later exit\n", team, later);
+  /* with a second thread the tasks run beside the trips (each a few ms, the
+   * next exit some 40 steps later) */
+  if (team == 2) assert_true(later > 0);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_weighted_sinusoid),
@@ -439,6 +549,7 @@ int main(void) {
       cmocka_unit_test(test_truck_windward_lift_ratios),
       cmocka_unit_test(test_deck_from_modes),
       cmocka_unit_test(test_deck_against_reference),
+      cmocka_unit_test(test_deferred_trips),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
