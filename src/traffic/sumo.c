@@ -117,6 +117,14 @@ static known *lookup(id_table *t, const char *name, int create) {
   return k;
 }
 
+/* src into dst of n bytes, cut at n - 1 (snprintf's "%s" without its format
+ * parser: called for every vehicle and step of a recording) */
+static void copy_name(char *dst, size_t n, const char *src) {
+  const size_t k = strnlen(src, n - 1);
+  memcpy(dst, src, k);
+  dst[k] = '\0';
+}
+
 static int name_push(sumo_src *c, size_t i, const wvbi_sumo_state *st) {
   if (i >= c->cap_names) {
     size_t cap = c->cap_names ? 2 * c->cap_names : 64;
@@ -125,9 +133,9 @@ static int name_push(sumo_src *c, size_t i, const wvbi_sumo_state *st) {
     c->names = n;
     c->cap_names = cap;
   }
-  snprintf(c->names[i].id, sizeof c->names[i].id, "%s", st->id);
-  snprintf(c->names[i].type, sizeof c->names[i].type, "%s", st->type);
-  snprintf(c->names[i].vclass, sizeof c->names[i].vclass, "%s", st->vclass);
+  copy_name(c->names[i].id, sizeof c->names[i].id, st->id);
+  copy_name(c->names[i].type, sizeof c->names[i].type, st->type);
+  copy_name(c->names[i].vclass, sizeof c->names[i].vclass, st->vclass);
   return 0;
 }
 
@@ -615,7 +623,9 @@ static int live_snapshot(sumo_src *c, snapshot *out, wvbi_error *err) {
         continue;
       }
       snap_vehicle v = {kn ? kn->id : 0, -1, mv.direction, mv.lane, mv.x, mv.front, mv.e, st->speed, st->length, st->lat};
-      if (snap_push(out, &v) || name_push(c, out->n - 1, st)) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+      /* a new vehicle's names for its entry below (the others' are known) */
+      if (snap_push(out, &v) || (!kn && name_push(c, out->n - 1, st)))
+        return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
     }
     c->map_seconds += wvbi_core_now() - t1;
   }
@@ -623,8 +633,8 @@ static int live_snapshot(sumo_src *c, snapshot *out, wvbi_error *err) {
     if (out->v[i].id) continue;
     known *kn = lookup(&c->ids, c->names[i].id, 1);
     if (!kn) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
-    snprintf(kn->type, sizeof kn->type, "%s", c->names[i].type);
-    snprintf(kn->vclass, sizeof kn->vclass, "%s", c->names[i].vclass);
+    copy_name(kn->type, sizeof kn->type, c->names[i].type);
+    copy_name(kn->vclass, sizeof kn->vclass, c->names[i].vclass);
     out->v[i].id = kn->id;
   }
   if (c->rec) record_snapshot(c, out);

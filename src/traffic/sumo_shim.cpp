@@ -17,6 +17,7 @@ namespace ns = libsumo;
 #include <cstring>
 #include <exception>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "sumo_shim.h"
@@ -27,10 +28,26 @@ void put(char *err, size_t n, const char *what, const std::exception &e) {
   if (err && n) std::snprintf(err, n, "%s: %s: %s", BACKEND, what, e.what());
 }
 
-void copy(char *dst, size_t n, const std::string &s) { std::snprintf(dst, n, "%s", s.c_str()); }
+// s into dst of n bytes, cut at n - 1 (as snprintf's "%s", without its parser: it is called for every
+// vehicle and step)
+void copy(char *dst, size_t n, const std::string &s) {
+  if (!n) return;
+  const size_t k = s.size() < n - 1 ? s.size() : n - 1;
+  std::memcpy(dst, s.data(), k);
+  dst[k] = '\0';
+}
+
+// What does not change during a vehicle's trip: its type, class and length, asked of SUMO on its first
+// step only (each query is a search of SUMO's vehicles by name). Cleared when a simulation starts.
+struct fixed {
+  std::string type, vclass;
+  double length;
+};
+std::unordered_map<std::string, fixed> fixed_of;
 
 int start(const char *const *argv, int argc, int port, char *err, size_t n) {
   try {
+    fixed_of.clear();
     std::vector<std::string> cmd(argv, argv + argc);
 #ifdef WVBI_TRACI
     ns::Simulation::init(port, 60, "localhost");
@@ -85,13 +102,19 @@ int edge_vehicles(const char *edge, wvbi_sumo_state *out, int cap, char *err, si
       if (k == cap) break;
       wvbi_sumo_state &s = out[k++];
       copy(s.id, sizeof s.id, id);
-      copy(s.type, sizeof s.type, ns::Vehicle::getTypeID(id));
-      copy(s.vclass, sizeof s.vclass, ns::Vehicle::getVehicleClass(id));
+      auto f = fixed_of.find(id);
+      if (f == fixed_of.end())
+        f = fixed_of
+                .emplace(id, fixed{ns::Vehicle::getTypeID(id), ns::Vehicle::getVehicleClass(id),
+                                   ns::Vehicle::getLength(id)})
+                .first;
+      copy(s.type, sizeof s.type, f->second.type);
+      copy(s.vclass, sizeof s.vclass, f->second.vclass);
+      s.length = f->second.length;
       s.lane = ns::Vehicle::getLaneIndex(id);
       s.pos = ns::Vehicle::getLanePosition(id);
       s.speed = ns::Vehicle::getSpeed(id);
       s.lat = ns::Vehicle::getLateralLanePosition(id);
-      s.length = ns::Vehicle::getLength(id);
       vehicle_pose(id, s.xyz, &s.angle);
     }
     return k;
@@ -182,6 +205,7 @@ int remove_vehicle(const char *id, char *err, size_t n) {
 }
 
 void close_sim() {
+  fixed_of.clear();
   try {
     ns::Simulation::close();
   } catch (...) {
