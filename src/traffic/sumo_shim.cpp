@@ -112,7 +112,6 @@ int edge_vehicles(const char *edge, wvbi_sumo_state *out, int cap, char *err, si
       copy(s.vclass, sizeof s.vclass, f->second.vclass);
       s.length = f->second.length;
       s.lane = ns::Vehicle::getLaneIndex(id);
-      s.pos = ns::Vehicle::getLanePosition(id);
       s.speed = ns::Vehicle::getSpeed(id);
       s.lat = ns::Vehicle::getLateralLanePosition(id);
       vehicle_pose(id, s.xyz, &s.angle);

@@ -15,7 +15,6 @@ typedef struct wvbi_sumo_state {
   char type[64];
   char vclass[32];
   int lane;          /* lane index on its edge */
-  double pos;        /* front bumper along the lane [m] */
   double speed;      /* [m/s] */
   double lat;        /* lateral offset from the lane centre [m] (0 unless the sublane model) */
   double length;     /* [m] */
@@ -39,7 +38,7 @@ typedef struct wvbi_sumo_api {
   /* vehicles on an edge (getLastStepVehicleIDs: exact membership) */
   int (*edge_vehicles)(const char *edge, wvbi_sumo_state *out, int cap, char *err, size_t n);
   int (*set_edge_speed)(const char *edge, double v, char *err, size_t n);
-  /* what the mapping asks of a vehicle beyond its lane state: front bumper and heading */
+  /* a vehicle's front bumper and heading (bench_traffic: the cost of one query against all) */
   int (*pose)(const char *id, double xyz[3], double *angle, char *err, size_t n);
   /* every lane of the network, internal ones included */
   int (*lanes)(wvbi_sumo_lane_fn fn, void *ctx, char *err, size_t n);
