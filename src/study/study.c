@@ -1,6 +1,9 @@
 /* One study (scenario at a mean wind speed): set-up shared by its records,
  * record inputs, and one analysis per (record, driving speed). */
 #include <math.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -301,18 +304,21 @@ int wvbi_study_analyse(wvbi_study *st, const wvbi_record *rec, double speed_kmh,
   if (hooks && hooks->stop) obs[n_obs++] = (wvbi_traffic_observer){(void *)hooks->stop, NULL, stop_check, NULL};
   double t0 = wvbi_core_now();
 #ifdef _OPENMP
-  if (hooks && hooks->threads > 1 && s->traffic.kind != WVBI_TRAFFIC_SUMO && !(rc = wvbi_assess_defer(as))) {
+  if (hooks && hooks->threads > 1 && s->traffic.kind != WVBI_TRAFFIC_SUMO) {
     /* this thread runs the traffic (a live SUMO stays in its own thread: not
-     * here), the other assesses the comfort of the trips that ended */
+     * here), the other assesses the comfort of the trips that ended; a team
+     * of one (nested in a parallel region, a thread limit) assesses them at
+     * their exits, as it would queue every trip's records until the end */
 #pragma omp parallel num_threads(2)
 #pragma omp master
     {
-      rc = wvbi_traffic_run(e, &src, &st->reg, t_end, obs, n_obs, err);
+      if (omp_get_num_threads() > 1 && wvbi_assess_defer(as)) rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+      if (!rc) rc = wvbi_traffic_run(e, &src, &st->reg, t_end, obs, n_obs, err);
       if (wvbi_assess_flush(as) && !rc) rc = wvbi_error_set(err, WVBI_EIO, "an observer stopped the run");
     }
   } else
 #endif
-  if (!rc) rc = wvbi_traffic_run(e, &src, &st->reg, t_end, obs, n_obs, err);
+    rc = wvbi_traffic_run(e, &src, &st->reg, t_end, obs, n_obs, err);
   out->seconds[0] = wvbi_core_now() - t0;
   if (rc) goto done;
   out->steps_at_max_iter = wvbi_engine_unconverged_steps(e, NULL);
