@@ -80,5 +80,9 @@ WVBI_API int wvbi_output_write_text(const char *path, const char *text, wvbi_err
 /* Runs gnuplot on a script in directory dir (the script is kept so users can
  * edit it). Returns 0 on success; a missing gnuplot is reported, not fatal. */
 WVBI_API int wvbi_output_run_gnuplot(const char *dir, const char *script, wvbi_error *err);
+/* The same in two halves, so that several plots draw at once: gnuplot
+ * started (its process id in *pid), then waited for. */
+WVBI_API int wvbi_output_start_gnuplot(const char *dir, const char *script, long *pid, wvbi_error *err);
+WVBI_API int wvbi_output_wait_gnuplot(long pid, const char *dir, const char *script, wvbi_error *err);
 
 #endif

@@ -324,6 +324,8 @@ int wvbi_assess_defer(wvbi_assess *a) {
     if (!a->spare) return WVBI_ENOMEM;
   }
   a->defer = 1;
+#else
+  (void)a; /* without OpenMP the trips are assessed at their exits */
 #endif
   return WVBI_OK;
 }

@@ -24,24 +24,35 @@ int wvbi_output_write_text(const char *path, const char *text, wvbi_error *err) 
   return rc;
 }
 
-int wvbi_output_run_gnuplot(const char *dir, const char *script, wvbi_error *err) {
+int wvbi_output_start_gnuplot(const char *dir, const char *script, long *pid, wvbi_error *err) {
   fflush(stdout);
   fflush(stderr);
-  const pid_t pid = fork();
-  if (pid < 0) return wvbi_error_set(err, WVBI_EIO, "gnuplot: cannot start: %s", strerror(errno));
-  if (pid == 0) {
+  const pid_t p = fork();
+  if (p < 0) return wvbi_error_set(err, WVBI_EIO, "gnuplot: cannot start: %s", strerror(errno));
+  if (p == 0) {
     /* gnuplot's messages go to stderr; no shell sees the paths */
     dup2(STDERR_FILENO, STDOUT_FILENO);
     if (chdir(dir) != 0) _exit(126);
     execlp("gnuplot", "gnuplot", script, (char *)NULL);
     _exit(127);
   }
+  *pid = (long)p;
+  return WVBI_OK;
+}
+
+int wvbi_output_wait_gnuplot(long pid, const char *dir, const char *script, wvbi_error *err) {
   int st = 0;
-  while (waitpid(pid, &st, 0) < 0)
+  while (waitpid((pid_t)pid, &st, 0) < 0)
     if (errno != EINTR) return wvbi_error_set(err, WVBI_EIO, "gnuplot: %s", strerror(errno));
   if (WIFEXITED(st) && WEXITSTATUS(st) == 127)
     return wvbi_error_set(err, WVBI_EIO, "gnuplot not found (Debian package gnuplot-nox): %s/%s not drawn", dir, script);
   if (!WIFEXITED(st) || WEXITSTATUS(st) != 0)
     return wvbi_error_set(err, WVBI_EIO, "gnuplot failed on %s/%s", dir, script);
   return WVBI_OK;
+}
+
+int wvbi_output_run_gnuplot(const char *dir, const char *script, wvbi_error *err) {
+  long pid;
+  const int rc = wvbi_output_start_gnuplot(dir, script, &pid, err);
+  return rc ? rc : wvbi_output_wait_gnuplot(pid, dir, script, err);
 }

@@ -1,6 +1,7 @@
 /* The figures of a set of analyses: gnuplot templates from data/gnuplot with
  * their @NAME@ fields filled in, written next to their data (users edit and
- * rerun them), and drawn by gnuplot started without a shell. */
+ * rerun them), and drawn at once by gnuplot processes started without a
+ * shell. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -18,8 +19,17 @@ static int png_complete(const char *path) {
   return ok;
 }
 
-/* What the plots could not write, for the error of the run. */
+#define MAX_PLOTS 8
+
+/* The plots being drawn (gnuplot started, not yet waited for), and what
+ * could not be written, for the error of the run. */
 typedef struct plot_log {
+  const char *dir;
+  size_t n_drawing;
+  struct {
+    long pid;
+    char name[32];
+  } drawing[MAX_PLOTS];
   char failed[1024];
   int n;
 } plot_log;
@@ -30,8 +40,28 @@ static void plot_failed(plot_log *log, const char *name, const char *why) {
   snprintf(log->failed + n, sizeof log->failed - n, "%s%s.png", log->n++ ? ", " : "", name);
 }
 
+/* Waits for the plots being drawn, in the order they were started; a plot
+ * not drawn completely is removed and logged. */
+static void plots_finish(plot_log *log) {
+  for (size_t i = 0; i < log->n_drawing; i++) {
+    const char *name = log->drawing[i].name;
+    char script[64], png[4400];
+    snprintf(script, sizeof script, "%s.gp", name);
+    snprintf(png, sizeof png, "%s/%s.png", log->dir, name);
+    wvbi_error e = {0};
+    if (wvbi_output_wait_gnuplot(log->drawing[i].pid, log->dir, script, &e)) {
+      remove(png);
+      plot_failed(log, name, e.msg);
+    } else if (!png_complete(png)) {
+      remove(png);
+      plot_failed(log, name, "the PNG was not written completely (is the disk full?)");
+    }
+  }
+  log->n_drawing = 0;
+}
+
 /* Reads template NAME.gp, replaces each @KEY@ by its value, writes it into dir
- * and runs gnuplot on it; a plot not drawn completely is removed and logged. */
+ * and starts gnuplot on it (plots_finish waits for it). */
 static void plot(plot_log *log, const char *dir, const char *name, size_t n_vars, const char *const *keys,
                  const char *const *vals) {
   char path[4400];
@@ -71,12 +101,15 @@ static void plot(plot_log *log, const char *dir, const char *name, size_t n_vars
   if (!out) wvbi_error_set(&e, WVBI_ENOMEM, "out of memory");
   char png[4400];
   snprintf(png, sizeof png, "%s/%s.png", dir, name);
-  if (!out || wvbi_output_write_text(path, out, &e) || wvbi_output_run_gnuplot(dir, script, &e)) {
+  if (log->n_drawing == MAX_PLOTS) plots_finish(log);
+  long pid = 0;
+  if (!out || wvbi_output_write_text(path, out, &e) || wvbi_output_start_gnuplot(dir, script, &pid, &e)) {
     remove(png);
     plot_failed(log, name, e.msg);
-  } else if (!png_complete(png)) {
-    remove(png);
-    plot_failed(log, name, "the PNG was not written completely (is the disk full?)");
+  } else {
+    log->drawing[log->n_drawing].pid = pid;
+    snprintf(log->drawing[log->n_drawing].name, sizeof log->drawing[0].name, "%s", name);
+    log->n_drawing++;
   }
   free(out);
 }
@@ -97,7 +130,7 @@ static void titles(const wvbi_results_set *rs, int convoy_only, char *buf, size_
 }
 
 int wvbi_results_plots(const wvbi_results_set *rs, const char *dir, size_t deck_lines, int comparison, wvbi_error *err) {
-  plot_log log = {.failed = ""};
+  plot_log log = {.dir = dir, .failed = ""};
   static const char *const keys[2] = {"N", "TITLES"};
   char nbuf[32], tbuf[8192];
   const char *vals[2] = {nbuf, tbuf};
@@ -143,6 +176,7 @@ int wvbi_results_plots(const wvbi_results_set *rs, const char *dir, size_t deck_
     const char *k1[1] = {"XRANGE"}, *v1[1] = {xr};
     plot(&log, dir, "comparison", 1, k1, v1);
   }
+  plots_finish(&log);
   if (log.n) return wvbi_error_set(err, WVBI_EIO, "%s: incomplete: %s not drawn", dir, log.failed);
   return WVBI_OK;
 }
