@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "wvbi/core.h"
 #include "wvbi/results.h"
 
 /* A PNG that gnuplot finished: it ends with the IEND chunk. */
@@ -114,6 +115,37 @@ static void plot(plot_log *log, const char *dir, const char *name, size_t n_vars
   free(out);
 }
 
+/* For each of the n_panels x n curves of dir/plot_cwc.dat (blocks separated
+ * by two blank lines), in panel p's list lists[p] its index when it has a
+ * point ("0 2 3"; an empty curve holds a "?" record only). */
+static void cwc_curves(const char *dir, size_t n, char lists[3][512]) {
+  char path[4400];
+  snprintf(path, sizeof path, "%s/plot_cwc.dat", dir);
+  for (int p = 0; p < 3; p++) lists[p][0] = '\0';
+  size_t len = 0;
+  char *text = wvbi_core_read_file(path, &len, NULL);
+  if (!text) return;
+  size_t block = 0;
+  int has = 0, blanks = 0;
+  for (char *line = text, *next; line && *line; line = next) {
+    next = strchr(line, '\n');
+    if (next) *next++ = '\0';
+    if (!*line) {
+      if (++blanks == 2) { /* the end of a block */
+        const size_t p = block / n;
+        if (has && p < 3 && strlen(lists[p]) + 24 < sizeof lists[p])
+          snprintf(lists[p] + strlen(lists[p]), 24, "%s%zu", lists[p][0] ? " " : "", block % n);
+        block++;
+        has = 0;
+      }
+      continue;
+    }
+    blanks = 0;
+    if (*line != '#' && !strchr(line, '?')) has = 1;
+  }
+  free(text);
+}
+
 /* The curve titles of the groups, in the order of the blocks of the plot data. */
 static void titles(const wvbi_results_set *rs, int convoy_only, char *buf, size_t n, size_t *count) {
   buf[0] = '\0';
@@ -158,8 +190,11 @@ int wvbi_results_plots(const wvbi_results_set *rs, const char *dir, size_t deck_
     snprintf(a, sizeof a, "%g", lo);
     snprintf(b, sizeof b, "%g", hi);
     snprintf(nbuf, sizeof nbuf, "%zu", count);
-    const char *k4[4] = {"N", "TITLES", "UMIN", "UMAX"}, *v4[4] = {nbuf, tbuf, a, b};
-    plot(&log, dir, "cwc", 4, k4, v4);
+    char curves[3][512];
+    cwc_curves(dir, count, curves);
+    const char *k7[7] = {"N", "TITLES", "UMIN", "UMAX", "C0", "C1", "C2"},
+               *v7[7] = {nbuf, tbuf, a, b, curves[0], curves[1], curves[2]};
+    plot(&log, dir, "cwc", 7, k7, v7);
   }
   /* W95 against N_r needs two records at least: one gives a zero-width
    * interval, a single point at 0 on the plot's log scale */

@@ -339,13 +339,17 @@ static int write_curve_data(const wvbi_results_set *rs, size_t n, const char *di
   for (int q = 0; q < 3 && !rc; q++)
     for (size_t g = 0; g < rs->n_groups && !rc; g++) {
       group_title(&t, rs, g, pr[q]);
+      size_t points = 0;
       for (size_t i = 0; i < rs->n_cases && !rc; i++) {
         const wvbi_results_case *c = &rs->cases[i];
         if (c->group != g || rs->u[c->iu] != umax || !wvbi_results_count(rs, i, n)) continue;
         wvbi_stats st;
         if ((rc = wvbi_results_stats(rs, i, pr[q], n, 0, &st))) break;
         tprintf(&t, "%g %.10g %.10g\n", c->V, st.mean, st.std);
+        points++;
       }
+      /* gnuplot does not count a block without a record (see plot_cwc.dat below) */
+      if (!points) tprintf(&t, "# no case with finished records (? is gnuplot's missing value)\n? ? ?\n");
       tprintf(&t, "\n\n");
     }
   if (rc) { free(t.s); return wvbi_error_set(err, rc, "plot data: out of memory"); }
@@ -354,11 +358,18 @@ static int write_curve_data(const wvbi_results_set *rs, size_t n, const char *di
     for (size_t g = 0; g < rs->n_groups; g++) {
       if (!rs->groups[g].convoy) continue;
       group_title(&t, rs, g, cwc_ratios[q]);
+      size_t points = 0;
       for (size_t iu = 0; iu < rs->n_u; iu++) {
         size_t ns = 0;
         const double vc = wvbi_results_critical_speed(rs, g, iu, cwc_ratios[q], n, &ns);
-        if (!isnan(vc)) tprintf(&t, "%g %.10g\n", rs->u[iu], vc);
+        if (!isnan(vc)) {
+          tprintf(&t, "%g %.10g\n", rs->u[iu], vc);
+          points++;
+        }
       }
+      /* gnuplot does not count a block without a record: an empty curve
+       * would shift every later one onto the wrong title */
+      if (!points) tprintf(&t, "# no critical speed at these wind speeds (? is gnuplot's missing value)\n%g ?\n", rs->u[0]);
       tprintf(&t, "\n\n");
     }
   return text_write(&t, dir, "plot_cwc.dat", err);

@@ -10,9 +10,21 @@ fail=0
 check() { if ! eval "$1"; then echo "FAIL: $2"; fail=1; fi; }
 scn="$src/tests/data/short-deck.yaml"
 args=(--wind-speeds 10:20:5 --speeds-kmh 60:100:20 --roads A,B --records 3)
-"$wvbi" sweep "$scn" "${args[@]}" --out "$tmp/t1" --threads 1 > /dev/null 2>&1 || { echo "FAIL: serial sweep"; fail=1; }
+"$wvbi" sweep "$scn" "${args[@]}" --out "$tmp/t1" --threads 1 > /dev/null 2> "$tmp/t1.log" || { echo "FAIL: serial sweep"; fail=1; }
 "$wvbi" sweep "$scn" "${args[@]}" --out "$tmp/t2" --threads 2 > /dev/null 2>&1 || { echo "FAIL: threaded sweep"; fail=1; }
 check "[ \$(tail -n +2 '$tmp/t1/cases.csv' | wc -l) -eq 54 ]" "cases.csv: 3 U x 3 V x 2 roads x 3 records"
+# Fig. 13's plot data: a record in every one of its 3 ratios x 2 roads blocks
+# (gnuplot does not count an empty block: the later curves would take the
+# wrong titles), a curve without a critical speed left out of its panel, and
+# gnuplot with nothing to warn about
+check "[ \$(awk 'BEGIN {RS = \"\"} /\\n[^#]/ {n++} END {print n}' '$tmp/t1/plot_cwc.dat') -eq 6 ]" "plot_cwc.dat: 6 blocks with a record"
+check "! grep -q 'no valid points' '$tmp/t1.log'" "gnuplot warned: $(grep -m1 'valid points' "$tmp/t1.log")"
+# the curves each panel plots: those whose block has a point, from the data
+want=$(awk 'BEGIN {RS = ""} {p = int((NR - 1) / 2); if ($0 !~ /\?/) l[p] = l[p] (l[p] == "" ? "" : " ") (NR - 1) % 2}
+  END {printf "\047%s\047, \047%s\047, \047%s\047", l[0], l[1], l[2]}' "$tmp/t1/plot_cwc.dat")
+got=$(sed -n 's/^array C\[3\] = \[\(.*\)\]$/\1/p' "$tmp/t1/cwc.gp")
+check "[ \"\$got\" = \"\$want\" ]" "cwc.gp plots the curves [$got], expected those with a point [$want]"
+check "[ -s '$tmp/t1/cwc.png' ]" "cwc.png drawn"
 for f in cases.csv summary.csv cwc.csv; do
   check "cmp -s '$tmp/t1/$f' '$tmp/t2/$f'" "$f differs between 1 and 2 threads"
 done
