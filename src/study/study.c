@@ -249,6 +249,20 @@ static int stop_check(void *ctx, const wvbi_engine *e) {
   return stop && *stop;
 }
 
+/* The pedestrian ratios along the deck (Eq. 15) and their peaks over it. */
+static int deck_ratios(const wvbi_study *st, wvbi_assess *as, wvbi_analysis_result *out, wvbi_error *err) {
+  const size_t n = st->n_lines * st->m->n_nodes;
+  out->deck = calloc(n * 4, sizeof *out->deck);
+  if (!out->deck) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+  const int rc = wvbi_assess_deck(as, out->deck, err);
+  if (rc) return rc;
+  for (size_t i = 0; i < n; i++) {
+    out->peak[WVBI_RATIO_PED_LATERAL] = fmax(out->peak[WVBI_RATIO_PED_LATERAL], out->deck[i * 4 + 0]);
+    out->peak[WVBI_RATIO_PED_VERTICAL] = fmax(out->peak[WVBI_RATIO_PED_VERTICAL], out->deck[i * 4 + 1]);
+  }
+  return WVBI_OK;
+}
+
 int wvbi_study_analyse(wvbi_study *st, const wvbi_record *rec, double speed_kmh, const wvbi_analysis_hooks *hooks,
                        wvbi_analysis_result *out, wvbi_error *err) {
   memset(out, 0, sizeof *out);
@@ -302,7 +316,8 @@ int wvbi_study_analyse(wvbi_study *st, const wvbi_record *rec, double speed_kmh,
     obs[n_obs++] = (wvbi_traffic_observer){&hist, NULL, history_step, NULL};
   }
   if (hooks && hooks->stop) obs[n_obs++] = (wvbi_traffic_observer){(void *)hooks->stop, NULL, stop_check, NULL};
-  double t0 = wvbi_core_now();
+  double t0 = wvbi_core_now(), t_dynamics = -1.0, t_assessed = 0.0; /* the ends of the phases */
+  int deck_done = 0;
 #ifdef _OPENMP
   if (hooks && hooks->threads > 1 && s->traffic.kind != WVBI_TRAFFIC_SUMO) {
     /* this thread runs the traffic (a live SUMO stays in its own thread: not
@@ -312,27 +327,34 @@ int wvbi_study_analyse(wvbi_study *st, const wvbi_record *rec, double speed_kmh,
 #pragma omp parallel num_threads(2)
 #pragma omp master
     {
-      if (omp_get_num_threads() > 1 && wvbi_assess_defer(as)) rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+      const int two = omp_get_num_threads() > 1;
+      if (two && wvbi_assess_defer(as)) rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
       if (!rc) rc = wvbi_traffic_run(e, &src, &st->reg, t_end, obs, n_obs, err);
+      t_dynamics = wvbi_core_now();
+      /* the deck while the other thread finishes the last trips */
+      if (!rc && two) {
+        rc = deck_ratios(st, as, out, err);
+        deck_done = 1;
+      }
       if (wvbi_assess_flush(as) && !rc) rc = wvbi_error_set(err, WVBI_EIO, "an observer stopped the run");
+      t_assessed = wvbi_core_now();
     }
   } else
 #endif
     rc = wvbi_traffic_run(e, &src, &st->reg, t_end, obs, n_obs, err);
-  out->seconds[0] = wvbi_core_now() - t0;
+  if (t_dynamics < 0) t_dynamics = wvbi_core_now();
+  out->seconds[0] = t_dynamics - t0;
   if (rc) goto done;
   out->steps_at_max_iter = wvbi_engine_unconverged_steps(e, NULL);
   if (src.ops->report) src.ops->report(src.state, out->traffic_report, sizeof out->traffic_report);
-  t0 = wvbi_core_now();
   out->duration = t_end;
-  out->deck = calloc(st->n_lines * st->m->n_nodes * 4, sizeof *out->deck);
-  if (!out->deck) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto done; }
-  if ((rc = wvbi_assess_deck(as, out->deck, err))) goto done;
-  for (size_t i = 0; i < st->n_lines * st->m->n_nodes; i++) {
-    out->peak[WVBI_RATIO_PED_LATERAL] = fmax(out->peak[WVBI_RATIO_PED_LATERAL], out->deck[i * 4 + 0]);
-    out->peak[WVBI_RATIO_PED_VERTICAL] = fmax(out->peak[WVBI_RATIO_PED_VERTICAL], out->deck[i * 4 + 1]);
+  if (deck_done) { /* beside the last trips' comfort: the time until both were done */
+    out->seconds[1] = t_assessed - t_dynamics;
+  } else {
+    t0 = wvbi_core_now();
+    if ((rc = deck_ratios(st, as, out, err))) goto done;
+    out->seconds[1] = wvbi_core_now() - t0;
   }
-  out->seconds[1] = wvbi_core_now() - t0;
 done:
   if (hist_open) {
     int hrc = history_close(&hist, rc == WVBI_OK, rc ? NULL : err);
