@@ -435,17 +435,19 @@ static void test_deck_against_reference(void **state) {
 }
 
 
-/* Trips kept in the order on_vehicle gets them, with the number of exits
- * seen by then. */
+/* Trips kept in the order on_vehicle gets them, and whether each came
+ * during its own exit (on_exit of its vehicle running). */
 typedef struct trips {
   wvbi_vehicle_result r[16];
-  size_t n, exits_then[16], exits;
+  size_t n;
+  long exiting; /* the id of the vehicle whose on_exit runs, or -1 */
+  int at_own_exit[16];
 } trips;
 
 static int keep_trip(void *ctx, const wvbi_vehicle_result *r) {
   trips *t = ctx;
   if (t->n == 16) return 1;
-  t->exits_then[t->n] = t->exits;
+  t->at_own_exit[t->n] = t->exiting == r->id;
   t->r[t->n++] = *r;
   return 0;
 }
@@ -479,11 +481,12 @@ static void drive_trips(wvbi_assess *as, trips *out) {
         assert_int_equal(o.on_enter(o.ctx, e, slot[k], &tv), 0);
         left[k] = 150 + 40 * next++;
       } else if (slot[k] >= 0 && --left[k] == 0) {
-        out->exits++;
+        out->exiting = wvbi_engine_vehicle_at(e, slot[k])->id;
         assert_int_equal(o.on_exit(o.ctx, e, slot[k], 0), 0);
         /* every other exit, time for its task to finish: its records pass to
          * the slot's next truck (the others' are still in their tasks then) */
-        if (out->exits % 2) nanosleep(&(struct timespec){0, 30000000}, NULL);
+        if (out->exiting % 2 == 0) nanosleep(&(struct timespec){0, 30000000}, NULL);
+        out->exiting = -1;
         wvbi_engine_remove_vehicle(e, slot[k]);
         slot[k] = -1;
       } else if (slot[k] >= 0) {
@@ -500,7 +503,7 @@ static void drive_trips(wvbi_assess *as, trips *out) {
 
 static void test_deferred_trips(void **state) {
   (void)state;
-  trips inline_t = {0}, task_t = {0};
+  trips inline_t = {.exiting = -1}, task_t = {.exiting = -1};
   wvbi_assess_config ac = {.friction = 0.9, .a_adm = 1.2, .dt = 0.01, .max_vehicles = 3, .on_vehicle = keep_trip};
   wvbi_assess *as = NULL;
   ac.ctx = &inline_t;
@@ -525,18 +528,19 @@ static void test_deferred_trips(void **state) {
   wvbi_assess_free(as);
   assert_int_equal(inline_t.n, 10);
   assert_int_equal(task_t.n, 10);
-  size_t later = 0;
+  size_t own = 0;
   for (size_t i = 0; i < 10; i++) {
-    /* at its exit inline; in exit order, bit for bit, when deferred */
-    assert_int_equal(inline_t.exits_then[i], i + 1);
-    later += task_t.exits_then[i] > i + 1;
+    /* inline at its exit; deferred in exit order, bit for bit */
+    assert_true(inline_t.at_own_exit[i]);
+    own += (size_t)task_t.at_own_exit[i];
     assert_true(inline_t.r[i].eta_comfort_driver > 0);
     assert_memory_equal(&inline_t.r[i], &task_t.r[i], sizeof inline_t.r[i]);
   }
-  print_message("deferred comfort: %d threads, %zu of 10 trips passed on after a later exit\n", team, later);
-  /* with a second thread the tasks run beside the trips (each a few ms, the
-   * next exit some 40 steps later) */
-  if (team == 2) assert_true(later > 0);
+  print_message("deferred comfort: %d threads, %zu of 10 trips passed on during their own exit\n", team, own);
+  /* with a second thread a trip's task is queued at its exit and done by the
+   * time a later step or exit passes it on: a trip passed on during its own
+   * exit would have been assessed there (whatever the speed of either thread) */
+  if (team == 2) assert_true(own < 10);
 }
 
 int main(void) {
