@@ -36,6 +36,7 @@ typedef struct trip {
   records rec;
   int rc;
   _Atomic int done;
+  struct trip *next; /* the next trip to end */
 } trip;
 
 /* What a comfort assessment works in: the records' workspaces by length, most
@@ -56,8 +57,7 @@ struct wvbi_assess {
   size_t steps;
   workspace ws[N_WORKSPACES];
   int defer;
-  trip **fifo;   /* the trips whose comfort is under way, in the order of their exits: [head, tail) of cap */
-  size_t head, tail, fifo_cap;
+  trip *first, *last; /* the trips whose comfort is under way, in the order of their exits */
   records *spare; /* records of passed-on trips, for the next vehicles */
   size_t n_spare, spare_cap;
   int failed;    /* a task ran out of memory, or on_vehicle stopped the run */
@@ -77,11 +77,11 @@ void wvbi_assess_free(wvbi_assess *a) {
     for (size_t i = 0; i < sizeof a->ws[k].rms / sizeof a->ws[k].rms[0]; i++) wvbi_assess_rms_free(a->ws[k].rms[i]);
     free(a->ws[k].buf);
   }
-  for (size_t i = a->head; i < a->tail; i++) { /* after a failed run */
-    records_free(&a->fifo[i % a->fifo_cap]->rec);
-    free(a->fifo[i % a->fifo_cap]);
+  for (trip *j = a->first, *next; j; j = next) { /* after a failed run */
+    next = j->next;
+    records_free(&j->rec);
+    free(j);
   }
-  free(a->fifo);
   for (size_t i = 0; i < a->n_spare; i++) records_free(&a->spare[i]);
   free(a->spare);
   free(a);
@@ -126,7 +126,7 @@ static int on_enter(void *ctx, const wvbi_engine *e, long slot, const wvbi_traff
   return 0;
 }
 
-static int pass_on(wvbi_assess *a, int all);
+static int pass_on(wvbi_assess *a);
 
 static int grow(records *r) {
   size_t cap = r->cap ? 2 * r->cap : 8192;
@@ -178,7 +178,7 @@ static int on_step(void *ctx, const wvbi_engine *e) {
     rc->n++;
   }
   wvbi_assess_deck_record(a, wvbi_engine_bridge_qdd(e));
-  return a->defer ? pass_on(a, 0) : 0;
+  return a->defer ? pass_on(a) : 0;
 }
 
 /* The workspace of records of n steps: made on its length's first use. */
@@ -197,14 +197,14 @@ static wvbi_assess_rms *rms_for(workspace *ws, size_t n, double dt) {
   return w;
 }
 
-/* Eq. 17-18 at the centroid and at the driver's seat, into eta[0], eta[1]: the
- * SRSS of the lateral (Wd) and vertical (Wk) weighted accelerations over
- * a_adm. The two lateral records share one transform, the two vertical ones
- * another (records of like size: the rounding of a + i b goes with the larger).
- * Returns -1 when out of memory. */
-static int comfort_ratios(const wvbi_assess *a, workspace *ws, const records *rec, double eta[2]) {
+/* Eq. 17-18 at the centroid and at the driver's seat, into r's comfort
+ * ratios: the SRSS of the lateral (Wd) and vertical (Wk) weighted
+ * accelerations over a_adm. The two lateral records share one transform, the
+ * two vertical ones another (records of like size: the rounding of a + i b
+ * goes with the larger). Returns -1 when out of memory. */
+static int comfort_ratios(const wvbi_assess *a, workspace *ws, const records *rec, wvbi_vehicle_result *r) {
   const size_t n = rec->n;
-  eta[0] = eta[1] = 0.0;
+  r->eta_comfort_centroid = r->eta_comfort_driver = 0.0;
   if (n < 16) return 0;
   if (2 * n > ws->buf_cap) {
     double *p = realloc(ws->buf, 2 * n * sizeof *p);
@@ -223,7 +223,8 @@ static int comfort_ratios(const wvbi_assess *a, workspace *ws, const records *re
     const char kind = d ? 'k' : 'd';
     wvbi_assess_rms_apply_pair(w, buf, kind, buf + n, kind, aw[d]);
   }
-  for (int p = 0; p < 2; p++) eta[p] = sqrt(aw[0][p] * aw[0][p] + aw[1][p] * aw[1][p]) / a->cfg.a_adm;
+  r->eta_comfort_centroid = sqrt(aw[0][0] * aw[0][0] + aw[1][0] * aw[1][0]) / a->cfg.a_adm;
+  r->eta_comfort_driver = sqrt(aw[0][1] * aw[0][1] + aw[1][1] * aw[1][1]) / a->cfg.a_adm;
   return 0;
 }
 
@@ -234,29 +235,20 @@ static void trip_close(const wvbi_engine *e, wvbi_vehicle_result *r, int removed
   if (r->eta_accident < 0) r->eta_overturning = r->eta_sideslip = r->eta_accident = 0.0;
 }
 
-static int deliver(wvbi_assess *a, wvbi_vehicle_result *r, int rc, const double eta[2]) {
+/* The assessed trip to on_vehicle (rc: its comfort's status). */
+static int deliver(wvbi_assess *a, const wvbi_vehicle_result *r, int rc) {
   if (rc) return 1; /* out of memory: stop the run */
-  r->eta_comfort_centroid = eta[0];
-  r->eta_comfort_driver = eta[1];
   return a->cfg.on_vehicle ? a->cfg.on_vehicle(a->cfg.ctx, r) : 0;
 }
 
 /* The deferred trips whose comfort is done, passed on from the oldest until
- * one is still under way (all: wait for each). Their records are kept for
- * the next vehicles. Returns 1 when a trip failed or on_vehicle stopped. */
-static int pass_on(wvbi_assess *a, int all) {
-  while (!a->failed && a->head < a->tail) {
-    trip *j = a->fifo[a->head % a->fifo_cap];
-    if (!atomic_load_explicit(&j->done, memory_order_acquire)) {
-      if (!all) break;
-#ifdef _OPENMP
-#pragma omp taskyield
-#endif
-      continue;
-    }
-    a->head++;
-    const double eta[2] = {j->r.eta_comfort_centroid, j->r.eta_comfort_driver};
-    a->failed = deliver(a, &j->r, j->rc, eta);
+ * one is still under way; their records are kept for the next vehicles.
+ * Returns 1 when a trip failed or on_vehicle stopped. */
+static int pass_on(wvbi_assess *a) {
+  while (!a->failed && a->first && atomic_load_explicit(&a->first->done, memory_order_acquire)) {
+    trip *j = a->first;
+    if (!(a->first = j->next)) a->last = NULL;
+    a->failed = deliver(a, &j->r, j->rc);
     if (a->n_spare < a->spare_cap) a->spare[a->n_spare++] = j->rec;
     else records_free(&j->rec);
     free(j);
@@ -269,10 +261,7 @@ static void trip_comfort(wvbi_assess *a, trip *j) {
 #ifdef _OPENMP
   k = omp_get_thread_num() % N_WORKSPACES;
 #endif
-  double eta[2];
-  j->rc = comfort_ratios(a, &a->ws[k], &j->rec, eta);
-  j->r.eta_comfort_centroid = eta[0];
-  j->r.eta_comfort_driver = eta[1];
+  j->rc = comfort_ratios(a, &a->ws[k], &j->rec, &j->r);
   atomic_store_explicit(&j->done, 1, memory_order_release);
 }
 
@@ -280,28 +269,19 @@ static void trip_comfort(wvbi_assess *a, trip *j) {
  * gets other records), and its result is passed on once it and every trip
  * before it are done. */
 static int defer_exit(wvbi_assess *a, track *t) {
-  if (a->tail - a->head == a->fifo_cap) { /* grow the ring, in order */
-    const size_t cap = a->fifo_cap ? 2 * a->fifo_cap : 64;
-    trip **f = malloc(cap * sizeof *f);
-    if (!f) return 1;
-    for (size_t i = a->head; i < a->tail; i++) f[i - a->head] = a->fifo[i % a->fifo_cap];
-    free(a->fifo);
-    a->fifo = f;
-    a->tail -= a->head;
-    a->head = 0;
-    a->fifo_cap = cap;
-  }
   trip *j = calloc(1, sizeof *j);
   if (!j) return 1;
   j->r = t->r;
   j->rec = t->rec;
   memset(&t->rec, 0, sizeof t->rec);
-  a->fifo[a->tail++ % a->fifo_cap] = j;
+  if (a->last) a->last->next = j;
+  else a->first = j;
+  a->last = j;
 #ifdef _OPENMP
 #pragma omp task firstprivate(j, a)
 #endif
   trip_comfort(a, j);
-  return pass_on(a, 0);
+  return pass_on(a);
 }
 
 static int on_exit(void *ctx, const wvbi_engine *e, long slot, int removed) {
@@ -311,9 +291,8 @@ static int on_exit(void *ctx, const wvbi_engine *e, long slot, int removed) {
   t->active = 0;
   trip_close(e, &t->r, removed);
   if (a->defer) return defer_exit(a, t);
-  double eta[2];
-  const int rc = comfort_ratios(a, &a->ws[0], &t->rec, eta);
-  return deliver(a, &t->r, rc, eta);
+  const int rc = comfort_ratios(a, &a->ws[0], &t->rec, &t->r);
+  return deliver(a, &t->r, rc);
 }
 
 int wvbi_assess_defer(wvbi_assess *a) {
@@ -335,7 +314,7 @@ int wvbi_assess_flush(wvbi_assess *a) {
 #ifdef _OPENMP
 #pragma omp taskwait
 #endif
-  const int rc = pass_on(a, 1);
+  const int rc = pass_on(a); /* every trip is done now */
   a->defer = 0;
   return rc;
 }

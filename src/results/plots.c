@@ -7,8 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "wvbi/core.h"
-#include "wvbi/results.h"
+#include "results/results_impl.h"
 
 /* A PNG that gnuplot finished: it ends with the IEND chunk. */
 static int png_complete(const char *path) {
@@ -115,35 +114,20 @@ static void plot(plot_log *log, const char *dir, const char *name, size_t n_vars
   free(out);
 }
 
-/* For each of the n_panels x n curves of dir/plot_cwc.dat (blocks separated
- * by two blank lines), in panel p's list lists[p] its index when it has a
- * point ("0 2 3"; an empty curve holds a "?" record only). */
-static void cwc_curves(const char *dir, size_t n, char lists[3][512]) {
-  char path[4400];
-  snprintf(path, sizeof path, "%s/plot_cwc.dat", dir);
-  for (int p = 0; p < 3; p++) lists[p][0] = '\0';
-  size_t len = 0;
-  char *text = wvbi_core_read_file(path, &len, NULL);
-  if (!text) return;
-  size_t block = 0;
-  int has = 0, blanks = 0;
-  for (char *line = text, *next; line && *line; line = next) {
-    next = strchr(line, '\n');
-    if (next) *next++ = '\0';
-    if (!*line) {
-      if (++blanks == 2) { /* the end of a block */
-        const size_t p = block / n;
-        if (has && p < 3 && strlen(lists[p]) + 24 < sizeof lists[p])
-          snprintf(lists[p] + strlen(lists[p]), 24, "%s%zu", lists[p][0] ? " " : "", block % n);
-        block++;
-        has = 0;
-      }
-      continue;
+/* For each panel of the critical wind curves, the indices among the convoy
+ * groups (the curves' order in plot_cwc.dat) of the curves with a point:
+ * "0 2 3". */
+static void cwc_curves(const wvbi_results_set *rs, char lists[3][512]) {
+  for (int q = 0; q < 3; q++) {
+    lists[q][0] = '\0';
+    for (size_t g = 0, i = 0; g < rs->n_groups; g++) {
+      if (!rs->groups[g].convoy) continue;
+      const size_t len = strlen(lists[q]);
+      if (wvbi_results_cwc_has_point(rs, g, q, rs->n_records) && len + 24 < sizeof lists[q])
+        snprintf(lists[q] + len, 24, "%s%zu", len ? " " : "", i);
+      i++;
     }
-    blanks = 0;
-    if (*line != '#' && !strchr(line, '?')) has = 1;
   }
-  free(text);
 }
 
 /* The curve titles of the groups, in the order of the blocks of the plot data. */
@@ -191,7 +175,7 @@ int wvbi_results_plots(const wvbi_results_set *rs, const char *dir, size_t deck_
     snprintf(b, sizeof b, "%g", hi);
     snprintf(nbuf, sizeof nbuf, "%zu", count);
     char curves[3][512];
-    cwc_curves(dir, count, curves);
+    cwc_curves(rs, curves);
     const char *k7[7] = {"N", "TITLES", "UMIN", "UMAX", "C0", "C1", "C2"},
                *v7[7] = {nbuf, tbuf, a, b, curves[0], curves[1], curves[2]};
     plot(&log, dir, "cwc", 7, k7, v7);

@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "wvbi/results.h"
+#include "results/results_impl.h"
 
 int wvbi_results_set_alloc(wvbi_results_set *rs, size_t n_records, wvbi_error *err) {
   rs->n_records = n_records;
@@ -256,6 +256,14 @@ static int write_w95(const wvbi_results_set *rs, size_t n, const char *dir, wvbi
 
 static const int cwc_ratios[3] = {WVBI_RATIO_ACCIDENT, WVBI_RATIO_COMFORT_CENTROID, WVBI_RATIO_COMFORT_DRIVER};
 
+int wvbi_results_cwc_has_point(const wvbi_results_set *rs, size_t g, int q, size_t n) {
+  for (size_t iu = 0; iu < rs->n_u; iu++) {
+    size_t ns = 0;
+    if (!isnan(wvbi_results_critical_speed(rs, g, iu, cwc_ratios[q], n, &ns))) return 1;
+  }
+  return 0;
+}
+
 /* cwc.csv: the critical driving speed of every convoy group at every U (Fig. 13). */
 static int write_cwc(const wvbi_results_set *rs, size_t n, const char *dir, wvbi_error *err) {
   wvbi_csv_writer w;
@@ -368,8 +376,10 @@ static int write_curve_data(const wvbi_results_set *rs, size_t n, const char *di
         }
       }
       /* gnuplot does not count a block without a record: an empty curve
-       * would shift every later one onto the wrong title */
-      if (!points) tprintf(&t, "# no critical speed at these wind speeds (? is gnuplot's missing value)\n%g ?\n", rs->u[0]);
+       * would shift every later one onto the wrong title (the plot leaves it
+       * out: wvbi_results_cwc_has_point) */
+      if (!points)
+        tprintf(&t, "# no critical speed at these wind speeds (? is gnuplot's missing value)\n%g ?\n", rs->u[0]);
       tprintf(&t, "\n\n");
     }
   return text_write(&t, dir, "plot_cwc.dat", err);
