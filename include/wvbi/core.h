@@ -145,7 +145,7 @@ WVBI_API int wvbi_core_digest_file(const char *path, uint64_t out[2], size_t *le
 /* The version of the physics: bumped by every change that changes results, so
  * that analyses of an earlier version are never reused (tests/golden checks
  * that the golden results and this number change together). */
-#define WVBI_PHYSICS_VERSION 8
+#define WVBI_PHYSICS_VERSION 9
 
 /* Monotonic wall-clock time [s] (for timings and progress). */
 WVBI_API double wvbi_core_now(void);

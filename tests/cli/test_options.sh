@@ -1,20 +1,24 @@
 #!/usr/bin/env bash
 # wvbi built without SUMO, MPI and OpenMP (-DWVBI_SUMO=OFF -DWVBI_MPI=OFF
-# -DWVBI_OPENMP=OFF): convoy and replay scenarios run and give the bytes of the
-# full build; traffic.kind: sumo is refused with a message that says why.
+# -DWVBI_OPENMP=OFF) and with the generic x86-64 code alone (-DWVBI_NO_CLONES:
+# no AVX2 clones of the step's loops and products): convoy and replay
+# scenarios run and give the bytes of the full build, to the last digit of
+# each record's file (cases/); traffic.kind: sumo is refused with a message
+# that says why.
 set -u
 wvbi=$1; src=$(cd "$2" && pwd)
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 fail=0
 cmake -S "$src" -B "$tmp/b" -DCMAKE_BUILD_TYPE=Release -DWVBI_SUMO=OFF -DWVBI_MPI=OFF -DWVBI_OPENMP=OFF \
-  -DWVBI_BUILD_TESTS=OFF -DWVBI_WERROR=ON > "$tmp/cfg.log" 2>&1 || { echo "FAIL: configure"; tail -20 "$tmp/cfg.log"; exit 1; }
+  -DWVBI_BUILD_TESTS=OFF -DWVBI_WERROR=ON -DCMAKE_C_FLAGS=-DWVBI_NO_CLONES > "$tmp/cfg.log" 2>&1 || { echo "FAIL: configure"; tail -20 "$tmp/cfg.log"; exit 1; }
 cmake --build "$tmp/b" -j 2 --target wvbi > "$tmp/build.log" 2>&1 || { echo "FAIL: build"; grep -E "error|Error" "$tmp/build.log" | head; exit 1; }
 lite="$tmp/b/wvbi"
 cd "$tmp"
 # convoy: the same bytes as the full build
 "$wvbi" run "$src/tests/data/short-deck.yaml" --records 1 --out full > /dev/null 2>&1 || { echo "FAIL: full build run"; fail=1; }
 "$lite" run "$src/tests/data/short-deck.yaml" --records 1 --out lite > /dev/null 2>&1 || { echo "FAIL: convoy run without SUMO/MPI/OpenMP"; fail=1; }
-cmp -s full/vehicles.csv lite/vehicles.csv || { echo "FAIL: convoy results differ from the full build"; fail=1; }
+cmp -s full/vehicles.csv lite/vehicles.csv && diff -r full/cases lite/cases > /dev/null \
+  || { echo "FAIL: convoy results differ from the full build"; fail=1; }
 # replay of a recording made by the full build
 sed -e "s|sumocfg: sumo/|sumocfg: $src/scenarios/sumo/|" "$src/scenarios/free-flow.yaml" \
   | awk '/^analysis:/ {print; print "  duration_s: 60"; skip = 1; next} skip && /^  duration_s:/ {next} {print}' \
@@ -23,7 +27,8 @@ sed -e "s|sumocfg: sumo/|sumocfg: $src/scenarios/sumo/|" "$src/scenarios/free-fl
 sed "s|  kind: sumo|  kind: replay\n  replay: rec.csv|; /sumocfg:/d" live.yaml > replay.yaml
 "$wvbi" run replay.yaml --records 1 --out rfull > /dev/null 2>&1 || { echo "FAIL: full build replay"; fail=1; }
 "$lite" run replay.yaml --records 1 --out rlite > /dev/null 2>&1 || { echo "FAIL: replay without SUMO"; fail=1; }
-cmp -s rfull/vehicles.csv rlite/vehicles.csv || { echo "FAIL: replay results differ from the full build"; fail=1; }
+cmp -s rfull/vehicles.csv rlite/vehicles.csv && diff -r rfull/cases rlite/cases > /dev/null \
+  || { echo "FAIL: replay results differ from the full build"; fail=1; }
 # SUMO asked of a build without it
 out=$("$lite" run live.yaml --records 1 --out x 2>&1); rc=$?
 [ $rc -eq 2 ] && grep -q "built without SUMO (WVBI_SUMO=OFF)" <<< "$out" || { echo "FAIL: kind: sumo without SUMO: $rc $out"; fail=1; }
