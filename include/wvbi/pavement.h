@@ -97,10 +97,11 @@ WVBI_API double wvbi_pavement_surface_elevation(const wvbi_surface *s, size_t li
 /* The elevation at x and its slope, the central difference over x -/+ dr, in one lookup. */
 WVBI_API double wvbi_pavement_surface_elevation_slope(const wvbi_surface *s, size_t line, int radius_index, double x,
                                                       double *slope);
-/* A hint that the profile at x will be read soon (the next step's wheel
- * position): the lines are megabytes long and a wheel moves to a new cache
- * line about every step, so without it most lookups wait for memory. No
- * effect on any value. */
+/* A hint that the profile at x will be read soon (the engine asks it for the
+ * wheels of a vehicle a few ahead of the one it works on): the lines are
+ * megabytes long, and between two steps a wheel's cache line leaves the
+ * caches, so without it most lookups wait for memory. No effect on any
+ * value. */
 WVBI_API void wvbi_pavement_surface_prefetch(const wvbi_surface *s, size_t line, int radius_index, double x);
 
 /* Bytes of one record. */

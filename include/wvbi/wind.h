@@ -76,5 +76,9 @@ WVBI_API void wvbi_wind_sample(const wvbi_wind_record *r, double x, double t, do
 /* The same, the record's segment looked for first at *seg and its neighbours
  * (a vehicle's from its previous sample), *seg updated: the same values. */
 WVBI_API void wvbi_wind_sample_near(const wvbi_wind_record *r, double x, double t, double out[3], size_t *seg);
+/* A hint that the record will soon be sampled at time t in segment seg (a
+ * vehicle's from its last sample): the cache lines of its two points' three
+ * components. No effect on any value. */
+WVBI_API void wvbi_wind_prefetch(const wvbi_wind_record *r, size_t seg, double t);
 
 #endif

@@ -638,8 +638,6 @@ static WVBI_INLINE void contacts_prepare(wvbi_engine *e, vslot *v) {
         slope = w * slope + (1.0 - w) * s0;
       }
       rd = slope * v->pub.dir * v->pub.V;
-      wvbi_pavement_surface_prefetch(e->cfg.surface, (size_t)v->line[c], v->radius_index,
-                                     xc + v->pub.dir * v->pub.V * e->cfg.dt);
     }
     v->pub.road[c] = r;
     v->rdot[c] = rd;
@@ -764,13 +762,42 @@ WVBI_HOT static int vehicle_solve(wvbi_engine *e, vslot *v, const double *yq, do
   return switched;
 }
 
+/* The road under a vehicle's wheels and the wind record where it is, at t1,
+ * asked of memory ahead of their use: a step works through megabytes (the
+ * shapes, P, every vehicle's state), so the lines a vehicle read at the last
+ * step are gone from the caches, and each lookup waited for memory (perf:
+ * 60 % of the road lookup's samples on its first load, 13 % of a peak
+ * hour's dynamics). */
+static WVBI_INLINE void vehicle_prefetch(const wvbi_engine *e, const vslot *v, double t1) {
+  const wvbi_vehicle_model *m = v->pub.model;
+  if (e->cfg.surface)
+    for (size_t c = 0; c < m->n_contacts; c++) {
+      const double xc = v->pub.x + v->pub.dir * m->contact[c].xi;
+      if (v->line[c] >= 0) wvbi_pavement_surface_prefetch(e->cfg.surface, (size_t)v->line[c], v->radius_index, xc);
+      if (v->lc_time >= 0 && v->line_from[c] >= 0)
+        wvbi_pavement_surface_prefetch(e->cfg.surface, (size_t)v->line_from[c], v->radius_index, xc);
+    }
+  if (e->cfg.wind) wvbi_wind_prefetch(e->cfg.wind, v->wind_seg, t1);
+}
+
+/* Prefetches run this many vehicles ahead of the one worked on (about 1 us). */
+#define PREFETCH_AHEAD 4
+
 /* Stage 1 (traffic already synced): contact geometry and the vehicles'
  * right-hand sides at t1. */
 WVBI_HOT static void vehicles_rhs(wvbi_engine *e, double t1) {
   e->ncol = 0;
+  size_t pf = 0; /* the next slot to prefetch */
+  for (int k = 0; k < PREFETCH_AHEAD && pf < e->cap; pf++)
+    if (e->veh[pf].pub.active) {
+      vehicle_prefetch(e, &e->veh[pf], t1);
+      k++;
+    }
   for (size_t s = 0; s < e->cap; s++) {
     vslot *v = &e->veh[s];
     if (!v->pub.active) continue;
+    while (pf < e->cap && !e->veh[pf].pub.active) pf++;
+    if (pf < e->cap) vehicle_prefetch(e, &e->veh[pf++], t1);
     contacts_prepare(e, v);
     const wvbi_vehicle_model *m = v->pub.model;
     const size_t nv = m->n_dof;

@@ -269,7 +269,9 @@ double wvbi_pavement_surface_elevation_slope(const wvbi_surface *s, size_t line,
 void wvbi_pavement_surface_prefetch(const wvbi_surface *s, size_t line, int radius_index, double x) {
   const double u = (x - s->x0) / s->dr;
   if (!(u > 1.0 && u < (double)s->n_points - 2.0)) return;
-  __builtin_prefetch(line_profile(s, line, radius_index) + (size_t)u - 1);
+  const float *r = line_profile(s, line, radius_index) + (size_t)u;
+  __builtin_prefetch(r - 1); /* the points u - 1 .. u + 2 the lookup reads: one or two cache lines */
+  __builtin_prefetch(r + 2);
 }
 
 void wvbi_pavement_disk_filter(const float *r, size_t n, double dr, double radius, float *out) {

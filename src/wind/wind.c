@@ -409,3 +409,14 @@ void wvbi_wind_sample(const wvbi_wind_record *r, double x, double t, double out[
 void wvbi_wind_sample_near(const wvbi_wind_record *r, double x, double t, double out[3], size_t *seg) {
   sample(r, x, t, out, seg);
 }
+
+void wvbi_wind_prefetch(const wvbi_wind_record *r, size_t seg, double t) {
+  const size_t M = r->n_points, N = r->n_steps;
+  const double u = t / r->dt;
+  if (!(u >= 0 && u < (double)N) || seg >= M) return; /* the first period only: no fmod here */
+  const size_t i = (size_t)u, j1 = seg + 1 < M ? seg + 1 : seg;
+  for (size_t c = 0; c < 3; c++) {
+    __builtin_prefetch(r->turb + (c * M + seg) * N + i);
+    __builtin_prefetch(r->turb + (c * M + j1) * N + i);
+  }
+}
