@@ -495,7 +495,7 @@ typedef double v4d __attribute__((vector_size(4 * sizeof(double))));
 #define V4_LOAD(v, p) memcpy(&(v), (p), sizeof(v4d))
 #define V4_STORE(p, v) memcpy((p), &(v), sizeof(v4d))
 
-/* y[r] (+)= s t[r] for the 4 nb rows from r0, t = A x = sum_k A[., k] x_k
+/* y[r] (+)= s t[r] for the 4 nb rows from A and y on, t = A x = sum_k A[., k] x_k
  * summed in k order. nb is a constant in each call: the accumulators stay in
  * registers. */
 static WVBI_INLINE void mv_n_rows(int nb, size_t ld, size_t m, const double *restrict A, const double *restrict x,
