@@ -783,21 +783,23 @@ static WVBI_INLINE void vehicle_prefetch(const wvbi_engine *e, const vslot *v, d
 /* Prefetches run this many vehicles ahead of the one worked on (about 1 us). */
 #define PREFETCH_AHEAD 4
 
+/* The prefetch of the first active slot from pf on; returns the slot after it. */
+static WVBI_INLINE size_t prefetch_next(const wvbi_engine *e, size_t pf, double t1) {
+  while (pf < e->cap && !e->veh[pf].pub.active) pf++;
+  if (pf < e->cap) vehicle_prefetch(e, &e->veh[pf++], t1);
+  return pf;
+}
+
 /* Stage 1 (traffic already synced): contact geometry and the vehicles'
  * right-hand sides at t1. */
 WVBI_HOT static void vehicles_rhs(wvbi_engine *e, double t1) {
   e->ncol = 0;
   size_t pf = 0; /* the next slot to prefetch */
-  for (int k = 0; k < PREFETCH_AHEAD && pf < e->cap; pf++)
-    if (e->veh[pf].pub.active) {
-      vehicle_prefetch(e, &e->veh[pf], t1);
-      k++;
-    }
+  for (int k = 0; k < PREFETCH_AHEAD; k++) pf = prefetch_next(e, pf, t1);
   for (size_t s = 0; s < e->cap; s++) {
     vslot *v = &e->veh[s];
     if (!v->pub.active) continue;
-    while (pf < e->cap && !e->veh[pf].pub.active) pf++;
-    if (pf < e->cap) vehicle_prefetch(e, &e->veh[pf++], t1);
+    pf = prefetch_next(e, pf, t1);
     contacts_prepare(e, v);
     const wvbi_vehicle_model *m = v->pub.model;
     const size_t nv = m->n_dof;

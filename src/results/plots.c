@@ -60,10 +60,10 @@ static void plots_finish(plot_log *log) {
   log->n_drawing = 0;
 }
 
-/* Reads template NAME.gp, replaces each @KEY@ by its value, writes it into dir
+/* Reads template NAME.gp, replaces each @KEY@ by its value, writes it into the log's dir
  * and starts gnuplot on it (plots_finish waits for it). */
-static void plot(plot_log *log, const char *dir, const char *name, size_t n_vars, const char *const *keys,
-                 const char *const *vals) {
+static void plot(plot_log *log, const char *name, size_t n_vars, const char *const *keys, const char *const *vals) {
+  const char *dir = log->dir;
   char path[4400];
   wvbi_error e = {0};
   snprintf(path, sizeof path, "%s/gnuplot/%s.gp", wvbi_core_data_dir(), name);
@@ -156,11 +156,11 @@ int wvbi_results_plots(const wvbi_results_set *rs, const char *dir, size_t deck_
     char xr[128] = "";
     if (rs->n_cases == 1) snprintf(xr, sizeof xr, "set xrange [%g:%g]", rs->cases[0].V - 10, rs->cases[0].V + 10);
     const char *k1[1] = {"XRANGE"}, *v1[1] = {xr};
-    plot(&log, dir, "ratios_vs_speed", 1, k1, v1);
+    plot(&log, "ratios_vs_speed", 1, k1, v1);
   } else {
     titles(rs, 0, tbuf, sizeof tbuf, &count);
     snprintf(nbuf, sizeof nbuf, "%zu", count);
-    plot(&log, dir, "ratios_options", 2, keys, vals);
+    plot(&log, "ratios_options", 2, keys, vals);
   }
   titles(rs, 1, tbuf, sizeof tbuf, &count);
   if (count && rs->n_u >= 2) {
@@ -178,22 +178,22 @@ int wvbi_results_plots(const wvbi_results_set *rs, const char *dir, size_t deck_
     cwc_curves(rs, curves);
     const char *k7[7] = {"N", "TITLES", "UMIN", "UMAX", "C0", "C1", "C2"},
                *v7[7] = {nbuf, tbuf, a, b, curves[0], curves[1], curves[2]};
-    plot(&log, dir, "cwc", 7, k7, v7);
+    plot(&log, "cwc", 7, k7, v7);
   }
   /* W95 against N_r needs two records at least: one gives a zero-width
    * interval, a single point at 0 on the plot's log scale */
-  if (rs->n_records >= 2) plot(&log, dir, "w95", 0, NULL, NULL);
+  if (rs->n_records >= 2) plot(&log, "w95", 0, NULL, NULL);
   if (deck_lines) {
     snprintf(nbuf, sizeof nbuf, "%zu", deck_lines + 1);
     const char *k1[1] = {"COLUMNS"}, *v1[1] = {nbuf};
-    plot(&log, dir, "deck_profile", 1, k1, v1);
+    plot(&log, "deck_profile", 1, k1, v1);
   }
   if (comparison) {
     /* one wind speed: the U axis given (autoscaling a single U warned of an empty x range) */
     char xr[128] = "";
     if (rs->n_u == 1) snprintf(xr, sizeof xr, "set xrange [%g:%g]", rs->u[0] - 2.5, rs->u[0] + 2.5);
     const char *k1[1] = {"XRANGE"}, *v1[1] = {xr};
-    plot(&log, dir, "comparison", 1, k1, v1);
+    plot(&log, "comparison", 1, k1, v1);
   }
   plots_finish(&log);
   if (log.n) return wvbi_error_set(err, WVBI_EIO, "%s: incomplete: %s not drawn", dir, log.failed);
