@@ -771,7 +771,7 @@ static void sumo_report(void *state, char *buf, size_t n) {
 static void sumo_free(void *state) {
   sumo_src *c = state;
   if (!c) return;
-  if (c->api && c->started) c->api->close();
+  if (c->api && c->started) wvbi_traffic_session_close(c->api);
   if (c->rec) wvbi_output_csv_abort(c->rec); /* a recording not finished leaves no file */
   replay_build_free(c->build);
   wvbi_traffic_recording_release(c->recording);
@@ -839,7 +839,7 @@ static int start_sumo(const wvbi_scenario *s, const wvbi_sumo_api *api, const ch
     argv[argc++] = routes;
   }
   char msg[1024] = "";
-  if (api->start(argv, argc, s->traffic.sumo_port, msg, sizeof msg))
+  if (wvbi_traffic_session_start(api, argv, argc, s->traffic.sumo_port, msg, sizeof msg))
     return wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.sumocfg: SUMO could not start %s: %s", s->path,
                           s->traffic.sumocfg, msg);
   return WVBI_OK;
@@ -890,7 +890,7 @@ int wvbi_traffic_net_load(const wvbi_scenario *s, wvbi_traffic_net *net, char **
     if (rc) free(l.text);
     else *types = l.text ? l.text : calloc(1, 1);
   }
-  api->close();
+  wvbi_traffic_session_close(api);
   if (rc) wvbi_traffic_net_free(net);
   return rc;
 #endif
@@ -918,7 +918,7 @@ int wvbi_traffic_sumo_check(const wvbi_scenario *s, wvbi_error *err) {
   /* Which vehicle types the routes use (through flows and distributions) is
    * known only as SUMO loads them: an unmapped one is refused by the run when
    * its first vehicle appears (exit 2, nothing written). */
-  api->close();
+  wvbi_traffic_session_close(api);
   return WVBI_OK;
 #endif
 }

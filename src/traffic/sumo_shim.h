@@ -53,6 +53,15 @@ typedef struct wvbi_sumo_api {
 extern const wvbi_sumo_api wvbi_traffic_shim_libsumo;
 extern const wvbi_sumo_api wvbi_traffic_shim_libtraci;
 
+/* A session (session.c): one simulation per process, whichever backend,
+ * held from start to close; a second caller waits for the first to close.
+ * Every other call of a backend is made between the two. start returns as
+ * api->start does (a failed start holds nothing); close ends what start
+ * began. */
+int wvbi_traffic_session_start(const wvbi_sumo_api *api, const char *const *argv, int argc, int port, char *err,
+                               size_t n);
+void wvbi_traffic_session_close(const wvbi_sumo_api *api);
+
 #ifdef __cplusplus
 }
 #endif

@@ -264,15 +264,22 @@ const char *__lsan_default_suppressions(void);
 const char *__lsan_default_suppressions(void) { return "leak:libxerces-c\nleak:libicuuc\n"; }
 #endif
 
-/* SUMO's free flow recorded for 30 s: its replay parses nothing, and gives
- * what a fresh parse of the file gives (the cache cleared). */
-static void test_recorded_as_parsed(void **state) {
-  (void)state;
+/* The shipped free-flow scenario on the queensferry-like deck (its length set as the modes would). */
+static wvbi_scenario *free_flow(void) {
   if (!getenv("SUMO_HOME")) setenv("SUMO_HOME", "/usr/share/sumo", 1);
   wvbi_scenario *s = NULL;
   wvbi_error err = {0};
   if (wvbi_scenario_load(WVBI_SOURCE_DIR "/scenarios/free-flow.yaml", &s, &err)) fail_msg("%s", err.msg);
   s->deck.length = 2643.0;
+  return s;
+}
+
+/* SUMO's free flow recorded for 30 s: its replay parses nothing, and gives
+ * what a fresh parse of the file gives (the cache cleared). */
+static void test_recorded_as_parsed(void **state) {
+  (void)state;
+  wvbi_scenario *s = free_flow();
+  wvbi_error err = {0};
   s->analysis.duration = 30;
   const char *csv = tmp_path("rec.csv");
   wvbi_traffic_recording_cache_clear();
@@ -287,6 +294,60 @@ static void test_recorded_as_parsed(void **state) {
   assert_same_trace(&ta, &tb);
   wvbi_scenario_free(s);
 }
+
+/* libsumo is one simulation per process (src/traffic/session.c): four
+ * threads that each load the free-flow network three times at once take
+ * turns (without the session they crash in Simulation::start), each finds
+ * the network's three lanes per direction, and a configuration SUMO refuses
+ * leaves nothing behind: the next start in the process works. */
+typedef struct lanes_worker {
+  const wvbi_scenario *s;
+  int rc;
+  size_t n;
+  double e[WVBI_MAX_ROAD_LANES];
+} lanes_worker;
+
+static void *lanes_of(void *arg) {
+  lanes_worker *w = arg;
+  wvbi_error err = {0};
+  for (int k = 0; k < 3 && !w->rc; k++) w->rc = wvbi_traffic_lanes(w->s, w->e, WVBI_MAX_ROAD_LANES, &w->n, &err);
+  if (w->rc) fprintf(stderr, "lanes: %s\n", err.msg);
+  return NULL;
+}
+
+static void test_one_simulation_at_a_time(void **state) {
+  (void)state;
+  wvbi_scenario *s = free_flow();
+  wvbi_error err = {0};
+  pthread_t th[4];
+  static lanes_worker w[4];
+  for (int k = 0; k < 4; k++) {
+    w[k] = (lanes_worker){.s = s};
+    assert_int_equal(pthread_create(&th[k], NULL, lanes_of, &w[k]), 0);
+  }
+  for (int k = 0; k < 4; k++) pthread_join(th[k], NULL);
+  /* sumo-net/bridge.net.xml: the deck's three lanes each way, at the scenario's eccentricities within 1 mm */
+  assert_int_equal(s->deck.n_lanes, 6);
+  for (int k = 0; k < 4; k++) {
+    assert_int_equal(w[k].rc, WVBI_OK);
+    assert_int_equal(w[k].n, 6);
+    for (size_t l = 0; l < 6; l++) assert_near(w[k].e[l], s->deck.lanes[l].e, 1e-3);
+    assert_memory_equal(w[k].e, w[0].e, 6 * sizeof w[0].e[0]);
+  }
+  /* a network file that is not there: SUMO refuses it; then the real one starts */
+  const char *cfg = tmp_path("missing.sumocfg");
+  write_text(cfg, "<configuration><input><net-file value=\"missing.net.xml\"/></input></configuration>\n");
+  wvbi_scenario bad = *s;
+  bad.traffic.sumocfg = (char *)cfg;
+  if (wvbi_traffic_sumo_check(&bad, &err) != WVBI_EINPUT) fail_msg("a missing network passed: %s", err.msg);
+  fprintf(stderr, "(expected) %s\n", err.msg);
+  assert_non_null(strstr(err.msg, "SUMO does not start"));
+  lanes_worker again = {.s = s};
+  lanes_of(&again);
+  assert_int_equal(again.rc, WVBI_OK);
+  assert_memory_equal(again.e, w[0].e, 6 * sizeof w[0].e[0]);
+  wvbi_scenario_free(s);
+}
 #endif
 
 int main(void) {
@@ -294,7 +355,7 @@ int main(void) {
       cmocka_unit_test(test_cached_as_parsed), cmocka_unit_test(test_rewritten_file),
       cmocka_unit_test(test_errors_not_cached), cmocka_unit_test(test_threads),
 #ifdef WVBI_SUMO
-      cmocka_unit_test(test_recorded_as_parsed),
+      cmocka_unit_test(test_recorded_as_parsed), cmocka_unit_test(test_one_simulation_at_a_time),
 #endif
   };
   const int rc = cmocka_run_group_tests(tests, tmpdir_setup, tmpdir_teardown);
