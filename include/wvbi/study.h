@@ -55,6 +55,13 @@ WVBI_API int wvbi_study_check(const wvbi_scenario *s, const wvbi_modes *m, const
                               wvbi_error *err);
 
 WVBI_API int wvbi_study_create(wvbi_scenario *s, const wvbi_modes *m, double U, wvbi_study **out, wvbi_error *err);
+/* The same with the lane centres the traffic drives on given (n_lanes of
+ * lane_e, as wvbi_traffic_lanes gives them; copied): they do not depend on U,
+ * and a SUMO scenario's come from its network through libsumo, one
+ * simulation per process. A sweep finds them once per scenario, before its
+ * threads create the studies of every U. lane_e NULL: found here. */
+WVBI_API int wvbi_study_create_on_lanes(wvbi_scenario *s, const wvbi_modes *m, double U, const double *lane_e,
+                                        size_t n_lanes, wvbi_study **out, wvbi_error *err);
 WVBI_API void wvbi_study_free(wvbi_study *st);
 
 /* One record: wind, buffeting forces and pavement (reproducible from the seed). */

@@ -24,6 +24,11 @@ void wvbi_study_free(wvbi_study *st) {
 }
 
 int wvbi_study_create(wvbi_scenario *s, const wvbi_modes *m, double U, wvbi_study **out, wvbi_error *err) {
+  return wvbi_study_create_on_lanes(s, m, U, NULL, 0, out, err);
+}
+
+int wvbi_study_create_on_lanes(wvbi_scenario *s, const wvbi_modes *m, double U, const double *lane_e, size_t n_lanes,
+                               wvbi_study **out, wvbi_error *err) {
   *out = NULL;
   wvbi_study *st = calloc(1, sizeof *st);
   if (!st) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
@@ -47,9 +52,17 @@ int wvbi_study_create(wvbi_scenario *s, const wvbi_modes *m, double U, wvbi_stud
       if (!wvbi_vehicle_registry_get(&st->reg, name, err)) { rc = WVBI_EINPUT; goto fail; }
     }
   /* The lane-to-wheel-line adapter: the road surface where the traffic's lanes are. */
-  if (s->traffic.kind != WVBI_TRAFFIC_NONE &&
-      (rc = wvbi_traffic_lanes(s, st->lane_e, WVBI_MAX_ROAD_LANES, &st->n_lanes, err)))
+  if (lane_e) {
+    if (n_lanes > WVBI_MAX_ROAD_LANES) {
+      rc = wvbi_error_set(err, WVBI_EINPUT, "study: %zu lane positions, at most %d", n_lanes, WVBI_MAX_ROAD_LANES);
+      goto fail;
+    }
+    if (n_lanes) memcpy(st->lane_e, lane_e, n_lanes * sizeof *lane_e);
+    st->n_lanes = n_lanes;
+  } else if (s->traffic.kind != WVBI_TRAFFIC_NONE &&
+             (rc = wvbi_traffic_lanes(s, st->lane_e, WVBI_MAX_ROAD_LANES, &st->n_lanes, err))) {
     goto fail;
+  }
   if ((rc = wvbi_study_surface_spec(st, s->pavement.road, s->pavement.correlation, s->pavement.wheel_radius,
                                      &st->surface_spec, err)))
     goto fail;

@@ -400,12 +400,21 @@ static long next_unit(const char *path) {
 
 /* ---- set-up --------------------------------------------------------------- */
 
-/* Wind factors per (scenario, U), threads over U. */
+/* Wind factors per (scenario, U), threads over U. The lanes the traffic
+ * drives on do not depend on U: they are found once per scenario, here in
+ * the calling thread (a SUMO scenario's from its network through libsumo,
+ * one simulation per process), before the threads. */
 static int make_studies(sweep_plan *p, int threads, wvbi_error *err) {
   (void)threads; /* without OpenMP */
   const double t0 = wvbi_core_now();
   for (size_t k = 0; k < p->n_scn; k++) {
     sweep_scn *sc = &p->scns[k];
+    double lane_e[WVBI_MAX_ROAD_LANES];
+    size_t n_lanes = 0;
+    if (sc->s->traffic.kind != WVBI_TRAFFIC_NONE) {
+      const int lrc = wvbi_traffic_lanes(sc->s, lane_e, WVBI_MAX_ROAD_LANES, &n_lanes, err);
+      if (lrc) return lrc;
+    }
     sc->study = calloc(p->o->n_u, sizeof *sc->study);
     int frc = sc->study ? WVBI_OK : wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
@@ -415,7 +424,7 @@ static int make_studies(sweep_plan *p, int threads, wvbi_error *err) {
 #pragma omp atomic read
       skip = frc;
       if (skip) continue;
-      int r2 = wvbi_study_create(sc->s, sc->m, p->o->u[iu], &sc->study[iu], &e2);
+      int r2 = wvbi_study_create_on_lanes(sc->s, sc->m, p->o->u[iu], lane_e, n_lanes, &sc->study[iu], &e2);
       if (r2) {
 #pragma omp critical(wvbi_sweep_err)
         if (!frc) {
@@ -558,7 +567,7 @@ int sweep_exec(sweep_plan *p, wvbi_sweep_report *rep, wvbi_error *err) {
   exec_ctx c = {.p = p, .t0 = wvbi_core_now(), .tty = p->rank == 0 && isatty(STDERR_FILENO), .pre = &pre,
                 .analysis_threads = analysis_threads(p, threads)};
   /* the studies first: a SUMO scenario's lanes come from its network through
-   * libsumo, which cannot serve two threads at once */
+   * libsumo, which serves one simulation at a time (make_studies) */
   int rc = make_studies(p, threads, err);
   if (!rc && overlap_recording(p)) {
     /* SUMO records in this thread; meanwhile another makes the first unit's
@@ -566,7 +575,7 @@ int sweep_exec(sweep_plan *p, wvbi_sweep_report *rep, wvbi_error *err) {
 #ifdef _OPENMP
 #pragma omp parallel num_threads(2)
     {
-      if (omp_get_thread_num() == 0) rc = record_traffic(p, err); /* libsumo's options are its thread's */
+      if (omp_get_thread_num() == 0) rc = record_traffic(p, err); /* the calling thread, as the lanes */
       else inputs_ahead(p, 1, &pre);
     }
 #endif
