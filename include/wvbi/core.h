@@ -156,6 +156,14 @@ WVBI_API double wvbi_core_now(void);
 WVBI_API void wvbi_core_fftw_lock(void);
 WVBI_API void wvbi_core_fftw_unlock(void);
 
+/* Starts argv[0] (searched on PATH when it has no '/') without fork
+ * (src/core/spawn.c: fork would run OpenBLAS's fork handler, which stops its
+ * threads under another thread's call): in folder dir (NULL: this process's),
+ * its stdout and stderr into the file log (relative to dir; NULL: its stdout
+ * to this process's stderr). Returns 0 with *pid set, or an errno (ENOENT: no
+ * such program, or no folder dir). The caller waits for it (waitpid). */
+WVBI_API int wvbi_core_spawn(char *const argv[], const char *dir, const char *log, long *pid);
+
 /* Forward DFTs X_k = sum_n x_n e^{-2 pi i n k / n} (k = 0 .. n/2) of `count`
  * real records of length n, record r at x + r ldx, its transform as re, im
  * pairs at X + r ldX (ldX >= 2 (n/2 + 1) doubles). As fast for any n as for

@@ -34,15 +34,13 @@ static int find_ccx(char *out, size_t n) {
 static int run_ccx(const char *dir, wvbi_error *err) {
   fflush(stdout);
   fflush(stderr);
-  const pid_t pid = fork();
-  if (pid < 0) return wvbi_error_set(err, WVBI_EIO, "ccx: cannot start: %s", strerror(errno));
-  if (pid == 0) {
-    if (chdir(dir) != 0) _exit(126);
-    FILE *log = freopen("ccx.log", "w", stdout);
-    if (log) dup2(STDOUT_FILENO, STDERR_FILENO);
-    execlp("ccx", "ccx", "-i", "model", (char *)NULL);
-    _exit(127);
-  }
+  char *argv[] = {"ccx", "-i", "model", NULL};
+  long child = 0;
+  const int e = wvbi_core_spawn(argv, dir, "ccx.log", &child);
+  if (e == ENOENT && access(dir, X_OK) == 0)
+    return wvbi_error_set(err, WVBI_EINPUT, "ccx not found: install the Debian package calculix-ccx (scripts/install-deps.sh)");
+  if (e) return wvbi_error_set(err, WVBI_EIO, "ccx: cannot start in %s: %s", dir, strerror(e));
+  const pid_t pid = (pid_t)child;
   int st = 0;
   while (waitpid(pid, &st, 0) < 0)
     if (errno != EINTR) return wvbi_error_set(err, WVBI_EIO, "ccx: %s", strerror(errno));

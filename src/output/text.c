@@ -27,16 +27,12 @@ int wvbi_output_write_text(const char *path, const char *text, wvbi_error *err) 
 int wvbi_output_start_gnuplot(const char *dir, const char *script, long *pid, wvbi_error *err) {
   fflush(stdout);
   fflush(stderr);
-  const pid_t p = fork();
-  if (p < 0) return wvbi_error_set(err, WVBI_EIO, "gnuplot: cannot start: %s", strerror(errno));
-  if (p == 0) {
-    /* gnuplot's messages go to stderr; no shell sees the paths */
-    dup2(STDERR_FILENO, STDOUT_FILENO);
-    if (chdir(dir) != 0) _exit(126);
-    execlp("gnuplot", "gnuplot", script, (char *)NULL);
-    _exit(127);
-  }
-  *pid = (long)p;
+  /* in the folder of the data; gnuplot's messages go to stderr; no shell sees the paths */
+  char *argv[] = {"gnuplot", (char *)script, NULL};
+  const int e = wvbi_core_spawn(argv, dir, NULL, pid);
+  if (e == ENOENT && access(dir, X_OK) == 0)
+    return wvbi_error_set(err, WVBI_EIO, "gnuplot not found (Debian package gnuplot-nox): %s/%s not drawn", dir, script);
+  if (e) return wvbi_error_set(err, WVBI_EIO, "gnuplot: cannot start in %s: %s", dir, strerror(e));
   return WVBI_OK;
 }
 

@@ -14,7 +14,6 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
-#include <fcntl.h>
 #include <unistd.h>
 
 #include "wvbi/output.h"
@@ -86,17 +85,10 @@ done:
 static int run_tool(char *const argv[], const char *log, wvbi_error *err) {
   fflush(stdout);
   fflush(stderr);
-  const pid_t pid = fork();
-  if (pid < 0) return wvbi_error_set(err, WVBI_EIO, "%s: cannot start: %s", argv[1], strerror(errno));
-  if (pid == 0) {
-    const int fd = open(log, O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd >= 0) {
-      dup2(fd, STDOUT_FILENO);
-      dup2(fd, STDERR_FILENO);
-    }
-    execv(argv[0], argv);
-    _exit(127);
-  }
+  long child = 0;
+  const int e = wvbi_core_spawn(argv, NULL, log, &child);
+  if (e) return wvbi_error_set(err, WVBI_EIO, "%s: cannot start %s: %s", argv[1], argv[0], strerror(e));
+  const pid_t pid = (pid_t)child;
   int st = 0;
   while (waitpid(pid, &st, 0) < 0)
     if (errno != EINTR) return wvbi_error_set(err, WVBI_EIO, "%s: %s", argv[1], strerror(errno));

@@ -1,6 +1,8 @@
 /* Core: Philox4x32-10 known answers (Random123 kat_vectors), uniform range and
  * independence of keys, interpolation, segment search, DFTs of any length
- * against the O(n^2) sum, the content digest. */
+ * against the O(n^2) sum, the content digest, programs started without fork. */
+#include <errno.h>
+#include <pthread.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -8,6 +10,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <cmocka.h>
 
 #include "test_util.h"
@@ -194,6 +198,43 @@ static void test_digest(void **state) {
   free(b);
 }
 
+/* Programs started without fork (src/core/spawn.c): no fork handler runs
+ * (OpenBLAS's stops its threads under other threads' calls), the program
+ * works in the folder given with its output in the log there, and a missing
+ * program or folder is ENOENT. */
+static int fork_handlers;
+static void count_fork(void) { fork_handlers++; }
+
+static void test_spawn(void **state) {
+  (void)state;
+  assert_int_equal(pthread_atfork(count_fork, NULL, NULL), 0);
+  char *argv[] = {"sh", "-c", "pwd; echo to-stderr >&2; exit 3", NULL};
+  long pid = 0;
+  assert_int_equal(wvbi_core_spawn(argv, test_tmpdir, "spawn.log", &pid), 0);
+  int st = 0;
+  assert_int_equal(waitpid((pid_t)pid, &st, 0), (pid_t)pid);
+  assert_true(WIFEXITED(st) && WEXITSTATUS(st) == 3);
+  assert_int_equal(fork_handlers, 0);
+  char path[128], text[256] = "", expect[256];
+  snprintf(path, sizeof path, "%s/spawn.log", test_tmpdir);
+  FILE *f = fopen(path, "r");
+  assert_non_null(f);
+  text[fread(text, 1, sizeof text - 1, f)] = '\0';
+  fclose(f);
+  char *real = realpath(test_tmpdir, NULL);
+  snprintf(expect, sizeof expect, "%s\nto-stderr\n", real);
+  free(real);
+  assert_string_equal(text, expect);
+  char *none[] = {"wvbi-no-such-program", NULL};
+  assert_int_equal(wvbi_core_spawn(none, NULL, NULL, &pid), ENOENT);
+  assert_int_equal(wvbi_core_spawn(argv, "/nonexistent-wvbi-folder", NULL, &pid), ENOENT);
+  /* the handler counts a real fork: the check above can fail */
+  const pid_t p = fork();
+  if (p == 0) _exit(0);
+  waitpid(p, NULL, 0);
+  assert_int_equal(fork_handlers, 1);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_philox_known_answers),
@@ -203,6 +244,7 @@ int main(void) {
       cmocka_unit_test(test_dft_any_length),
       cmocka_unit_test(test_dft_handle_reuse),
       cmocka_unit_test(test_digest),
+      cmocka_unit_test(test_spawn),
   };
   return cmocka_run_group_tests(tests, tmpdir_setup, tmpdir_teardown);
 }
