@@ -1,6 +1,8 @@
 """The Python layer against the installed library (run by tests/install/test_install.sh
 with PYTHONPATH and WVBI_LIB pointing at a temporary prefix)."""
 import os
+import re
+import threading
 
 import numpy as np
 import pytest
@@ -65,3 +67,46 @@ def test_pandas_when_installed(tmp_path):
     pd = pytest.importorskip("pandas")
     res = wvbi.run(SHORT, records=1, out=tmp_path / "p")
     assert isinstance(res.table("vehicles"), pd.DataFrame)
+
+
+def _shrunk_sumo(tmp_path, name):
+    """A shipped SUMO scenario shrunk as tests/cli/test_sumo_matrix.sh does: 60 s
+    of traffic on a 70 s wind record cut at 2 Hz, its SUMO files found from the copy."""
+    text = open(os.path.join(SRC, "scenarios", name + ".yaml"), encoding="utf-8").read()
+    text = text.replace("sumocfg: sumo/", "sumocfg: " + os.path.join(SRC, "scenarios", "sumo") + "/")
+    text = text.replace("\nwind:\n", "\nwind:\n  cutoff_hz: 2\n")
+    text = re.sub(r"(\nwind:\n(?:  .*\n)*?)  duration_s: \d+", r"\1  duration_s: 70", text)
+    text = re.sub(r"(\nanalysis:\n(?:  .*\n)*?)  duration_s: \d+", r"\1  duration_s: 60", text)
+    path = tmp_path / (name + ".yaml")
+    path.write_text(text)
+    return path
+
+
+def test_two_threads_on_sumo_scenarios(tmp_path):
+    # libsumo is one simulation per process: two Python threads checking and
+    # running SUMO scenarios at once take turns at it (src/traffic/session.c)
+    # and give the same bytes as each run alone. Before, two at once crashed
+    # the process in Simulation::start.
+    scns = {"a": _shrunk_sumo(tmp_path, "free-flow"), "b": _shrunk_sumo(tmp_path, "peak-hour")}
+    done, errors = {}, []
+
+    def work(key):
+        try:
+            info = wvbi.check(scns[key])
+            assert info["deck_length_m"] == pytest.approx(2643.0)
+            done[key] = wvbi.run(scns[key], records=1, out=tmp_path / key)
+        except Exception as e:  # reported below, in the main thread
+            errors.append(e)
+
+    threads = [threading.Thread(target=work, args=(k,)) for k in scns]
+    for th in threads:
+        th.start()
+    for th in threads:
+        th.join()
+    assert not errors, errors
+    for key in scns:
+        assert done[key].n_failed == 0 and len(done[key].vehicles) > 0
+        alone = wvbi.run(scns[key], records=1, out=tmp_path / (key + "-alone"))
+        for table in ("vehicles.csv", "cases.csv", "deck.csv"):
+            with open(tmp_path / key / table, "rb") as f, open(tmp_path / (key + "-alone") / table, "rb") as g:
+                assert f.read() == g.read(), (key, table)
