@@ -83,14 +83,14 @@ int main(int argc, char **argv) {
   if (wvbi_traffic_map_build(s, &net, &map, &err)) die(&err);
   const double t_map_build = bench_now() - t0;
   wvbi_sumo_state *st = malloc(s->traffic.max_vehicles * sizeof *st);
-  char (*ids)[64] = malloc(100000 * sizeof *ids);
+  const char **ids = malloc(100000 * sizeof *ids); /* the shim's, valid while SUMO runs */
   size_t n_ids = 0;
   const int reps = 200;
   t0 = bench_now();
   for (int r = 0; r < reps; r++)
     for (size_t g = 0; g < map->n_edges; g++) {
       int n = api->edge_vehicles(map->edges[g].id, st, (int)s->traffic.max_vehicles, msg, sizeof msg);
-      for (int i = 0; r == 0 && i < n && n_ids < 100000; i++) memcpy(ids[n_ids++], st[i].id, 64);
+      for (int i = 0; r == 0 && i < n && n_ids < 100000; i++) ids[n_ids++] = st[i].id;
     }
   const double t_all = (bench_now() - t0) / reps;
   t0 = bench_now();

@@ -61,11 +61,13 @@ typedef struct wvbi_ped_curves {
 } wvbi_ped_curves;
 WVBI_API int wvbi_assess_ped_curves_load(const char *csv, wvbi_ped_curves *c, wvbi_error *err);
 
-/* Result of one vehicle's trip. */
+/* Result of one vehicle's trip. Its strings (any length) are the traffic
+ * source's and the vehicle registry's: valid until the analysis ends
+ * (wvbi_study_analyse returns); a consumer that keeps them copies them. */
 typedef struct wvbi_vehicle_result {
   long id;
-  char name[64];      /* the traffic source's id (SUMO), or empty */
-  char model[128], vclass[16];
+  const char *name;   /* the traffic source's id (SUMO), or NULL */
+  const char *model, *vclass;
   int lane, direction;
   double speed_kmh, t_enter, t_exit;
   double eta_overturning, eta_sideslip, eta_accident, eta_comfort_centroid, eta_comfort_driver;

@@ -147,6 +147,10 @@ WVBI_API int wvbi_core_digest_file(const char *path, uint64_t out[2], size_t *le
  * that the golden results and this number change together). */
 #define WVBI_PHYSICS_VERSION 9
 
+/* A string printf-formatted into memory of its own size (caller frees), or
+ * NULL when out of memory: for names and paths of any length. */
+WVBI_API char *wvbi_core_format(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+
 /* Monotonic wall-clock time [s] (for timings and progress). */
 WVBI_API double wvbi_core_now(void);
 

@@ -103,9 +103,9 @@ typedef struct wvbi_scenario_axis {
   size_t n_downstream;      /* Downstream platform's axis, from A2. 0: straight. */
   double downstream[WVBI_MAX_AXIS_POINTS][2];
   size_t n_edges;           /* Edges that carry the deck towards A2 (A1 -> A2 order); on the deck only these count. */
-  char edges[WVBI_MAX_AXIS_EDGES][64];
+  char *edges[WVBI_MAX_AXIS_EDGES];    /* (owned; SUMO ids, any length) */
   size_t n_reverse_edges;   /* Edges that carry the deck towards A1. */
-  char reverse_edges[WVBI_MAX_AXIS_EDGES][64];
+  char *reverse_edges[WVBI_MAX_AXIS_EDGES];
   int has_z;                /* 1: z_m given */
   double z;                 /* Deck and platform level in the network's z [m]. */
   double z_tolerance;       /* Vehicles farther from it are on another road [m]. Default: 2.5. */
@@ -202,7 +202,7 @@ typedef struct wvbi_scenario {
 
   size_t n_vehicle_map;     /* SUMO vehicle type (type id or vClass) -> vehicle model */
   struct {
-    char match[64];
+    char *match;            /* a SUMO vehicle type id or vClass (owned; any length) */
     char *model;            /* a built-in name, or a file (resolved against the scenario's folder) */
   } vehicle_map[32];
 

@@ -12,11 +12,12 @@
 #include "wvbi/scenario.h"
 #include "wvbi/vehicle.h"
 
+/* Its strings (any length) are the source's, valid until the source is freed. */
 typedef struct wvbi_traffic_vehicle {
   long id;
-  char name[64];      /* the source's id (SUMO id), or empty */
+  const char *name;   /* the source's id (SUMO id), or NULL */
   const char *model;  /* vehicle model: a built-in name or a file (the scenario's string) */
-  char vclass[16];    /* e.g. truck, passenger, bus */
+  const char *vclass; /* e.g. truck, passenger, bus */
   int direction;      /* +1 towards +x, -1 towards -x */
   int lane;           /* lane index in its direction (0 = kerb side) */
   double e;           /* lane centre eccentricity [m] */
@@ -80,8 +81,8 @@ WVBI_API void wvbi_traffic_recording_cache_clear(void);
 
 /* A lane of the network with its shape, as SUMO gives it. */
 typedef struct wvbi_traffic_net_lane {
-  char id[80];
-  char edge[64];
+  char *id;           /* (owned; any length) */
+  char *edge;         /* (owned) */
   int index;          /* SUMO lane index on its edge (0 = kerb side) */
   double width, length;
   size_t n;           /* shape points */
@@ -132,7 +133,7 @@ WVBI_API void wvbi_traffic_road_project(const wvbi_traffic_road *r, double px, d
 
 /* A SUMO lane on the road. */
 typedef struct wvbi_traffic_lane {
-  char id[80], edge[64];
+  char *id, *edge;    /* (owned by the map; any length) */
   int index;          /* SUMO lane index */
   int direction;      /* +1 towards A2, -1 towards A1, 0: no length along the road */
   int internal;       /* a junction's internal lane */
@@ -147,7 +148,7 @@ typedef struct wvbi_traffic_lane {
 } wvbi_traffic_lane;
 
 typedef struct wvbi_traffic_map_edge {
-  char id[64];
+  const char *id;     /* its lanes' edge */
   size_t first, n;    /* its lanes in wvbi_traffic_map.lanes */
   int internal, on_deck;
   int direction;      /* of its lanes */
@@ -202,7 +203,7 @@ WVBI_API int wvbi_traffic_lanes(const wvbi_scenario *s, double *e, size_t cap, s
 typedef struct wvbi_traffic_count {
   int hour;           /* 0..23 */
   int direction;      /* +1 forward (towards A2), -1 backward */
-  char cls[64];       /* a SUMO vehicle type id */
+  char *cls;          /* a SUMO vehicle type id (owned; any length) */
   long vehicles;      /* counted in that hour */
   size_t line;        /* in the file */
 } wvbi_traffic_count;

@@ -41,6 +41,10 @@ typedef struct wvbi_contact_def {
   double static_load; /* Vertical contact force at rest [N]. */
 } wvbi_contact_def;
 
+/* A model's name: a file name without .yaml (a file system's file names
+ * have at most 255 bytes) and "@" and a variant's name (at most 15). */
+#define WVBI_VEHICLE_NAME_MAX (255 + 1 + 15)
+
 /* A variant of a vehicle file: a payload on the body and, for another body
  * type, another aerodynamic area (docs/vehicles.md, "Variants"). */
 typedef struct wvbi_vehicle_variant {
@@ -55,7 +59,7 @@ typedef struct wvbi_vehicle_variant {
 /* A built vehicle model: matrices of the vehicle with its tyres held on a
  * rigid, fixed road (K includes the tyre springs), and its contacts. */
 typedef struct wvbi_vehicle_model {
-  char name[128];            /* the file name without .yaml */
+  char name[WVBI_VEHICLE_NAME_MAX + 1]; /* the file name without .yaml, and @variant */
   char file[4096];           /* the vehicle file read */
   char aero_file[4096];      /* its coefficient table ("" when none) */
   char topology[16];         /* twelve-dof, quarter-car, moving-force */

@@ -113,9 +113,9 @@ static int on_enter(void *ctx, const wvbi_engine *e, long slot, const wvbi_traff
   t->active = 1;
   memset(&t->r, 0, sizeof t->r);
   t->r.id = tv->id;
-  snprintf(t->r.name, sizeof t->r.name, "%s", tv->name);
-  snprintf(t->r.model, sizeof t->r.model, "%s", wvbi_engine_vehicle_at(e, slot)->model->name);
-  snprintf(t->r.vclass, sizeof t->r.vclass, "%s", tv->vclass);
+  t->r.name = tv->name;
+  t->r.model = wvbi_engine_vehicle_at(e, slot)->model->name;
+  t->r.vclass = tv->vclass ? tv->vclass : "";
   t->r.lane = tv->lane;
   t->r.direction = tv->direction;
   t->r.speed_kmh = tv->speed * 3.6;

@@ -89,6 +89,13 @@ static void check_name(resolve_ctx *c, const char *name) {
        shown, name[k] ? "..." : "");
 }
 
+/* A copy the scenario owns: a SUMO id of any length. */
+static char *own(resolve_ctx *c, const char *s) {
+  char *d = strdup(s);
+  need(c, d != NULL, "", "out of memory");
+  return d;
+}
+
 static char *resolve_path(resolve_ctx *c, const char *p) {
   return wvbi_core_path_join(c->s->dir, p);
 }
@@ -331,10 +338,9 @@ static void resolve_axis(resolve_ctx *c, const raw_axis *r) {
          a2[0], a2[1], b[0], b[1]);
   }
   a->n_edges = r->edges_count;
-  for (unsigned i = 0; i < r->edges_count; i++) snprintf(a->edges[i], sizeof a->edges[i], "%s", r->edges[i]);
+  for (unsigned i = 0; i < r->edges_count; i++) a->edges[i] = own(c, r->edges[i]);
   a->n_reverse_edges = r->reverse_edges_count;
-  for (unsigned i = 0; i < r->reverse_edges_count; i++)
-    snprintf(a->reverse_edges[i], sizeof a->reverse_edges[i], "%s", r->reverse_edges[i]);
+  for (unsigned i = 0; i < r->reverse_edges_count; i++) a->reverse_edges[i] = own(c, r->reverse_edges[i]);
   need(c, !a->n_reverse_edges || a->n_edges || a->n_points, "bridge.axis.reverse_edges",
        "expected edges (towards A2) or points_m with reverse_edges: they alone do not say where A1 is");
   a->has_z = r->z_m != NULL;
@@ -808,7 +814,7 @@ int wvbi_scenario_load(const char *path, wvbi_scenario **out, wvbi_error *err) {
     char p[64];
     snprintf(p, sizeof p, "vehicles[%u]", i);
     if (!need(&c, i < 32, p, "expected at most 32 vehicle mappings")) break;
-    snprintf(s->vehicle_map[i].match, sizeof s->vehicle_map[i].match, "%s", raw->vehicles[i].match);
+    s->vehicle_map[i].match = own(&c, raw->vehicles[i].match);
     s->vehicle_map[i].model = vehicle_ref(&c, raw->vehicles[i].model);
     s->n_vehicle_map++;
   }
@@ -881,7 +887,12 @@ void wvbi_scenario_free(wvbi_scenario *s) {
   free(s->bridge.fe.cables);
   free(s->traffic.sumocfg);
   free(s->traffic.convoy.model);
-  for (size_t i = 0; i < s->n_vehicle_map; i++) free(s->vehicle_map[i].model);
+  for (size_t i = 0; i < s->n_vehicle_map; i++) {
+    free(s->vehicle_map[i].match);
+    free(s->vehicle_map[i].model);
+  }
+  for (size_t i = 0; i < s->axis.n_edges; i++) free(s->axis.edges[i]);
+  for (size_t i = 0; i < s->axis.n_reverse_edges; i++) free(s->axis.reverse_edges[i]);
   free(s->traffic.replay);
   free(s->counts.file);
   free(s->counts.routes);

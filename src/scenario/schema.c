@@ -90,7 +90,7 @@ static const cyaml_schema_field_t ccx_fields[] = {
 
 /* bridge.axis: points are [x, y] pairs in the SUMO network's coordinates. */
 static const cyaml_schema_value_t point_entry = {CYAML_VALUE_SEQUENCE_FIXED(CYAML_FLAG_DEFAULT, double, &float_entry, 2)};
-static const cyaml_schema_value_t edge_entry = {CYAML_VALUE_STRING(CYAML_FLAG_POINTER, char, 1, 63)};
+static const cyaml_schema_value_t edge_entry = {CYAML_VALUE_STRING(CYAML_FLAG_POINTER, char, 1, CYAML_UNLIMITED)};
 
 static const cyaml_schema_field_t axis_fields[] = {
     CYAML_FIELD_SEQUENCE("points_m", OPTP, raw_axis, points_m, &point_entry, 2, WVBI_MAX_AXIS_POINTS),
@@ -194,7 +194,7 @@ static const cyaml_schema_field_t traffic_fields[] = {
     CYAML_FIELD_END};
 
 static const cyaml_schema_field_t vehicle_map_fields[] = {
-    CYAML_FIELD_STRING_PTR("match", REQ, raw_vehicle_map, match, 1, 64),
+    CYAML_FIELD_STRING_PTR("match", REQ, raw_vehicle_map, match, 1, CYAML_UNLIMITED),
     CYAML_FIELD_STRING_PTR("model", REQ, raw_vehicle_map, model, 1, 4095),
     CYAML_FIELD_END};
 static const cyaml_schema_value_t vehicle_map_entry = {

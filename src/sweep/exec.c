@@ -75,10 +75,21 @@ const char *const sweep_vehicle_cols[SWEEP_VEHICLE_COLS] = {
 const char *const sweep_deck_cols[6] = {"x_m", "line", "eta_ped_lateral_storm", "eta_ped_vertical_storm",
                                         "eta_ped_lateral_frequent", "eta_ped_vertical_frequent"};
 
+/* The vehicles of an analysis, written when it is done: their strings
+ * copied (a result's are valid only until the analysis ends). */
 typedef struct vrow_buf {
   wvbi_vehicle_result *v;
   size_t n, cap;
 } vrow_buf;
+
+static void vrow_free(vrow_buf *b) {
+  for (size_t i = 0; i < b->n; i++) {
+    free((char *)b->v[i].name);
+    free((char *)b->v[i].model);
+    free((char *)b->v[i].vclass);
+  }
+  free(b->v);
+}
 
 static int keep_vehicle(void *ctx, const wvbi_vehicle_result *r) {
   vrow_buf *b = ctx;
@@ -89,8 +100,13 @@ static int keep_vehicle(void *ctx, const wvbi_vehicle_result *r) {
     b->v = n;
     b->cap = cap;
   }
-  b->v[b->n++] = *r;
-  return 0;
+  wvbi_vehicle_result *v = &b->v[b->n];
+  *v = *r;
+  v->name = r->name ? strdup(r->name) : NULL;
+  v->model = strdup(r->model ? r->model : "");
+  v->vclass = strdup(r->vclass ? r->vclass : "");
+  b->n++;
+  return (r->name && !v->name) || !v->model || !v->vclass;
 }
 
 static void header(wvbi_csv_writer *w, const char *const *cols, size_t n) {
@@ -105,7 +121,7 @@ static int write_vehicles(const char *path, const vrow_buf *vb, const wvbi_study
   header(&w, sweep_vehicle_cols, SWEEP_VEHICLE_COLS);
   for (size_t i = 0; i < vb->n; i++) {
     const wvbi_vehicle_result *v = &vb->v[i];
-    if (v->name[0]) wvbi_output_csv_field_str(&w, v->name);
+    if (v->name && v->name[0]) wvbi_output_csv_field_str(&w, v->name);
     else wvbi_output_csv_field_long(&w, v->id);
     wvbi_output_csv_field_str(&w, v->model);
     wvbi_output_csv_field_str(&w, v->vclass);
@@ -216,7 +232,7 @@ static void analyse(exec_ctx *c, size_t i, size_t r, wvbi_study *st, const wvbi_
   int rc = wvbi_study_analyse(st, rec, p->cases[i].V, &hooks, &res, &e);
   if (p->o->stop && *p->o->stop) {
     if (!rc) wvbi_study_result_free(&res);
-    free(vb.v);
+    vrow_free(&vb);
     return; /* interrupted: this analysis is not done */
   }
   if (!rc) {
@@ -228,7 +244,7 @@ static void analyse(exec_ctx *c, size_t i, size_t r, wvbi_study *st, const wvbi_
     wvbi_study_result_free(&res);
   }
   if (rc) failed(c, i, r, &e);
-  free(vb.v);
+  vrow_free(&vb);
 #pragma omp critical(wvbi_sweep_progress)
   {
     c->done++;

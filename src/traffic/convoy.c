@@ -16,7 +16,7 @@ typedef struct convoy {
   double e;
   double x_in, length;     /* entry end and road length */
   const char *model;
-  char vclass[16]; /* truck for truck* models, else the model's name */
+  char *vclass;            /* truck for truck* models, else the model's name (owned) */
   double vehicle_length;   /* of the model [m] */
   char **models;           /* per vehicle when the model has variants (else NULL; owned) */
 } convoy;
@@ -34,7 +34,7 @@ static long convoy_at(void *state, double t, wvbi_traffic_vehicle *out, size_t c
     memset(v, 0, sizeof *v);
     v->id = (long)i + 1;
     v->model = c->models ? c->models[i] : c->model;
-    memcpy(v->vclass, c->vclass, sizeof v->vclass); /* both 16, NUL-terminated */
+    v->vclass = c->vclass;
     v->direction = c->dir;
     v->lane = c->lane;
     v->e = c->e;
@@ -56,6 +56,7 @@ static void convoy_free(void *state) {
   if (c && c->models)
     for (size_t i = 0; i < c->n; i++) free(c->models[i]);
   if (c) free(c->models);
+  if (c) free(c->vclass);
   free(c);
 }
 
@@ -81,11 +82,14 @@ int wvbi_traffic_convoy_create(const wvbi_scenario *s, double speed_kmh, wvbi_tr
   int rc = wvbi_vehicle_model_load(c->model, &vm, err);
   if (rc) { free(c); return rc; }
   c->vehicle_length = vm.length;
-  snprintf(c->vclass, sizeof c->vclass, "%.15s", strncmp(vm.name, "truck", 5) == 0 ? "truck" : vm.name);
+  if (!(c->vclass = strdup(strncmp(vm.name, "truck", 5) == 0 ? "truck" : vm.name))) {
+    free(c);
+    return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+  }
   if (vm.n_variants) {
     /* each vehicle its variant, drawn from (seed, its number): "<model>@<variant>" */
     c->models = calloc(c->n, sizeof *c->models);
-    if (!c->models) { free(c); return wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); }
+    if (!c->models) { convoy_free(c); return wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); }
     for (size_t i = 0; i < c->n; i++) {
       char id[32];
       snprintf(id, sizeof id, "%zu", i + 1);

@@ -23,6 +23,7 @@
 
 void wvbi_traffic_counts_free(wvbi_traffic_counts *c) {
   if (!c) return;
+  for (size_t i = 0; i < c->n; i++) free(c->rows[i].cls);
   free(c->rows);
   memset(c, 0, sizeof *c);
 }
@@ -54,7 +55,7 @@ int wvbi_traffic_counts_read(const char *csv, wvbi_traffic_counts *out, wvbi_err
     if (!(h >= 0 && h <= 23 && h == floor(h))) bad = "hour: expected an hour of the day 0..23";
     else if (strcmp(dir, "forward") != 0 && strcmp(dir, "backward") != 0)
       bad = "direction: expected forward (towards A2) or backward";
-    else if (!cls[0] || strlen(cls) >= sizeof c->cls) bad = "class: expected a SUMO vehicle type id";
+    else if (!cls[0]) bad = "class: expected a SUMO vehicle type id";
     else if (!(v >= 0 && v == floor(v) && v < 1e7)) bad = "vehicles: expected a count >= 0";
     if (bad) {
       rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: %s, found %s", csv, t.line[r], bad,
@@ -63,7 +64,7 @@ int wvbi_traffic_counts_read(const char *csv, wvbi_traffic_counts *out, wvbi_err
     }
     c->hour = (int)h;
     c->direction = dir[0] == 'f' ? 1 : -1;
-    snprintf(c->cls, sizeof c->cls, "%s", cls);
+    if (!(c->cls = strdup(cls))) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto done; }
     c->vehicles = (long)v;
     for (size_t q = 0; q + 1 < out->n; q++)
       if (out->rows[q].hour == c->hour && out->rows[q].direction == c->direction && strcmp(out->rows[q].cls, cls) == 0) {
@@ -112,6 +113,21 @@ static const char *sumo_tools(char *buf, size_t n) {
   const char *home = getenv("SUMO_HOME");
   snprintf(buf, n, "%s/tools", home && home[0] ? home : "/usr/share/sumo");
   return buf;
+}
+
+/* s with XML's five special characters escaped, for an attribute (caller frees). */
+static char *xml_escaped(const char *s) {
+  size_t n = 1;
+  for (const char *p = s; *p; p++) n += strchr("&<>\"'", *p) ? 6 : 1;
+  char *d = malloc(n), *q = d;
+  if (!d) return NULL;
+  for (const char *p = s; *p; p++) {
+    const char *e = *p == '&' ? "&amp;" : *p == '<' ? "&lt;" : *p == '>' ? "&gt;" : *p == '"' ? "&quot;" : *p == '\'' ? "&apos;" : NULL;
+    if (e) q += strlen(strcpy(q, e));
+    else *q++ = *p;
+  }
+  *q = '\0';
+  return d;
 }
 
 static int write_file(const char *path, const char *text, wvbi_error *err) {
@@ -171,13 +187,12 @@ int wvbi_traffic_demand_build(const wvbi_scenario *s, const char *dir, char *rou
   size_t n_hour = 0;
   for (size_t i = 0; i < counts.n; i++) {
     const wvbi_traffic_count *c = &counts.rows[i];
-    char want[80];
-    snprintf(want, sizeof want, "\n%s\n", c->cls);
-    char *all = malloc(strlen(types) + 2);
-    if (!all) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto done; }
-    snprintf(all, strlen(types) + 2, "\n%s", types);
-    const int known = strstr(all, want) != NULL;
+    char *want = wvbi_core_format("\n%s\n", c->cls), *all = wvbi_core_format("\n%s", types);
+    const int known = want && all && strstr(all, want) != NULL;
+    if (!want || !all) rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+    free(want);
     free(all);
+    if (rc) goto done;
     if (!known) {
       char list[512];
       snprintf(list, sizeof list, "%s", types);
@@ -235,26 +250,40 @@ int wvbi_traffic_demand_build(const wvbi_scenario *s, const char *dir, char *rou
         *(counts.rows[j].direction > 0 ? &nf : &nb) = counts.rows[j].vehicles;
     if (nf + nb == 0) continue;
     total += nf + nb;
-    char data[4400], out[4400], attrs[200], prefix[96], text[1024];
-    snprintf(data, sizeof data, "%s/counts_%s.xml", dir, c->cls);
-    snprintf(out, sizeof out, "%s/demand_%s.rou.xml", dir, c->cls);
-    snprintf(log, sizeof log, "%s/routeSampler_%s.log", dir, c->cls);
-    snprintf(text, sizeof text,
-             "<data>\n    <interval id=\"h%02d\" begin=\"0\" end=\"3600\">\n        <edge id=\"%s\" entered=\"%ld\"/>\n"
-             "        <edge id=\"%s\" entered=\"%ld\"/>\n    </interval>\n</data>\n",
-             k->hour, s->axis.edges[0], nf, s->axis.reverse_edges[0], nb);
-    if ((rc = write_file(data, text, err))) goto done;
-    snprintf(attrs, sizeof attrs, "type=\"%s\" departLane=\"best\" departSpeed=\"max\"", c->cls);
-    snprintf(prefix, sizeof prefix, "%s.", c->cls);
+    /* files named by the class's number (a type id of any length is no file name) */
+    char *data = wvbi_core_format("%s/counts_%zu.xml", dir, i), *out = wvbi_core_format("%s/demand_%zu.rou.xml", dir, i);
+    char *fwd = xml_escaped(s->axis.edges[0]), *bwd = xml_escaped(s->axis.reverse_edges[0]);
+    char *text = fwd && bwd ? wvbi_core_format("<data>\n    <interval id=\"h%02d\" begin=\"0\" end=\"3600\">\n"
+                                               "        <edge id=\"%s\" entered=\"%ld\"/>\n        <edge id=\"%s\" "
+                                               "entered=\"%ld\"/>\n    </interval>\n</data>\n",
+                                               k->hour, fwd, nf, bwd, nb)
+                            : NULL;
+    char *cls = xml_escaped(c->cls);
+    char *attrs = cls ? wvbi_core_format("type=\"%s\" departLane=\"best\" departSpeed=\"max\"", cls) : NULL;
+    char *prefix = wvbi_core_format("%s.", c->cls);
+    snprintf(log, sizeof log, "%s/routeSampler_%zu.log", dir, i);
     snprintf(tool, sizeof tool, "%s/routeSampler.py", tools);
+    if (!data || !out || !text || !attrs || !prefix) rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+    if (!rc) rc = write_file(data, text, err);
     char *argv[] = {"/usr/bin/python3", tool, "-r", cand, "-d", data, "-o", out, "--prefix", prefix, "-a", attrs,
                     "-s", seed, "-b", "0", "-e", "3600", NULL};
-    if ((rc = run_tool(argv, log, err))) goto done;
-    const size_t len = strlen(out);
-    if (used + len + 2 > n_routes) { rc = wvbi_error_set(err, WVBI_EINPUT, "%s: too many route files", s->path); goto done; }
-    if (wrote++) routes[used++] = ',';
-    memcpy(routes + used, out, len + 1);
-    used += len;
+    if (!rc) rc = run_tool(argv, log, err);
+    const size_t len = out ? strlen(out) : 0;
+    if (!rc && used + len + 2 > n_routes) rc = wvbi_error_set(err, WVBI_EINPUT, "%s: too many route files", s->path);
+    if (!rc) {
+      if (wrote++) routes[used++] = ',';
+      memcpy(routes + used, out, len + 1);
+      used += len;
+    }
+    free(data);
+    free(out);
+    free(fwd);
+    free(bwd);
+    free(text);
+    free(cls);
+    free(attrs);
+    free(prefix);
+    if (rc) goto done;
   }
   if (report && n_report)
     snprintf(report, n_report, "demand from %s, hour %d: %ld vehicles in %d classes (routeSampler)", k->file, k->hour,

@@ -39,15 +39,17 @@ int wvbi_traffic_net_add_lane(wvbi_traffic_net *net, const char *id, const char 
   }
   wvbi_traffic_net_lane *l = &net->lanes[net->n_lanes];
   memset(l, 0, sizeof *l);
-  snprintf(l->id, sizeof l->id, "%s", id);
-  snprintf(l->edge, sizeof l->edge, "%s", edge);
   const char *us = strrchr(id, '_');
   l->index = us ? atoi(us + 1) : 0;
   l->width = width;
   l->length = length;
+  l->id = strdup(id);
+  l->edge = strdup(edge);
   l->xyz = malloc((n ? n : 1) * 3 * sizeof *l->xyz);
   l->next = strdup(next ? next : "");
-  if (!l->xyz || !l->next) {
+  if (!l->id || !l->edge || !l->xyz || !l->next) {
+    free(l->id);
+    free(l->edge);
     free(l->xyz);
     free(l->next);
     return WVBI_ENOMEM;
@@ -61,6 +63,8 @@ int wvbi_traffic_net_add_lane(wvbi_traffic_net *net, const char *id, const char 
 void wvbi_traffic_net_free(wvbi_traffic_net *net) {
   if (!net) return;
   for (size_t i = 0; i < net->n_lanes; i++) {
+    free(net->lanes[i].id);
+    free(net->lanes[i].edge);
     free(net->lanes[i].xyz);
     free(net->lanes[i].next);
   }
@@ -346,7 +350,8 @@ static void refine_ends(const wvbi_traffic_road *r, int member, const double in_
   out->x1 = fmax(out->x1, x);
 }
 
-/* Maps one lane: the samples of its shape that lie on the road. */
+/* Maps one lane: the samples of its shape that lie on the road. 1: mapped,
+ * 0: not on the road, -1: out of memory. */
 static int map_lane(const wvbi_scenario *s, const wvbi_traffic_road *r, const wvbi_traffic_net_lane *nl,
                     wvbi_traffic_lane *out) {
   memset(out, 0, sizeof *out);
@@ -387,8 +392,11 @@ static int map_lane(const wvbi_scenario *s, const wvbi_traffic_road *r, const wv
     }
   }
   if (!any) return 0;
-  snprintf(out->id, sizeof out->id, "%s", nl->id);
-  snprintf(out->edge, sizeof out->edge, "%s", nl->edge);
+  if (!(out->id = strdup(nl->id)) || !(out->edge = strdup(nl->edge))) {
+    free(out->id);
+    out->id = NULL;
+    return -1; /* out of memory */
+  }
   out->index = nl->index;
   out->internal = nl->edge[0] == ':';
   out->width = nl->width;
@@ -472,6 +480,10 @@ void wvbi_traffic_map_free(wvbi_traffic_map *m) {
   free(m->road.p);
   free(m->road.x);
   free(m->road.seg);
+  for (size_t i = 0; i < m->n_lanes; i++) {
+    free(m->lanes[i].id);
+    free(m->lanes[i].edge);
+  }
   free(m->lanes);
   free(m->edges);
   free(m);
@@ -505,7 +517,11 @@ int wvbi_traffic_map_build(const wvbi_scenario *s, const wvbi_traffic_net *net, 
   if (rc) goto fail;
   m->lanes = calloc(net->n_lanes + 1, sizeof *m->lanes);
   if (!m->lanes) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto fail; }
-  for (size_t i = 0; i < net->n_lanes; i++) m->n_lanes += map_lane(s, &m->road, &net->lanes[i], &m->lanes[m->n_lanes]);
+  for (size_t i = 0; i < net->n_lanes; i++) {
+    const int mapped = map_lane(s, &m->road, &net->lanes[i], &m->lanes[m->n_lanes]);
+    if (mapped < 0) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto fail; }
+    m->n_lanes += (size_t)mapped;
+  }
   qsort(m->lanes, m->n_lanes, sizeof *m->lanes, cmp_lane);
   int deck_lanes = 0;
   for (size_t i = 0; i < m->n_lanes; i++) deck_lanes += m->lanes[i].on_deck;
@@ -533,7 +549,7 @@ int wvbi_traffic_map_build(const wvbi_scenario *s, const wvbi_traffic_net *net, 
     wvbi_traffic_map_edge *g = m->n_edges ? &m->edges[m->n_edges - 1] : NULL;
     if (!g || strcmp(g->id, m->lanes[i].edge) != 0) {
       g = &m->edges[m->n_edges++];
-      snprintf(g->id, sizeof g->id, "%s", m->lanes[i].edge);
+      g->id = m->lanes[i].edge;
       g->first = i;
       g->internal = m->lanes[i].internal;
     }

@@ -178,5 +178,6 @@ void wvbi_traffic_recording_free(wvbi_recording *r) {
   free(r->all);
   for (size_t i = 0; i < r->n_ids; i++) free(r->ids[i].model);
   free(r->ids);
+  wvbi_traffic_names_free(&r->names);
   free(r);
 }

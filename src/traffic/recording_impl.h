@@ -22,9 +22,21 @@ typedef struct snapshot {
   snap_vehicle *v;
 } snapshot;
 
+/* Names of any length (vehicle ids, types, classes), copied once into
+ * blocks that never move: the vehicles keep pointers to them for their
+ * whole run (names.c). */
+typedef struct name_block name_block;
+typedef struct name_pool {
+  name_block *head;
+  size_t bytes;
+} name_pool;
+/* A copy of s in the pool, or NULL when out of memory. */
+const char *wvbi_traffic_names_add(name_pool *p, const char *s);
+void wvbi_traffic_names_free(name_pool *p);
+
 typedef struct known {
-  char name[64];
-  char type[64], vclass[32];
+  const char *name;            /* in a name pool: the recording's, or the live source's */
+  const char *type, *vclass;   /* NULL until its first row (replay) or step (live) */
   long id;
   char *model; /* "<model>[@<variant>]" (owned); NULL until mapped */
   double first, last;
@@ -42,6 +54,7 @@ typedef struct wvbi_recording {
   size_t n_all;
   known *ids;              /* the vehicles in the order of the file (id k + 1), as a replay starts them: */
   size_t n_ids;            /* names, type and vClass; nothing mapped or seen */
+  name_pool names;         /* of ids */
   size_t n_road_lanes;     /* the road's lanes (rows with id "lane"), 0 when the file lists none */
   double road_e[WVBI_MAX_ROAD_LANES];
   size_t bytes;            /* of memory held */

@@ -26,6 +26,7 @@ typedef struct id_table {
   size_t n, cap;
   long *hash;
   size_t hash_cap;
+  name_pool *names; /* where the names of new vehicles are copied */
 } id_table;
 
 typedef struct replay_build replay_build;
@@ -48,7 +49,8 @@ typedef struct sumo_src {
   int closing;               /* the policy turns classes away */
   wvbi_sumo_state *buf;
   wvbi_vehicle_registry *reg; /* the mapped models, for their variants */
-  struct { char id[64], type[64], vclass[32]; } *names; /* of the live snapshot's vehicles */
+  name_pool pool;            /* live: the names of its vehicles */
+  struct { const char *id, *type, *vclass; } *names; /* of the live snapshot's new vehicles (the shim's) */
   size_t cap_names;
   char demand_dir[4200];     /* the counts' demand, removed with the source */
   char demand_report[512];
@@ -107,7 +109,7 @@ static known *lookup(id_table *t, const char *name, int create) {
   if (2 * (t->n + 1) > t->hash_cap && hash_grow(t)) return NULL;
   known *k = &t->v[t->n];
   memset(k, 0, sizeof *k);
-  snprintf(k->name, sizeof k->name, "%s", name);
+  if (!(k->name = wvbi_traffic_names_add(t->names, name))) return NULL;
   k->id = (long)++t->n;
   k->first = -1;
   k->seen = -1;
@@ -115,14 +117,6 @@ static known *lookup(id_table *t, const char *name, int create) {
   while (t->hash[h]) h = (h + 1) & (t->hash_cap - 1);
   t->hash[h] = k->id;
   return k;
-}
-
-/* src into dst of n bytes, cut at n - 1 (snprintf's "%s" without its format
- * parser: called for every vehicle and step of a recording) */
-static void copy_name(char *dst, size_t n, const char *src) {
-  const size_t k = strnlen(src, n - 1);
-  memcpy(dst, src, k);
-  dst[k] = '\0';
 }
 
 static int name_push(sumo_src *c, size_t i, const wvbi_sumo_state *st) {
@@ -133,9 +127,9 @@ static int name_push(sumo_src *c, size_t i, const wvbi_sumo_state *st) {
     c->names = n;
     c->cap_names = cap;
   }
-  copy_name(c->names[i].id, sizeof c->names[i].id, st->id);
-  copy_name(c->names[i].type, sizeof c->names[i].type, st->type);
-  copy_name(c->names[i].vclass, sizeof c->names[i].vclass, st->vclass);
+  c->names[i].id = st->id;
+  c->names[i].type = st->type;
+  c->names[i].vclass = st->vclass;
   return 0;
 }
 
@@ -243,6 +237,7 @@ static replay_build *replay_build_new(const wvbi_scenario *s, const char *csv, w
   if (!b) return NULL;
   b->csv = csv;
   b->err = err;
+  b->ids.names = &b->r->names;
   replay_bounds(s, &b->half, &b->x0, &b->x1);
   return b;
 }
@@ -375,10 +370,9 @@ static int replay_row_add(replay_build *b, const replay_row *row, wvbi_error *er
     return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: id: vehicle '%s' is a second time in the step at t = %.17g s",
                           b->csv, row->line, id, tt);
   k->seen = b->serial;
-  if (!k->type[0]) {
-    snprintf(k->type, sizeof k->type, "%s", row->f[2]);
-    snprintf(k->vclass, sizeof k->vclass, "%s", row->f[3]);
-  }
+  if (!k->type && (!(k->type = wvbi_traffic_names_add(b->ids.names, row->f[2])) ||
+                   !(k->vclass = wvbi_traffic_names_add(b->ids.names, row->f[3]))))
+    return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
   double d[7];
   for (int q = 0; q < 7; q++)
     if ((rc = replay_number(b, row, 4 + q, &d[q], err))) return rc;
@@ -632,9 +626,9 @@ static int live_snapshot(sumo_src *c, snapshot *out, wvbi_error *err) {
   for (size_t i = 0; i < out->n; i++) {
     if (out->v[i].id) continue;
     known *kn = lookup(&c->ids, c->names[i].id, 1);
-    if (!kn) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
-    copy_name(kn->type, sizeof kn->type, c->names[i].type);
-    copy_name(kn->vclass, sizeof kn->vclass, c->names[i].vclass);
+    if (!kn || !(kn->type = wvbi_traffic_names_add(&c->pool, c->names[i].type)) ||
+        !(kn->vclass = wvbi_traffic_names_add(&c->pool, c->names[i].vclass)))
+      return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
     out->v[i].id = kn->id;
   }
   if (c->rec) record_snapshot(c, out);
@@ -725,12 +719,9 @@ static long sumo_at(void *state, double t, wvbi_traffic_vehicle *out, size_t cap
     wvbi_traffic_vehicle *v = &out[k++];
     memset(v, 0, sizeof *v);
     v->id = b->id;
-    /* copies, not formatting, every step (both NUL-terminated within their size) */
-    _Static_assert(sizeof v->name == sizeof kn->name, "vehicle name sizes");
-    memcpy(v->name, kn->name, sizeof v->name);
+    v->name = kn->name; /* the source's, for its whole run */
     v->model = kn->model;
-    memcpy(v->vclass, kn->vclass, sizeof v->vclass - 1); /* its first 15 characters */
-    v->vclass[sizeof v->vclass - 1] = '\0';
+    v->vclass = kn->vclass;
     v->direction = b->dir;
     v->lane = lane_src->lane;
     v->e = lane_src->e;
@@ -782,6 +773,7 @@ static void sumo_free(void *state) {
   free(c->ids.hash);
   free(c->buf);
   free(c->names);
+  wvbi_traffic_names_free(&c->pool);
   free(c->reg);
   if (c->demand_dir[0]) wvbi_traffic_demand_remove(c->demand_dir);
   wvbi_traffic_map_free(c->map);
@@ -794,6 +786,7 @@ static sumo_src *src_new(const wvbi_scenario *s) {
   sumo_src *c = calloc(1, sizeof *c);
   if (!c) return NULL;
   c->s = s;
+  c->ids.names = &c->pool;
   c->max_veh = s->traffic.max_vehicles;
   c->t_end = s->analysis.duration > 0 ? s->analysis.duration : s->wind.duration;
   c->buf = malloc(c->max_veh * sizeof *c->buf);

@@ -28,8 +28,7 @@ void put(char *err, size_t n, const char *what, const std::exception &e) {
   if (err && n) std::snprintf(err, n, "%s: %s: %s", BACKEND, what, e.what());
 }
 
-// s into dst of n bytes, cut at n - 1 (as snprintf's "%s", without its parser: it is called for every
-// vehicle and step)
+// s into dst of n bytes, cut at n - 1 (as snprintf's "%s", without its parser); the option values only
 void copy(char *dst, size_t n, const std::string &s) {
   if (!n) return;
   const size_t k = s.size() < n - 1 ? s.size() : n - 1;
@@ -38,7 +37,9 @@ void copy(char *dst, size_t n, const std::string &s) {
 }
 
 // What does not change during a vehicle's trip: its type, class and length, asked of SUMO on its first
-// step only (each query is a search of SUMO's vehicles by name). Cleared when a simulation starts.
+// step only (each query is a search of SUMO's vehicles by name). Its id, type and class are handed out
+// as pointers into the map (ids of any length, no copy per step): the nodes of an unordered_map stay
+// where they are when it grows, and it is cleared only when a simulation starts or closes.
 struct fixed {
   std::string type, vclass;
   double length;
@@ -101,15 +102,15 @@ int edge_vehicles(const char *edge, wvbi_sumo_state *out, int cap, char *err, si
     for (const std::string &id : ids) {
       if (k == cap) break;
       wvbi_sumo_state &s = out[k++];
-      copy(s.id, sizeof s.id, id);
       auto f = fixed_of.find(id);
       if (f == fixed_of.end())
         f = fixed_of
                 .emplace(id, fixed{ns::Vehicle::getTypeID(id), ns::Vehicle::getVehicleClass(id),
                                    ns::Vehicle::getLength(id)})
                 .first;
-      copy(s.type, sizeof s.type, f->second.type);
-      copy(s.vclass, sizeof s.vclass, f->second.vclass);
+      s.id = f->first.c_str();
+      s.type = f->second.type.c_str();
+      s.vclass = f->second.vclass.c_str();
       s.length = f->second.length;
       s.lane = ns::Vehicle::getLaneIndex(id);
       s.speed = ns::Vehicle::getSpeed(id);

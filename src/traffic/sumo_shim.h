@@ -10,10 +10,12 @@
 extern "C" {
 #endif
 
+/* A vehicle as SUMO reports it. Its strings (any length) are the shim's,
+ * valid until the simulation closes. */
 typedef struct wvbi_sumo_state {
-  char id[64];
-  char type[64];
-  char vclass[32];
+  const char *id;
+  const char *type;
+  const char *vclass;
   int lane;          /* lane index on its edge */
   double speed;      /* [m/s] */
   double lat;        /* lateral offset from the lane centre [m] (0 unless the sublane model) */

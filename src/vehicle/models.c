@@ -289,28 +289,34 @@ double wvbi_vehicle_variant_uniform(uint64_t seed, const char *id) {
 int wvbi_vehicle_model_load(const char *name_or_path, wvbi_vehicle_model *m, wvbi_error *err) {
   memset(m, 0, sizeof *m);
   m->variant = -1;
-  /* "<name>@<variant>": the file's variant */
-  char base_name[1024], want[32] = "";
-  snprintf(base_name, sizeof base_name, "%s", name_or_path);
-  char *at = strrchr(base_name, '@');
-  if (at) {
-    snprintf(want, sizeof want, "%s", at + 1);
-    *at = '\0';
-    name_or_path = base_name;
-  }
-  char path[4096];
-  const size_t len = strlen(name_or_path);
-  if (len > 5 && strcmp(name_or_path + len - 5, ".yaml") == 0) snprintf(path, sizeof path, "%s", name_or_path);
-  else snprintf(path, sizeof path, "%s/vehicles/%s.yaml", wvbi_core_data_dir(), name_or_path);
-  snprintf(m->file, sizeof m->file, "%s", path);
+  /* "<name>@<variant>": the file's variant (an @ after the last /: a folder may hold one) */
+  char want[32] = "";
+  const char *at = strrchr(name_or_path, '@'), *slash = strrchr(name_or_path, '/');
+  if (at && slash && at < slash) at = NULL;
+  if (at && strlen(at + 1) >= sizeof want)
+    return wvbi_error_set(err, WVBI_EINPUT, "vehicle model %s: a variant's name has at most %zu characters", name_or_path,
+                          sizeof want - 1);
+  if (at) snprintf(want, sizeof want, "%s", at + 1);
+  const size_t len = at ? (size_t)(at - name_or_path) : strlen(name_or_path);
+  const int is_file = len > 5 && strncmp(name_or_path + len - 5, ".yaml", 5) == 0;
+  char path[sizeof m->file];
+  const int n = is_file ? snprintf(path, sizeof path, "%.*s", (int)len, name_or_path)
+                        : snprintf(path, sizeof path, "%s/vehicles/%.*s.yaml", wvbi_core_data_dir(), (int)len, name_or_path);
+  if (n < 0 || (size_t)n >= sizeof path)
+    return wvbi_error_set(err, WVBI_EINPUT, "vehicle model: a file path of at most %zu characters (PATH_MAX), found %d",
+                          sizeof path - 1, n);
+  memcpy(m->file, path, (size_t)n + 1);
   const char *base = strrchr(path, '/');
-  snprintf(m->name, sizeof m->name, "%.*s", (int)(strlen(base ? base + 1 : path) - 5), base ? base + 1 : path);
+  base = base ? base + 1 : path;
+  if (strlen(base) - 5 > 255)
+    return wvbi_error_set(err, WVBI_EINPUT, "vehicle model %s: a file name of at most 255 characters (with .yaml)", path);
+  snprintf(m->name, sizeof m->name, "%.*s", (int)(strlen(base) - 5), base);
   wvbi_vehicle_params *p = NULL;
   struct wvbi_scenario_keys *keys = NULL;
   int rc = wvbi_vehicle_params_load(path, &p, &keys, err);
   if (rc) {
     if (access(path, R_OK) != 0)
-      wvbi_error_set(err, WVBI_EINPUT, "unknown vehicle model '%s': no file %s", name_or_path, path);
+      wvbi_error_set(err, WVBI_EINPUT, "unknown vehicle model '%.*s': no file %s", (int)len, name_or_path, path);
     return rc;
   }
   const wvbi_vehicle_topology *t = NULL;

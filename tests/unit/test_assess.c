@@ -438,7 +438,8 @@ static void test_deck_against_reference(void **state) {
 /* Trips kept in the order on_vehicle gets them, and whether each came
  * during its own exit (on_exit of its vehicle running). */
 typedef struct trips {
-  wvbi_vehicle_result r[16];
+  wvbi_vehicle_result r[16]; /* their strings copied into model[] and vclass[], the pointers cleared */
+  char model[16][32], vclass[16][16];
   size_t n;
   long exiting; /* the id of the vehicle whose on_exit runs, or -1 */
   int at_own_exit[16];
@@ -448,14 +449,18 @@ static int keep_trip(void *ctx, const wvbi_vehicle_result *r) {
   trips *t = ctx;
   if (t->n == 16) return 1;
   t->at_own_exit[t->n] = t->exiting == r->id;
-  t->r[t->n++] = *r;
+  snprintf(t->model[t->n], sizeof t->model[0], "%s", r->model);
+  snprintf(t->vclass[t->n], sizeof t->vclass[0], "%s", r->vclass);
+  t->r[t->n] = *r;
+  t->r[t->n].name = t->r[t->n].model = t->r[t->n].vclass = NULL; /* the engine's and the test's, gone after it */
+  t->n++;
   return 0;
 }
 
 /* Ten trucks of different trip lengths through three slots, on a wind record
  * with turbulence: the slots' records go from trip to trip. */
 static void drive_trips(wvbi_assess *as, trips *out) {
-  wvbi_vehicle_model tr;
+  static wvbi_vehicle_model tr; /* outlives the call: the deferred trips name it at the flush */
   assert_int_equal(wvbi_vehicle_model_load("truck12", &tr, NULL), 0);
   wvbi_wind_record w = {.U = 25.0, .dt = 0.01, .n_points = 2, .n_steps = 4000};
   double xs[2] = {-1000, 5000};
@@ -535,6 +540,9 @@ static void test_deferred_trips(void **state) {
     own += (size_t)task_t.at_own_exit[i];
     assert_true(inline_t.r[i].eta_comfort_driver > 0);
     assert_memory_equal(&inline_t.r[i], &task_t.r[i], sizeof inline_t.r[i]);
+    assert_string_equal(inline_t.model[i], "truck12");
+    assert_string_equal(task_t.model[i], "truck12");
+    assert_string_equal(task_t.vclass[i], "truck");
   }
   print_message("deferred comfort: %d threads, %zu of 10 trips passed on during their own exit\n", team, own);
   /* with a second thread a trip's task is queued at its exit and done by the

@@ -82,7 +82,7 @@ static void write_recording(const char *path, int dx) {
 typedef struct trace {
   size_t n;
   wvbi_traffic_vehicle v[65536];
-  char model[65536][32];
+  char model[65536][32], name[65536][32], vclass[65536][16]; /* the source's strings, copied */
 } trace;
 
 static void replay_trace(const wvbi_scenario *s, const char *csv, trace *out) {
@@ -100,8 +100,11 @@ static void replay_trace(const wvbi_scenario *s, const char *csv, trace *out) {
     for (long i = 0; i < k; i++) {
       assert_true(out->n < 65536);
       snprintf(out->model[out->n], sizeof out->model[0], "%s", buf[i].model);
+      snprintf(out->name[out->n], sizeof out->name[0], "%s", buf[i].name);
+      snprintf(out->vclass[out->n], sizeof out->vclass[0], "%s", buf[i].vclass);
       out->v[out->n] = buf[i];
-      out->v[out->n++].model = NULL; /* the source's, freed with it */
+      out->v[out->n].model = out->v[out->n].name = out->v[out->n].vclass = NULL; /* the source's, freed with it */
+      out->n++;
     }
   }
   free(buf);
@@ -113,8 +116,8 @@ static void assert_same_trace(const trace *a, const trace *b) {
   for (size_t i = 0; i < a->n; i++) {
     const wvbi_traffic_vehicle *p = &a->v[i], *q = &b->v[i];
     assert_int_equal(p->id, q->id);
-    assert_string_equal(p->name, q->name);
-    assert_string_equal(p->vclass, q->vclass);
+    assert_string_equal(a->name[i], b->name[i]);
+    assert_string_equal(a->vclass[i], b->vclass[i]);
     assert_string_equal(a->model[i], b->model[i]);
     assert_int_equal(p->direction, q->direction);
     assert_int_equal(p->lane, q->lane);
@@ -131,7 +134,7 @@ static size_t loads(void) {
 /* The car's position at t = 0 in a trace. */
 static double car_x0(const trace *t) {
   for (size_t i = 0; i < t->n; i++)
-    if (strcmp(t->v[i].name, "c1") == 0) return t->v[i].x;
+    if (strcmp(t->name[i], "c1") == 0) return t->v[i].x;
   fail_msg("no car in the replay");
   return 0;
 }
