@@ -23,7 +23,8 @@ typedef struct wvbi_csv_table {
 WVBI_API int wvbi_output_csv_read(const char *path, wvbi_csv_table *t, wvbi_error *err);
 WVBI_API void wvbi_output_csv_table_free(wvbi_csv_table *t);
 /* The rows of CSV text buf[0..len) (a file's bytes, named path in the
- * messages) one by one, the header first: row(ctx, line, fields, n) with the
+ * messages) one by one, the header first (lines that start with # before it
+ * are comments: a recording's key): row(ctx, line, fields, n) with the
  * line the row starts on and its n NUL-terminated fields, valid during the
  * call; a nonzero return is out of memory. The same checks and messages as
  * wvbi_output_csv_read (which reads through it), reported after the last row:
@@ -59,6 +60,9 @@ WVBI_API void wvbi_output_csv_field_double(wvbi_csv_writer *w, double v);
 WVBI_API void wvbi_output_csv_field_double_prec(wvbi_csv_writer *w, double v, int digits);
 WVBI_API void wvbi_output_csv_field_long(wvbi_csv_writer *w, long v);
 WVBI_API void wvbi_output_csv_end_row(wvbi_csv_writer *w);
+/* A line "# text" before the header (wvbi_output_csv_scan passes over it);
+ * nothing once a field is written, or when text holds a line break. */
+WVBI_API void wvbi_output_csv_comment(wvbi_csv_writer *w, const char *text);
 /* Flushes, closes and renames into place. On error (a write failed, or a
  * non-finite number was given: no result file ever holds NaN or inf) the
  * temporary is removed and the error names the file. */

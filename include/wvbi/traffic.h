@@ -66,6 +66,17 @@ WVBI_API int wvbi_traffic_record(const wvbi_scenario *s, double U, const char *c
 /* What a live SUMO run needs, checked before it (wvbi check): SUMO starts on
  * the scenario's configuration (its options, network and first routes read). */
 WVBI_API int wvbi_traffic_sumo_check(const wvbi_scenario *s, wvbi_error *err);
+/* The key of the recording wvbi_traffic_record(s, U, ...) makes, written on
+ * its first line ("# wvbi traffic record, key HEX"): a hash of everything it
+ * depends on: the scenario file and the values a caller may set beside it
+ * (seed, duration, step, the deck), the policy applied or not at U, the
+ * counts file and its candidate routes, the sumocfg and every file SUMO says
+ * it names (net-file, route-files, additional-files, gzipped or not), SUMO's
+ * version, the recording format and the physics version. Starts libsumo. */
+WVBI_API int wvbi_traffic_recording_key_make(const wvbi_scenario *s, double U, char hex[33], wvbi_error *err);
+/* The key on a recording's first line: 0, or -1 when it has none (an older
+ * recording, or not one of wvbi traffic record). */
+WVBI_API int wvbi_traffic_recording_key_read(const char *csv, char hex[33]);
 
 /* Replays a recorded file: the same vehicles and interpolation as live. The
  * file is parsed once per process: replays of the same bytes (in any thread)

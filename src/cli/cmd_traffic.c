@@ -37,7 +37,9 @@ static const char *traffic_help =
     "\n"
     "demand: builds the SUMO demand of the scenario's traffic.counts hour into DIR\n"
     "with SUMO's tools (findAllRoutes.py, routeSampler.py once per class), as a\n"
-    "run does before it starts SUMO, and keeps it (demand_<class>.rou.xml).\n";
+    "run does before it starts SUMO, and keeps it (demand_<class>.rou.xml, or\n"
+    "demand_line<N>.rou.xml for a class whose id is no plain file name: N its\n"
+    "first line in the counts file).\n";
 
 static int cli_traffic_inspect(int argc, char **argv);
 static int cli_traffic_demand(int argc, char **argv);

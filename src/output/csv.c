@@ -132,6 +132,12 @@ int wvbi_output_csv_scan(const char *path, const char *buf, size_t len, wvbi_csv
   struct csv_parser p;
   csv_init(&p, CSV_APPEND_NULL);
   csv_scan_state st = {.line = 1, .row_line = 1, .row = row, .ctx = ctx};
+  /* comment lines before the header (wvbi traffic record writes its key there) */
+  while (pos < len && buf[pos] == '#') {
+    const char *lf = memchr(buf + pos, '\n', len - pos);
+    pos = lf ? (size_t)(lf - buf) + 1 : len;
+    st.line = st.row_line = st.line + 1;
+  }
   /* Feed line by line so each row knows the line it started on: a line ends
    * with LF, CRLF or a lone CR (libcsv ends rows at any of them). */
   int rc = WVBI_OK;
@@ -313,6 +319,11 @@ void wvbi_output_csv_field_long(wvbi_csv_writer *w, long v) {
   sep(w);
   char b[WVBI_OUTPUT_NUMBER_LEN];
   put(w, b, wvbi_output_format_long(b, v));
+}
+
+void wvbi_output_csv_comment(wvbi_csv_writer *w, const char *text) {
+  if (w->row || w->col || strpbrk(text, "\n\r")) return; /* before the header only, one line */
+  fprintf(w->f, "# %s\n", text);
 }
 
 void wvbi_output_csv_end_row(wvbi_csv_writer *w) {

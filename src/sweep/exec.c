@@ -455,8 +455,21 @@ static int make_studies(sweep_plan *p, int threads, wvbi_error *err) {
   return WVBI_OK;
 }
 
+/* A resumed sweep's recording of policy state pol, when it is the one these
+ * inputs make: its key (wvbi_traffic_recording_key_make) on its first line. */
+static int recording_current(const sweep_scn *sc, int pol, int *current, wvbi_error *err) {
+  *current = 0;
+  char stored[33], now[33];
+  if (!sweep_exists(sc->replay[pol]) || wvbi_traffic_recording_key_read(sc->replay[pol], stored)) return WVBI_OK;
+  const int rc = wvbi_traffic_recording_key_make(sc->s, pol ? 1e9 : -1.0, now, err);
+  *current = !rc && strcmp(stored, now) == 0;
+  return rc;
+}
+
 /* SUMO once per scenario and policy state, recorded by rank 0 and shared as
- * files; every analysis replays it (the same bytes as live coupling). */
+ * files; every analysis replays it (the same bytes as live coupling). A
+ * resumed sweep keeps a recording only when its key is what the inputs give
+ * now (an edited route file, network or sumocfg records again). */
 static int record_traffic(sweep_plan *p, wvbi_error *err) {
   const wvbi_sweep_options *o = p->o;
   int rc = WVBI_OK;
@@ -468,9 +481,13 @@ static int record_traffic(sweep_plan *p, wvbi_error *err) {
       int need = 0;
       for (size_t iu = 0; iu < o->n_u; iu++)
         need |= (sc->s->traffic.policy.active && o->u[iu] >= sc->s->traffic.policy.wind_threshold) == pol;
-      if (!need || p->rank != 0 || (o->resume && !o->fresh && sweep_exists(sc->replay[pol]))) continue;
+      if (!need || p->rank != 0) continue;
+      int current = 0;
+      if (o->resume && !o->fresh && (rc = recording_current(sc, pol, &current, err))) break;
+      if (current) continue;
       if (!o->quiet)
-        fprintf(stderr, "wvbi: recording the SUMO traffic of %s%s...\n", sc->s->name, pol ? " (policy applied)" : "");
+        fprintf(stderr, "wvbi: recording the SUMO traffic of %s%s%s...\n", sc->s->name, pol ? " (policy applied)" : "",
+                o->resume && !o->fresh && sweep_exists(sc->replay[pol]) ? " again: its inputs changed" : "");
       rc = wvbi_traffic_record(sc->s, pol ? 1e9 : -1.0, sc->replay[pol], sc->report, sizeof sc->report, err);
       if (!rc && !o->quiet) fprintf(stderr, "  %s\n", sc->report);
     }

@@ -250,8 +250,14 @@ int wvbi_traffic_demand_build(const wvbi_scenario *s, const char *dir, char *rou
         *(counts.rows[j].direction > 0 ? &nf : &nb) = counts.rows[j].vehicles;
     if (nf + nb == 0) continue;
     total += nf + nb;
-    /* files named by the class's number (a type id of any length is no file name) */
-    char *data = wvbi_core_format("%s/counts_%zu.xml", dir, i), *out = wvbi_core_format("%s/demand_%zu.rou.xml", dir, i);
+    /* files named by the class (demand_<class>.rou.xml), or by its line in the counts when its id is no plain
+     * file name */
+    char tag[32];
+    const int plain = strlen(c->cls) <= 200 && strspn(c->cls, "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                                                              "0123456789_-.") == strlen(c->cls) && c->cls[0] != '.';
+    snprintf(tag, sizeof tag, "line%zu", c->line);
+    const char *name = plain ? c->cls : tag;
+    char *data = wvbi_core_format("%s/counts_%s.xml", dir, name), *out = wvbi_core_format("%s/demand_%s.rou.xml", dir, name);
     char *fwd = xml_escaped(s->axis.edges[0]), *bwd = xml_escaped(s->axis.reverse_edges[0]);
     char *text = fwd && bwd ? wvbi_core_format("<data>\n    <interval id=\"h%02d\" begin=\"0\" end=\"3600\">\n"
                                                "        <edge id=\"%s\" entered=\"%ld\"/>\n        <edge id=\"%s\" "
@@ -261,7 +267,7 @@ int wvbi_traffic_demand_build(const wvbi_scenario *s, const char *dir, char *rou
     char *cls = xml_escaped(c->cls);
     char *attrs = cls ? wvbi_core_format("type=\"%s\" departLane=\"best\" departSpeed=\"max\"", cls) : NULL;
     char *prefix = wvbi_core_format("%s.", c->cls);
-    snprintf(log, sizeof log, "%s/routeSampler_%zu.log", dir, i);
+    snprintf(log, sizeof log, "%s/routeSampler_%s.log", dir, plain ? c->cls : tag);
     snprintf(tool, sizeof tool, "%s/routeSampler.py", tools);
     if (!data || !out || !text || !attrs || !prefix) rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
     if (!rc) rc = write_file(data, text, err);

@@ -204,6 +204,16 @@ int remove_vehicle(const char *id, char *err, size_t n) {
   }
 }
 
+int version(char *out, size_t n_out, char *err, size_t n) {
+  try {
+    copy(out, n_out, ns::Simulation::getVersion().second);
+    return 0;
+  } catch (const std::exception &e) {
+    put(err, n, "version", e);
+    return -1;
+  }
+}
+
 void close_sim() {
   fixed_of.clear();
   try {
@@ -214,5 +224,5 @@ void close_sim() {
 
 }  // namespace
 
-extern "C" const wvbi_sumo_api API_NAME = {BACKEND, start, step_to, sim_time, delta, edge_vehicles,
-                                           set_edge_speed, pose, lanes, option, vtypes, remove_vehicle, close_sim};
+extern "C" const wvbi_sumo_api API_NAME = {BACKEND, start,  step_to, sim_time, delta,          edge_vehicles, set_edge_speed,
+                                           pose,    lanes,  option,  vtypes,   remove_vehicle, close_sim,     version};

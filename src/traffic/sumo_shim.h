@@ -50,6 +50,8 @@ typedef struct wvbi_sumo_api {
   int (*vtypes)(void (*fn)(void *ctx, const char *id), void *ctx, char *err, size_t n);
   int (*remove)(const char *id, char *err, size_t n);
   void (*close)(void);
+  /* SUMO's version, e.g. "SUMO 1.15.0" */
+  int (*version)(char *out, size_t n_out, char *err, size_t n);
 } wvbi_sumo_api;
 
 extern const wvbi_sumo_api wvbi_traffic_shim_libsumo;

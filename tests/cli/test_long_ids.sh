@@ -13,35 +13,12 @@
 set -u
 wvbi=$(readlink -f "$1"); src=$(cd "$2" && pwd)
 tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+trap '[ -n "${KEEP:-}" ] || rm -rf "$tmp"' EXIT
 export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo}
 fail=0
 check() { if ! eval "$1"; then echo "FAIL: $2"; fail=1; fi; }
-pad() { local s=$1; while [ ${#s} -lt "$2" ]; do s="${s}x"; done; printf '%s' "${s:0:$2}"; }
+. "$src/tests/cli/small_net.sh"
 
-# A 700 m road, its middle 300 m the short deck of tests/data/short-deck.yaml,
-# and ten cars from a flow. N = 0: short ids.
-network() { # DIR N
-  local d=$1 n=$2 w=w a=a1 b=a2 e=e app=app deck=deck ex=exit type=car_t flow=cars
-  if [ "$n" -gt 0 ]; then
-    w=$(pad nw "$n"); a=$(pad na "$n"); b=$(pad nb "$n"); e=$(pad ne "$n")
-    app=$(pad app "$n"); deck=$(pad deck "$n"); ex=$(pad exit "$n"); type=$(pad type "$n"); flow=$(pad flow "$n")
-  fi
-  mkdir -p "$d"
-  printf '<nodes><node id="%s" x="-200" y="0"/><node id="%s" x="0" y="0"/><node id="%s" x="300" y="0"/><node id="%s" x="500" y="0"/></nodes>\n' \
-    "$w" "$a" "$b" "$e" > "$d/n.nod.xml"
-  printf '<edges><edge id="%s" from="%s" to="%s" numLanes="2" speed="25"/><edge id="%s" from="%s" to="%s" numLanes="2" speed="25"/><edge id="%s" from="%s" to="%s" numLanes="2" speed="25"/></edges>\n' \
-    "$app" "$w" "$a" "$deck" "$a" "$b" "$ex" "$b" "$e" > "$d/n.edg.xml"
-  netconvert --node-files "$d/n.nod.xml" --edge-files "$d/n.edg.xml" -o "$d/n.net.xml" --no-turnarounds true > "$d/netconvert.log" 2>&1 \
-    || { echo "FAIL: netconvert ($n)"; tail -3 "$d/netconvert.log"; fail=1; }
-  printf '<routes><vType id="%s" vClass="passenger" length="4.5" maxSpeed="25" sigma="0"/>\n<flow id="%s" type="%s" begin="0" end="20" period="2" from="%s" to="%s" departLane="random" departSpeed="max"/></routes>\n' \
-    "$type" "$flow" "$type" "$app" "$ex" > "$d/r.rou.xml"
-  printf '<configuration><input><net-file value="n.net.xml"/><route-files value="r.rou.xml"/></input><time><step-length value="0.1"/></time></configuration>\n' > "$d/c.sumocfg"
-  awk -v deck="$deck" '/^traffic:/ {exit} /^name:/ {print "name: long-ids"; next} {print}
-       /^bridge:/ {print "  axis:"; print "    points_m: [[0, 0], [300, 0]]"; print "    edges: [" deck "]"}' \
-    "$src/tests/data/short-deck.yaml" > "$d/s.yaml"
-  printf 'traffic:\n  kind: sumo\n  sumocfg: c.sumocfg\nvehicles:\n  - {match: %s, model: car}\nanalysis:\n  duration_s: 40\n' "$type" >> "$d/s.yaml"
-}
 run() { # SCENARIO OUT
   "$wvbi" run "$1" --records 1 --out "$2" > "$2.log" 2>&1 || { echo "FAIL: run $1: $(tail -2 "$2.log")"; fail=1; }
 }
@@ -49,11 +26,11 @@ run() { # SCENARIO OUT
 but_ids() { cut -d, -f1-3,5- "$1"; }
 ids_of() { awk -F, 'NR > 1 {print length($4)}' "$1" | sort -u | tr '\n' ' '; }
 
-network "$tmp/n0" 0
+small_net "$tmp/n0" 0
 run "$tmp/n0/s.yaml" "$tmp/r0"
 check "[ \$(tail -n +2 '$tmp/r0/vehicles.csv' | wc -l) -eq 10 ]" "short ids: not the flow's 10 cars"
 for n in 64 255 4096; do
-  network "$tmp/n$n" "$n"
+  small_net "$tmp/n$n" "$n"
   run "$tmp/n$n/s.yaml" "$tmp/r$n"
   check "cmp -s <(but_ids '$tmp/r0/vehicles.csv') <(but_ids '$tmp/r$n/vehicles.csv')" "SUMO ids of $n characters: other results than short ids"
   check "cmp -s '$tmp/r0/deck.csv' '$tmp/r$n/deck.csv'" "SUMO ids of $n characters: another deck.csv"
@@ -71,7 +48,7 @@ sed 's|  kind: sumo|  kind: replay\n  replay: rec.csv|; /sumocfg:/d' "$tmp/n0/s.
 run "$tmp/n0/replay.yaml" "$tmp/p0"
 for n in 64 255 4096; do
   long=$(pad v "$n")
-  awk -F, -v OFS=, -v p="$long" '/^#/ || NR == 1 || $2 == "lane" || $2 == "-" {print; next} {$2 = p "_" $2; print}' \
+  awk -F, -v OFS=, -v p="$long" '/^#/ || $1 == "t_s" || $2 == "lane" || $2 == "-" {print; next} {$2 = p "_" $2; print}' \
     "$tmp/n0/rec.csv" > "$tmp/n0/rec$n.csv"
   sed "s|replay: rec.csv|replay: rec$n.csv|" "$tmp/n0/replay.yaml" > "$tmp/n0/replay$n.yaml"
   run "$tmp/n0/replay$n.yaml" "$tmp/p0_$n"
