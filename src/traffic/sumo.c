@@ -922,17 +922,98 @@ int wvbi_traffic_sumo_check(const wvbi_scenario *s, wvbi_error *err) {
 #endif
 }
 
+/* ---- the key of a recording ---------------------------------------------------- */
+
+#ifdef WVBI_SUMO
+/* The bytes of every file SUMO's option names (a comma-separated list), in
+ * its order: SUMO gives the paths as it opens them (a name in the
+ * configuration already joined to the configuration's folder). */
+static int hash_named_files(wvbi_hash *h, const wvbi_scenario *s, const wvbi_sumo_api *api, const char *option,
+                            wvbi_error *err) {
+  char msg[512] = "";
+  const size_t cap = 1 << 20;
+  char *value = malloc(cap);
+  if (!value) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+  int rc = WVBI_OK;
+  if (api->option(option, value, cap, msg, sizeof msg)) value[0] = '\0'; /* not an option of this SUMO: none */
+  else if (strlen(value) + 1 >= cap) rc = wvbi_error_set(err, WVBI_EINPUT, "%s: SUMO's %s: more than 1 MB of names", s->path, option);
+  wvbi_core_hash_str(h, option);
+  for (char *item = value, *next; !rc && item && *item; item = next) {
+    next = strchr(item, ',');
+    if (next) *next++ = '\0';
+    while (*item == ' ') item++;
+    for (char *end = item + strlen(item); end > item && end[-1] == ' ';) *--end = '\0';
+    if (*item && wvbi_core_hash_file(h, item, err))
+      rc = wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.sumocfg: SUMO's %s names %s, which cannot be read", s->path,
+                          option, item);
+  }
+  free(value);
+  return rc;
+}
+
+/* The key of the recording a session of api makes: everything above read
+ * from the running SUMO (its options, its version). With counts, the
+ * routes are the demand built from them (the counts, the candidate routes,
+ * the network, the seed and SUMO's tools are in the key): SUMO's route-files
+ * are not. */
+static int key_of_session(const wvbi_scenario *s, double U, const wvbi_sumo_api *api, char hex[33], wvbi_error *err) {
+  wvbi_hash h;
+  wvbi_core_hash_init(&h);
+  wvbi_core_hash_str(&h, "wvbi recording");
+  const int versions[2] = {RECORDING_FORMAT, WVBI_PHYSICS_VERSION};
+  wvbi_core_hash_bytes(&h, versions, sizeof versions);
+  /* the scenario: its file, and what a caller may set beside it (a sweep's seed, the deck from the modes) */
+  int rc = wvbi_core_hash_file(&h, s->path, err);
+  const double values[7] = {s->analysis.duration, s->analysis.dt, (double)s->traffic.max_vehicles, s->deck.length,
+                            s->deck.width, s->deck.platform_upstream, s->deck.platform_downstream};
+  wvbi_core_hash_bytes(&h, values, sizeof values);
+  wvbi_core_hash_bytes(&h, &s->analysis.seed, sizeof s->analysis.seed);
+  const int applied = s->traffic.policy.active && U >= s->traffic.policy.wind_threshold;
+  wvbi_core_hash_bytes(&h, &applied, sizeof applied);
+  /* the demand from counts: the counts and the candidate routes given (else they come from the network) */
+  if (!rc && s->counts.file) rc = wvbi_core_hash_file(&h, s->counts.file, err);
+  if (!rc && s->counts.routes) rc = wvbi_core_hash_file(&h, s->counts.routes, err);
+  /* SUMO's configuration, the files it names as SUMO reads them, and SUMO's version (its tools' too) */
+  if (!rc) rc = wvbi_core_hash_file(&h, s->traffic.sumocfg, err);
+  char version[256] = "", msg[512] = "";
+  if (!rc && api->version(version, sizeof version, msg, sizeof msg)) rc = wvbi_error_set(err, WVBI_EINPUT, "SUMO: %s", msg);
+  wvbi_core_hash_str(&h, version);
+  static const char *const named[3] = {"net-file", "additional-files", "route-files"};
+  for (int k = 0; k < (s->counts.file ? 2 : 3) && !rc; k++) rc = hash_named_files(&h, s, api, named[k], err);
+  /* later issues add the begin, the warm-up and the hour of the day here */
+  if (!rc) wvbi_core_hash_hex(&h, hex);
+  return rc;
+}
+#endif
+
+int wvbi_traffic_recording_key_make(const wvbi_scenario *s, double U, char hex[33], wvbi_error *err) {
+  hex[0] = '\0';
+  if (!s->traffic.sumocfg) return wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.sumocfg is required", s->path);
+#ifndef WVBI_SUMO
+  (void)U;
+  return wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.sumocfg: this wvbi was built without SUMO (WVBI_SUMO=OFF)", s->path);
+#else
+  wvbi_scenario tmp = *s;
+  tmp.traffic.sumo_port = 0; /* libsumo, whatever the scenario attaches to */
+  const wvbi_sumo_api *api = &wvbi_traffic_shim_libsumo;
+  int rc = start_sumo(&tmp, api, NULL, err);
+  if (!rc) {
+    rc = key_of_session(s, U, api, hex, err);
+    wvbi_traffic_session_close(api);
+  }
+  return rc;
+#endif
+}
+
 /* A live source; with rec, every SUMO step is also recorded there, after
- * the line of its key. */
-static int sumo_create(const wvbi_scenario *s, double U, wvbi_csv_writer *rec, const char *key, wvbi_traffic_source *out,
-                       wvbi_error *err) {
+ * the line of its key (read from this SUMO: no second start). */
+static int sumo_create(const wvbi_scenario *s, double U, wvbi_csv_writer *rec, wvbi_traffic_source *out, wvbi_error *err) {
   out->ops = NULL;
   out->state = NULL;
   if (!s->traffic.sumocfg) return wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.sumocfg is required", s->path);
 #ifndef WVBI_SUMO
   (void)U;
   (void)rec;
-  (void)key;
   return wvbi_error_set(err, WVBI_EINPUT,
                         "%s: traffic.kind: sumo: this wvbi was built without SUMO (WVBI_SUMO=OFF); record the traffic with "
                         "`wvbi traffic record` on a build with SUMO and use traffic.kind: replay",
@@ -983,6 +1064,8 @@ static int sumo_create(const wvbi_scenario *s, double U, wvbi_csv_writer *rec, c
         }
     c->closing = s->traffic.policy.n_closed > 0;
   }
+  char key[33] = "";
+  if (!rc && rec) rc = key_of_session(s, U, c->api, key, err);
   if (!rc && rec) {
     c->rec = rec;
     char line[sizeof KEY_PREFIX + 33];
@@ -1018,85 +1101,7 @@ static int sumo_create(const wvbi_scenario *s, double U, wvbi_csv_writer *rec, c
 }
 
 int wvbi_traffic_sumo_create(const wvbi_scenario *s, double U, wvbi_traffic_source *out, wvbi_error *err) {
-  return sumo_create(s, U, NULL, NULL, out, err);
-}
-
-/* ---- the key of a recording ---------------------------------------------------- */
-
-#ifdef WVBI_SUMO
-/* The bytes of every file SUMO's option names (a comma-separated list,
- * relative to the configuration's folder as SUMO reads them), in its order. */
-static int hash_named_files(wvbi_hash *h, const wvbi_scenario *s, const wvbi_sumo_api *api, const char *option,
-                            wvbi_error *err) {
-  char msg[512] = "";
-  const size_t cap = 1 << 20;
-  char *value = malloc(cap);
-  if (!value) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
-  int rc = WVBI_OK;
-  if (api->option(option, value, cap, msg, sizeof msg)) value[0] = '\0'; /* not an option of this SUMO: none */
-  else if (strlen(value) + 1 >= cap) rc = wvbi_error_set(err, WVBI_EINPUT, "%s: SUMO's %s: more than 1 MB of names", s->path, option);
-  wvbi_core_hash_str(h, option);
-  char *dir = wvbi_core_dirname(s->traffic.sumocfg);
-  for (char *item = value, *next; !rc && item && *item; item = next) {
-    next = strchr(item, ',');
-    if (next) *next++ = '\0';
-    while (*item == ' ') item++;
-    for (char *end = item + strlen(item); end > item && end[-1] == ' ';) *--end = '\0';
-    if (!*item) continue;
-    char *path = item[0] == '/' ? strdup(item) : wvbi_core_path_join(dir, item);
-    if (!path) rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
-    else if (wvbi_core_hash_file(h, path, err))
-      rc = wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.sumocfg: SUMO's %s names %s, which cannot be read", s->path,
-                          option, path);
-    free(path);
-  }
-  free(dir);
-  free(value);
-  return rc;
-}
-#endif
-
-int wvbi_traffic_recording_key_make(const wvbi_scenario *s, double U, char hex[33], wvbi_error *err) {
-  hex[0] = '\0';
-  if (!s->traffic.sumocfg) return wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.sumocfg is required", s->path);
-#ifndef WVBI_SUMO
-  (void)U;
-  return wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.sumocfg: this wvbi was built without SUMO (WVBI_SUMO=OFF)", s->path);
-#else
-  wvbi_hash h;
-  wvbi_core_hash_init(&h);
-  wvbi_core_hash_str(&h, "wvbi recording");
-  const int versions[2] = {RECORDING_FORMAT, WVBI_PHYSICS_VERSION};
-  wvbi_core_hash_bytes(&h, versions, sizeof versions);
-  /* the scenario: its file, and what a caller may set beside it (a sweep's seed, the deck from the modes) */
-  int rc = wvbi_core_hash_file(&h, s->path, err);
-  const double values[7] = {s->analysis.duration, s->analysis.dt, (double)s->traffic.max_vehicles, s->deck.length,
-                            s->deck.width, s->deck.platform_upstream, s->deck.platform_downstream};
-  wvbi_core_hash_bytes(&h, values, sizeof values);
-  wvbi_core_hash_bytes(&h, &s->analysis.seed, sizeof s->analysis.seed);
-  const int applied = s->traffic.policy.active && U >= s->traffic.policy.wind_threshold;
-  wvbi_core_hash_bytes(&h, &applied, sizeof applied);
-  /* the demand from counts: the counts and the candidate routes given (else they come from the network) */
-  if (!rc && s->counts.file) rc = wvbi_core_hash_file(&h, s->counts.file, err);
-  if (!rc && s->counts.routes) rc = wvbi_core_hash_file(&h, s->counts.routes, err);
-  /* SUMO's configuration, the files it names as SUMO reads them, and SUMO's version (its tools' too) */
-  if (!rc) rc = wvbi_core_hash_file(&h, s->traffic.sumocfg, err);
-  wvbi_scenario tmp = *s;
-  tmp.traffic.sumo_port = 0; /* libsumo, whatever the scenario attaches to */
-  const wvbi_sumo_api *api = &wvbi_traffic_shim_libsumo;
-  if (!rc && !(rc = start_sumo(&tmp, api, NULL, err))) {
-    char version[256] = "", msg[512] = "";
-    if (api->version(version, sizeof version, msg, sizeof msg))
-      rc = wvbi_error_set(err, WVBI_EINPUT, "SUMO: %s", msg);
-    wvbi_core_hash_str(&h, version);
-    static const char *const named[3] = {"net-file", "route-files", "additional-files"};
-    for (int k = 0; k < 3 && !rc; k++) rc = hash_named_files(&h, s, api, named[k], err);
-    wvbi_traffic_session_close(api);
-  }
-  /* later issues add the begin, the warm-up and the hour of the day here */
-  if (!rc) wvbi_core_hash_hex(&h, hex);
-  return rc;
-#endif
+  return sumo_create(s, U, NULL, out, err);
 }
 
 int wvbi_traffic_recording_key_read(const char *csv, char hex[33]) {
@@ -1116,15 +1121,13 @@ int wvbi_traffic_recording_key_read(const char *csv, char hex[33]) {
 int wvbi_traffic_record(const wvbi_scenario *s, double U, const char *csv, char *report, size_t n, wvbi_error *err) {
   wvbi_csv_writer *w = calloc(1, sizeof *w);
   if (!w) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
-  char key[33];
-  int rc = wvbi_traffic_recording_key_make(s, U, key, err);
-  if (!rc) rc = wvbi_output_csv_open(w, csv, err);
+  int rc = wvbi_output_csv_open(w, csv, err);
   if (rc) {
     free(w);
     return rc;
   }
   wvbi_traffic_source src;
-  if ((rc = sumo_create(s, U, w, key, &src, err))) {
+  if ((rc = sumo_create(s, U, w, &src, err))) {
     wvbi_output_csv_abort(w);
     free(w);
     return rc;

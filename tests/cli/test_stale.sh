@@ -47,12 +47,17 @@ edited() {
 sweep s.yaml sweep-s
 sweep s.yaml sweep-s --resume
 check "! grep -q 'recording' '$tmp/sweep-s.log'" "resumed without an edit: the traffic was recorded again"
+# from another folder (SUMO gives the files it names joined to the sumocfg's folder)
+(cd "$tmp" && sweep x/s.yaml sweep-s --resume)
+check "! grep -q 'recording' '$tmp/sweep-s.log'" "resumed from another folder: the traffic was recorded again"
 edited routes "zcat r.rou.xml.gz | sed 's/period=\"2\"/period=\"3\"/' | gzip -n > r.tmp && mv r.tmp r.rou.xml.gz" s.yaml 1
 edited sumocfg "sed -i 's/step-length value=\"0.1\"/step-length value=\"0.2\"/' c.sumocfg" s.yaml 1
 edited network "sed -i 's/speed=\"25\"/speed=\"20\"/' n.edg.xml && netconvert --node-files n.nod.xml --edge-files n.edg.xml -o n.net.xml --no-turnarounds true > /dev/null 2>&1" s.yaml 1
 edited additional "sed -i 's/maxSpeed=\"25\"/maxSpeed=\"18\"/' t.add.xml" s.yaml 1
 edited scenario "sed -i 's/^  duration_s: 40/  duration_s: 40\n  seed: 7/' s.yaml" s.yaml 1
 sweep sc.yaml sweep-sc
+sweep sc.yaml sweep-sc --resume
+check "! grep -q 'recording' '$tmp/sweep-sc.log'" "counts, resumed without an edit: the traffic was recorded again"
 edited counts "sed -i 's/,900\$/,1800/' counts.csv" sc.yaml 1
 edited candidate-routes "printf '<!-- edited -->\n' >> cand.rou.xml" sc.yaml 0
 
