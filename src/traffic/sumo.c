@@ -844,6 +844,14 @@ static int start_sumo(const wvbi_scenario *s, const wvbi_sumo_api *api, const ch
   return WVBI_OK;
 }
 
+/* SUMO in process on the scenario's configuration, whatever the scenario
+ * attaches to (a sumo-gui over TraCI serves its run, not the checks). */
+static int start_libsumo(const wvbi_scenario *s, wvbi_error *err) {
+  wvbi_scenario tmp = *s;
+  tmp.traffic.sumo_port = 0;
+  return start_sumo(&tmp, &wvbi_traffic_shim_libsumo, NULL, err);
+}
+
 typedef struct type_list {
   char *text;
   size_t n, cap;
@@ -875,10 +883,8 @@ int wvbi_traffic_net_load(const wvbi_scenario *s, wvbi_traffic_net *net, char **
 #ifndef WVBI_SUMO
   return wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.sumocfg: this wvbi was built without SUMO (WVBI_SUMO=OFF)", s->path);
 #else
-  wvbi_scenario tmp = *s;
-  tmp.traffic.sumo_port = 0; /* libsumo, whatever the scenario attaches to */
   const wvbi_sumo_api *api = &wvbi_traffic_shim_libsumo;
-  int rc = start_sumo(&tmp, api, NULL, err);
+  int rc = start_libsumo(s, err);
   if (rc) return rc;
   rc = read_net(api, net, err);
   if (!rc && types) {
@@ -902,11 +908,9 @@ int wvbi_traffic_sumo_check(const wvbi_scenario *s, wvbi_error *err) {
   return WVBI_OK; /* kind: sumo is refused where a source is made */
 #else
   if (!s->traffic.sumocfg) return WVBI_OK;
-  wvbi_scenario tmp = *s;
-  tmp.traffic.sumo_port = 0; /* libsumo, whatever the scenario attaches to */
   const wvbi_sumo_api *api = &wvbi_traffic_shim_libsumo;
   wvbi_error e2 = {0};
-  if (start_sumo(&tmp, api, NULL, &e2)) {
+  if (start_libsumo(s, &e2)) {
     /* SUMO's own words, after start_sumo's "...: SUMO could not start CFG: " */
     const char *why = strstr(e2.msg, s->traffic.sumocfg);
     why = why ? why + strlen(s->traffic.sumocfg) + 2 : e2.msg;
@@ -993,10 +997,8 @@ int wvbi_traffic_recording_key_make(const wvbi_scenario *s, double U, char hex[3
   (void)U;
   return wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.sumocfg: this wvbi was built without SUMO (WVBI_SUMO=OFF)", s->path);
 #else
-  wvbi_scenario tmp = *s;
-  tmp.traffic.sumo_port = 0; /* libsumo, whatever the scenario attaches to */
   const wvbi_sumo_api *api = &wvbi_traffic_shim_libsumo;
-  int rc = start_sumo(&tmp, api, NULL, err);
+  int rc = start_libsumo(s, err);
   if (!rc) {
     rc = key_of_session(s, U, api, hex, err);
     wvbi_traffic_session_close(api);
