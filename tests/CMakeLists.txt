@@ -47,6 +47,8 @@ add_test(NAME cli_long_ids COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_long_ids
 set_tests_properties(cli_long_ids PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME cli_stale COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_stale.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_stale PROPERTIES LABELS cli TIMEOUT 300)
+add_test(NAME cli_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_check.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_check PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME cli_sumo_matrix COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_sumo_matrix.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_sumo_matrix PROPERTIES LABELS cli TIMEOUT 600)
 add_test(NAME cli_network COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_network.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})

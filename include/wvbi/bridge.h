@@ -41,6 +41,20 @@ WVBI_API int wvbi_bridge_modes_shape_at(const wvbi_modes *m, double x, double *o
 WVBI_API int wvbi_bridge_modes_select(wvbi_modes *m, const size_t *numbers, size_t n, wvbi_error *err);
 /* Keeps the modes with frequency <= fmax_hz. */
 WVBI_API void wvbi_bridge_modes_cutoff(wvbi_modes *m, double fmax_hz);
+/* How independent the shapes are on the nodes: the condition number of
+ * their Gram matrix with each shape scaled to unit norm (1: orthogonal,
+ * inf: dependent), and the two modes (0-based) whose shapes are most alike
+ * with the cosine of their angle. A shape with no motion at the nodes is
+ * an error (bad input). */
+WVBI_API int wvbi_bridge_modes_independent(const wvbi_modes *m, double *condition, size_t *alike_j, size_t *alike_k,
+                                           double *cosine, wvbi_error *err);
+/* The largest condition number wvbi accepts (docs/model.md, "Modes"): 10^4
+ * times that of the shipped CalculiX model's 80 modes on its deck nodes
+ * (1.1e6; the built-in decks' are 1.0-1.03). */
+#define WVBI_MODES_MAX_CONDITION 1e10
+/* Below this a mode is a mechanism's (a rigid motion the supports allow):
+ * no bridge has a period of 1000 s. */
+#define WVBI_MODES_MIN_HZ 1e-3
 
 /* Classifies a mode from the share of its kinetic energy in each motion:
  * the share above 0.8 names it, otherwise it is coupled. */

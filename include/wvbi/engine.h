@@ -78,6 +78,11 @@ WVBI_API void wvbi_engine_remove_vehicle(wvbi_engine *e, long slot);
 /* Moves a vehicle to where it is at the end of the next step (traffic sync). */
 WVBI_API void wvbi_engine_move_vehicle(wvbi_engine *e, long slot, double x, double V, double lane_e);
 
+/* The deck acceleration beyond which an analysis stops as unstable
+ * (wvbi_engine_step): 100 m/s^2, 10 g, at a node laterally or vertically,
+ * or 10 rad/s^2 in torsion (100 m/s^2 at 10 m from the axis). */
+#define WVBI_ENGINE_MAX_DECK_ACC 100.0
+
 /* One step t -> t + dt: forces, coupled solve, observers' values. */
 WVBI_API int wvbi_engine_step(wvbi_engine *e, wvbi_error *err);
 

@@ -53,6 +53,10 @@ WVBI_API int wvbi_study_surface_spec(const wvbi_study *st, const char *road, wvb
  * configuration names. What passes does not fail later for input reasons. */
 WVBI_API int wvbi_study_check(const wvbi_scenario *s, const wvbi_modes *m, const double *speeds_kmh, size_t n_speeds,
                               wvbi_error *err);
+/* The driving speeds a run or the scenario's own sweep would use (its
+ * analysis.speeds_kmh, sweep.speeds_kmh, else the convoy's speed) into v,
+ * at most cap: what wvbi check checks. Returns their number. */
+WVBI_API size_t wvbi_study_check_speeds(const wvbi_scenario *s, double *v, size_t cap);
 
 WVBI_API int wvbi_study_create(wvbi_scenario *s, const wvbi_modes *m, double U, wvbi_study **out, wvbi_error *err);
 /* The same with the lane centres the traffic drives on given (n_lanes of

@@ -51,6 +51,8 @@ typedef struct wvbi_sweep_options {
   const char *command;                   /* for the manifest: "run" or "sweep" */
   const wvbi_sweep_comm *comm;           /* NULL: one process */
   volatile int *stop;                    /* set non-zero (signal) to stop after the running analyses */
+  int setup_only;                        /* 1: stop after the set-up (checks, modes, wind factors, SUMO's recordings,
+                                            the case folders), before the first analysis; no results written */
 } wvbi_sweep_options;
 
 /* What a sweep did. (The Python layer mirrors the first four fields: keep them first.) */

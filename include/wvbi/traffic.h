@@ -226,6 +226,10 @@ typedef struct wvbi_traffic_counts {
 
 /* Reads a counts file (hour,direction,class,vehicles); errors name file:line. */
 WVBI_API int wvbi_traffic_counts_read(const char *csv, wvbi_traffic_counts *out, wvbi_error *err);
+/* What a demand from the scenario's counts needs, checked as the demand
+ * checks it (wvbi check): the counts file read, its classes vehicle types of
+ * the SUMO configuration, counts in its hour. Starts libsumo. */
+WVBI_API int wvbi_traffic_counts_check(const wvbi_scenario *s, wvbi_error *err);
 WVBI_API void wvbi_traffic_counts_free(wvbi_traffic_counts *c);
 /* Builds the SUMO demand of the scenario's traffic.counts hour in folder dir
  * (which must exist) with SUMO's findAllRoutes.py (candidates, unless

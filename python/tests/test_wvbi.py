@@ -110,3 +110,14 @@ def test_two_threads_on_sumo_scenarios(tmp_path):
         for table in ("vehicles.csv", "cases.csv", "deck.csv"):
             with open(tmp_path / key / table, "rb") as f, open(tmp_path / (key + "-alone") / table, "rb") as g:
                 assert f.read() == g.read(), (key, table)
+
+
+def test_check_loads_the_vehicle_files(tmp_path):
+    # wvbi.check is `wvbi check`: a vehicle model that does not exist is
+    # refused by the check, not first by the run (before, only the modes were built)
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(open(SHORT, encoding="utf-8").read().replace("direction: backward}",
+                                                                  "direction: backward, model: no-such-truck}"))
+    with pytest.raises(wvbi.Error) as e:
+        wvbi.check(bad)
+    assert "traffic.convoy.model" in str(e.value) and "no-such-truck" in str(e.value)

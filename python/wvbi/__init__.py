@@ -82,6 +82,10 @@ _lib.wvbi_scenario_free.argtypes = [_P]
 _lib.wvbi_adapt_modes.argtypes = [_P, ctypes.POINTER(ctypes.POINTER(_Modes)), ctypes.POINTER(_Error)]
 _lib.wvbi_bridge_modes_free.argtypes = [ctypes.POINTER(_Modes)]
 _lib.wvbi_bridge_mode_kind_str.argtypes = [ctypes.c_int]
+_lib.wvbi_study_check_speeds.argtypes = [_P, ctypes.POINTER(ctypes.c_double), ctypes.c_size_t]
+_lib.wvbi_study_check_speeds.restype = ctypes.c_size_t
+_lib.wvbi_study_check.argtypes = [_P, ctypes.POINTER(_Modes), ctypes.POINTER(ctypes.c_double), ctypes.c_size_t,
+                                  ctypes.POINTER(_Error)]
 _lib.wvbi_bridge_mode_kind_str.restype = ctypes.c_char_p
 _lib.wvbi_sweep_request_create.restype = _P
 _lib.wvbi_sweep_request_free.argtypes = [_P]
@@ -109,24 +113,31 @@ def set_blas_threads(n):
 
 
 def check(scenario):
-    """Loads and checks a scenario and builds its bridge modes, as `wvbi check`
-    does. Returns a dict: frequencies_hz and kinds of the modes, node positions
-    x_m, and the deck length. Raises Error with the file:line:column messages."""
+    """Loads and checks a scenario as `wvbi check` does: its keys and files,
+    the bridge modes, and everything a run of it would need (vehicle files
+    with their variants, counts, a replay read through, SUMO's configuration:
+    wvbi_study_check). Returns a dict: frequencies_hz and kinds of the modes,
+    node positions x_m, and the deck length. Raises Error with the
+    file:line:column messages."""
     err = _Error()
     s = _P()
     _raise(_lib.wvbi_scenario_load(os.fsencode(scenario), ctypes.byref(s), ctypes.byref(err)), err)
     m = ctypes.POINTER(_Modes)()
     try:
         _raise(_lib.wvbi_adapt_modes(s, ctypes.byref(m), ctypes.byref(err)), err)
+        speeds = (ctypes.c_double * 128)()
+        n = _lib.wvbi_study_check_speeds(s, speeds, 128)
+        _raise(_lib.wvbi_study_check(s, m, speeds, n, ctypes.byref(err)), err)
         md = m.contents
         out = {"n_modes": md.n_modes,
                "frequencies_hz": np.ctypeslib.as_array(md.freq_hz, (md.n_modes,)).copy(),
                "kinds": [_lib.wvbi_bridge_mode_kind_str(md.kind[j]).decode() for j in range(md.n_modes)],
                "x_m": np.ctypeslib.as_array(md.x, (md.n_nodes,)).copy()}
         out["deck_length_m"] = float(out["x_m"][-1])
-        _lib.wvbi_bridge_modes_free(m)
         return out
     finally:
+        if m:
+            _lib.wvbi_bridge_modes_free(m)
         _lib.wvbi_scenario_free(s)
 
 

@@ -89,6 +89,47 @@ static int ccx_modes(const wvbi_scenario *s, wvbi_modes **out, wvbi_error *err) 
   return rc;
 }
 
+/* A mode below WVBI_MODES_MIN_HZ is a rigid motion: the supports of an FE
+ * deck leave it free (named), or the modes given are not a bridge's. */
+static int no_mechanism(const wvbi_scenario *s, const wvbi_modes *m, wvbi_error *err) {
+  if (!m->n_modes || m->freq_hz[0] >= WVBI_MODES_MIN_HZ) return WVBI_OK;
+  const char *kind = wvbi_bridge_mode_kind_str(m->kind[0]);
+  if (s->bridge.model == WVBI_BRIDGE_FE) {
+    char list[1024] = "";
+    size_t used = 0;
+    for (size_t i = 0; i < s->bridge.fe.n_supports && used < sizeof list; i++) {
+      const int w = snprintf(list + used, sizeof list - used, "%s%s at %g m", i ? ", " : "", s->bridge.fe.supports[i].name,
+                             s->bridge.fe.supports[i].x);
+      if (w > 0) used += (size_t)w;
+    }
+    return wvbi_scenario_error(s, err, WVBI_EINPUT, "bridge.fe.supports",
+                               "the deck is a mechanism: mode 1 (%s) at %.3g Hz is a rigid motion that the supports %s "
+                               "leave free; hold each plane (lateral, vertical) at two points, or at one with its rotation fixed, and "
+                               "torsion at one at least",
+                               kind, m->freq_hz[0], list[0] ? list : "(none)");
+  }
+  return wvbi_scenario_error(s, err, WVBI_EINPUT, s->bridge.model == WVBI_BRIDGE_CCX ? "bridge.ccx.inp" : "bridge.import.frequencies",
+                             "mode 1 (%s) at %.3g Hz: below %g Hz, a rigid motion (a mechanism), not a mode of a bridge", kind,
+                             m->freq_hz[0], WVBI_MODES_MIN_HZ);
+}
+
+/* The shapes independent on the nodes (wvbi_bridge_modes_independent): the
+ * modal solve needs them so (200 identical shapes gave ratios of 6e31). */
+static int independent(const wvbi_scenario *s, const wvbi_modes *m, wvbi_error *err) {
+  double cond, cosine;
+  size_t j, k;
+  wvbi_error e = {0};
+  const int rc = wvbi_bridge_modes_independent(m, &cond, &j, &k, &cosine, &e);
+  const char *key = s->bridge.model == WVBI_BRIDGE_IMPORT ? "bridge.import.shapes" : "bridge";
+  if (rc) return wvbi_scenario_error(s, err, rc, key, "%s", e.msg);
+  if (cond <= WVBI_MODES_MAX_CONDITION) return WVBI_OK;
+  return wvbi_scenario_error(s, err, WVBI_EINPUT, key,
+                             "the mode shapes on the deck's nodes are not independent (the condition number of their Gram "
+                             "matrix is %.3g, at most %.0e): modes %zu and %zu (%.4g and %.4g Hz) are the most alike, "
+                             "cosine %.9f; drop one (bridge.modes) or give the shapes at more nodes",
+                             cond, WVBI_MODES_MAX_CONDITION, j + 1, k + 1, m->freq_hz[j], m->freq_hz[k], cosine);
+}
+
 int wvbi_adapt_modes(wvbi_scenario *s, wvbi_modes **out, wvbi_error *err) {
   *out = NULL;
   wvbi_modes *m = NULL;
@@ -134,6 +175,10 @@ int wvbi_adapt_modes(wvbi_scenario *s, wvbi_modes **out, wvbi_error *err) {
     wvbi_bridge_modes_free(m);
     return wvbi_error_set(err, WVBI_EINPUT, "%s: bridge.max_frequency_hz: no mode below %g Hz", s->path,
                           s->bridge.max_frequency_hz);
+  }
+  if ((rc = no_mechanism(s, m, err)) || (rc = independent(s, m, err))) {
+    wvbi_bridge_modes_free(m);
+    return rc;
   }
   *out = m;
   return WVBI_OK;

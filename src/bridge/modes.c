@@ -1,4 +1,6 @@
 /* Modal model container: allocation, evaluation at any x, selection. */
+#include <lapacke.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -108,4 +110,51 @@ wvbi_mode_kind wvbi_bridge_modes_classify(double share_p, double share_h, double
   if (share_p > 0.8) return WVBI_MODE_LATERAL;
   if (share_a > 0.8) return WVBI_MODE_TORSIONAL;
   return WVBI_MODE_COUPLED;
+}
+
+/* The Gram matrix of the shapes on the nodes, each shape scaled to unit norm
+ * (p, h and alpha as they are): G_jk = cos of the angle between shapes j and
+ * k. Its condition number (largest over smallest eigenvalue) measures how
+ * near the shapes are to linearly dependent: the engine's modal solve needs
+ * them independent. */
+int wvbi_bridge_modes_independent(const wvbi_modes *m, double *condition, size_t *alike_j, size_t *alike_k,
+                                  double *cosine, wvbi_error *err) {
+  const size_t n = m->n_modes, nv = 3 * m->n_nodes;
+  *condition = 1.0;
+  *alike_j = *alike_k = 0;
+  *cosine = 0.0;
+  if (n == 0) return WVBI_OK;
+  double *u = malloc(n * nv * sizeof *u), *G = malloc(n * n * sizeof *G), *w = malloc(n * sizeof *w);
+  int rc = (!u || !G || !w) ? wvbi_error_set(err, WVBI_ENOMEM, "out of memory") : WVBI_OK;
+  for (size_t j = 0; j < n && !rc; j++) {
+    const double *phi = m->phi + j * nv;
+    double s = 0.0;
+    for (size_t i = 0; i < nv; i++) s += phi[i] * phi[i];
+    if (!(s > 0.0 && isfinite(s))) {
+      rc = wvbi_error_set(err, WVBI_EINPUT, "mode %zu (%.4g Hz) has %s shape at the deck's nodes", j + 1, m->freq_hz[j],
+                          s > 0.0 ? "a non-finite" : "no motion in its");
+      break;
+    }
+    for (size_t i = 0; i < nv; i++) u[j * nv + i] = phi[i] / sqrt(s);
+  }
+  for (size_t j = 0; j < n && !rc; j++)
+    for (size_t k = 0; k <= j; k++) {
+      double s = 0.0;
+      for (size_t i = 0; i < nv; i++) s += u[j * nv + i] * u[k * nv + i];
+      G[j + k * n] = G[k + j * n] = s;
+      if (k < j && fabs(s) > fabs(*cosine)) {
+        *cosine = s;
+        *alike_j = k;
+        *alike_k = j;
+      }
+    }
+  if (!rc) {
+    const lapack_int info = LAPACKE_dsyev(LAPACK_COL_MAJOR, 'N', 'U', (lapack_int)n, G, (lapack_int)n, w);
+    if (info) rc = wvbi_error_set(err, WVBI_ENUMERIC, "modes: eigenvalues of the shapes' Gram matrix (LAPACK dsyev info %d)", (int)info);
+    else *condition = w[0] > 0.0 ? w[n - 1] / w[0] : INFINITY;
+  }
+  free(u);
+  free(G);
+  free(w);
+  return rc;
 }

@@ -96,13 +96,8 @@ int cli_check(int argc, char **argv) {
   int rc = wvbi_scenario_load(scenario, &s, &err);
   if (!rc) rc = wvbi_adapt_modes(s, &m, &err);
   if (!rc) {
-    /* the driving speeds a run or the scenario's sweep would use */
     double v[128];
-    size_t nv = 0;
-    for (size_t i = 0; i < s->analysis.n_speeds; i++) v[nv++] = s->analysis.speeds_kmh[i];
-    for (size_t i = 0; i < s->sweep.n_v; i++) v[nv++] = s->sweep.v[i];
-    if (!nv) v[nv++] = s->traffic.convoy.speed_kmh;
-    rc = wvbi_study_check(s, m, v, nv, &err);
+    rc = wvbi_study_check(s, m, v, wvbi_study_check_speeds(s, v, 128), &err);
   }
   if (rc) {
     cli_report("check", &err);

@@ -13,7 +13,7 @@
 
 static const char *run_help =
     "usage: wvbi run SCENARIO.yaml [--out DIR] [--records N|auto] [--wind-speed U]\n"
-    "                [--speed-kmh V | --speed-kmh A:B:STEP] [--seed S] [--max-memory SIZE]\n"
+    "                [--speed-kmh V | --speed-kmh A:B:STEP] [--seed S] [--max-memory SIZE] [--setup-only]\n"
     "\n"
     "Runs the analysis of the scenario: for each record (one wind and pavement\n"
     "realisation) and each driving speed (a case), the coupled dynamics and the\n"
@@ -32,7 +32,9 @@ static const char *run_help =
     "left the road while the dynamics go on (the same results).\n"
     "Before it starts, it prints the memory and the order of the time it needs and\n"
     "refuses (exit 2) when the memory exceeds what the machine has, or --max-memory\n"
-    "(bytes, or with K, M, G).\n"
+    "(bytes, or with K, M, G). --setup-only stops after the set-up (the checks,\n"
+    "modes, wind factors and SUMO's recording), before the first analysis: exit 0\n"
+    "when the run would start.\n"
     "Formats: docs/formats.md.\n";
 
 static volatile int stop_flag = 0; /* set by SIGINT / SIGTERM */
@@ -41,9 +43,9 @@ static void on_signal(int sig) {
   stop_flag = 1;
 }
 
-enum { O_OUT, O_RECORDS, O_WIND_SPEED, O_SPEED, O_SEED, O_MEM, N_OPT };
-static const cli_option run_opts[N_OPT] = {{"out", 1},  {"records", 1}, {"wind-speed", 1},
-                                           {"speed-kmh", 1}, {"seed", 1}, {"max-memory", 1}};
+enum { O_OUT, O_RECORDS, O_WIND_SPEED, O_SPEED, O_SEED, O_MEM, O_SETUP, N_OPT };
+static const cli_option run_opts[N_OPT] = {{"out", 1},  {"records", 1}, {"wind-speed", 1}, {"speed-kmh", 1},
+                                           {"seed", 1}, {"max-memory", 1}, {"setup-only", 0}};
 
 static void print_summary(const wvbi_results_set *rs) {
   printf("mean peak ratios over %zu record(s) at U = %g m/s (>= 1: unsafe or uncomfortable):\n", rs->n_records, rs->u[0]);
@@ -73,7 +75,8 @@ int cli_run(int argc, char **argv) {
   if (!q) return CLI_FAIL;
   int rc = wvbi_sweep_request_set(q, "mode", "run", &err);
   if (!rc) rc = wvbi_sweep_request_set(q, "scenario", scenario, &err);
-  static const char *const keys[N_OPT] = {"--out", "--records", "--wind-speed", "--speed-kmh", "--seed", "--max-memory"};
+  static const char *const keys[N_OPT] = {"--out", "--records", "--wind-speed", "--speed-kmh", "--seed", "--max-memory",
+                                          "--setup-only"};
   for (int k = 0; k < N_OPT && !rc; k++)
     if (val[k]) rc = wvbi_sweep_request_set(q, keys[k], val[k], &err);
   wvbi_sweep_options *o = wvbi_sweep_request_options(q);
@@ -90,7 +93,9 @@ int cli_run(int argc, char **argv) {
     rc = wvbi_sweep_request_run(q, &err);
   }
   const wvbi_sweep_report *rep = wvbi_sweep_request_report(q);
-  if (!rc && rep) {
+  if (!rc && rep && o->setup_only) {
+    printf("set up %s: %s\n", o->out, rep->stopped);
+  } else if (!rc && rep) {
     printf("wrote %s: %zu record(s) x %zu case(s)%s%s\n", o->out, rep->n_records, rep->results.n_cases,
            rep->stopped[0] ? "; stopped: " : "", rep->stopped);
     print_summary(&rep->results);

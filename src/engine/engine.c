@@ -113,6 +113,7 @@ struct wvbi_engine {
   int diagonal;        /* no deck wind forces: Khat and Ctot are diagonal (the modes decouple) */
   double *kdiag, *cdiag; /* their diagonals then */
   double *sh, *sa, *sp;  /* the shapes node by node, modes contiguous: s?[i * n + j] (h, alpha, p) */
+  double *amp;         /* each mode's largest |p|, |h| and |alpha| at the nodes: amp[3 j + c] (check_deck) */
   int lateral;         /* some mode moves laterally (else the lateral projections are zero) */
   lapack_int *piv;
   double *Ctot;        /* C_b - C_ae */
@@ -173,7 +174,7 @@ void wvbi_engine_free(wvbi_engine *e) {
   free(e->q); free(e->qd); free(e->qdd); free(e->qn); free(e->qprev_iter);
   free(e->rhs); free(e->force); free(e->uc);
   free(e->Khat); free(e->piv); free(e->Ctot); free(e->G); free(e->gw); free(e->Kinv);
-  free(e->kdiag); free(e->cdiag); free(e->sh); free(e->sa); free(e->sp);
+  free(e->kdiag); free(e->cdiag); free(e->sh); free(e->sa); free(e->sp); free(e->amp);
   for (int i = 0; i < WVBI_AERO_MAX_POLES; i++) free(e->z[i]);
   free(e->veh);
   free(e->P); free(e->y); free(e->yc); free(e->w);
@@ -188,7 +189,8 @@ static int node_major_shapes(wvbi_engine *e, wvbi_error *err) {
   e->sh = malloc(nn * n * sizeof *e->sh);
   e->sa = malloc(nn * n * sizeof *e->sa);
   e->sp = malloc(nn * n * sizeof *e->sp);
-  if (!e->sh || !e->sa || !e->sp) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+  e->amp = calloc(3 * n, sizeof *e->amp);
+  if (!e->sh || !e->sa || !e->sp || !e->amp) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
   for (size_t i = 0; i < nn; i++)
     for (size_t j = 0; j < n; j++) {
       const double *f = m->phi + (j * nn + i) * 3;
@@ -196,6 +198,7 @@ static int node_major_shapes(wvbi_engine *e, wvbi_error *err) {
       e->sh[i * n + j] = f[1];
       e->sa[i * n + j] = f[2];
       e->lateral |= f[0] != 0.0;
+      for (int c = 0; c < 3; c++) e->amp[3 * j + (size_t)c] = fmax(e->amp[3 * j + (size_t)c], fabs(f[c]));
     }
   return WVBI_OK;
 }
@@ -1047,6 +1050,38 @@ WVBI_HOT static int check_finite(const wvbi_engine *e, double t1, wvbi_error *er
   return WVBI_OK;
 }
 
+/* A deck that accelerates beyond WVBI_ENGINE_MAX_DECK_ACC (m/s^2 laterally
+ * or vertically at a node, or that over 10 m in torsion) stops the analysis:
+ * no bridge does, and what follows is an unstable model (modes, time step),
+ * not results. The bound sum_j max|phi_j| |q''_j| is the common case; only
+ * past it are the nodes' accelerations computed. */
+WVBI_HOT static int check_deck(const wvbi_engine *e, double t1, wvbi_error *err) {
+  const size_t n = e->nm;
+  double b[3] = {0.0, 0.0, 0.0};
+  for (size_t j = 0; j < n; j++) {
+    const double a = fabs(e->qdd[j]);
+    b[0] += e->amp[3 * j] * a;
+    b[1] += e->amp[3 * j + 1] * a;
+    b[2] += e->amp[3 * j + 2] * a;
+  }
+  const double lim = WVBI_ENGINE_MAX_DECK_ACC, lim_a = lim / 10.0;
+  if (b[0] <= lim && b[1] <= lim && b[2] <= lim_a) return WVBI_OK;
+  const wvbi_modes *m = e->cfg.modes;
+  static const char *const what[3] = {"laterally", "vertically", "in torsion"};
+  for (size_t i = 0; i < m->n_nodes; i++)
+    for (int c = 0; c < 3; c++) {
+      double acc = 0.0;
+      for (size_t j = 0; j < n; j++) acc += m->phi[(j * m->n_nodes + i) * 3 + (size_t)c] * e->qdd[j];
+      if (fabs(acc) <= (c == 2 ? lim_a : lim)) continue;
+      return wvbi_error_set(err, WVBI_ENUMERIC,
+                            "engine: the deck accelerates %s at %.4g %s at x = %.1f m, t = %.3f s (at most %g m/s^2, "
+                            "%g rad/s^2 in torsion, for any bridge): the model is unstable (its modes, damping or time "
+                            "step), not a result",
+                            what[c], acc, c == 2 ? "rad/s^2" : "m/s^2", m->x[i], t1, lim, lim_a);
+    }
+  return WVBI_OK;
+}
+
 int wvbi_engine_step(wvbi_engine *e, wvbi_error *err) {
   const double t1 = e->t + e->cfg.dt;
   vehicles_rhs(e, t1);
@@ -1055,5 +1090,6 @@ int wvbi_engine_step(wvbi_engine *e, wvbi_error *err) {
   if (it < 0) return it;
   e->last_iter = it;
   finish(e, t1);
-  return check_finite(e, t1, err);
+  const int rc = e->nm ? check_deck(e, t1, err) : WVBI_OK;
+  return rc ? rc : check_finite(e, t1, err);
 }

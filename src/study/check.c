@@ -1,22 +1,26 @@
 /* Everything an analysis will need of its inputs, checked before any is run
  * (`wvbi check`, and a sweep's plan): what passes does not fail later for an
  * input reason. Errors name the scenario file, line, column and key. */
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
+#include "study/study_impl.h"
 #include "wvbi/adapt.h"
 #include "wvbi/study.h"
 #include "wvbi/traffic.h"
 
-/* The vehicle models the traffic names, each loaded (its file read and checked). */
+/* The vehicle models the traffic names, each loaded (its file read and
+ * checked) with every variant, as a study loads them. */
 static int check_vehicles(const wvbi_scenario *s, wvbi_vehicle_registry *reg, wvbi_error *err) {
   wvbi_error e = {0};
   if (s->traffic.kind == WVBI_TRAFFIC_CONVOY) {
     const wvbi_vehicle_model *m = wvbi_vehicle_registry_get(reg, s->traffic.convoy.model, &e);
-    if (!m) return wvbi_scenario_error(s, err, WVBI_EINPUT, "traffic.convoy.model", "%s", e.msg);
+    if (!m || study_variants_load(reg, reg->n - 1, &e))
+      return wvbi_scenario_error(s, err, WVBI_EINPUT, "traffic.convoy.model", "%s", e.msg);
     /* the spacing is from one vehicle's centroid to the next: shorter than a vehicle, they overlap */
     if (s->traffic.convoy.count > 1 && s->traffic.convoy.spacing < m->length)
       return wvbi_scenario_error(
@@ -26,12 +30,15 @@ static int check_vehicles(const wvbi_scenario *s, wvbi_vehicle_registry *reg, wv
           m->name, m->length, s->traffic.convoy.spacing);
     return WVBI_OK;
   }
-  for (size_t i = 0; i < s->n_vehicle_map; i++)
-    if (!wvbi_vehicle_registry_get(reg, s->vehicle_map[i].model, &e)) {
+  for (size_t i = 0; i < s->n_vehicle_map; i++) {
+    const size_t before = reg->n;
+    const wvbi_vehicle_model *m = wvbi_vehicle_registry_get(reg, s->vehicle_map[i].model, &e);
+    if (!m || (reg->n > before && study_variants_load(reg, before, &e))) {
       char key[64];
       snprintf(key, sizeof key, "vehicles[%zu].model", i);
       return wvbi_scenario_error(s, err, WVBI_EINPUT, key, "%s", e.msg);
     }
+  }
   return WVBI_OK;
 }
 
@@ -53,8 +60,8 @@ static int check_convoy(const wvbi_scenario *s, const double *speeds, size_t n, 
 }
 
 /* A replay file read whole and stepped through, so that every vehicle type
- * in it is mapped to a model. */
-static int check_replay(const wvbi_scenario *s, wvbi_error *err) {
+ * in it is mapped to a model; *n_vehicles its vehicles. */
+static int check_replay(const wvbi_scenario *s, long *n_vehicles, wvbi_error *err) {
   wvbi_traffic_source src;
   int rc = wvbi_traffic_replay_create(s, s->traffic.replay, &src, err);
   if (rc) return rc;
@@ -65,10 +72,29 @@ static int check_replay(const wvbi_scenario *s, wvbi_error *err) {
   for (double t = 0; !rc && t <= t_end + 1e-9; t += 0.1) {
     const long k = src.ops->at(src.state, t, buf, cap, err);
     if (k < 0) rc = (int)k;
+    for (long i = 0; i < k; i++)
+      if (buf[i].id > *n_vehicles) *n_vehicles = buf[i].id;
   }
   free(buf);
   wvbi_traffic_source_free(&src);
   return rc;
+}
+
+/* output.vehicle_history: numbers of the traffic's vehicles, 1 to n (a
+ * convoy's count, a replay's vehicles; SUMO's are known only as it runs, and
+ * the run warns of one that never came). */
+static int check_history(const wvbi_scenario *s, long n, wvbi_error *err) {
+  for (size_t i = 0; i < s->output.n_vehicle_history; i++) {
+    const long id = s->output.vehicle_history[i];
+    if (id >= 1 && id <= n) continue;
+    char key[64];
+    snprintf(key, sizeof key, "output.vehicle_history[%zu]", i);
+    if (n == LONG_MAX)
+      return wvbi_scenario_error(s, err, WVBI_EINPUT, key, "expected a vehicle's number, 1 or more, found %ld", id);
+    return wvbi_scenario_error(s, err, WVBI_EINPUT, key, "expected a vehicle's number, 1 to %ld (the %s's), found %ld", n,
+                               s->traffic.kind == WVBI_TRAFFIC_CONVOY ? "convoy" : "recording", id);
+  }
+  return WVBI_OK;
 }
 
 /* The files a SUMO configuration names (net-file, route-files,
@@ -107,6 +133,14 @@ static int check_sumocfg(const wvbi_scenario *s, wvbi_error *err) {
   return rc;
 }
 
+size_t wvbi_study_check_speeds(const wvbi_scenario *s, double *v, size_t cap) {
+  size_t n = 0;
+  for (size_t i = 0; i < s->analysis.n_speeds && n < cap; i++) v[n++] = s->analysis.speeds_kmh[i];
+  for (size_t i = 0; i < s->sweep.n_v && n < cap; i++) v[n++] = s->sweep.v[i];
+  if (!n && cap) v[n++] = s->traffic.convoy.speed_kmh;
+  return n;
+}
+
 int wvbi_study_check(const wvbi_scenario *s, const wvbi_modes *m, const double *speeds_kmh, size_t n_speeds,
                      wvbi_error *err) {
   wvbi_study *st = calloc(1, sizeof *st);
@@ -137,10 +171,18 @@ int wvbi_study_check(const wvbi_scenario *s, const wvbi_modes *m, const double *
     else snprintf(curves, sizeof curves, "%s/comfort/pedestrian.csv", wvbi_core_data_dir());
     rc = wvbi_assess_ped_curves_load(curves, &st->curves, err);
   }
+  long n_vehicles = s->traffic.kind == WVBI_TRAFFIC_CONVOY ? (long)s->traffic.convoy.count
+                    : s->traffic.kind == WVBI_TRAFFIC_REPLAY ? 0
+                                                              : LONG_MAX;
   if (!rc && s->traffic.kind == WVBI_TRAFFIC_CONVOY) rc = check_convoy(s, speeds_kmh, n_speeds, err);
-  if (!rc && s->traffic.kind == WVBI_TRAFFIC_REPLAY) rc = check_replay(s, err);
+  if (!rc && s->traffic.kind == WVBI_TRAFFIC_REPLAY) rc = check_replay(s, &n_vehicles, err);
+  if (!rc) rc = check_history(s, n_vehicles, err);
   if (!rc && s->traffic.kind == WVBI_TRAFFIC_SUMO) rc = check_sumocfg(s, err);
   if (!rc && s->traffic.kind == WVBI_TRAFFIC_SUMO) rc = wvbi_traffic_sumo_check(s, err);
+  if (!rc && s->traffic.kind == WVBI_TRAFFIC_SUMO && s->counts.file) {
+    wvbi_error e = {0};
+    if (wvbi_traffic_counts_check(s, &e)) rc = wvbi_scenario_error(s, err, WVBI_EINPUT, "traffic.counts", "%s", e.msg);
+  }
   free(st);
   return rc;
 }

@@ -8,11 +8,22 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "study/study_impl.h"
 #include "wvbi/adapt.h"
 #include "wvbi/output.h"
 #include "wvbi/study.h"
 #include "wvbi/traffic.h"
 
+
+int study_variants_load(wvbi_vehicle_registry *reg, size_t i, wvbi_error *err) {
+  for (size_t k = 0; k < reg->models[i].n_variants; k++) {
+    /* by the reference the model was asked by (a file's path), as the traffic asks for it */
+    char name[sizeof reg->ref[0] + sizeof reg->models[0].variants[0].name + 1];
+    snprintf(name, sizeof name, "%s@%s", reg->ref[i], reg->models[i].variants[k].name);
+    if (!wvbi_vehicle_registry_get(reg, name, err)) return WVBI_EINPUT;
+  }
+  return WVBI_OK;
+}
 
 void wvbi_study_free(wvbi_study *st) {
   if (!st) return;
@@ -44,13 +55,8 @@ int wvbi_study_create_on_lanes(wvbi_scenario *s, const wvbi_modes *m, double U, 
     for (size_t i = 0; i < s->n_vehicle_map; i++)
       if (!wvbi_vehicle_registry_get(&st->reg, s->vehicle_map[i].model, err)) { rc = WVBI_EINPUT; goto fail; }
   }
-  /* every variant too, now: the records' threads then only read the registry */
   for (size_t i = 0, n = st->reg.n; i < n; i++)
-    for (size_t k = 0; k < st->reg.models[i].n_variants; k++) {
-      char name[sizeof st->reg.models[0].name + sizeof st->reg.models[0].variants[0].name + 1];
-      snprintf(name, sizeof name, "%s@%s", st->reg.models[i].name, st->reg.models[i].variants[k].name);
-      if (!wvbi_vehicle_registry_get(&st->reg, name, err)) { rc = WVBI_EINPUT; goto fail; }
-    }
+    if ((rc = study_variants_load(&st->reg, i, err))) goto fail;
   /* The lane-to-wheel-line adapter: the road surface where the traffic's lanes are. */
   if (lane_e) {
     if (n_lanes > WVBI_MAX_ROAD_LANES) {
@@ -149,12 +155,15 @@ typedef struct history {
   int veh_open, deck_open;
   const wvbi_scenario *s;
   size_t step;
+  unsigned char seen[64]; /* each of output.vehicle_history written at least once */
   double work[3 * 512];
 } history;
 
-static int wants_vehicle(const wvbi_scenario *s, long id) {
+/* Whether vehicle id's history is asked for, marked as seen. */
+static int wants_vehicle(history *h, long id) {
+  const wvbi_scenario *s = h->s;
   for (size_t i = 0; i < s->output.n_vehicle_history; i++)
-    if (s->output.vehicle_history[i] == id) return 1;
+    if (s->output.vehicle_history[i] == id) return h->seen[i] = 1;
   return 0;
 }
 
@@ -165,7 +174,7 @@ static int history_step(void *ctx, const wvbi_engine *e) {
   if (h->veh_open)
     for (size_t sl = 0; sl < wvbi_engine_capacity(e); sl++) {
       const wvbi_engine_vehicle *v = wvbi_engine_vehicle_at(e, (long)sl);
-      if (!v->active || !wants_vehicle(h->s, v->id)) continue;
+      if (!v->active || !wants_vehicle(h, v->id)) continue;
       wvbi_csv_writer *w = &h->veh;
       wvbi_output_csv_field_double_prec(w, t, 10);
       wvbi_output_csv_field_long(w, v->id);
@@ -225,8 +234,14 @@ static int history_open(history *h, const wvbi_scenario *s, const char *prefix, 
   return WVBI_OK;
 }
 
+/* A SUMO vehicle's number is known only as the run meets it (the check
+ * holds a convoy's and a replay's to theirs): one that never came says so. */
 static int history_close(history *h, int ok, wvbi_error *err) {
   int rc = WVBI_OK;
+  for (size_t i = 0; ok && h->veh_open && i < h->s->output.n_vehicle_history; i++)
+    if (!h->seen[i])
+      fprintf(stderr, "wvbi: warning: %s: output.vehicle_history[%zu]: vehicle %ld was never on the road: no rows in %s\n",
+              h->s->path, i, h->s->output.vehicle_history[i], h->veh.path);
   if (h->veh_open) {
     if (ok) rc = wvbi_output_csv_close(&h->veh, err);
     else wvbi_output_csv_abort(&h->veh);

@@ -602,7 +602,7 @@ int sweep_exec(sweep_plan *p, wvbi_sweep_report *rep, wvbi_error *err) {
   /* the studies first: a SUMO scenario's lanes come from its network through
    * libsumo, which serves one simulation at a time (make_studies) */
   int rc = make_studies(p, threads, err);
-  if (!rc && overlap_recording(p)) {
+  if (!rc && overlap_recording(p) && !o->setup_only) {
     /* SUMO records in this thread; meanwhile another makes the first unit's
      * surfaces and wind record (1.9 s of a peak hour) */
 #ifdef _OPENMP
@@ -617,8 +617,9 @@ int sweep_exec(sweep_plan *p, wvbi_sweep_report *rep, wvbi_error *err) {
   }
   if (!rc) rc = replaying_studies(p, err);
   if (!rc) rc = sweep_case_keys(p, err);
-  if (rc) {
+  if (rc || o->setup_only) {
     inputs_free(&pre);
+    if (!rc) snprintf(rep->stopped, sizeof rep->stopped, "set up only (--setup-only): no analysis run");
     return rc;
   }
   /* records: auto in rounds of one record per worker (at least 2 to start) */

@@ -194,15 +194,17 @@ int wvbi_sweep_request_set(wvbi_sweep_request *q, const char *key, const char *v
   } else if (is(key, "out")) {
     if (!(rc = out_folder(key, v, err)) && !(o->out = own(q, v)))
       rc = wvbi_error_set(err, WVBI_EINPUT, "%s: expected a folder", key);
-  } else if (is(key, "resume") || is(key, "fresh") || is(key, "details") || is(key, "stop_on_failure") || is(key, "quiet")) {
+  } else if (is(key, "resume") || is(key, "fresh") || is(key, "details") || is(key, "stop_on_failure") || is(key, "quiet") ||
+             is(key, "setup_only")) {
     if (boolean(v, &b)) return wvbi_error_set(err, WVBI_EINPUT, "%s: expected true or false, found '%s'", key, v);
     int *f = is(key, "resume") ? &o->resume : is(key, "fresh") ? &o->fresh : is(key, "details") ? &o->details
-             : is(key, "stop_on_failure") ? &o->stop_on_failure : &o->quiet;
+             : is(key, "stop_on_failure") ? &o->stop_on_failure : is(key, "quiet") ? &o->quiet : &o->setup_only;
     *f = b;
   } else {
     rc = wvbi_error_set(err, WVBI_EINPUT,
                         "unknown option '%s': expected mode, scenario, wind_speeds, speeds_kmh, roads, correlations, "
-                        "wheel_radius, records, seed, threads, max_memory, out, resume, fresh, details, stop_on_failure or quiet", key);
+                        "wheel_radius, records, seed, threads, max_memory, out, resume, fresh, details, stop_on_failure, quiet "
+                        "or setup_only", key);
   }
   return rc;
 }

@@ -12,7 +12,7 @@ int wvbi_sweep_run(const wvbi_sweep_options *o, wvbi_sweep_report *rep, wvbi_err
   p.t_start = t0;
   if (!rc) rc = sweep_estimate(&p, err);
   if (!rc) rc = sweep_exec(&p, rep, err);
-  if (!rc && p.rank == 0) rc = sweep_write_results(&p, rep, err);
+  if (!rc && p.rank == 0 && !o->setup_only) rc = sweep_write_results(&p, rep, err);
   if (o->comm) {
     int all = rc;
     sweep_bcast(&p, &all);

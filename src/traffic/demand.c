@@ -166,51 +166,71 @@ static void join(char *out, size_t n, const char *list) {
     if (*p == ' ') *p = ',';
 }
 
-int wvbi_traffic_demand_build(const wvbi_scenario *s, const char *dir, char *routes, size_t n_routes, char *report,
-                              size_t n_report, wvbi_error *err) {
-  routes[0] = '\0';
-  if (report && n_report) report[0] = '\0';
+/* The counts of the scenario's hour read and checked against SUMO: each
+ * class a vehicle type of the configuration, some counts in the hour, a
+ * net-file (what a demand needs; file:line of the counts). net and types
+ * are SUMO's (the caller frees them). */
+static int counts_prepare(const wvbi_scenario *s, wvbi_traffic_counts *counts, wvbi_traffic_net *net, char **types,
+                          wvbi_error *err) {
   const wvbi_scenario_counts *k = &s->counts;
+  memset(net, 0, sizeof *net);
+  *types = NULL;
   if (!k->file) return wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.counts is not given", s->path);
   if (!s->axis.n_edges || !s->axis.n_reverse_edges)
     return wvbi_error_set(err, WVBI_EINPUT,
                           "%s: traffic.counts: the counts are per direction on the deck: bridge.axis.edges and "
                           "reverse_edges must name the deck's edges (the first of each counts)",
                           s->path);
-  wvbi_traffic_counts counts;
-  int rc = wvbi_traffic_counts_read(k->file, &counts, err);
+  int rc = wvbi_traffic_counts_read(k->file, counts, err);
   if (rc) return rc;
-  wvbi_traffic_net net = {0};
-  char *types = NULL, *sources = NULL, *sinks = NULL;
-  if ((rc = wvbi_traffic_net_load(s, &net, &types, err))) goto done;
-  /* every counted class must be a vehicle type SUMO knows, and mapped to a vehicle model */
+  if ((rc = wvbi_traffic_net_load(s, net, types, err))) return rc;
   size_t n_hour = 0;
-  for (size_t i = 0; i < counts.n; i++) {
-    const wvbi_traffic_count *c = &counts.rows[i];
-    char *want = wvbi_core_format("\n%s\n", c->cls), *all = wvbi_core_format("\n%s", types);
+  for (size_t i = 0; i < counts->n && !rc; i++) {
+    const wvbi_traffic_count *c = &counts->rows[i];
+    char *want = wvbi_core_format("\n%s\n", c->cls), *all = wvbi_core_format("\n%s", *types);
     const int known = want && all && strstr(all, want) != NULL;
     if (!want || !all) rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
     free(want);
     free(all);
-    if (rc) goto done;
-    if (!known) {
+    if (!rc && !known) {
       char list[512];
-      snprintf(list, sizeof list, "%s", types);
+      snprintf(list, sizeof list, "%s", *types);
       for (char *p = list; *p; p++)
         if (*p == '\n') *p = ' ';
       rc = wvbi_error_set(err, WVBI_EINPUT,
                           "%s: traffic.counts.file: %s:%zu: class '%s' has no vehicle type in the SUMO configuration %s "
                           "(its types: %s)",
                           s->path, k->file, c->line, c->cls, s->traffic.sumocfg, list);
-      goto done;
     }
     n_hour += c->hour == k->hour;
   }
-  if (!n_hour) {
+  if (!rc && !n_hour)
     rc = wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.counts.hour: %s has no counts for hour %d", s->path, k->file, k->hour);
-    goto done;
-  }
-  if (!net.net_file[0]) { rc = wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.sumocfg: SUMO names no net-file", s->path); goto done; }
+  if (!rc && !net->net_file[0]) rc = wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.sumocfg: SUMO names no net-file", s->path);
+  return rc;
+}
+
+int wvbi_traffic_counts_check(const wvbi_scenario *s, wvbi_error *err) {
+  wvbi_traffic_counts counts = {0};
+  wvbi_traffic_net net;
+  char *types = NULL;
+  const int rc = counts_prepare(s, &counts, &net, &types, err);
+  free(types);
+  wvbi_traffic_net_free(&net);
+  wvbi_traffic_counts_free(&counts);
+  return rc;
+}
+
+int wvbi_traffic_demand_build(const wvbi_scenario *s, const char *dir, char *routes, size_t n_routes, char *report,
+                              size_t n_report, wvbi_error *err) {
+  routes[0] = '\0';
+  if (report && n_report) report[0] = '\0';
+  const wvbi_scenario_counts *k = &s->counts;
+  wvbi_traffic_counts counts = {0};
+  wvbi_traffic_net net;
+  char *types = NULL, *sources = NULL, *sinks = NULL;
+  int rc = counts_prepare(s, &counts, &net, &types, err);
+  if (rc) goto done;
   char tools[4200], tool[4400], cand[4400], log[4400];
   sumo_tools(tools, sizeof tools);
   /* candidate routes */

@@ -567,6 +567,41 @@ static void test_absurd_acceleration(void **state) {
   wvbi_bridge_modes_free(m);
 }
 
+/* A deck that runs away (negative damping, -0.2 of critical on its first
+ * mode: q grows as exp(0.2 omega t)) stops the analysis when it accelerates
+ * beyond WVBI_ENGINE_MAX_DECK_ACC, naming where and when, instead of writing
+ * numbers on the way to 6e31. The first mode's midspan acceleration crosses
+ * 100 m/s^2 at t* = ln(100 / a0) / (0.2 omega); the stop comes within a
+ * step of it (the other modes stay at rest). */
+static void test_unstable_deck(void **state) {
+  (void)state;
+  wvbi_modes *m = ss_beam_modes(3, 51);
+  m->damping[0] = -0.2;
+  wvbi_engine_config cfg = {.modes = m, .dt = 0.01};
+  wvbi_engine *e = NULL;
+  assert_int_equal(wvbi_engine_create(&cfg, &e, NULL), 0);
+  const double qd0[3] = {0.01, 0, 0};
+  wvbi_engine_init(e, 0.0, NULL, qd0);
+  wvbi_error err = {0};
+  int rc = 0;
+  double t = 0;
+  for (int s = 1; s <= 20000 && !rc; s++) {
+    rc = wvbi_engine_step(e, &err);
+    t = wvbi_engine_time(e);
+  }
+  print_message("unstable deck: %s\n", err.msg);
+  assert_int_equal(rc, WVBI_ENUMERIC);
+  assert_non_null(strstr(err.msg, "the deck accelerates vertically at"));
+  assert_non_null(strstr(err.msg, "x = 23.6 m")); /* the midspan node (25 of 51 over 47.3 m: 23.65) */
+  /* the envelope: |a| = omega qd0 exp(0.2 omega t) sqrt(2 / (M L)) at midspan, 1 % of slack for the phase */
+  const double w = 2 * M_PI * m->freq_hz[0] * sqrt(1 - 0.04), amp = sqrt(2.0 / (MB * LB));
+  const double t_star = log(100.0 / (w * 0.01 * amp)) / (0.2 * 2 * M_PI * m->freq_hz[0]);
+  print_message("stopped at t = %.3f s, the envelope crosses 100 m/s^2 at %.3f s\n", t, t_star);
+  assert_true(t >= t_star - 1.0 / m->freq_hz[0] && t <= t_star + 1.0 / m->freq_hz[0]);
+  wvbi_engine_free(e);
+  wvbi_bridge_modes_free(m);
+}
+
 static void test_truck_frequencies(void **state) {
   (void)state;
   wvbi_vehicle_model tr;
@@ -594,6 +629,7 @@ int main(void) {
       cmocka_unit_test(test_truck_windward_lift),
       cmocka_unit_test(test_energy_conservation), cmocka_unit_test(test_truck_frequencies),
       cmocka_unit_test(test_coupling_tolerance),  cmocka_unit_test(test_absurd_acceleration),
+      cmocka_unit_test(test_unstable_deck),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
