@@ -80,6 +80,22 @@ static int check_replay(const wvbi_scenario *s, long *n_vehicles, wvbi_error *er
   return rc;
 }
 
+/* An error of the traffic module ("<scenario>: <key>: ...", or any text)
+ * as the scenario's, at its key's line and column: key, else key0. */
+static int traffic_error(const wvbi_scenario *s, const char *key0, const char *msg, wvbi_error *err) {
+  const size_t n = strlen(s->path);
+  if (strncmp(msg, s->path, n) == 0 && msg[n] == ':' && msg[n + 1] == ' ') msg += n + 2;
+  char key[128];
+  const char *colon = strstr(msg, ": ");
+  const size_t k = colon ? (size_t)(colon - msg) : 0;
+  if (k && k < sizeof key && strncmp(msg, key0, strlen(key0)) == 0 && !memchr(msg, ' ', k)) {
+    memcpy(key, msg, k);
+    key[k] = '\0';
+    return wvbi_scenario_error(s, err, WVBI_EINPUT, key, "%s", colon + 2);
+  }
+  return wvbi_scenario_error(s, err, WVBI_EINPUT, key0, "%s", msg);
+}
+
 /* output.vehicle_history: numbers of the traffic's vehicles, 1 to n (a
  * convoy's count, a replay's vehicles; SUMO's are known only as it runs, and
  * the run warns of one that never came). */
@@ -150,6 +166,25 @@ int wvbi_study_check(const wvbi_scenario *s, const wvbi_modes *m, const double *
   int rc = s->traffic.kind == WVBI_TRAFFIC_NONE
                ? wvbi_scenario_error(s, err, WVBI_EINPUT, "traffic.kind", WVBI_STUDY_NO_TRAFFIC)
                : check_vehicles(s, &st->reg, err);
+  /* the traffic's source: a replay read through, SUMO's configuration and its start, the counts */
+  long n_vehicles = s->traffic.kind == WVBI_TRAFFIC_CONVOY ? (long)s->traffic.convoy.count
+                    : s->traffic.kind == WVBI_TRAFFIC_REPLAY ? 0
+                                                              : LONG_MAX;
+  if (!rc && s->traffic.kind == WVBI_TRAFFIC_CONVOY) rc = check_convoy(s, speeds_kmh, n_speeds, err);
+  if (!rc && s->traffic.kind == WVBI_TRAFFIC_REPLAY) rc = check_replay(s, &n_vehicles, err);
+  if (!rc) rc = check_history(s, n_vehicles, err);
+  if (!rc && s->traffic.kind == WVBI_TRAFFIC_SUMO) rc = check_sumocfg(s, err);
+  if (!rc && s->traffic.kind == WVBI_TRAFFIC_SUMO) rc = wvbi_traffic_sumo_check(s, err);
+  if (!rc && s->traffic.kind == WVBI_TRAFFIC_SUMO && s->counts.file) {
+    wvbi_error e = {0};
+    if (wvbi_traffic_counts_check(s, &e)) rc = wvbi_scenario_error(s, err, WVBI_EINPUT, "traffic.counts", "%s", e.msg);
+  }
+  /* the lanes it drives on, as the study finds them: SUMO's network mapped onto the axis, a replay's */
+  if (!rc && (s->traffic.kind == WVBI_TRAFFIC_SUMO || s->traffic.kind == WVBI_TRAFFIC_REPLAY)) {
+    wvbi_error e = {0};
+    if (wvbi_traffic_lanes(s, st->lane_e, WVBI_MAX_ROAD_LANES, &st->n_lanes, &e))
+      rc = traffic_error(s, s->traffic.kind == WVBI_TRAFFIC_SUMO ? "bridge.axis" : "traffic.replay", e.msg, err);
+  }
   /* the road has a wheel line under every wheel of every model */
   wvbi_surface_spec sp;
   if (!rc && !(rc = wvbi_study_surface_spec(st, s->pavement.road, s->pavement.correlation, s->pavement.wheel_radius, &sp, err)))
@@ -170,18 +205,6 @@ int wvbi_study_check(const wvbi_scenario *s, const wvbi_modes *m, const double *
     if (s->assessment.pedestrian_curves[0]) snprintf(curves, sizeof curves, "%s", s->assessment.pedestrian_curves);
     else snprintf(curves, sizeof curves, "%s/comfort/pedestrian.csv", wvbi_core_data_dir());
     rc = wvbi_assess_ped_curves_load(curves, &st->curves, err);
-  }
-  long n_vehicles = s->traffic.kind == WVBI_TRAFFIC_CONVOY ? (long)s->traffic.convoy.count
-                    : s->traffic.kind == WVBI_TRAFFIC_REPLAY ? 0
-                                                              : LONG_MAX;
-  if (!rc && s->traffic.kind == WVBI_TRAFFIC_CONVOY) rc = check_convoy(s, speeds_kmh, n_speeds, err);
-  if (!rc && s->traffic.kind == WVBI_TRAFFIC_REPLAY) rc = check_replay(s, &n_vehicles, err);
-  if (!rc) rc = check_history(s, n_vehicles, err);
-  if (!rc && s->traffic.kind == WVBI_TRAFFIC_SUMO) rc = check_sumocfg(s, err);
-  if (!rc && s->traffic.kind == WVBI_TRAFFIC_SUMO) rc = wvbi_traffic_sumo_check(s, err);
-  if (!rc && s->traffic.kind == WVBI_TRAFFIC_SUMO && s->counts.file) {
-    wvbi_error e = {0};
-    if (wvbi_traffic_counts_check(s, &e)) rc = wvbi_scenario_error(s, err, WVBI_EINPUT, "traffic.counts", "%s", e.msg);
   }
   free(st);
   return rc;
