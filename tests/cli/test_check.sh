@@ -5,7 +5,8 @@
 # model"); a counts file with a negative count; imported modes whose shapes
 # are the same; a deck supported at one point (a mechanism: 0-Hz modes, and
 # `wvbi modes` wrote them with exit 0); a convoy's vehicle_history of an id
-# it has not. A SUMO vehicle_history id that never came is a warning of the
+# it has not; a SUMO axis that misses the network, or names an edge it has
+# not. A SUMO vehicle_history id that never came is a warning of the
 # run. `wvbi run --setup-only` stops after the set-up with exit 0 and writes
 # no results. An unstable model stops its analysis (test_engine).
 #   usage: test_check.sh WVBI SOURCE_DIR
@@ -82,6 +83,12 @@ printf 'output:\n  vehicle_history: [2, 999]\n' >> "$tmp/sumo/s.yaml"
 check "grep -q 'warning: .*output.vehicle_history\[1\]: vehicle 999 was never on the road' h.log" "no warning for a history id that never came"
 check "! grep -q 'vehicle_history\[0\]' h.log && awk -F, 'NR > 1 && \$2 == 2 {n++} END {exit !(n > 10)}' h/histories/*vehicle_history.csv" \
   "vehicle 2's history missing or warned about"
+
+# the network mapped onto the axis by the check: an axis 500 m off the road, an edge the network has not
+sed 's/points_m: \[\[0, 0\], \[300, 0\]\]/points_m: [[0, 500], [300, 500]]/' "$tmp/sumo/s.yaml" > "$tmp/sumo/off.yaml"
+refused axis-off "$tmp/sumo/off.yaml" "bridge.axis: no lane of the SUMO network lies on the deck"
+sed 's/edges: \[deck\]/edges: [no_such_edge]/' "$tmp/sumo/s.yaml" > "$tmp/sumo/edge.yaml"
+refused axis-edge "$tmp/sumo/edge.yaml" "bridge.axis.edges\[0\]: the network has no edge 'no_such_edge'"
 
 # --setup-only: exit 0, SUMO recorded, no results
 "$wvbi" run "$tmp/sumo/s.yaml" --setup-only --out "$tmp/so" > so.log 2>&1 || { echo "FAIL: --setup-only: $(tail -1 so.log)"; fail=1; }
