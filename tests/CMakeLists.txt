@@ -4,7 +4,9 @@ function(wvbi_unit_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(${name} PRIVATE wvbi_lib wvbi::cmocka)
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES LABELS unit)
+  # the third-party leaks LeakSanitizer is told of (libsumo's xerces and ICU): tests/fuzz/lsan.supp
+  set_tests_properties(${name} PROPERTIES LABELS unit
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/fuzz/lsan.supp:print_suppressions=0")
 endfunction()
 
 wvbi_unit_test(test_core)

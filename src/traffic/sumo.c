@@ -826,16 +826,23 @@ static int read_net(const wvbi_sumo_api *api, wvbi_traffic_net *net, wvbi_error 
   return WVBI_OK;
 }
 
-/* routes: route files that replace the configuration's (NULL: its own). */
-static int start_sumo(const wvbi_scenario *s, const wvbi_sumo_api *api, const char *routes, wvbi_error *err) {
+/* routes: route files that replace the configuration's (NULL: its own).
+ * all_routes: every route loaded at the start (--route-steps 0), so that a
+ * route file SUMO would refuse later, as it reads ahead, is refused now. */
+static int start_sumo(const wvbi_scenario *s, const wvbi_sumo_api *api, const char *routes, int all_routes,
+                      wvbi_error *err) {
   char seed[32];
   snprintf(seed, sizeof seed, "%llu", (unsigned long long)(s->analysis.seed % 2147483647ull));
-  const char *argv[13] = {"sumo", "-c", s->traffic.sumocfg, "--seed", seed, "--no-step-log", "true", "--no-warnings", "true",
+  const char *argv[15] = {"sumo", "-c", s->traffic.sumocfg, "--seed", seed, "--no-step-log", "true", "--no-warnings", "true",
                           "--duration-log.disable", "true"};
   int argc = 11;
   if (routes) {
     argv[argc++] = "--route-files";
     argv[argc++] = routes;
+  }
+  if (all_routes) {
+    argv[argc++] = "--route-steps";
+    argv[argc++] = "0";
   }
   char msg[1024] = "";
   if (wvbi_traffic_session_start(api, argv, argc, s->traffic.sumo_port, msg, sizeof msg))
@@ -846,10 +853,10 @@ static int start_sumo(const wvbi_scenario *s, const wvbi_sumo_api *api, const ch
 
 /* SUMO in process on the scenario's configuration, whatever the scenario
  * attaches to (a sumo-gui over TraCI serves its run, not the checks). */
-static int start_libsumo(const wvbi_scenario *s, wvbi_error *err) {
+static int start_libsumo(const wvbi_scenario *s, int all_routes, wvbi_error *err) {
   wvbi_scenario tmp = *s;
   tmp.traffic.sumo_port = 0;
-  return start_sumo(&tmp, &wvbi_traffic_shim_libsumo, NULL, err);
+  return start_sumo(&tmp, &wvbi_traffic_shim_libsumo, NULL, all_routes, err);
 }
 
 typedef struct type_list {
@@ -884,7 +891,7 @@ int wvbi_traffic_net_load(const wvbi_scenario *s, wvbi_traffic_net *net, char **
   return wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.sumocfg: this wvbi was built without SUMO (WVBI_SUMO=OFF)", s->path);
 #else
   const wvbi_sumo_api *api = &wvbi_traffic_shim_libsumo;
-  int rc = start_libsumo(s, err);
+  int rc = start_libsumo(s, 0, err);
   if (rc) return rc;
   rc = read_net(api, net, err);
   if (!rc && types) {
@@ -910,16 +917,19 @@ int wvbi_traffic_sumo_check(const wvbi_scenario *s, wvbi_error *err) {
   if (!s->traffic.sumocfg) return WVBI_OK;
   const wvbi_sumo_api *api = &wvbi_traffic_shim_libsumo;
   wvbi_error e2 = {0};
-  if (start_libsumo(s, &e2)) {
-    /* SUMO's own words, after start_sumo's "...: SUMO could not start CFG: " */
-    const char *why = strstr(e2.msg, s->traffic.sumocfg);
-    why = why ? why + strlen(s->traffic.sumocfg) + 2 : e2.msg;
+  if (start_libsumo(s, 1, &e2)) {
+    /* SUMO's own words, after start_sumo's "...: SUMO could not start CFG: " (its full text is on stderr) */
+    const char *why = strstr(e2.msg, "SUMO could not start ");
+    why = why ? why + strlen("SUMO could not start ") + strlen(s->traffic.sumocfg) + 2 : e2.msg;
     return wvbi_scenario_error(s, err, WVBI_EINPUT, "traffic.sumocfg",
-                               "SUMO does not start on %s (its options, network or first routes): %s", s->traffic.sumocfg,
-                               why);
+                               "SUMO does not start on %s (its options, network or routes, all loaded: SUMO says why "
+                               "above): %s",
+                               s->traffic.sumocfg, why);
   }
-  /* Which vehicle types the routes use (through flows and distributions) is
-   * known only as SUMO loads them: an unmapped one is refused by the run when
+  /* Every route is loaded (--route-steps 0): a route file SUMO would refuse
+   * as it reads ahead during a run is refused here. Which vehicle types the
+   * routes use (through flows and distributions) is known only as SUMO
+   * inserts them: an unmapped one is refused by the run when
    * its first vehicle appears (exit 2, nothing written). */
   wvbi_traffic_session_close(api);
   return WVBI_OK;
@@ -998,7 +1008,7 @@ int wvbi_traffic_recording_key_make(const wvbi_scenario *s, double U, char hex[3
   return wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.sumocfg: this wvbi was built without SUMO (WVBI_SUMO=OFF)", s->path);
 #else
   const wvbi_sumo_api *api = &wvbi_traffic_shim_libsumo;
-  int rc = start_libsumo(s, err);
+  int rc = start_libsumo(s, 0, err);
   if (!rc) {
     rc = key_of_session(s, U, api, hex, err);
     wvbi_traffic_session_close(api);
@@ -1039,7 +1049,7 @@ static int sumo_create(const wvbi_scenario *s, double U, wvbi_csv_writer *rec, w
       rc = wvbi_traffic_demand_build(s, c->demand_dir, routes, 16384, c->demand_report, sizeof c->demand_report, err);
     }
   }
-  if (!rc) rc = start_sumo(s, c->api, routes, err);
+  if (!rc) rc = start_sumo(s, c->api, routes, 0, err);
   free(routes);
   if (rc) {
     sumo_free(c);

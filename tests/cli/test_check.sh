@@ -6,7 +6,7 @@
 # are the same; a deck supported at one point (a mechanism: 0-Hz modes, and
 # `wvbi modes` wrote them with exit 0); a convoy's vehicle_history of an id
 # it has not; a SUMO axis that misses the network, or names an edge it has
-# not. A SUMO vehicle_history id that never came is a warning of the
+# not; a route file that SUMO refuses only as it reads ahead (the fuzzer's). A SUMO vehicle_history id that never came is a warning of the
 # run. `wvbi run --setup-only` stops after the set-up with exit 0 and writes
 # no results. An unstable model stops its analysis (test_engine).
 #   usage: test_check.sh WVBI SOURCE_DIR
@@ -89,6 +89,12 @@ sed 's/points_m: \[\[0, 0\], \[300, 0\]\]/points_m: [[0, 500], [300, 500]]/' "$t
 refused axis-off "$tmp/sumo/off.yaml" "bridge.axis: no lane of the SUMO network lies on the deck"
 sed 's/edges: \[deck\]/edges: [no_such_edge]/' "$tmp/sumo/s.yaml" > "$tmp/sumo/edge.yaml"
 refused axis-edge "$tmp/sumo/edge.yaml" "bridge.axis.edges\[0\]: the network has no edge 'no_such_edge'"
+
+# a route file SUMO refuses only as it reads ahead (its closing tag cut): refused by check (it loads every route)
+head -n -1 "$tmp/sumo/r.rou.xml" > "$tmp/sumo/cut.rou.xml"
+sed 's|r.rou.xml|cut.rou.xml|' "$tmp/sumo/c.sumocfg" > "$tmp/sumo/cut.sumocfg"
+sed 's|sumocfg: c.sumocfg|sumocfg: cut.sumocfg|' "$tmp/sumo/s.yaml" > "$tmp/sumo/cut.yaml"
+refused route-cut "$tmp/sumo/cut.yaml" "traffic.sumocfg: SUMO does not start on .*cut.sumocfg"
 
 # --setup-only: exit 0, SUMO recorded, no results
 "$wvbi" run "$tmp/sumo/s.yaml" --setup-only --out "$tmp/so" > so.log 2>&1 || { echo "FAIL: --setup-only: $(tail -1 so.log)"; fail=1; }

@@ -6,9 +6,12 @@ Two parts share the budget:
     fuzz_modes, fuzz_vehicle, fuzz_replay, fuzz_accel), each on a corpus
     seeded from the shipped files;
   - a scripted mutator of those files for the sanitizer build of the wvbi
-    command: `wvbi check` on every case, a short `wvbi run` (one record, one
-    speed, on shrunk scenarios) on the cases that pass, `wvbi assess-accel`
-    on acceleration tables.
+    command: `wvbi check` on every case, then on the cases it accepts
+    `wvbi run --setup-only` (the property: what check accepts, the run's
+    set-up must not refuse, exit 2) and a short `wvbi run` (one record, one
+    speed, on shrunk scenarios), `wvbi assess-accel` on acceleration tables;
+    a small SUMO scenario (tests/cli/small_net.sh) with its sumocfg, routes,
+    additional file, network and axis mutated.
 
 A finding is a crash, a sanitizer report (ASan, LSan, UBSan), a hang over
 --timeout seconds, an exit code outside {0, 1, 2}, a non-finite number in a
@@ -37,6 +40,12 @@ import time
 HARNESSES = ["fuzz_scenario", "fuzz_modes", "fuzz_vehicle", "fuzz_replay", "fuzz_accel"]
 # Share of the budget of each harness; the mutator has the rest.
 HARNESS_SHARE = 0.125
+# LeakSanitizer's suppressions of third-party leaks (libsumo's xerces and ICU): tests/fuzz/lsan.supp
+def sanitizer_env(src):
+    return dict(os.environ, ASAN_OPTIONS="detect_leaks=1", UBSAN_OPTIONS="print_stacktrace=1",
+                LSAN_OPTIONS="suppressions=%s:print_suppressions=0" % os.path.join(src, "tests/fuzz/lsan.supp"))
+
+
 SANITIZER = re.compile(r"ERROR: AddressSanitizer|ERROR: LeakSanitizer|runtime error:|UndefinedBehaviorSanitizer|"
                        r"AddressSanitizer:DEADLYSIGNAL")
 NONFINITE = re.compile(r"(?i)^\s*[-+]?(nan|inf|infinity)\s*$")
@@ -52,7 +61,7 @@ def read(path):
 def write(path, data):
     os.makedirs(os.path.dirname(path), exist_ok=True)
     with open(path, "wb") as f:
-        f.write(data if isinstance(data, bytes) else data.encode("latin-1"))
+        f.write(data if isinstance(data, bytes) else data.encode("latin-1", errors="replace"))
 
 
 def short_deck(src):
@@ -125,6 +134,23 @@ def vehicle_seeds(src):
     return out
 
 
+SUMO_FILES = ["c.sumocfg", "r.rou.xml", "t.add.xml", "n.net.xml", "s.yaml"]
+
+
+def sumo_seed(src, work):
+    """The small SUMO scenario of the CLI tests (tests/cli/small_net.sh, two
+    ways), its routes not gzipped: the files of the SUMO cases."""
+    d = os.path.join(work, "small-net")
+    r = subprocess.run(["bash", "-c", 'src="$1"; fail=0; . "$src/tests/cli/small_net.sh"; small_net "$2" 0 two-way; exit $fail',
+                        "small_net", src, d], capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit("fuzz: the small SUMO scenario (tests/cli/small_net.sh): " + r.stdout + r.stderr)
+    import gzip
+    write(os.path.join(d, "r.rou.xml"), gzip.decompress(read(os.path.join(d, "r.rou.xml.gz"))))
+    write(os.path.join(d, "c.sumocfg"), read(os.path.join(d, "c.sumocfg")).replace(b"r.rou.xml.gz", b"r.rou.xml"))
+    return {k: read(os.path.join(d, k)).decode("latin-1") for k in SUMO_FILES}
+
+
 def seeds(wvbi, src, work):
     freq, shapes = modes_pair(wvbi, src, work)
     s = {
@@ -136,6 +162,7 @@ def seeds(wvbi, src, work):
         "vehicle": vehicle_seeds(src),
         "replay": {"replay.csv": read(os.path.join(src, "tests/fuzz/seeds/replay.csv")).decode("latin-1")},
         "accel": {"accel.csv": accel_table()},
+        "sumo": sumo_seed(src, work),
     }
     s["scenario"].update(s["shrunk"])
     return s
@@ -185,7 +212,7 @@ def corpora(sd, work, src):
 
 # ---- libFuzzer harnesses -------------------------------------------------------------
 
-def run_harness(exe, corpus, dictionary, seconds, seed, timeout, findings, log):
+def run_harness(exe, corpus, dictionary, seconds, seed, timeout, findings, log, src):
     name = os.path.basename(exe)
     prefix = os.path.join(findings, name + "-")
     cmd = [exe, "-max_total_time=%d" % max(1, int(round(seconds))), "-timeout=%d" % timeout, "-rss_limit_mb=2048",
@@ -194,7 +221,7 @@ def run_harness(exe, corpus, dictionary, seconds, seed, timeout, findings, log):
     before = set(glob.glob(prefix + "*"))
     t0 = time.time()
     with open(log, "w") as lf:
-        r = subprocess.run(cmd, stdout=lf, stderr=subprocess.STDOUT, env=dict(os.environ, ASAN_OPTIONS="detect_leaks=1"),
+        r = subprocess.run(cmd, stdout=lf, stderr=subprocess.STDOUT, env=sanitizer_env(src),
                            timeout=seconds + 4 * timeout + 60)
     dt = time.time() - t0
     text = open(log, errors="replace").read()
@@ -361,6 +388,24 @@ def run_cli(cmd, cwd, timeout, env, retry=True):
         return None, out, err, time.time() - t0
 
 
+# A crash whose first frames are in SUMO or the libraries it parses with is
+# SUMO's own (listed apart and reported upstream, not counted as wvbi's).
+UPSTREAM = re.compile(r"lib(sumocpp|tracicpp|xerces-c|proj|gdal|fox)")
+
+
+def upstream_crash(err):
+    frames = re.findall(r"^\s*#([0-3]) 0x[0-9a-f]+ in .*$", err, re.M)
+    lines = [l for l in err.splitlines() if re.match(r"^\s*#[0-3] 0x", l)]
+    return bool(frames) and bool(re.search(r"AddressSanitizer: (SEGV|stack-overflow|heap-buffer|heap-use|ABRT)|"
+                                           r"AddressSanitizer:DEADLYSIGNAL", err)) and \
+        any(UPSTREAM.search(l) for l in lines[:4]) and not any("/src/" in l for l in lines[:2])
+
+
+# An input that check cannot know before SUMO runs (issue 28 moves it into
+# check): a vehicle type SUMO meets only as its routes load.
+KNOWN_GAP = re.compile(r"SUMO vehicle type '.*' \(vClass .*\) is not mapped to a vehicle model")
+
+
 def cli_problem(rc, err):
     if rc is None:
         return "hang: no answer within the time limit"
@@ -417,7 +462,7 @@ def mutator(wvbi, sd, seconds, seed, timeout, findings, work):
     rng = random.Random(seed)
     mut = Mutator(rng)
     empty_path = tempfile.mkdtemp(dir=work, prefix="nopath")  # no gnuplot: runs write no plots
-    env = dict(os.environ, ASAN_OPTIONS="detect_leaks=1", UBSAN_OPTIONS="print_stacktrace=1")
+    env = sanitizer_env(sd["src"])
     run_env = dict(env, PATH=empty_path)
     base = {"f.csv": sd["freq"]["frequencies.csv"], "s.csv": sd["shapes"]["shapes.csv"],
             "rec.csv": sd["replay"]["replay.csv"], "veh.yaml": sd["vehicle"]["car.yaml"],
@@ -425,8 +470,8 @@ def mutator(wvbi, sd, seconds, seed, timeout, findings, work):
     src_aero = {k: read(os.path.join(sd["src"], "data/vehicle_aero", k)).decode("latin-1") for k in ("car.csv", "high-sided-lorry.csv")}
     base.update(src_aero)
     donors_yaml = list(sd["scenario"].values())
-    targets = ["scenario", "scenario", "freq", "shapes", "vehicle", "replay", "accel"]
-    stats = {"cases": 0, "check": 0, "run": 0, "assess": 0}
+    targets = ["scenario", "scenario", "freq", "shapes", "vehicle", "replay", "accel", "sumo"]
+    stats = {"cases": 0, "check": 0, "run": 0, "assess": 0, "setup": 0, "known": 0, "upstream": []}
     found = []
     t_end = time.time() + seconds
     i = 0
@@ -437,7 +482,19 @@ def mutator(wvbi, sd, seconds, seed, timeout, findings, work):
         shutil.rmtree(case, ignore_errors=True)
         os.makedirs(case)
         files = dict(base)
-        if target == "scenario":
+        if target == "sumo":
+            files = dict(sd["sumo"])
+            key = rng.choice(SUMO_FILES)
+            if key == "s.yaml" and rng.random() < 0.7:  # the axis block, most of the time
+                text = files[key]
+                a, b = text.index("  axis:"), text.index("\n", text.index("    edges:")) + 1
+                ops, block = mut.mutate(text[a:b], False, [text[a:b]])
+                files[key] = text[:a] + block + text[b:]
+                ops = ["axis: " + o for o in ops]
+            else:
+                ops, files[key] = mut.mutate(files[key], key != "s.yaml", [files[key]])
+            scn, may_run, mutated = "s.yaml", False, key
+        elif target == "scenario":
             # The shrunk scenarios most of the time; the shipped ones (check only, a big deck) sometimes.
             pool = sd["shrunk"] if rng.random() < 0.75 else sd["scenario"]
             name = rng.choice(sorted(pool))
@@ -475,6 +532,20 @@ def mutator(wvbi, sd, seconds, seed, timeout, findings, work):
             problem, stage = cli_problem(rc, err), " ".join(step)
             if problem or target == "accel":
                 break
+            if rc == 0 and time.time() < t_end and (target == "sumo" or not re.search(r"traffic\s+sumo", out)):
+                # the property: what check accepts, the run's set-up accepts (exactly as checked)
+                setup = ["run", scn, "--setup-only", "--out", "setup"]
+                rc2, _, err2, _ = run_cli([wvbi] + setup, case, timeout, run_env)
+                stats["setup"] += 1
+                problem, stage, err = cli_problem(rc2, err2), " ".join(setup), err2
+                if not problem and rc2 == 2:
+                    if KNOWN_GAP.search(err2):
+                        stats["known"] += 1
+                    else:
+                        problem = "property: check accepted it, the run's set-up refused it: " + \
+                            (err2.strip().splitlines() or [""])[-1]
+                if problem:
+                    break
             if rc == 0 and may_run and short_enough(out) and time.time() < t_end:
                 runstep = ["run", scn, "--records", "1", "--out", "out"]
                 if "traffic    convoy" in out:
@@ -485,10 +556,17 @@ def mutator(wvbi, sd, seconds, seed, timeout, findings, work):
                 if not problem and rc == 0:
                     problem = nonfinite_output(os.path.join(case, "out"))
                 err = err2
+        if problem and upstream_crash(err):
+            d = os.path.join(findings, "upstream-%03d-%s" % (len(stats["upstream"]) + 1, target))
+            shutil.rmtree(d, ignore_errors=True)
+            shutil.copytree(case, d, ignore=shutil.ignore_patterns("out", "setup"))
+            write(os.path.join(d, "stderr.txt"), err)
+            stats["upstream"].append({"what": problem, "input": d, "repro": "cd %s && %s %s" % (d, wvbi, stage)})
+            problem = None
         if problem:
             d = os.path.join(findings, "cli-%03d-%s" % (len(found) + 1, target))
             shutil.rmtree(d, ignore_errors=True)
-            shutil.copytree(case, d, ignore=shutil.ignore_patterns("out"))
+            shutil.copytree(case, d, ignore=shutil.ignore_patterns("out", "setup"))
             write(os.path.join(d, "repro.sh"), "#!/bin/sh\n# %s (mutated %s: %s)\ncd \"$(dirname \"$0\")\" && %s%s %s\n"
                   % (problem, mutated, ", ".join(ops), "PATH=/nonexistent " if stage.startswith("run") else "",
                      wvbi, stage))
@@ -506,7 +584,7 @@ def regressions(wvbi, src, timeout, findings, work):
     file cmd: the exit code expected (or *) and the arguments of wvbi. They run
     first, every time, on the sanitizer build (a leak, say, is seen only there)."""
     found, n = [], 0
-    env = dict(os.environ, ASAN_OPTIONS="detect_leaks=1", UBSAN_OPTIONS="print_stacktrace=1")
+    env = sanitizer_env(src)
     empty_path = tempfile.mkdtemp(dir=work, prefix="nopath")
     for d in sorted(glob.glob(os.path.join(src, "tests/fuzz/regressions/*/"))):
         name = os.path.basename(d.rstrip("/"))
@@ -561,7 +639,7 @@ def main():
     results, total = [], n_reg
     for h in harnesses:
         runs, dt, f = run_harness(os.path.join(build, "tests/fuzz", h), corpus[h], dicts[h], share, seed, a.timeout,
-                                  findings, os.path.join(work, h + ".log"))
+                                  findings, os.path.join(work, h + ".log"), src)
         results.append((h, runs, dt, f))
         found += f
         total += runs
@@ -574,9 +652,13 @@ def main():
         dt = time.time() - t0
         found += f
         total += stats["cases"]
-        print("fuzz: %-14s %5.0f s %9d cases %6.1f/s (%d check, %d run, %d assess-accel)  %s"
-              % ("cli mutator", dt, stats["cases"], stats["cases"] / dt if dt else 0, stats["check"], stats["run"],
-                 stats["assess"], "%d findings" % len(f) if f else "no finding"), flush=True)
+        print("fuzz: %-14s %5.0f s %9d cases %6.1f/s (%d check, %d run --setup-only, %d run, %d assess-accel)  %s"
+              % ("cli mutator", dt, stats["cases"], stats["cases"] / dt if dt else 0, stats["check"], stats["setup"],
+                 stats["run"], stats["assess"], "%d findings" % len(f) if f else "no finding"), flush=True)
+        print("fuzz: %-14s %d set-ups refused a vehicle type that check cannot know before SUMO runs (issue 28)"
+              % ("known gap", stats["known"]), flush=True)
+        for k, u in enumerate(stats["upstream"], 1):
+            print("UPSTREAM %d (SUMO's, not counted): %s\n  input: %s\n  repro: %s" % (k, u["what"], u["input"], u["repro"]))
     for k, f in enumerate(found, 1):
         print("FINDING %d: %s: %s\n  input: %s\n  log:   %s\n  repro: %s" % (k, f["where"], f["what"], f["input"],
                                                                         f["log"], f["repro"]))

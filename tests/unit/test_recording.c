@@ -260,13 +260,6 @@ static void test_threads(void **state) {
 }
 
 #ifdef WVBI_SUMO
-#ifdef __SANITIZE_ADDRESS__
-/* libsumo's XML parser (xerces-c, with ICU's converters) keeps what it
- * allocates until the process ends: not ours to free. */
-const char *__lsan_default_suppressions(void);
-const char *__lsan_default_suppressions(void) { return "leak:libxerces-c\nleak:libicuuc\n"; }
-#endif
-
 /* The shipped free-flow scenario on the queensferry-like deck (its length set as the modes would). */
 static wvbi_scenario *free_flow(void) {
   if (!getenv("SUMO_HOME")) setenv("SUMO_HOME", "/usr/share/sumo", 1);
