@@ -110,3 +110,37 @@ def test_two_threads_on_sumo_scenarios(tmp_path):
         for table in ("vehicles.csv", "cases.csv", "deck.csv"):
             with open(tmp_path / key / table, "rb") as f, open(tmp_path / (key + "-alone") / table, "rb") as g:
                 assert f.read() == g.read(), (key, table)
+
+
+def test_two_threads_into_one_folder(tmp_path):
+    # One writer per folder (src/sweep/lock.c): fcntl locks do not tell the
+    # threads of one process apart, so the library lists the folders it holds.
+    # Two threads sweeping into one folder (the second through a symlink to
+    # it): one raises wvbi.Error naming its folder, the other gives the bytes
+    # of a sweep alone. Before, both wrote into it at once.
+    (tmp_path / "one").mkdir()
+    (tmp_path / "link").symlink_to(tmp_path / "one")
+    args = dict(wind_speeds="10:20:5", speeds_kmh="60:100:10", roads="A,B", records=6)
+    start, done, errors = threading.Barrier(2), {}, {}
+
+    def work(folder):
+        start.wait()
+        try:
+            done[folder] = wvbi.sweep([SHORT], out=tmp_path / folder, **args)
+        except wvbi.Error as e:
+            errors[folder] = e
+
+    threads = [threading.Thread(target=work, args=(f,)) for f in ("one", "link")]
+    for th in threads:
+        th.start()
+    for th in threads:
+        th.join()
+    assert len(done) == 1 and len(errors) == 1, (done, errors)
+    (refused, e), = errors.items()
+    assert "%s is in use by this process (pid %d)" % (tmp_path / refused, os.getpid()) in str(e)
+    assert e.status == -1
+    alone = wvbi.sweep([SHORT], out=tmp_path / "alone", **args)
+    assert alone.n_records == 6
+    for table in ("cases.csv", "summary.csv", "cwc.csv"):
+        with open(tmp_path / "one" / table, "rb") as f, open(tmp_path / "alone" / table, "rb") as g:
+            assert f.read() == g.read(), table

@@ -190,6 +190,8 @@ int sweep_plan_make(const wvbi_sweep_options *o, sweep_plan *p, wvbi_error *err)
     return wvbi_error_set(err, WVBI_EINPUT, "sweep: scenarios, wind speeds, records and an output folder are required");
   int rc = load_scenarios(o, p, err);
   if (!rc) rc = make_cases(p, err);
+  /* the folder taken before anything in it is written or removed */
+  if (!rc && p->rank == 0) rc = sweep_lock_take(o->out, &p->lock, err);
   if (!rc && p->rank == 0) rc = make_folders(p, err);
   int all = rc;
   sweep_bcast(p, &all);
@@ -213,5 +215,6 @@ void sweep_plan_free(sweep_plan *p) {
   free(p->cases);
   free(p->rcases);
   free(p->groups);
+  sweep_lock_release(&p->lock);
   memset(p, 0, sizeof *p);
 }

@@ -3,6 +3,8 @@
 #ifndef WVBI_SWEEP_IMPL_H
 #define WVBI_SWEEP_IMPL_H
 
+#include <sys/types.h>
+
 #include "wvbi/study.h"
 #include "wvbi/sweep.h"
 
@@ -36,8 +38,23 @@ typedef struct sweep_case {
   char dir[SWEEP_PATH];        /* its analyses: <out>/cases/<label>_<content hash> (sweep_case_keys) */
 } sweep_case;
 
+/* lock.c: rank 0's hold on its output folder (one writer per folder). */
+typedef struct sweep_lock {
+  int held, fd;       /* fd: DIR/.wvbi-lock, locked while held */
+  dev_t dev;          /* the folder's, in this process's list of held folders */
+  ino_t ino;
+} sweep_lock;
+
+/* Takes DIR (made when missing) for this run or sweep: the input error "DIR is
+ * in use by process N" while another process holds it, "... by this process"
+ * while another thread of ours does. */
+int sweep_lock_take(const char *out, sweep_lock *l, wvbi_error *err);
+/* Gives it up (nothing when not held). */
+void sweep_lock_release(sweep_lock *l);
+
 typedef struct sweep_plan {
   const wvbi_sweep_options *o;
+  sweep_lock lock;             /* rank 0: o->out, from before anything is written there to the end */
   int rank, size;
   size_t n_scn;
   sweep_scn *scns;
