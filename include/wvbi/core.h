@@ -160,9 +160,22 @@ WVBI_API void wvbi_core_fftw_unlock(void);
  * (src/core/spawn.c: fork would run OpenBLAS's fork handler, which stops its
  * threads under another thread's call): in folder dir (NULL: this process's),
  * its stdout and stderr into the file log (relative to dir; NULL: its stdout
- * to this process's stderr). Returns 0 with *pid set, or an errno (ENOENT: no
- * such program, or no folder dir). The caller waits for it (waitpid). */
+ * to this process's stderr). The program runs in its own process group and
+ * is killed when the thread that started it ends (PR_SET_PDEATHSIG; a SIGKILL
+ * of the process included): that thread waits for it with
+ * wvbi_core_spawn_wait. Returns 0 with *pid set, or an errno (ENOENT: no such
+ * program, or no folder dir; EAGAIN: 256 programs running already). */
 WVBI_API int wvbi_core_spawn(char *const argv[], const char *dir, const char *log, long *pid);
+/* Waits for a program of wvbi_core_spawn (through EINTR): 0 with *status as
+ * waitpid gives it (status may be NULL), EINTR when wvbi_core_children_stop
+ * stopped it (an interruption, not a failure of the program), else an errno. */
+WVBI_API int wvbi_core_spawn_wait(long pid, int *status);
+/* Sends sig to the process group of every program of wvbi_core_spawn still
+ * running (and of one being started meanwhile); their waits return EINTR.
+ * Returns how many were signalled. Async-signal-safe: for a program's
+ * SIGINT and SIGTERM handlers (the library installs none, and programs
+ * started later run as usual). */
+WVBI_API int wvbi_core_children_stop(int sig);
 
 /* Forward DFTs X_k = sum_n x_n e^{-2 pi i n k / n} (k = 0 .. n/2) of `count`
  * real records of length n, record r at x + r ldx, its transform as re, im

@@ -40,10 +40,10 @@ static int run_ccx(const char *dir, wvbi_error *err) {
   if (e == ENOENT && access(dir, X_OK) == 0)
     return wvbi_error_set(err, WVBI_EINPUT, "ccx not found: install the Debian package calculix-ccx (scripts/install-deps.sh)");
   if (e) return wvbi_error_set(err, WVBI_EIO, "ccx: cannot start in %s: %s", dir, strerror(e));
-  const pid_t pid = (pid_t)child;
   int st = 0;
-  while (waitpid(pid, &st, 0) < 0)
-    if (errno != EINTR) return wvbi_error_set(err, WVBI_EIO, "ccx: %s", strerror(errno));
+  const int w = wvbi_core_spawn_wait(child, &st);
+  if (w == EINTR) return wvbi_error_set(err, WVBI_EIO, "ccx interrupted: the solve in %s was stopped", dir);
+  if (w) return wvbi_error_set(err, WVBI_EIO, "ccx: %s", strerror(w));
   if (WIFEXITED(st) && WEXITSTATUS(st) == 127)
     return wvbi_error_set(err, WVBI_EINPUT, "ccx not found: install the Debian package calculix-ccx (scripts/install-deps.sh)");
   if (!WIFEXITED(st) || WEXITSTATUS(st) != 0)

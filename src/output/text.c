@@ -3,7 +3,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -38,8 +37,9 @@ int wvbi_output_start_gnuplot(const char *dir, const char *script, long *pid, wv
 
 int wvbi_output_wait_gnuplot(long pid, const char *dir, const char *script, wvbi_error *err) {
   int st = 0;
-  while (waitpid((pid_t)pid, &st, 0) < 0)
-    if (errno != EINTR) return wvbi_error_set(err, WVBI_EIO, "gnuplot: %s", strerror(errno));
+  const int e = wvbi_core_spawn_wait(pid, &st);
+  if (e == EINTR) return wvbi_error_set(err, WVBI_EIO, "gnuplot interrupted: %s/%s not drawn", dir, script);
+  if (e) return wvbi_error_set(err, WVBI_EIO, "gnuplot: %s", strerror(e));
   if (WIFEXITED(st) && WEXITSTATUS(st) == 127)
     return wvbi_error_set(err, WVBI_EIO, "gnuplot not found (Debian package gnuplot-nox): %s/%s not drawn", dir, script);
   if (!WIFEXITED(st) || WEXITSTATUS(st) != 0)

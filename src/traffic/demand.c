@@ -88,10 +88,10 @@ static int run_tool(char *const argv[], const char *log, wvbi_error *err) {
   long child = 0;
   const int e = wvbi_core_spawn(argv, NULL, log, &child);
   if (e) return wvbi_error_set(err, WVBI_EIO, "%s: cannot start %s: %s", argv[1], argv[0], strerror(e));
-  const pid_t pid = (pid_t)child;
   int st = 0;
-  while (waitpid(pid, &st, 0) < 0)
-    if (errno != EINTR) return wvbi_error_set(err, WVBI_EIO, "%s: %s", argv[1], strerror(errno));
+  const int w = wvbi_core_spawn_wait(child, &st);
+  if (w == EINTR) return wvbi_error_set(err, WVBI_EIO, "%s interrupted (log %s)", argv[1], log);
+  if (w) return wvbi_error_set(err, WVBI_EIO, "%s: %s", argv[1], strerror(w));
   if (WIFEXITED(st) && WEXITSTATUS(st) == 0) return WVBI_OK;
   char tail[600] = "";
   FILE *f = fopen(log, "r");

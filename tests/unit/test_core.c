@@ -1,6 +1,7 @@
 /* Core: Philox4x32-10 known answers (Random123 kat_vectors), uniform range and
  * independence of keys, interpolation, segment search, DFTs of any length
- * against the O(n^2) sum, the content digest, programs started without fork. */
+ * against the O(n^2) sum, the content digest, programs started without fork,
+ * in their own process group, dying with their parent and stopped on request. */
 #include <errno.h>
 #include <pthread.h>
 #include <setjmp.h>
@@ -10,7 +11,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 #include <cmocka.h>
 
@@ -235,6 +239,94 @@ static void test_spawn(void **state) {
   assert_int_equal(fork_handlers, 1);
 }
 
+/* Each program in its own process group, and killed when the process that
+ * started it is SIGKILLed (PR_SET_PDEATHSIG): a helper process starts
+ * `sleep 60` and is killed; the sleep, reparented to this test (a subreaper),
+ * must end by SIGKILL within 5 s. */
+static void sleep_ms(long ms) {
+  const struct timespec t = {.tv_sec = ms / 1000, .tv_nsec = (ms % 1000) * 1000000};
+  nanosleep(&t, NULL);
+}
+
+static pid_t reap_within(pid_t pid, int *st, double seconds) {
+  for (int i = 0; i < (int)(seconds * 100); i++) {
+    const pid_t r = waitpid(pid, st, WNOHANG);
+    if (r != 0) return r;
+    sleep_ms(10);
+  }
+  return 0;
+}
+
+static void test_spawn_group_and_parent_death(void **state) {
+  (void)state;
+  char *argv[] = {"sleep", "60", NULL};
+  long pid = 0;
+  assert_int_equal(wvbi_core_spawn(argv, NULL, NULL, &pid), 0);
+  assert_int_equal(getpgid((pid_t)pid), (pid_t)pid);
+  assert_true(getpgid((pid_t)pid) != getpgid(0));
+  kill((pid_t)pid, SIGKILL);
+  waitpid((pid_t)pid, NULL, 0);
+
+  assert_int_equal(prctl(PR_SET_CHILD_SUBREAPER, 1), 0);
+  int fd[2];
+  assert_int_equal(pipe(fd), 0);
+  const pid_t helper = fork();
+  if (helper == 0) {
+    long p = 0;
+    if (wvbi_core_spawn(argv, NULL, NULL, &p) || write(fd[1], &p, sizeof p) != (ssize_t)sizeof p) _exit(1);
+    pause();
+    _exit(0);
+  }
+  long sleeper = 0;
+  assert_int_equal(read(fd[0], &sleeper, sizeof sleeper), (ssize_t)sizeof sleeper);
+  close(fd[0]);
+  close(fd[1]);
+  kill(helper, SIGKILL);
+  assert_int_equal(waitpid(helper, NULL, 0), helper);
+  int st = 0;
+  const pid_t r = reap_within((pid_t)sleeper, &st, 5.0);
+  if (r == 0) kill((pid_t)sleeper, SIGKILL), waitpid((pid_t)sleeper, NULL, 0);
+  prctl(PR_SET_CHILD_SUBREAPER, 0);
+  assert_int_equal(r, (pid_t)sleeper); /* the sleep did not outlive its parent */
+  assert_true(WIFSIGNALED(st) && WTERMSIG(st) == SIGKILL);
+}
+
+/* wvbi_core_children_stop from a signal handler (as the wvbi command's):
+ * the program's group gets the signal and its wait says EINTR; a program
+ * that ends by itself, and one started after the stop, wait with 0. */
+static void stop_children(int sig) {
+  (void)sig;
+  wvbi_core_children_stop(SIGTERM);
+}
+
+static void test_spawn_stop(void **state) {
+  (void)state;
+  struct sigaction sa = {.sa_handler = stop_children}, old;
+  sigemptyset(&sa.sa_mask);
+  assert_int_equal(sigaction(SIGUSR1, &sa, &old), 0);
+  assert_int_equal(prctl(PR_SET_CHILD_SUBREAPER, 1), 0);
+  char *sleeper[] = {"sh", "-c", "sleep 60 & wait", NULL}, *quick[] = {"true", NULL};
+  long pid = 0, q = 0;
+  assert_int_equal(wvbi_core_spawn(sleeper, NULL, NULL, &pid), 0);
+  sleep_ms(100); /* sh has started its sleep, in sh's group */
+  const double t0 = wvbi_core_now();
+  raise(SIGUSR1);
+  int st = 0;
+  assert_int_equal(wvbi_core_spawn_wait(pid, &st), EINTR);
+  assert_true(WIFSIGNALED(st) && WTERMSIG(st) == SIGTERM);
+  assert_true(wvbi_core_now() - t0 < 5);
+  /* the group's sleep was stopped too: reparented to this test, it ended by SIGTERM */
+  const pid_t r = reap_within(-(pid_t)pid, &st, 5.0);
+  if (r == 0) kill(-(pid_t)pid, SIGKILL);
+  assert_true(r > 0 && WIFSIGNALED(st) && WTERMSIG(st) == SIGTERM);
+  assert_int_equal(wvbi_core_spawn(quick, NULL, NULL, &q), 0);
+  assert_int_equal(wvbi_core_spawn_wait(q, &st), 0);
+  assert_true(WIFEXITED(st) && WEXITSTATUS(st) == 0);
+  assert_int_equal(wvbi_core_children_stop(SIGTERM), 0); /* none running */
+  sigaction(SIGUSR1, &old, NULL);
+  prctl(PR_SET_CHILD_SUBREAPER, 0);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_philox_known_answers),
@@ -245,6 +337,8 @@ int main(void) {
       cmocka_unit_test(test_dft_handle_reuse),
       cmocka_unit_test(test_digest),
       cmocka_unit_test(test_spawn),
+      cmocka_unit_test(test_spawn_group_and_parent_death),
+      cmocka_unit_test(test_spawn_stop),
   };
   return cmocka_run_group_tests(tests, tmpdir_setup, tmpdir_teardown);
 }
