@@ -20,6 +20,16 @@ int cli_assess_accel(int argc, char **argv);
 int cli_traffic(int argc, char **argv);
 int cli_sweep(int argc, char **argv);
 
+/* SIGINT and SIGTERM (main.c, for every command) stop the programs wvbi
+ * started (ccx, gnuplot, SUMO's tools: each in its own process group, so a
+ * Ctrl-C reaches them only through wvbi), whose waits then fail as
+ * interrupted, and set cli_stop. A command that watches cli_stop (run and
+ * sweep: their analyses stop) says so with cli_stop_on_signal(); in any other
+ * command a signal that found no program to stop ends the process as it
+ * would have without a handler. */
+extern volatile int cli_stop;
+void cli_stop_on_signal(void);
+
 /* Exit code of a library status. */
 int cli_exit_code(int status);
 /* Prints err to stderr prefixed with "wvbi <cmd>: " (multi-line messages kept). */

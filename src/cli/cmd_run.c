@@ -3,7 +3,6 @@
  * the one-scenario, one-U sweep that also keeps every vehicle's and every deck
  * point's ratios. */
 #include <cblas.h>
-#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -34,12 +33,6 @@ static const char *run_help =
     "refuses (exit 2) when the memory exceeds what the machine has, or --max-memory\n"
     "(bytes, or with K, M, G).\n"
     "Formats: docs/formats.md.\n";
-
-static volatile int stop_flag = 0; /* set by SIGINT / SIGTERM */
-static void on_signal(int sig) {
-  (void)sig;
-  stop_flag = 1;
-}
 
 enum { O_OUT, O_RECORDS, O_WIND_SPEED, O_SPEED, O_SEED, O_MEM, N_OPT };
 static const cli_option run_opts[N_OPT] = {{"out", 1},  {"records", 1}, {"wind-speed", 1},
@@ -77,7 +70,7 @@ int cli_run(int argc, char **argv) {
   for (int k = 0; k < N_OPT && !rc; k++)
     if (val[k]) rc = wvbi_sweep_request_set(q, keys[k], val[k], &err);
   wvbi_sweep_options *o = wvbi_sweep_request_options(q);
-  o->stop = &stop_flag;
+  o->stop = &cli_stop;
   if (!rc) rc = wvbi_sweep_request_prepare(q, &err);
   if (!rc) {
     fprintf(stderr, "wvbi run: %s, U = %g m/s, %s records; preparing the wind field...\n", scenario, o->u[0],
@@ -85,8 +78,7 @@ int cli_run(int argc, char **argv) {
     /* One BLAS thread, as in a sweep: the same bytes on any machine whatever
      * its core count, and the same as the sweep's case (docs/design.md). */
     openblas_set_num_threads(1);
-    signal(SIGINT, on_signal);
-    signal(SIGTERM, on_signal);
+    cli_stop_on_signal(); /* the analyses stop, the finished ones are kept */
     rc = wvbi_sweep_request_run(q, &err);
   }
   const wvbi_sweep_report *rep = wvbi_sweep_request_report(q);

@@ -2,7 +2,6 @@
  * correlations and wheel radii, with threads, MPI ranks and resume. */
 #include <cblas.h>
 #include <math.h>
-#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -41,12 +40,6 @@ static const char *sweep_help =
     "A folder that holds the analyses of an earlier sweep needs --resume (the\n"
     "analyses are reused only where their content key matches) or another --out.\n";
 
-static volatile int stop_flag = 0;
-static void on_signal(int sig) {
-  (void)sig;
-  stop_flag = 1;
-}
-
 enum { O_U, O_V, O_RW, O_ROADS, O_CORR, O_RECORDS, O_OUT, O_THREADS, O_RESUME, O_MEM, N_OPT };
 static const cli_option sweep_opts[N_OPT] = {{"wind-speeds", 1}, {"speeds-kmh", 1}, {"wheel-radius", 1}, {"roads", 1},
                                              {"correlations", 1}, {"records", 1}, {"out", 1}, {"threads", 1},
@@ -70,8 +63,7 @@ static int sweep_main(wvbi_sweep_request *q, int *argc, char ***argv) {
    * thread or rank count (parallelism is over analyses). */
   openblas_set_num_threads(1);
   o->quiet = rank != 0;
-  signal(SIGINT, on_signal);
-  signal(SIGTERM, on_signal);
+  cli_stop_on_signal(); /* the analyses stop, the finished ones are kept */
   wvbi_error err = {0};
   int rc = wvbi_sweep_request_run(q, &err);
   const wvbi_sweep_report *rep = wvbi_sweep_request_report(q);
@@ -113,7 +105,7 @@ int cli_sweep(int argc, char **argv) {
                                           "--records", "--out", "--threads", "--resume", "--max-memory"};
   for (int k = 0; k < N_OPT && !rc; k++)
     if (val[k]) rc = wvbi_sweep_request_set(q, keys[k], val[k], &err);
-  wvbi_sweep_request_options(q)->stop = &stop_flag;
+  wvbi_sweep_request_options(q)->stop = &cli_stop;
   if (!rc) rc = wvbi_sweep_request_prepare(q, &err);
   if (rc) {
     cli_report("sweep", &err);

@@ -4,6 +4,7 @@
 #include <stdint.h>
 #include <getopt.h>
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -157,6 +158,29 @@ void cli_report(const char *cmd, const wvbi_error *err) {
   }
 }
 
+volatile int cli_stop = 0;
+static volatile sig_atomic_t watched; /* the command watches cli_stop */
+static volatile sig_atomic_t caught;  /* a signal stopped a program */
+
+void cli_stop_on_signal(void) { watched = 1; }
+
+static void on_signal(int sig) {
+  const int n = wvbi_core_children_stop(sig);
+  cli_stop = 1;
+  if (n) caught = 1;
+  else if (!watched) { /* nothing to stop: the signal's default action */
+    signal(sig, SIG_DFL);
+    raise(sig);
+  }
+}
+
+static void catch_signals(void) {
+  struct sigaction sa = {.sa_handler = on_signal, .sa_flags = SA_RESTART};
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, NULL);
+  sigaction(SIGTERM, &sa, NULL);
+}
+
 int main(int argc, char **argv) {
   /* SUMO finds its XML schemas (package sumo-tools) through SUMO_HOME. */
   if (!getenv("SUMO_HOME") && access("/usr/share/sumo/data", F_OK) == 0) setenv("SUMO_HOME", "/usr/share/sumo", 0);
@@ -173,7 +197,16 @@ int main(int argc, char **argv) {
     return CLI_OK;
   }
   for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
-    if (strcmp(argv[1], commands[i].name) == 0) return commands[i].run(argc - 1, argv + 1);
+    if (strcmp(argv[1], commands[i].name) == 0) {
+      catch_signals();
+      const int rc = commands[i].run(argc - 1, argv + 1);
+      /* a stopped program is a failure even where the command went on without it (a plot) */
+      if (caught && rc == CLI_OK) {
+        fprintf(stderr, "wvbi %s: interrupted\n", commands[i].name);
+        return CLI_FAIL;
+      }
+      return rc;
+    }
   fprintf(stderr, "wvbi: unknown command '%s'\n\n", argv[1]);
   usage(stderr);
   return CLI_USAGE;

@@ -78,6 +78,8 @@ static int load_scenarios(const wvbi_sweep_options *o, sweep_plan *p, wvbi_error
             "'%s' is also the name of %s: the scenarios of a sweep need different names (their "
             "rows in cases.csv would be told apart by nothing else)",
             sc->s->name, p->scns[j].s->path);
+    /* a stop that came between two CalculiX solves: not one more */
+    if (!rc && o->stop && *o->stop) rc = wvbi_error_set(err, WVBI_EIO, "interrupted before the modes of %s", o->scenarios[k]);
     if (!rc) rc = wvbi_adapt_modes(sc->s, &sc->m, err);
     if (rc) return rc;
     if (o->seed_given) sc->s->analysis.seed = o->seed;
