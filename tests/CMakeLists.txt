@@ -108,6 +108,9 @@ set_tests_properties(cli_hardening PROPERTIES LABELS cli TIMEOUT 600)
 # One writer per --out (issue 26): a second sweep or run into a held folder is refused.
 add_test(NAME cli_out_lock COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_out_lock.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_out_lock PROPERTIES LABELS cli TIMEOUT 300)
+# Children die with their parent (issue 26): SIGTERM, Ctrl-C and SIGKILL during a CalculiX solve.
+add_test(NAME cli_children COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_children.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_children PROPERTIES LABELS cli TIMEOUT 300)
 
 # The paper against wvbi (scripts/validate.py): the 2-record smoke version of
 # make validate, every row produced with finite numbers and a verdict (written in

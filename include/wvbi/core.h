@@ -86,6 +86,9 @@ WVBI_API char *wvbi_core_dirname(const char *path);
 /* Creates a directory and its parents (mkdir -p). */
 WVBI_API int wvbi_core_mkdir_p(const char *path, wvbi_error *err);
 
+/* Removes a folder of files (a run's scratch folder): its files, then it. */
+WVBI_API void wvbi_core_remove_dir(const char *dir);
+
 /* The folder of built-in tables (vehicle files, comfort curves, plot
  * templates): the WVBI_DATA environment variable, else share/wvbi of the
  * installation the program or libwvbi.so belongs to (../share/wvbi next to

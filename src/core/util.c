@@ -10,6 +10,7 @@
 #include <stdint.h>
 #include <unistd.h>
 
+#include <dirent.h>
 #include <errno.h>
 #include <math.h>
 #include <pthread.h>
@@ -160,6 +161,19 @@ int wvbi_core_mkdir_p(const char *path, wvbi_error *err) {
   }
   free(tmp);
   return WVBI_OK;
+}
+
+void wvbi_core_remove_dir(const char *dir) {
+  DIR *d = opendir(dir);
+  if (!d) return;
+  char path[PATH_MAX + 256];
+  for (struct dirent *e; (e = readdir(d));)
+    if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) {
+      snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+      unlink(path);
+    }
+  closedir(d);
+  rmdir(dir);
 }
 
 /* <dir of path>/<rel> when it holds the data (a vehicle file as the marker). */

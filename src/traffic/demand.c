@@ -6,7 +6,6 @@
  * vehicles as counted on the deck's first edge of each direction, with the
  * class's vehicle type (--attributes). Both run under Debian's /usr/bin/python3
  * (routeSampler imports numpy: python3-numpy). */
-#include <dirent.h>
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -269,16 +268,4 @@ done:
   return rc;
 }
 
-void wvbi_traffic_demand_remove(const char *dir) {
-  DIR *d = opendir(dir);
-  if (!d) return;
-  struct dirent *e;
-  char path[4400];
-  while ((e = readdir(d)))
-    if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) {
-      snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
-      unlink(path);
-    }
-  closedir(d);
-  rmdir(dir);
-}
+void wvbi_traffic_demand_remove(const char *dir) { wvbi_core_remove_dir(dir); }

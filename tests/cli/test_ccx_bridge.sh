@@ -32,22 +32,12 @@ cmp "$tmp/run/shapes.csv" "$tmp/m/shapes.csv" || { echo "FAIL: shapes changed on
 # bridge.model: ccx: wvbi runs ccx itself, once: the second check finds the run in
 # the cache (keyed by the model's content), a changed model is solved again.
 mkdir -p "$tmp/cache"
-cat > "$tmp/beam.yaml" <<YAML
-bridge:
-  model: ccx
-  max_frequency_hz: 30
-  ccx: {inp: $src/tests/data/ccx-beam.inp, deck_mass_kg_m: 1048.2, deck_mass_moment_kgm2_m: 351.7}
-  deck: {width_m: 4, platform_upstream_m: 20, platform_downstream_m: 20, lanes_per_direction: 1, lane_width_m: 2, median_width_m: 0,
-         sidewalk_eccentricities_m: [1.7, -1.7]}
-wind: {duration_s: 120}
-traffic: {kind: convoy, convoy: {count: 1, model: moving_force}}
-YAML
-out=$(WVBI_CACHE="$tmp/cache" "$wvbi" check "$tmp/beam.yaml" 2>&1) || { echo "FAIL: model: ccx: $out"; fail=1; }
+out=$(WVBI_CACHE="$tmp/cache" "$wvbi" check "$src/tests/data/ccx-beam.yaml" 2>&1) || { echo "FAIL: model: ccx: $out"; fail=1; }
 grep -q "solving the CalculiX model" <<< "$out" || { echo "FAIL: ccx was not run: $out"; fail=1; }
-out=$(WVBI_CACHE="$tmp/cache" "$wvbi" check "$tmp/beam.yaml" 2>&1) || { echo "FAIL: model: ccx (cached): $out"; fail=1; }
+out=$(WVBI_CACHE="$tmp/cache" "$wvbi" check "$src/tests/data/ccx-beam.yaml" 2>&1) || { echo "FAIL: model: ccx (cached): $out"; fail=1; }
 grep -q "solving the CalculiX model" <<< "$out" && { echo "FAIL: ccx ran again for the same model"; fail=1; }
 sed 's/^wvbi test: /wvbi test (changed): /' "$src/tests/data/ccx-beam.inp" > "$tmp/beam2.inp"
-sed "s|inp: $src/tests/data/ccx-beam.inp|inp: $tmp/beam2.inp|" "$tmp/beam.yaml" > "$tmp/beam2.yaml"
+sed "s|inp: ccx-beam.inp|inp: $tmp/beam2.inp|" "$src/tests/data/ccx-beam.yaml" > "$tmp/beam2.yaml"
 out=$(WVBI_CACHE="$tmp/cache" "$wvbi" check "$tmp/beam2.yaml" 2>&1)
 grep -q "solving the CalculiX model" <<< "$out" || { echo "FAIL: a changed model was taken from the cache"; fail=1; }
 [ "$(ls "$tmp/cache/ccx" | wc -l)" -eq 2 ] || { echo "FAIL: the cache: $(ls "$tmp/cache/ccx")"; fail=1; }
