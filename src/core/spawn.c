@@ -60,8 +60,8 @@ static void child(char *const argv[], const char *dir, const char *log, pid_t pa
     if ((fd = open(log, O_WRONLY | O_CREAT | O_TRUNC, 0644)) < 0 || dup2(fd, STDOUT_FILENO) < 0) goto fail;
     if (fd != STDOUT_FILENO) close(fd);
     if (dup2(STDOUT_FILENO, STDERR_FILENO) < 0) goto fail;
-  } else if (dup2(STDERR_FILENO, STDOUT_FILENO) < 0) { /* stdout to our stderr: our stdout stays the caller's */
-    goto fail;
+  } else if (dup2(STDERR_FILENO, STDOUT_FILENO) < 0) {
+    goto fail; /* stdout to our stderr failed: our stdout stays the caller's */
   }
   execvp(argv[0], argv);
 fail:
@@ -90,8 +90,11 @@ int wvbi_core_spawn(char *const argv[], const char *dir, const char *log, long *
   pthread_sigmask(SIG_SETMASK, &all, &mask); /* no handler of ours runs in the child */
   volatile int err = 0;
   const pid_t parent = getpid();
-  const pid_t p = vfork();
-  if (p == 0) child(argv, dir, log, parent, &mask, &err);
+  /* clang-tidy's vfork checks: the parent waiting for the exec is the point,
+   * and the child makes only async-signal-safe calls (as glibc's own
+   * posix_spawn child does) */
+  const pid_t p = vfork(); /* NOLINT(clang-analyzer-security.insecureAPI.vfork) */
+  if (p == 0) child(argv, dir, log, parent, &mask, &err); /* NOLINT(clang-analyzer-unix.Vfork) */
   const int e = p < 0 ? errno : err;
   pthread_sigmask(SIG_SETMASK, &mask, NULL);
   if (p > 0 && e) waitpid(p, NULL, 0); /* the child's _exit(127) after its failure */
