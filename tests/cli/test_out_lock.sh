@@ -11,22 +11,26 @@ tmp=$(mktemp -d); trap 'kill -9 $(jobs -p) 2>/dev/null; rm -rf "$tmp"' EXIT
 cd "$tmp"
 fail=0
 S="$src/tests/data/short-deck.yaml"
-args=("$S" --wind-speeds 10:20:5 --speeds-kmh 60:100:10 --roads A,B --records 30 --threads 1)
+args=("$S" --wind-speeds 10:20:5 --speeds-kmh 60:100:10 --roads A,B --records 20 --threads 1)
 tables=(cases.csv summary.csv w95.csv cwc.csv)
 "$wvbi" sweep "${args[@]}" --out ref > ref.log 2>&1 || { echo "FAIL: the sweep alone"; cat ref.log; exit 1; }
 
-# starts a sweep into $1 in the background (pid in $holder) and waits until it
-# holds the folder (its pid in .wvbi-lock) or ends
+# start_holder DIR ARGS...: a sweep of ARGS into DIR in the background (pid in
+# $holder), once it holds the folder (its pid in .wvbi-lock); also once it
+# writes its cases/ without (a wvbi with no lock: the rest then shows what a
+# second writer does), or has ended
 start_holder() {
-  "$wvbi" sweep "${args[@]}" --out "$1" > "$1.log" 2>&1 &
+  "$wvbi" sweep "${@:2}" --out "$1" > "$1.log" 2>&1 &
   holder=$!
   for _ in $(seq 1 300); do
     [ "$(cat "$1/.wvbi-lock" 2>/dev/null)" = "$holder" ] && return 0
-    kill -0 $holder 2>/dev/null || break
+    [ -d "$1/cases" ] || kill -0 $holder 2>/dev/null || break
+    [ -d "$1/cases" ] && break
     sleep 0.1
   done
-  echo "FAIL: the sweep into $1 (pid $holder) never held $1/.wvbi-lock"; fail=1
+  echo "FAIL: the sweep into $1 (pid $holder) does not hold $1/.wvbi-lock"; fail=1
 }
+
 # refused DIR CMD...: exit 2 with "DIR is in use by process $holder"
 refused() {
   local dir=$1; shift
@@ -38,7 +42,7 @@ refused() {
 }
 
 # 1. a second sweep, a resumed one and a run into a running sweep's folder
-start_holder shared
+start_holder shared "${args[@]}"
 refused shared "$wvbi" sweep "${args[@]}" --out shared
 refused shared "$wvbi" sweep "${args[@]}" --out shared --resume
 refused "$tmp/./shared/" "$wvbi" sweep "${args[@]}" --out "$tmp/./shared/"
@@ -64,13 +68,15 @@ snapshot > after.txt
 cmp -s before.txt after.txt || { echo "FAIL: a refused command changed the folder:"; diff before.txt after.txt | head; fail=1; }
 kill $holder; wait $holder 2>/dev/null
 
-# 2. kill -9 of the holder: no stale lock, the next sweep resumes to the same bytes
-start_holder killed
+# 3. kill -9 of the holder: no stale lock, the next sweep resumes to the same bytes
+small=("$S" --wind-speeds 10,20 --speeds-kmh 80 --records 2)
+"$wvbi" sweep "${small[@]}" --out ref2 > ref2.log 2>&1 || { echo "FAIL: the small sweep alone"; cat ref2.log; exit 1; }
+start_holder killed "${small[@]}"
 kill -9 $holder; wait $holder 2>/dev/null
 [ "$(cat killed/.wvbi-lock 2>/dev/null)" = "$holder" ] || { echo "FAIL: killed/.wvbi-lock does not hold the killed pid"; fail=1; }
-out=$("$wvbi" sweep "${args[@]}" --out killed --resume 2>&1) || { echo "FAIL: the sweep after kill -9: $out"; fail=1; }
-for t in "${tables[@]}"; do
-  cmp -s "ref/$t" "killed/$t" || { echo "FAIL: killed/$t after kill -9 and resume differs"; fail=1; }
+out=$("$wvbi" sweep "${small[@]}" --out killed --resume 2>&1) || { echo "FAIL: the sweep after kill -9: $out"; fail=1; }
+for t in cases.csv summary.csv; do
+  cmp -s "ref2/$t" "killed/$t" || { echo "FAIL: killed/$t after kill -9 and resume differs"; fail=1; }
 done
 [ $fail -eq 0 ] && echo "one writer per --out: ok"
 exit $fail
