@@ -6,7 +6,6 @@
  * vehicles as counted on the deck's first edge of each direction, with the
  * class's vehicle type (--attributes). Both run under Debian's /usr/bin/python3
  * (routeSampler imports numpy: python3-numpy). */
-#include <dirent.h>
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -89,10 +88,10 @@ static int run_tool(char *const argv[], const char *log, wvbi_error *err) {
   long child = 0;
   const int e = wvbi_core_spawn(argv, NULL, log, &child);
   if (e) return wvbi_error_set(err, WVBI_EIO, "%s: cannot start %s: %s", argv[1], argv[0], strerror(e));
-  const pid_t pid = (pid_t)child;
   int st = 0;
-  while (waitpid(pid, &st, 0) < 0)
-    if (errno != EINTR) return wvbi_error_set(err, WVBI_EIO, "%s: %s", argv[1], strerror(errno));
+  const int w = wvbi_core_spawn_wait(child, &st);
+  if (w == EINTR) return wvbi_error_set(err, WVBI_EIO, "%s interrupted (log %s)", argv[1], log);
+  if (w) return wvbi_error_set(err, WVBI_EIO, "%s: %s", argv[1], strerror(w));
   if (WIFEXITED(st) && WEXITSTATUS(st) == 0) return WVBI_OK;
   char tail[600] = "";
   FILE *f = fopen(log, "r");
@@ -324,16 +323,4 @@ done:
   return rc;
 }
 
-void wvbi_traffic_demand_remove(const char *dir) {
-  DIR *d = opendir(dir);
-  if (!d) return;
-  struct dirent *e;
-  char path[4400];
-  while ((e = readdir(d)))
-    if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) {
-      snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
-      unlink(path);
-    }
-  closedir(d);
-  rmdir(dir);
-}
+void wvbi_traffic_demand_remove(const char *dir) { wvbi_core_remove_dir(dir); }
