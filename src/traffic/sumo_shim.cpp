@@ -28,6 +28,10 @@ void put(char *err, size_t n, const char *what, const std::exception &e) {
   if (err && n) std::snprintf(err, n, "%s: %s: %s", BACKEND, what, e.what());
 }
 
+void put_other(char *err, size_t n, const char *what) {
+  if (err && n) std::snprintf(err, n, "%s: %s: an exception that is no std::exception", BACKEND, what);
+}
+
 // s into dst of n bytes, cut at n - 1 (as snprintf's "%s", without its parser); the option values only
 void copy(char *dst, size_t n, const std::string &s) {
   if (!n) return;
@@ -61,6 +65,9 @@ int start(const char *const *argv, int argc, int port, char *err, size_t n) {
   } catch (const std::exception &e) {
     put(err, n, "cannot start", e);
     return -1;
+  } catch (...) { // not a std::exception: said, not let through the C frames
+    put_other(err, n, "cannot start");
+    return -1;
   }
 }
 
@@ -70,6 +77,9 @@ int step_to(double t, char *err, size_t n) {
     return 0;
   } catch (const std::exception &e) {
     put(err, n, "step", e);
+    return -1;
+  } catch (...) { // not a std::exception: said, not let through the C frames
+    put_other(err, n, "step");
     return -1;
   }
 }
@@ -91,6 +101,9 @@ int pose(const char *id, double xyz[3], double *angle, char *err, size_t n) {
     return 0;
   } catch (const std::exception &e) {
     put(err, n, id, e);
+    return -1;
+  } catch (...) { // not a std::exception: said, not let through the C frames
+    put_other(err, n, id);
     return -1;
   }
 }
@@ -121,6 +134,9 @@ int edge_vehicles(const char *edge, wvbi_sumo_state *out, int cap, char *err, si
   } catch (const std::exception &e) {
     put(err, n, edge, e);
     return -1;
+  } catch (...) { // not a std::exception: said, not let through the C frames
+    put_other(err, n, edge);
+    return -1;
   }
 }
 
@@ -130,6 +146,9 @@ int set_edge_speed(const char *edge, double v, char *err, size_t n) {
     return 0;
   } catch (const std::exception &e) {
     put(err, n, edge, e);
+    return -1;
+  } catch (...) { // not a std::exception: said, not let through the C frames
+    put_other(err, n, edge);
     return -1;
   }
 }
@@ -171,6 +190,10 @@ int lanes(wvbi_sumo_lane_fn fn, void *ctx, char *err, size_t n) {
     std::free(xyz);
     put(err, n, "lanes", e);
     return -1;
+  } catch (...) { // not a std::exception: said, not let through the C frames
+    std::free(xyz);
+    put_other(err, n, "lanes");
+    return -1;
   }
 }
 
@@ -180,6 +203,9 @@ int option(const char *name, char *out, size_t n_out, char *err, size_t n) {
     return 0;
   } catch (const std::exception &e) {
     put(err, n, name, e);
+    return -1;
+  } catch (...) { // not a std::exception: said, not let through the C frames
+    put_other(err, n, name);
     return -1;
   }
 }
@@ -191,6 +217,9 @@ int vtypes(void (*fn)(void *ctx, const char *id), void *ctx, char *err, size_t n
   } catch (const std::exception &e) {
     put(err, n, "vehicle types", e);
     return -1;
+  } catch (...) { // not a std::exception: said, not let through the C frames
+    put_other(err, n, "vehicle types");
+    return -1;
   }
 }
 
@@ -201,6 +230,9 @@ int remove_vehicle(const char *id, char *err, size_t n) {
   } catch (const std::exception &e) {
     put(err, n, id, e);
     return -1;
+  } catch (...) { // not a std::exception: said, not let through the C frames
+    put_other(err, n, id);
+    return -1;
   }
 }
 
@@ -210,6 +242,9 @@ int version(char *out, size_t n_out, char *err, size_t n) {
     return 0;
   } catch (const std::exception &e) {
     put(err, n, "version", e);
+    return -1;
+  } catch (...) { // not a std::exception: said, not let through the C frames
+    put_other(err, n, "version");
     return -1;
   }
 }
