@@ -105,6 +105,9 @@ set_tests_properties(ped_curves PROPERTIES LABELS data)
 # The regressions of the hardening issue (one block per item).
 add_test(NAME cli_hardening COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_hardening.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_hardening PROPERTIES LABELS cli TIMEOUT 600)
+# Numbers and messages (issue 26, item 6): decimal numbers, readable sizes, long paths, replay rows, close axes.
+add_test(NAME cli_numbers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_numbers.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_numbers PROPERTIES LABELS cli TIMEOUT 300)
 
 # The paper against wvbi (scripts/validate.py): the 2-record smoke version of
 # make validate, every row produced with finite numbers and a verdict (written in

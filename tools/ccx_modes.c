@@ -19,10 +19,9 @@ static void usage(FILE *f) {
 }
 
 static double number(const char *text, const char *option) {
-  char *end;
-  double v = strtod(text, &end);
-  if (end == text || *end) {
-    fprintf(stderr, "wvbi-ccx-modes: %s: expected a number, found '%s'\n", option, text);
+  double v = 0;
+  if (wvbi_core_parse_number(text, &v)) {
+    fprintf(stderr, "wvbi-ccx-modes: %s: expected a decimal number, found '%s'\n", option, text);
     exit(2);
   }
   return v;

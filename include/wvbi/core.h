@@ -44,6 +44,23 @@ typedef struct wvbi_error {
 WVBI_API int wvbi_error_set(wvbi_error *err, int status, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 
+/* Numbers from users are decimal (docs/formats.md, "Numbers"): [+-] digits
+ * [. digits] (or [+-] . digits), then an optional exponent e|E [+-] digits,
+ * read in the C locale whatever the host's. Hexadecimal (0x10, 0x1p4), inf,
+ * nan, a decimal comma and blanks are not numbers. The number at the start of
+ * s: 0 with *v and *end (after it) set; -1 when s does not start with one;
+ * -2 when it is beyond a double's range (overflow, or underflow below
+ * DBL_MIN). */
+WVBI_API int wvbi_core_parse_number_prefix(const char *s, double *v, const char **end);
+/* All of s as one decimal number: as above, -1 also when anything follows it. */
+WVBI_API int wvbi_core_parse_number(const char *s, double *v);
+/* All of s as a decimal integer: digits with an optional '-' (no '+', no
+ * blanks, no 0x), in [lo, hi]: 0, -1 when it is not an integer, -2 when it
+ * is one outside [lo, hi]. */
+WVBI_API int wvbi_core_parse_integer(const char *s, long long lo, long long hi, long long *v);
+/* The same without a sign, in [0, hi]. */
+WVBI_API int wvbi_core_parse_unsigned(const char *s, unsigned long long hi, unsigned long long *v);
+
 /* Index i of the segment [x[i], x[i+1]] holding xq in a strictly increasing
  * grid of n >= 2 points, clamped to [0, n-2]. Bisection, O(log n). */
 WVBI_API size_t wvbi_core_find_segment(const double *x, size_t n, double xq);

@@ -34,9 +34,9 @@ WVBI_API int wvbi_output_csv_scan(const char *path, const char *buf, size_t len,
                                   wvbi_error *err);
 /* Column index of a header name, -1 when absent. */
 WVBI_API long wvbi_output_csv_column(const wvbi_csv_table *t, const char *name);
-/* s as a finite double (strtod; trailing blanks allowed): 0, or -1 when it is not one. */
+/* s as a decimal number (wvbi_core_parse_number; blanks around it allowed): 0, or -1 when it is not one. */
 WVBI_API int wvbi_output_csv_parse_double(const char *s, double *out);
-/* Parses field (r, c) as a finite double; error names file, line and column. */
+/* Parses field (r, c) as a decimal number; error names file, line and column. */
 WVBI_API int wvbi_output_csv_get_double(const wvbi_csv_table *t, size_t r, size_t c, double *out, wvbi_error *err);
 
 /* A CSV file written to PATH.tmp and renamed to PATH on close, so a result

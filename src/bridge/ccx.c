@@ -7,6 +7,7 @@
  * records 100C, -4, -5, -1, -3). Torsion comes from the vertical motions of
  * the two rigid-link end nodes of each deck station (docs/formats.md). */
 #include <ctype.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -67,15 +68,14 @@ static int parse_number(const char *s, size_t n, double *out) {
   if (n == 0 || n >= sizeof tmp) return 0;
   memcpy(tmp, s, n);
   tmp[n] = '\0';
-  char *end;
-  double v = strtod(tmp, &end);
-  if (end == tmp) return 0;
+  const char *end = tmp;
+  double v;
+  if (wvbi_core_parse_number_prefix(tmp, &v, &end)) return 0;
   if ((*end == '+' || *end == '-') && end > tmp && isdigit((unsigned char)end[-1])) {
-    char *e2;
-    long ex = strtol(end, &e2, 10);
-    if (e2 == end + 1) return 0;
+    long long ex;
+    if (wvbi_core_parse_integer(end + (*end == '+'), -9999, 9999, &ex)) return 0;
     v *= pow(10.0, (double)ex);
-    end = e2;
+    end += strlen(end);
   }
   if (*end != '\0' || !isfinite(v)) return 0;
   *out = v;
@@ -100,11 +100,23 @@ static size_t split(char *s, char **tok, size_t max) {
 }
 
 static int parse_long(const char *s, long *out) {
-  char *end;
-  long v = strtol(s, &end, 10);
-  if (end == s || *end) return 0;
-  *out = v;
+  long long v;
+  if (wvbi_core_parse_integer(s, LONG_MIN, LONG_MAX, &v)) return 0;
+  *out = (long)v;
   return 1;
+}
+
+/* The integer at the start of s after blanks (a ccx I5 field, a count after a label), as sscanf's %ld. */
+static int leading_long(const char *s, long *out) {
+  while (*s == ' ' || *s == '\t')
+    s++;
+  const char *d = s + (*s == '-');
+  char digits[24];
+  size_t n = (size_t)(d - s) + strspn(d, "0123456789");
+  if (n == (size_t)(d - s) || n >= sizeof digits) return 0;
+  memcpy(digits, s, n);
+  digits[n] = '\0';
+  return parse_long(digits, out);
 }
 
 static void upcase(char *s) {
@@ -638,13 +650,18 @@ static int dat_shapes(ccx_text *t, const ccx_deck *d, const char *set, ccx_resul
     static const char key[] = "E I G E N V A L U E    N U M B E R";
     const char *num = strstr(line, key);
     if (num) {
-      if (sscanf(num + sizeof key - 1, "%ld", &mode) != 1) mode = 0;
+      if (!leading_long(num + sizeof key - 1, &mode)) mode = 0;
       line = text_line(t);
       continue;
     }
     const char *hdr = strstr(line, "displacements (vx,vy,vz) for set ");
     char name[96] = "";
-    if (hdr) sscanf(hdr + strlen("displacements (vx,vy,vz) for set "), "%95s", name);
+    if (hdr) { /* the set's name: the word after the label */
+      const char *w = hdr + strlen("displacements (vx,vy,vz) for set ");
+      w += strspn(w, " \t");
+      const size_t k = strcspn(w, " \t\r\n");
+      snprintf(name, sizeof name, "%.*s", (int)(k < sizeof name ? k : sizeof name - 1), w);
+    }
     if (!hdr || strcasecmp(name, set) != 0 || mode < 1 || (size_t)mode > r->n_modes) {
       line = text_line(t);
       continue;
@@ -690,10 +707,11 @@ static int frd_shapes(ccx_text *t, const ccx_deck *d, ccx_results *r, wvbi_error
   for (char *line; !rc && (line = text_line(t));) {
     if (strncmp(line, "    1PGK", 8) == 0 && !parse_number(line + 8, strlen(line + 8), &gk))
       gk = NAN;
-    else if (strncmp(line, "    1PMODE", 10) == 0 && sscanf(line + 10, "%ld", &mode) != 1)
+    else if (strncmp(line, "    1PMODE", 10) == 0 && !leading_long(line + 10, &mode))
       mode = 0;
     else if (strncmp(line, "  100C", 6) == 0) {
-      format = strlen(line) >= 75 ? atoi(line + 73) : 1;
+      long f = 0; /* atoi's 0 when the field is not a number */
+      format = strlen(line) < 75 ? 1 : leading_long(line + 73, &f) ? (int)f : 0;
       if (format == 2)
         rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: binary .frd results: write the .frd in ASCII", t->path,
                             t->line);

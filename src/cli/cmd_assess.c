@@ -34,8 +34,9 @@ static double printed_unit(const char *s) {
   long frac = 0;
   if (dot && (!ex || dot < ex))
     for (const char *p = dot + 1; *p >= '0' && *p <= '9'; p++) frac++;
-  const long e = ex ? strtol(ex + 1, NULL, 10) : 0;
-  return pow(10.0, (double)(e - frac));
+  double e = 0; /* s is a decimal number already: its exponent is */
+  if (ex) wvbi_core_parse_number_prefix(ex + 1, &e, NULL);
+  return pow(10.0, e - (double)frac);
 }
 
 /* The time step of a t_s column: strictly increasing and uniform (each step

@@ -24,9 +24,9 @@ static int parse_points(const char *text, double **out, size_t *n, wvbi_error *e
   if (!*out) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
   const char *p = text;
   while (*p) {
-    char *end = NULL;
-    double v = strtod(p, &end);
-    if (end == p || !isfinite(v) || (*end != ',' && *end != '\0'))
+    const char *end = p;
+    double v = 0;
+    if (wvbi_core_parse_number_prefix(p, &v, &end) || (*end != ',' && *end != '\0'))
       return wvbi_error_set(err, WVBI_EINPUT, "--points: expected numbers separated by commas, found '%s'", text);
     (*out)[(*n)++] = v;
     p = *end == ',' ? end + 1 : end;

@@ -1,9 +1,10 @@
 /* wvbi: wind-vehicle-bridge interaction on long-span bridges. */
 #include <ctype.h>
 #include <errno.h>
-#include <stdint.h>
 #include <getopt.h>
+#include <limits.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -51,21 +52,17 @@ static void usage(FILE *f) {
 int cli_is_help(const char *arg) { return strcmp(arg, "-h") == 0 || strcmp(arg, "--help") == 0; }
 
 long cli_parse_long(const char *text, const char *option) {
-  char *end = NULL;
-  errno = 0;
-  long v = strtol(text, &end, 10);
-  if (end == text || *end != '\0' || errno == ERANGE) {
+  long long v = 0;
+  if (wvbi_core_parse_integer(text, LONG_MIN, LONG_MAX, &v)) {
     fprintf(stderr, "wvbi: %s: expected an integer, found '%s'\n", option, text);
     exit(CLI_USAGE);
   }
-  return v;
+  return (long)v;
 }
 
 uint64_t cli_parse_seed(const char *text, const char *option) {
-  char *end = NULL;
-  errno = 0;
-  const unsigned long long v = strtoull(text, &end, 10);
-  if (end == text || *end != '\0' || errno == ERANGE || text[0] == '-' || text[0] == '+' || isspace((unsigned char)text[0])) {
+  unsigned long long v = 0;
+  if (wvbi_core_parse_unsigned(text, UINT64_MAX, &v)) {
     fprintf(stderr, "wvbi: %s: expected an integer in [0, %llu], found '%s'\n", option, (unsigned long long)UINT64_MAX, text);
     exit(CLI_USAGE);
   }
@@ -73,11 +70,9 @@ uint64_t cli_parse_seed(const char *text, const char *option) {
 }
 
 double cli_parse_double(const char *text, const char *option) {
-  char *end = NULL;
-  errno = 0;
-  double v = strtod(text, &end);
-  if (end == text || *end != '\0' || !isfinite(v) || errno == ERANGE) {
-    fprintf(stderr, "wvbi: %s: expected a number, found '%s'\n", option, text);
+  double v = 0;
+  if (wvbi_core_parse_number(text, &v)) {
+    fprintf(stderr, "wvbi: %s: expected a decimal number, found '%s'\n", option, text);
     exit(CLI_USAGE);
   }
   return v;

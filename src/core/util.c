@@ -216,23 +216,24 @@ void wvbi_core_fftw_lock(void) { pthread_mutex_lock(&fftw_planner); }
 void wvbi_core_fftw_unlock(void) { pthread_mutex_unlock(&fftw_planner); }
 
 int wvbi_core_parse_list(const char *t, double *v, size_t *n, size_t max) {
-  double a, b, c;
+  double x[3];
+  const char *p = t, *end = t;
   *n = 0;
-  if (strchr(t, ':') && sscanf(t, "%lf:%lf:%lf", &a, &b, &c) == 3) {
-    if (!(c > 0) || b < a || !isfinite(a) || !isfinite(b) || a < 0) return -1;
+  if (strchr(t, ':')) { /* A:B:STEP, all of it */
+    for (int k = 0; k < 3; k++, p = end + 1)
+      if (wvbi_core_parse_number_prefix(p, &x[k], &end) || *end != (k < 2 ? ':' : '\0')) return -1;
+    const double a = x[0], b = x[1], c = x[2];
+    if (!(c > 0) || b < a || a < 0) return -1;
     const double steps = floor((b - a) / c + 1e-9);
     if (steps + 1 > (double)max) return -2;
     for (size_t i = 0; i <= (size_t)steps; i++) v[(*n)++] = a + (double)i * c;
     return *n ? 0 : -1;
   }
-  const char *p = t;
   while (*p) {
-    char *end;
-    double x = strtod(p, &end);
-    if (end == p || !isfinite(x) || x < 0) return -1;
+    if (wvbi_core_parse_number_prefix(p, &x[0], &end) || x[0] < 0) return -1;
     if (*n == max) return -2;
-    v[(*n)++] = x;
-    if (*end == ',') p = end + 1;
+    v[(*n)++] = x[0];
+    if (*end == ',' && end[1]) p = end + 1;
     else if (*end == '\0') break;
     else return -1;
   }

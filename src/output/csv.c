@@ -237,11 +237,13 @@ long wvbi_output_csv_column(const wvbi_csv_table *t, const char *name) {
 }
 
 int wvbi_output_csv_parse_double(const char *s, double *out) {
-  char *end = NULL;
-  errno = 0;
-  double v = strtod(s, &end);
-  while (end && (*end == ' ' || *end == '\t' || *end == '\r')) end++;
-  if (end == s || *end != '\0' || errno == ERANGE || !isfinite(v)) return -1;
+  /* blanks around it, as strtod allowed them (a quoted " 1.5", a CR) */
+  while (*s == ' ' || *s == '\t') s++;
+  const char *end = NULL;
+  double v;
+  if (wvbi_core_parse_number_prefix(s, &v, &end)) return -1;
+  while (*end == ' ' || *end == '\t' || *end == '\r') end++;
+  if (*end != '\0') return -1;
   *out = v;
   return 0;
 }
@@ -249,7 +251,7 @@ int wvbi_output_csv_parse_double(const char *s, double *out) {
 int wvbi_output_csv_get_double(const wvbi_csv_table *t, size_t r, size_t c, double *out, wvbi_error *err) {
   const char *s = t->rows[r][c];
   if (wvbi_output_csv_parse_double(s, out))
-    return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: column '%s': expected a finite number, found '%s'",
+    return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: column '%s': expected a decimal number, found '%s'",
                           t->path, t->line[r], t->header[c], s);
   return WVBI_OK;
 }

@@ -119,9 +119,8 @@ static void resolve_restraint(resolve_ctx *c, const char *text, const char *path
   if (!text) return;
   if (strcmp(text, "fixed") == 0) { *type = WVBI_SCENARIO_FIXED; return; }
   if (strcmp(text, "free") == 0) return;
-  char *end = NULL;
-  double k = strtod(text, &end);
-  if (need(c, end != text && *end == '\0' && isfinite(k) && k > 0, path,
+  double k = 0;
+  if (need(c, wvbi_core_parse_number(text, &k) == 0 && k > 0, path,
            "expected fixed, free or a spring stiffness > 0, found '%s'", text)) {
     *type = WVBI_SCENARIO_SPRING;
     *k_out = k;
@@ -595,10 +594,10 @@ static void resolve_analysis(resolve_ctx *c, const raw_analysis *a) {
       s->analysis.records_auto = 1;
       s->analysis.records = 0;
     } else {
-      char *end = NULL;
-      long v = strtol(a->records, &end, 10);
-      if (need(c, end != a->records && *end == '\0' && v >= 1 && v <= WVBI_MAX_RECORDS, "analysis.records",
-               "expected a number of records in [1, %d] or auto, found '%s'", WVBI_MAX_RECORDS, a->records))
+      unsigned long long v = 0;
+      if (need(c, wvbi_core_parse_unsigned(a->records, WVBI_MAX_RECORDS, &v) == 0 && v >= 1,
+               "analysis.records", "expected a number of records in [1, %d] or auto, found '%s'",
+               WVBI_MAX_RECORDS, a->records))
         s->analysis.records = (size_t)v;
     }
   }

@@ -143,25 +143,23 @@ static void check_int(yaml_index *idx, const yaml_node_t *node, const char *wher
     return;
   }
   const unsigned bits = size >= 8 ? 64 : (unsigned)(8 * size);
-  errno = 0;
   if (is_signed) {
-    const long long v = strtoll(s, NULL, 10);
+    long long v;
     const long long hi = bits == 64 ? LLONG_MAX : (1LL << (bits - 1)) - 1, lo = -hi - 1;
-    if (errno == ERANGE || v < lo || v > hi)
+    if (wvbi_core_parse_integer(s + (*s == '+'), lo, hi, &v))
       node_error(idx, node, where, "expected an integer from %lld to %lld, found %s", lo, hi, found);
   } else {
-    const unsigned long long v = strtoull(s, NULL, 10);
+    unsigned long long v;
     const unsigned long long hi = bits == 64 ? ULLONG_MAX : (1ULL << bits) - 1;
-    if (errno == ERANGE || v > hi)
+    if (wvbi_core_parse_unsigned(s + (*s == '+'), hi, &v))
       node_error(idx, node, where, "expected a non-negative integer up to %llu, found %s", hi, found);
   }
 }
 
+/* A decimal number (libcyaml's strtod also reads 0x10 and 0x1p4). */
 static int scalar_is_float(const char *s) {
-  char *end = NULL;
-  errno = 0;
-  double v = strtod(s, &end);
-  return end != s && *end == '\0' && errno != ERANGE && isfinite(v);
+  double v;
+  return wvbi_core_parse_number(s, &v) == 0;
 }
 
 static int scalar_is_bool(const char *s) {
@@ -281,7 +279,7 @@ static void walk(yaml_index *idx, yaml_document_t *doc, yaml_node_t *node,
   case CYAML_INT:
   case CYAML_UINT: check_int(idx, node, where, s, found, schema->type == CYAML_INT, schema->data_size); break;
   case CYAML_FLOAT:
-    if (!scalar_is_float(s)) node_error(idx, node, where, "expected a number, found %s", found);
+    if (!scalar_is_float(s)) node_error(idx, node, where, "expected a decimal number, found %s", found);
     break;
   case CYAML_BOOL:
     if (!scalar_is_bool(s)) node_error(idx, node, where, "expected true or false, found %s", found);

@@ -14,25 +14,31 @@
 #include "sweep/sweep_impl.h"
 #include "wvbi/adapt.h"
 
+/* The number at the start of the first line of file path that begins with key (a number, "max": none). */
+static double number_in(const char *path, const char *key) {
+  FILE *f = fopen(path, "r");
+  double v = INFINITY;
+  if (!f) return v;
+  char line[256];
+  const size_t k = strlen(key);
+  while (fgets(line, sizeof line, f))
+    if (strncmp(line, key, k) == 0) {
+      const char *p = line + k;
+      while (*p == ' ') p++;
+      if (wvbi_core_parse_number_prefix(p, &v, NULL)) v = INFINITY;
+      break;
+    }
+  fclose(f);
+  return v;
+}
+
 /* Bytes the machine can give: MemAvailable and the cgroup's limit, the smaller. */
 static double machine_bytes(void) {
-  double avail = INFINITY;
-  FILE *f = fopen("/proc/meminfo", "r");
-  if (f) {
-    char line[256];
-    while (fgets(line, sizeof line, f)) {
-      double kb;
-      if (sscanf(line, "MemAvailable: %lf kB", &kb) == 1) avail = kb * 1024.0;
-    }
-    fclose(f);
-  }
+  double avail = number_in("/proc/meminfo", "MemAvailable:") * 1024.0;
   static const char *limits[2] = {"/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory/memory.limit_in_bytes"};
   for (int k = 0; k < 2; k++) {
-    f = fopen(limits[k], "r");
-    if (!f) continue;
-    double v;
-    if (fscanf(f, "%lf", &v) == 1 && v > 0 && v < avail) avail = v;
-    fclose(f);
+    const double v = number_in(limits[k], "");
+    if (v > 0 && v < avail) avail = v;
   }
   return avail;
 }

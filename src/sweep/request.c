@@ -111,10 +111,8 @@ static int set_list(const char *key, const char *v, double *x, size_t *n, size_t
 /* An integer in [lo, hi], every digit of it (no sign games, no saturation). */
 static int set_number(const char *key, const char *v, unsigned long long lo, unsigned long long hi, unsigned long long *out,
                       wvbi_error *err) {
-  char *end = NULL;
-  errno = 0;
-  const unsigned long long x = strtoull(v, &end, 10);
-  if (end == v || *end || v[0] == '-' || v[0] == '+' || isspace((unsigned char)v[0]) || errno == ERANGE || x < lo || x > hi)
+  unsigned long long x = 0;
+  if (wvbi_core_parse_unsigned(v, hi, &x) || x < lo)
     return wvbi_error_set(err, WVBI_EINPUT, "%s: expected an integer in [%llu, %llu], found '%s'", key, lo, hi, v);
   *out = x;
   return WVBI_OK;
@@ -185,10 +183,11 @@ int wvbi_sweep_request_set(wvbi_sweep_request *q, const char *key, const char *v
   } else if (is(key, "threads")) {
     if (!(rc = set_number(key, v, 1, WVBI_MAX_THREADS, &x, err))) o->threads = (int)x;
   } else if (is(key, "max_memory")) {
-    char *end = NULL;
-    double m = strtod(v, &end);
+    const char *end = v;
+    double m = 0;
+    const int bad = wvbi_core_parse_number_prefix(v, &m, &end); /* decimal: 0x10 is not 16 bytes */
     const double unit = !*end ? 1 : !strcmp(end, "K") ? 1e3 : !strcmp(end, "M") ? 1e6 : !strcmp(end, "G") ? 1e9 : -1;
-    if (end == v || unit < 0 || !(m > 0) || !isfinite(m))
+    if (bad || unit < 0 || !(m > 0) || !isfinite(m * unit))
       return wvbi_error_set(err, WVBI_EINPUT, "%s: expected a size in bytes, or with K, M or G (e.g. 2G), found '%s'", key, v);
     o->max_memory = m * unit;
   } else if (is(key, "out")) {

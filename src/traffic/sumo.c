@@ -269,8 +269,8 @@ static int replay_number(replay_build *b, const replay_row *row, int k, double *
     return WVBI_OK;
   }
   if (wvbi_output_csv_parse_double(s, v))
-    return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: column '%s': expected a finite number, found '%s'", b->csv,
-                          row->line, record_cols[k], s);
+    return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: column '%s': expected a decimal number, found '%s'",
+                          b->csv, row->line, record_cols[k], s);
   if (strlen(s) < sizeof b->memo[k]) {
     strcpy(b->memo[k], s);
     b->memo_v[k] = *v;

@@ -36,6 +36,6 @@ expect 2 "bridge.damping_ratio" -- "$wvbi" modes "$tmp/bad.yaml" --out "$tmp/out
 [ ! -e "$tmp/out" ] || { echo "FAIL: output written for a bad scenario"; fail=1; }
 printf 'bridge:\n  model: queensferry-like\n  colour: red\nwind:\n  mean_speed_ms: fast\n' > "$tmp/two.yaml"
 out=$("$wvbi" check "$tmp/two.yaml" 2>&1)
-grep -qF "two.yaml:3:3: bridge.colour: unknown key" <<<"$out" && grep -qF "two.yaml:5:18: wind.mean_speed_ms: expected a number, found 'fast'" <<<"$out" \
+grep -qF "two.yaml:3:3: bridge.colour: unknown key" <<<"$out" && grep -qF "two.yaml:5:18: wind.mean_speed_ms: expected a decimal number, found 'fast'" <<<"$out" \
   || { echo "FAIL: both errors not reported: $out"; fail=1; }
 exit $fail

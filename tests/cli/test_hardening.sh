@@ -6,14 +6,7 @@ wvbi=$1; src=$(cd "$2" && pwd)
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 cd "$tmp"
 fail=0
-# expect CODE "TEXT" -- command...: the exit code and a text of the output
-expect() {
-  local code=$1 text=$2; shift 3
-  local out; out=$("$@" 2>&1); local rc=$?
-  if [ $rc -ne "$code" ] || ! grep -qF -- "$text" <<< "$out"; then
-    echo "FAIL: [$rc, want $code] $* : wanted '$text', got: $(head -c 400 <<< "$out")"; fail=1
-  fi
-}
+. "$src/tests/cli/expect.sh"
 S="$src/tests/data/short-deck.yaml"
 sw=(--speeds-kmh 80 --records 1)
 
@@ -68,7 +61,7 @@ vbad() { # MESSAGE SED-EXPRESSION
   expect 2 "traffic.convoy.model: v/bad.yaml:$1" -- "$wvbi" check vbad.yaml
 }
 vbad "9:15: body_mass_kg: expected a value in [10, 100000] (a physical range), found 1e+300" 's/^body_mass_kg: .*/body_mass_kg: 1e300/'
-vbad "9:15: body_mass_kg: expected a number, found '.nan'" 's/^body_mass_kg: .*/body_mass_kg: .nan/'
+vbad "9:15: body_mass_kg: expected a decimal number, found '.nan'" 's/^body_mass_kg: .*/body_mass_kg: .nan/'
 vbad "9:15: body_mass_kg: expected a single value, found a list" 's/^body_mass_kg: .*/body_mass_kg: [1, 2]/'
 vbad "18:17: wheel_height_m: expected a value in [0, 5] (a physical range), found 100" 's/^wheel_height_m: .*/wheel_height_m: 100/'
 # an aero table that cannot be read: named after the vehicle file's key (the fuzzer's absolute path named no file

@@ -1,7 +1,9 @@
 /* Core: Philox4x32-10 known answers (Random123 kat_vectors), uniform range and
  * independence of keys, interpolation, segment search, DFTs of any length
- * against the O(n^2) sum, the content digest, programs started without fork. */
+ * against the O(n^2) sum, the content digest, programs started without fork,
+ * decimal numbers. */
 #include <errno.h>
+#include <limits.h>
 #include <pthread.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -235,6 +237,98 @@ static void test_spawn(void **state) {
   assert_int_equal(fork_handlers, 1);
 }
 
+/* Numbers from users are decimal (docs/formats.md, "Numbers"): what strtod
+ * reads besides (hexadecimal, inf, nan) is refused, and what is decimal reads
+ * to strtod's correctly rounded double. */
+static void test_parse_number(void **state) {
+  (void)state;
+  static const struct {
+    const char *s;
+    double v;
+  } ok[] = {{"2.385", 2.385},
+            {"-1e-3", -1e-3},
+            {"+4.5E+02", 450},
+            {".5", 0.5},
+            {"5.", 5},
+            {"-0", 0},
+            {"0.1", 0.1},
+            {"1.7976931348623157e308", 1.7976931348623157e308},
+            {"2.2250738585072014e-308", 2.2250738585072014e-308},
+            {"0e999999", 0},
+            {"007", 7}};
+  for (size_t i = 0; i < sizeof ok / sizeof ok[0]; i++) {
+    double v = -1;
+    if (wvbi_core_parse_number(ok[i].s, &v) != 0 || v != ok[i].v) fail_msg("'%s' read as %.17g", ok[i].s, v);
+  }
+  static const char *const bad[] = {"0x10", "0X10",  "-0x10", "0x1p4", "0x",  "inf",  "-inf", "infinity",
+                                    "nan",  "NAN",   ".",     "",      "+",   "--1",  " 1",   "1 ",
+                                    "1,5",  "1_000", "e5",    "1e",    "1e+", "1.5.5"};
+  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+    double v = 1;
+    if (wvbi_core_parse_number(bad[i], &v) != -1 || v != 1)
+      fail_msg("'%s' read as a number (%.17g)", bad[i], v);
+  }
+  static const char *const range[] = {"1e999", "-1e999", "1e-400", "1.8e308"};
+  for (size_t i = 0; i < sizeof range / sizeof range[0]; i++) {
+    double v = 1;
+    if (wvbi_core_parse_number(range[i], &v) != -2) fail_msg("'%s' is beyond a double's range", range[i]);
+  }
+  /* a prefix: the number and what follows it */
+  static const struct {
+    const char *s;
+    double v;
+    const char *rest;
+  } pre[] = {{"12.5abc", 12.5, "abc"}, {"0x10", 0, "x10"},  {"-0X1p4", 0, "X1p4"},
+             {"5e", 5, "e"},           {"1e+5x", 1e5, "x"}, {"3:4", 3, ":4"},
+             {"2.5,1", 2.5, ",1"},     {"10x", 10, "x"},    {"0.0x1", 0, "x1"}};
+  for (size_t i = 0; i < sizeof pre / sizeof pre[0]; i++) {
+    double v = -1;
+    const char *end = NULL;
+    assert_int_equal(wvbi_core_parse_number_prefix(pre[i].s, &v, &end), 0);
+    if (v != pre[i].v) fail_msg("'%s' read as %.17g", pre[i].s, v);
+    assert_string_equal(end, pre[i].rest);
+  }
+}
+
+static void test_parse_integer(void **state) {
+  (void)state;
+  long long v = 0;
+  unsigned long long u = 0;
+  assert_int_equal(wvbi_core_parse_integer("-5", -10, 10, &v), 0);
+  assert_true(v == -5);
+  assert_int_equal(wvbi_core_parse_integer("-9223372036854775808", LLONG_MIN, LLONG_MAX, &v), 0);
+  assert_true(v == LLONG_MIN);
+  assert_int_equal(wvbi_core_parse_integer("9223372036854775808", LLONG_MIN, LLONG_MAX, &v), -2);
+  assert_int_equal(wvbi_core_parse_integer("11", -10, 10, &v), -2);
+  assert_int_equal(wvbi_core_parse_integer("-1", 0, 10, &v), -2);
+  for (const char *const *s = (const char *const[]){"+5", "0x10", " 5", "5 ", "", "-", "5.0", "1e3", NULL};
+       *s; s++)
+    if (wvbi_core_parse_integer(*s, -100, 10000, &v) != -1) fail_msg("'%s' read as an integer", *s);
+  assert_int_equal(wvbi_core_parse_unsigned("18446744073709551615", ULLONG_MAX, &u), 0);
+  assert_true(u == ULLONG_MAX);
+  assert_int_equal(wvbi_core_parse_unsigned("18446744073709551616", ULLONG_MAX, &u), -2);
+  assert_int_equal(wvbi_core_parse_unsigned("-0", 10, &u), -1);
+  assert_int_equal(wvbi_core_parse_unsigned("0x10", 100, &u), -1);
+}
+
+static void test_parse_list(void **state) {
+  (void)state;
+  double v[16];
+  size_t n = 0;
+  assert_int_equal(wvbi_core_parse_list("0:25:5", v, &n, 16), 0);
+  assert_int_equal(n, 6);
+  assert_true(v[5] == 25);
+  assert_int_equal(wvbi_core_parse_list("10,12.5", v, &n, 16), 0);
+  assert_true(n == 2 && v[1] == 12.5);
+  assert_int_equal(wvbi_core_parse_list("0:100:1", v, &n, 16), -2);
+  /* strtod's and sscanf's hexadecimal (0:0x14:5 was 0:20:5), and what is no list */
+  for (const char *const *s = (const char *const[]){"0x10", "0:0x14:5", "10,0x14", "10,inf", "nan", "1e999",
+                                                    "0:10:5x", "0:10", "10,", ",10", "-1", "10;20", NULL};
+       *s; s++)
+    if (wvbi_core_parse_list(*s, v, &n, 16) != -1) fail_msg("'%s' read as a list", *s);
+}
+
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_philox_known_answers),
@@ -245,6 +339,9 @@ int main(void) {
       cmocka_unit_test(test_dft_handle_reuse),
       cmocka_unit_test(test_digest),
       cmocka_unit_test(test_spawn),
+      cmocka_unit_test(test_parse_number),
+      cmocka_unit_test(test_parse_integer),
+      cmocka_unit_test(test_parse_list),
   };
   return cmocka_run_group_tests(tests, tmpdir_setup, tmpdir_teardown);
 }

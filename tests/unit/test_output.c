@@ -247,10 +247,28 @@ static void test_writer(void **state) {
   assert_int_equal(errno, ENOENT);
 }
 
+/* A CSV field's number: decimal (wvbi_core_parse_number), blanks around it as strtod allowed them. */
+static void test_parse_field(void **state) {
+  (void)state;
+  static const struct { const char *s; double v; } ok[] = {{"1.5", 1.5}, {" 1.5", 1.5}, {"\t-2e3 ", -2e3},
+                                                          {"1.5\r", 1.5}, {"+.25", 0.25}};
+  for (size_t i = 0; i < sizeof ok / sizeof ok[0]; i++) {
+    double v = 0;
+    assert_int_equal(wvbi_output_csv_parse_double(ok[i].s, &v), 0);
+    assert_true(v == ok[i].v);
+  }
+  static const char *const bad[] = {"0x10", "0x1p-3", "inf", "nan", "1,5", "1e999", "", " ", "1.5 x", "1.5\r2"};
+  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+    double v = 7;
+    if (wvbi_output_csv_parse_double(bad[i], &v) != -1 || v != 7) fail_msg("'%s' read as %.17g", bad[i], v);
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {cmocka_unit_test(test_known),        cmocka_unit_test(test_fast_random),
                                      cmocka_unit_test(test_whole_range),  cmocka_unit_test(test_edges),
                                      cmocka_unit_test(test_decade_carry), cmocka_unit_test(test_ties),
-                                     cmocka_unit_test(test_long),         cmocka_unit_test(test_writer)};
+                                     cmocka_unit_test(test_long),         cmocka_unit_test(test_writer),
+                                     cmocka_unit_test(test_parse_field)};
   return cmocka_run_group_tests(tests, tmpdir_setup, tmpdir_teardown);
 }

@@ -396,7 +396,7 @@ static void test_many_errors(void **state) {
 static void test_messages_one_line(void **state) {
   (void)state;
   expect_text_error("bridge:\n  model: queensferry-like\nwind:\n  mean_speed_ms: \"2\\n\\t3\"\n",
-                    "@:4:18: wind.mean_speed_ms: expected a number, found '2\\n\\t3'\n");
+                    "@:4:18: wind.mean_speed_ms: expected a decimal number, found '2\\n\\t3'\n");
   expect_text_error("bridge:\n  model: queensferry-like\n? \"a\\nb\"\n: 1\n",
                     "@:3:3: a\\nb: unknown key (expected one of: name, bridge,");
   char dir[400], key[700], text[1000];

@@ -103,7 +103,7 @@ static void test_syntax_and_schema_errors(void **state) {
   expect_error("bridge:\n  model: [fe\n", "@:3:1: malformed YAML");
   expect_error("bridge:\n  model: queensferry-like\n  colour: red\n", "@:3:3: bridge.colour: unknown key (expected one of: model,");
   expect_error("bridge:\n  model: queensferry-like\n  damping_ratio: abc\n",
-               "@:3:18: bridge.damping_ratio: expected a number, found 'abc'");
+               "@:3:18: bridge.damping_ratio: expected a decimal number, found 'abc'");
   expect_error("bridge:\n  model: suspension\n", "@:2:10: bridge.model: expected one of queensferry-like, fe, import, ccx, found 'suspension'");
   expect_error("wind:\n  mean_speed_ms: 20\n", "@:1:1: bridge: required key is missing");
   expect_error("bridge: 3\n", "@:1:9: bridge: expected a mapping of keys, found '3'");

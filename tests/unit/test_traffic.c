@@ -327,7 +327,7 @@ static void test_replay_errors(void **state) {
   expect_replay_error("0.1,a,truck,truck,1,0.5,-333,12.125,25,13.45,0\n", "2: lane: expected a lane index >= 0, found 0.5");
   expect_replay_error("0.1,a,truck,truck,1,0,-400,12.125,25,13.45,0\n", "2: x_m: expected a position on this scenario's road");
   expect_replay_error("0.1,a,truck,truck,1,0,-333,21,25,13.45,0\n", "2: e_m: expected an eccentricity within half the deck width");
-  expect_replay_error("0.1,a,truck,truck,1,0,-333,12.125,nan,13.45,0\n", "2: column 'speed_ms': expected a finite number, found 'nan'");
+  expect_replay_error("0.1,a,truck,truck,1,0,-333,12.125,nan,13.45,0\n", "2: column 'speed_ms': expected a decimal number, found 'nan'");
   expect_replay_error("0.1,a,truck,truck,1,0,-333,12.125,25,0,0\n", "2: length_m: expected a length > 0, found 0");
   expect_replay_error(",lane,,,,,,12.125,,,\n0.1,a,truck,truck,1,0,-333,8.475,25,13.45,0\n",
                       "3: e_m: expected the eccentricity of one of the road's lanes");
