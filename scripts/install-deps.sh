@@ -29,6 +29,9 @@ PACKAGES=(
   # the tests' scripts and the Python layer (Debian's own python3 and numpy,
   # not whatever is first on PATH); pytest for its tests
   python3 python3-numpy python3-pytest mawk time
+  # the locale definitions (de_DE, UTF-8) from which the locale tests make a
+  # decimal-comma locale with localedef (libc-bin)
+  locales
 )
 
 if [ "${1:-}" = "--list" ]; then

@@ -79,6 +79,9 @@ set_tests_properties(deps_closure PROPERTIES LABELS deps SKIP_RETURN_CODE 77)
 # Includes point down the layers only (docs/design.md, "Layers").
 add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/structure/test_layers.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(layers PROPERTIES LABELS structure)
+# Numbers are read and printed through core (decimal, the C locale): no strtod, no %g in the library.
+add_test(NAME number_calls COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/structure/test_numbers.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(number_calls PROPERTIES LABELS structure)
 # Every exported symbol carries its folder's prefix (wvbi_<module>_).
 add_test(NAME symbols COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/structure/test_symbols.sh ${PROJECT_BINARY_DIR}
          ${PROJECT_SOURCE_DIR})

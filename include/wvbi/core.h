@@ -3,8 +3,10 @@
 #ifndef WVBI_CORE_H
 #define WVBI_CORE_H
 
+#include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 
 /* The library's public functions: exported from libwvbi.so, every other
  * symbol is hidden (-fvisibility=hidden). */
@@ -40,7 +42,7 @@ typedef struct wvbi_error {
   char msg[4096];
 } wvbi_error;
 
-/* Sets err (if not NULL) and returns status. printf-style. */
+/* Sets err (if not NULL) and returns status. printf-style, in the C locale. */
 WVBI_API int wvbi_error_set(wvbi_error *err, int status, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 
@@ -60,6 +62,18 @@ WVBI_API int wvbi_core_parse_number(const char *s, double *v);
 WVBI_API int wvbi_core_parse_integer(const char *s, long long lo, long long hi, long long *v);
 /* The same without a sign, in [0, hi]. */
 WVBI_API int wvbi_core_parse_unsigned(const char *s, unsigned long long hi, unsigned long long *v);
+
+/* printf in the C locale ('.' before the decimals) whatever the calling
+ * thread's or the process's locale: the thread's locale is the C one for the
+ * call only (uselocale), the process's is never changed (no setlocale). */
+WVBI_API int wvbi_core_snprintf(char *buf, size_t n, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+WVBI_API int wvbi_core_vsnprintf(char *buf, size_t n, const char *fmt, va_list ap)
+    __attribute__((format(printf, 3, 0)));
+WVBI_API int wvbi_core_fprintf(FILE *f, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* fn(ctx) with the calling thread in the C locale: around a library that
+ * reads numbers in the thread's locale (libcyaml's strtod). Returns fn's. */
+WVBI_API int wvbi_core_in_c_locale(int (*fn)(void *ctx), void *ctx);
 
 /* Index i of the segment [x[i], x[i+1]] holding xq in a strictly increasing
  * grid of n >= 2 points, clamped to [0, n-2]. Bisection, O(log n). */

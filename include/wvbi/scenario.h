@@ -277,6 +277,12 @@ struct cyaml_schema_value;
 WVBI_API int wvbi_scenario_keys_check(const char *file, const char *text, size_t len,
                                       const struct cyaml_schema_value *schema,
                                       struct wvbi_scenario_keys **keys, wvbi_error *err);
+/* cyaml_load_data(text, len, cfg, schema, out) in the C locale: libcyaml
+ * reads floats with strtod in the thread's locale, so a host in a
+ * decimal-comma locale had "0.5" read as 0. Returns libcyaml's cyaml_err_t. */
+struct cyaml_config;
+WVBI_API int wvbi_scenario_cyaml_load(const char *text, size_t len, const struct cyaml_config *cfg,
+                                      const struct cyaml_schema_value *schema, void **out);
 /* The position of a key path written in the file (no parent fallback): 1, or 0 when absent. */
 WVBI_API int wvbi_scenario_keys_find(const struct wvbi_scenario_keys *keys, const char *key, size_t key_len,
                                      int *line, int *col);

@@ -1,7 +1,9 @@
 """The Python layer against the installed library (run by tests/install/test_install.sh
 with PYTHONPATH and WVBI_LIB pointing at a temporary prefix)."""
+import locale
 import os
 import re
+import subprocess
 import threading
 
 import numpy as np
@@ -110,3 +112,67 @@ def test_two_threads_on_sumo_scenarios(tmp_path):
         for table in ("vehicles.csv", "cases.csv", "deck.csv"):
             with open(tmp_path / key / table, "rb") as f, open(tmp_path / (key + "-alone") / table, "rb") as g:
                 assert f.read() == g.read(), (key, table)
+
+
+def _tree(folder):
+    """Every file under folder by its relative path (case folder names are the case keys), with its bytes;
+    the manifest without its timings (seconds, SUMO's and the mapping's times) and its line breaks."""
+    out = {}
+    for dirpath, _, files in os.walk(folder):
+        for name in files:
+            path = os.path.join(dirpath, name)
+            with open(path, "rb") as f:
+                data = f.read()
+            if name == "manifest.yaml":
+                text = re.sub(rb"\s+", b" ", data.split(b"\nseconds:")[0])
+                data = re.sub(rb"[0-9]+\.[0-9]+ s in SUMO, [0-9]+\.[0-9]+ s mapping", b"T s in SUMO, T s mapping", text)
+            out[os.path.relpath(path, folder)] = data
+    return out
+
+
+def _everything(tmp_path, tag, sumo):
+    """check, run and sweep (2 threads) on numbers with decimals (12.5 m/s, 62.5 km/h: the case keys), an error
+    message with a number, and a SUMO scenario's run; their folders under tmp_path/tag."""
+    info = wvbi.check(SHORT)
+    wvbi.run(SHORT, records=1, speeds_kmh=[62.5, 80], out=tmp_path / tag / "run")
+    wvbi.sweep([SHORT], wind_speeds=[10, 12.5], speeds_kmh=[62.5], roads="A", records=1, out=tmp_path / tag / "sweep",
+               threads=2)
+    wvbi.run(sumo, records=1, out=tmp_path / tag / "sumo")
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("bridge:\n  model: queensferry-like\n  damping_ratio: 1.5\n")
+    with pytest.raises(wvbi.Error) as e:
+        wvbi.check(bad)
+    return info, str(e.value)
+
+
+def test_the_host_s_locale_changes_nothing(tmp_path):
+    # A host in a decimal-comma locale (Python's locale.setlocale): strtod stopped at the '.' of "1.5e6" (every
+    # scenario refused), printf wrote "12,5" into case keys, tables and plots, and SUMO refused its own files
+    # ("Invalid Number Format (double) 0.1"). The locale is made here from the definitions of Debian's package
+    # locales (scripts/install-deps.sh), whatever the machine has installed.
+    loc = tmp_path / "locales"
+    loc.mkdir()
+    subprocess.run(["localedef", "-i", "de_DE", "-f", "UTF-8", str(loc / "de_DE.UTF-8")], check=True,
+                   capture_output=True)
+    sumo = _shrunk_sumo(tmp_path, "free-flow")
+    c_info, c_msg = _everything(tmp_path, "c", sumo)
+    saved, saved_path = locale.setlocale(locale.LC_ALL), os.environ.get("LOCPATH")
+    try:
+        os.environ["LOCPATH"] = str(loc)
+        locale.setlocale(locale.LC_ALL, "de_DE.UTF-8")
+        assert locale.localeconv()["decimal_point"] == ","
+        de_info, de_msg = _everything(tmp_path, "de", sumo)
+        # the library changed nothing process-wide
+        assert locale.setlocale(locale.LC_ALL) == "de_DE.UTF-8" and locale.localeconv()["decimal_point"] == ","
+    finally:
+        locale.setlocale(locale.LC_ALL, saved)
+        if saved_path is None:
+            os.environ.pop("LOCPATH", None)
+        else:
+            os.environ["LOCPATH"] = saved_path
+    assert np.array_equal(c_info["frequencies_hz"], de_info["frequencies_hz"])
+    assert de_msg == c_msg and "found 1.5" in de_msg
+    c, de = _tree(tmp_path / "c"), _tree(tmp_path / "de")
+    assert sorted(de) == sorted(c)
+    assert any(k.startswith(os.path.join("sweep", "cases")) for k in c) and "sumo/vehicles.csv" in c
+    assert [k for k in c if c[k] != de[k]] == []

@@ -1,5 +1,10 @@
-/* Numbers read from users: decimal, in the C locale whatever the host set
- * (strtod_l with a C locale object of its own, not setlocale).
+/* Numbers read from users and numbers printed, in the C locale whatever the
+ * host set (docs/design.md, "Numbers in the C locale"). A host's
+ * setlocale(LC_ALL, "de_DE.UTF-8") made strtod stop at the '.' of "0.5" and
+ * printf write "0,5": scenarios were refused or read 0.5 as 0 (libcyaml),
+ * and case keys and tables changed. Parsing uses strtod_l with a C locale
+ * object of its own; printing switches the calling thread's locale to it for
+ * the call (uselocale). Nothing is process-wide: no setlocale.
  *
  * A number is decimal (docs/formats.md, "Numbers"): strtod's hexadecimal
  * (0x10 read as 16, 0x1p4), inf and nan are refused before it sees them. */
@@ -126,4 +131,39 @@ int wvbi_core_parse_integer(const char *s, long long lo, long long hi, long long
   if (x < lo || x > hi) return -2;
   *v = x;
   return 0;
+}
+
+int wvbi_core_vsnprintf(char *buf, size_t n, const char *fmt, va_list ap) {
+  const locale_t c = c_get();
+  const locale_t old = c ? uselocale(c) : (locale_t)0;
+  const int r = vsnprintf(buf, n, fmt, ap);
+  if (c) uselocale(old);
+  return r;
+}
+
+int wvbi_core_snprintf(char *buf, size_t n, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  const int r = wvbi_core_vsnprintf(buf, n, fmt, ap);
+  va_end(ap);
+  return r;
+}
+
+int wvbi_core_fprintf(FILE *f, const char *fmt, ...) {
+  const locale_t c = c_get();
+  const locale_t old = c ? uselocale(c) : (locale_t)0;
+  va_list ap;
+  va_start(ap, fmt);
+  const int r = vfprintf(f, fmt, ap);
+  va_end(ap);
+  if (c) uselocale(old);
+  return r;
+}
+
+int wvbi_core_in_c_locale(int (*fn)(void *ctx), void *ctx) {
+  const locale_t c = c_get();
+  const locale_t old = c ? uselocale(c) : (locale_t)0;
+  const int r = fn(ctx);
+  if (c) uselocale(old);
+  return r;
 }

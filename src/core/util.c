@@ -273,7 +273,7 @@ void wvbi_core_hash_str(wvbi_hash *h, const char *s) {
 
 void wvbi_core_hash_double(wvbi_hash *h, double v) {
   char b[40];
-  snprintf(b, sizeof b, "%.17g", v);
+  wvbi_core_snprintf(b, sizeof b, "%.17g", v); /* the same key in any host locale */
   wvbi_core_hash_str(h, b);
 }
 

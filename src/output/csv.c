@@ -304,7 +304,7 @@ void wvbi_output_csv_field_double_prec(wvbi_csv_writer *w, double v, int digits)
   sep(w);
   if (v == 0.0) v = 0.0; /* no "-0" */
   if (digits < 1 || digits > 17) {
-    fprintf(w->f, "%.*g", digits, v);
+    wvbi_core_fprintf(w->f, "%.*g", digits, v);
     return;
   }
   char b[WVBI_OUTPUT_NUMBER_LEN];

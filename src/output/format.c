@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "output/output_impl.h"
+#include "wvbi/core.h"
 
 #ifdef __SIZEOF_INT128__
 __extension__ typedef unsigned __int128 u128;
@@ -125,7 +126,8 @@ size_t wvbi_output_format_double(char *buf, double v, int digits) {
     if (E >= FAST_E_MIN && E <= FAST_E_MAX) return format_fast(buf, neg, frac | UINT64_C(1) << 52, E, digits);
   }
 #endif
-  const int n = snprintf(buf, WVBI_OUTPUT_NUMBER_LEN, "%.*g", digits, v);
+  const int n =
+      wvbi_core_snprintf(buf, WVBI_OUTPUT_NUMBER_LEN, "%.*g", digits, v); /* '.' in any host locale */
   if (n < 0) {
     buf[0] = '\0';
     return 0;

@@ -44,7 +44,7 @@ static void str(emit *e, const char *s) {
 
 static void num(emit *e, double v) {
   char b[40];
-  snprintf(b, sizeof b, "%.10g", v);
+  wvbi_core_snprintf(b, sizeof b, "%.10g", v);
   str(e, b);
 }
 
@@ -232,7 +232,7 @@ int wvbi_results_write_manifest(const wvbi_results_set *rs, const wvbi_results_m
   static const char *sec[6] = {"total", "wind_factors", "wind_records", "pavement", "dynamics", "assessment"};
   for (int k = 0; k < 6; k++) {
     char b[32];
-    snprintf(b, sizeof b, "%.2f", m->seconds[k]);
+    wvbi_core_snprintf(b, sizeof b, "%.2f", m->seconds[k]);
     kv_str(&e, sec[k], b);
   }
   map_end(&e);

@@ -138,8 +138,8 @@ static void titles(const wvbi_results_set *rs, int convoy_only, char *buf, size_
     const wvbi_results_group *gr = &rs->groups[g];
     if (convoy_only && !gr->convoy) continue;
     char one[200];
-    snprintf(one, sizeof one, "%s%s/road-%s/%s/RW%g", buf[0] ? " " : "", gr->scenario, gr->road,
-             wvbi_scenario_correlation_name(gr->corr), gr->wheel_radius);
+    wvbi_core_snprintf(one, sizeof one, "%s%s/road-%s/%s/RW%g", buf[0] ? " " : "", gr->scenario, gr->road,
+                       wvbi_scenario_correlation_name(gr->corr), gr->wheel_radius);
     if (strlen(buf) + strlen(one) < n) strcat(buf, one);
     (*count)++;
   }
@@ -154,7 +154,7 @@ int wvbi_results_plots(const wvbi_results_set *rs, const char *dir, size_t deck_
   if (rs->n_groups == 1 && rs->n_u == 1) {
     /* one curve: the ratios against V (Fig. 5), with room around a single speed */
     char xr[128] = "";
-    if (rs->n_cases == 1) snprintf(xr, sizeof xr, "set xrange [%g:%g]", rs->cases[0].V - 10, rs->cases[0].V + 10);
+    if (rs->n_cases == 1) wvbi_core_snprintf(xr, sizeof xr, "set xrange [%g:%g]", rs->cases[0].V - 10, rs->cases[0].V + 10);
     const char *k1[1] = {"XRANGE"}, *v1[1] = {xr};
     plot(&log, "ratios_vs_speed", 1, k1, v1);
   } else {
@@ -171,8 +171,8 @@ int wvbi_results_plots(const wvbi_results_set *rs, const char *dir, size_t deck_
       hi = fmax(hi, rs->u[i]);
     }
     char a[32], b[32];
-    snprintf(a, sizeof a, "%g", lo);
-    snprintf(b, sizeof b, "%g", hi);
+    wvbi_core_snprintf(a, sizeof a, "%g", lo);
+    wvbi_core_snprintf(b, sizeof b, "%g", hi);
     snprintf(nbuf, sizeof nbuf, "%zu", count);
     char curves[3][512];
     cwc_curves(rs, curves);
@@ -191,7 +191,7 @@ int wvbi_results_plots(const wvbi_results_set *rs, const char *dir, size_t deck_
   if (comparison) {
     /* one wind speed: the U axis given (autoscaling a single U warned of an empty x range) */
     char xr[128] = "";
-    if (rs->n_u == 1) snprintf(xr, sizeof xr, "set xrange [%g:%g]", rs->u[0] - 2.5, rs->u[0] + 2.5);
+    if (rs->n_u == 1) wvbi_core_snprintf(xr, sizeof xr, "set xrange [%g:%g]", rs->u[0] - 2.5, rs->u[0] + 2.5);
     const char *k1[1] = {"XRANGE"}, *v1[1] = {xr};
     plot(&log, "comparison", 1, k1, v1);
   }

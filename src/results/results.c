@@ -94,8 +94,8 @@ double wvbi_results_critical_speed(const wvbi_results_set *rs, size_t g, size_t 
 void wvbi_results_case_label(const wvbi_results_set *rs, size_t i, char *buf, size_t n) {
   const wvbi_results_case *c = &rs->cases[i];
   const wvbi_results_group *g = &rs->groups[c->group];
-  if (g->convoy) snprintf(buf, n, "U%g_V%g", rs->u[c->iu], c->V);
-  else snprintf(buf, n, "U%g_%s", rs->u[c->iu], g->scenario);
+  if (g->convoy) wvbi_core_snprintf(buf, n, "U%g_V%g", rs->u[c->iu], c->V);
+  else wvbi_core_snprintf(buf, n, "U%g_%s", rs->u[c->iu], g->scenario);
 }
 
 /* ---- tables ---------------------------------------------------------------- */
@@ -307,7 +307,7 @@ static void tprintf(text *t, const char *fmt, ...) {
   for (int pass = 0; pass < 2 && !t->bad; pass++) {
     va_list ap;
     va_start(ap, fmt);
-    const int m = vsnprintf(t->s ? t->s + t->n : NULL, t->s ? t->cap - t->n : 0, fmt, ap);
+    const int m = wvbi_core_vsnprintf(t->s ? t->s + t->n : NULL, t->s ? t->cap - t->n : 0, fmt, ap);
     va_end(ap);
     if (m < 0) { t->bad = 1; return; }
     if (t->s && t->n + (size_t)m < t->cap) { t->n += (size_t)m; return; }

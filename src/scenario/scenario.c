@@ -30,7 +30,7 @@ static int need(resolve_ctx *c, int ok, const char *path, const char *fmt, ...) 
   char msg[800];
   va_list ap;
   va_start(ap, fmt);
-  vsnprintf(msg, sizeof msg, fmt, ap);
+  wvbi_core_vsnprintf(msg, sizeof msg, fmt, ap);
   va_end(ap);
   wvbi_scenario_yaml_error(c->ix, path, "%s", msg);
   return 0;
@@ -746,7 +746,7 @@ int wvbi_scenario_error(const wvbi_scenario *s, wvbi_error *err, int status, con
   char msg[2048];
   va_list ap;
   va_start(ap, fmt);
-  vsnprintf(msg, sizeof msg, fmt, ap);
+  wvbi_core_vsnprintf(msg, sizeof msg, fmt, ap);
   va_end(ap);
   int line = 1, col = 1;
   if (s->keys) wvbi_scenario_yaml_index_pos(&s->keys->ix, key, &line, &col);
@@ -764,6 +764,26 @@ static char *name_from_path(const char *path) {
   return n;
 }
 
+typedef struct cyaml_call {
+  const char *text;
+  size_t len;
+  const cyaml_config_t *cfg;
+  const cyaml_schema_value_t *schema;
+  void **out;
+} cyaml_call;
+
+static int cyaml_call_load(void *ctx) {
+  const cyaml_call *c = ctx;
+  return (int)cyaml_load_data((const uint8_t *)c->text, c->len, c->cfg, c->schema, (cyaml_data_t **)c->out,
+                              NULL);
+}
+
+int wvbi_scenario_cyaml_load(const char *text, size_t len, const struct cyaml_config *cfg,
+                             const struct cyaml_schema_value *schema, void **out) {
+  cyaml_call c = {text, len, cfg, schema, out};
+  return wvbi_core_in_c_locale(cyaml_call_load, &c);
+}
+
 int wvbi_scenario_load(const char *path, wvbi_scenario **out, wvbi_error *err) {
   *out = NULL;
   size_t len = 0;
@@ -777,8 +797,8 @@ int wvbi_scenario_load(const char *path, wvbi_scenario **out, wvbi_error *err) {
     return WVBI_EINPUT;
   }
   raw_scenario *raw = NULL;
-  cyaml_err_t ce = cyaml_load_data((const uint8_t *)text, len, &wvbi_scenario_cyaml_config,
-                                   &wvbi_scenario_schema, (cyaml_data_t **)&raw, NULL);
+  const cyaml_err_t ce = (cyaml_err_t)wvbi_scenario_cyaml_load(text, len, &wvbi_scenario_cyaml_config,
+                                                               &wvbi_scenario_schema, (void **)&raw);
   free(text);
   if (ce != CYAML_OK) {
     wvbi_scenario_yaml_index_free(&ix);

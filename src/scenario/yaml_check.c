@@ -98,7 +98,7 @@ void wvbi_scenario_yaml_error(yaml_index *idx, const char *path, const char *fmt
   char msg[900];
   va_list ap;
   va_start(ap, fmt);
-  vsnprintf(msg, sizeof msg, fmt, ap);
+  wvbi_core_vsnprintf(msg, sizeof msg, fmt, ap);
   va_end(ap);
   int line, col;
   wvbi_scenario_yaml_index_pos(idx, path, &line, &col);
@@ -112,7 +112,7 @@ static void node_error(yaml_index *idx, const yaml_node_t *node, const char *pat
   char msg[900];
   va_list ap;
   va_start(ap, fmt);
-  vsnprintf(msg, sizeof msg, fmt, ap);
+  wvbi_core_vsnprintf(msg, sizeof msg, fmt, ap);
   va_end(ap);
   append_error(idx, (int)node->start_mark.line + 1, (int)node->start_mark.column + 1, path, msg);
 }
@@ -156,7 +156,8 @@ static void check_int(yaml_index *idx, const yaml_node_t *node, const char *wher
   }
 }
 
-/* A decimal number (libcyaml's strtod also reads 0x10 and 0x1p4). */
+/* A decimal number (libcyaml's strtod also reads 0x10, 0x1p4 and, in the
+ * host's locale, "0,5"; it is run in the C locale: wvbi_scenario_load). */
 static int scalar_is_float(const char *s) {
   double v;
   return wvbi_core_parse_number(s, &v) == 0;

@@ -70,8 +70,9 @@ int wvbi_study_create_on_lanes(wvbi_scenario *s, const wvbi_modes *m, double U, 
   double fit_res = 0;
   if ((rc = wvbi_adapt_deck_aero(s, &st->section, &st->rfa, &fit_res, err))) goto fail;
   if (fit_res > 0.05)
-    fprintf(stderr, "wvbi: warning: %s: the rational fit of the flutter derivatives leaves %.0f %% residual\n",
-            s->bridge.flutter, 100 * sqrt(fit_res));
+    wvbi_core_fprintf(
+        stderr, "wvbi: warning: %s: the rational fit of the flutter derivatives leaves %.0f %% residual\n",
+        s->bridge.flutter, 100 * sqrt(fit_res));
   if ((rc = wvbi_adapt_wind_spec(s, m, U, &st->wind_spec, err))) goto fail;
   /* Still air (U = 0): no deck wind forces (all are proportional to U^2) and no
    * wind record; the vehicles still feel the air of their own motion. */

@@ -44,14 +44,14 @@ static double machine_bytes(void) {
 }
 
 static void human(double b, char *buf, size_t n) {
-  if (b >= 1e9) snprintf(buf, n, "%.1f GB", b / 1e9);
-  else snprintf(buf, n, "%.0f MB", b / 1e6);
+  if (b >= 1e9) wvbi_core_snprintf(buf, n, "%.1f GB", b / 1e9);
+  else wvbi_core_snprintf(buf, n, "%.0f MB", b / 1e6);
 }
 
 static void duration(double s, char *buf, size_t n) {
-  if (s < 90) snprintf(buf, n, "%.0f s", s);
-  else if (s < 5400) snprintf(buf, n, "%.0f min", s / 60);
-  else snprintf(buf, n, "%.1f h", s / 3600);
+  if (s < 90) wvbi_core_snprintf(buf, n, "%.0f s", s);
+  else if (s < 5400) wvbi_core_snprintf(buf, n, "%.0f min", s / 60);
+  else wvbi_core_snprintf(buf, n, "%.1f h", s / 3600);
 }
 
 int sweep_estimate(const sweep_plan *p, wvbi_error *err) {
@@ -104,8 +104,8 @@ int sweep_estimate(const sweep_plan *p, wvbi_error *err) {
   human(limit, b, sizeof b);
   duration(serial + seconds / (double)(threads * p->size), c, sizeof c);
   if (p->rank == 0 && !o->quiet)
-    fprintf(stderr, "wvbi: estimate: %s of memory (%d worker%s), about %s%s\n", a, threads, threads > 1 ? "s" : "", c,
-            p->size > 1 ? " with every rank" : "");
+    wvbi_core_fprintf(stderr, "wvbi: estimate: %s of memory (%d worker%s), about %s%s\n", a, threads,
+                      threads > 1 ? "s" : "", c, p->size > 1 ? " with every rank" : "");
   if (total > limit)
     return wvbi_error_set(err, WVBI_EINPUT,
                           "the %s this needs exceed the %s %s: fewer threads, a shorter record (wind.duration_s), "

@@ -55,10 +55,11 @@ static void progress(exec_ctx *c) {
   const double rate = el > 0 ? (double)c->done / el : 0;
   const double eta = rate > 0 ? (double)(c->total - c->done) / rate : 0;
   if (c->tty)
-    fprintf(stderr, "\r  [%-30.*s] %zu/%zu analyses, %.2f/s, ETA %.0f s   ", (int)(30 * c->done / (c->total ? c->total : 1)),
-            "##############################", c->done, c->total, rate, eta);
+    wvbi_core_fprintf(stderr, "\r  [%-30.*s] %zu/%zu analyses, %.2f/s, ETA %.0f s   ",
+                      (int)(30 * c->done / (c->total ? c->total : 1)), "##############################",
+                      c->done, c->total, rate, eta);
   else if (c->done % 10 == 0 || c->done == c->total)
-    fprintf(stderr, "  %zu/%zu analyses, %.2f/s, ETA %.0f s\n", c->done, c->total, rate, eta);
+    wvbi_core_fprintf(stderr, "  %zu/%zu analyses, %.2f/s, ETA %.0f s\n", c->done, c->total, rate, eta);
 }
 
 static void add_seconds(sweep_plan *p, int k, double s) {

@@ -119,8 +119,9 @@ static int make_cases(sweep_plan *p, wvbi_error *err) {
           wvbi_results_case *rc = &p->rcases[p->n_cases++];
           *cs = (sweep_case){.scn = k, .iu = iu, .opt = q, .V = sc->v[iv]};
           const sweep_opt *op = &sc->opt[q];
-          snprintf(cs->label, sizeof cs->label, "%s_U%g_road%s_%s_rw%g%s%g", sc->s->name, o->u[iu], op->road,
-                   wvbi_scenario_correlation_name(op->corr), op->rw, sc->convoy ? "_V" : "_", cs->V);
+          wvbi_core_snprintf(cs->label, sizeof cs->label, "%s_U%g_road%s_%s_rw%g%s%g", sc->s->name, o->u[iu],
+                             op->road, wvbi_scenario_correlation_name(op->corr), op->rw,
+                             sc->convoy ? "_V" : "_", cs->V);
           *rc = (wvbi_results_case){.group = sc->group0 + q, .iu = iu, .V = cs->V, .seed = sc->s->analysis.seed,
                                     .auto_mask = sc->s->assessment.auto_mask,
                                     .target_w95 = sc->s->assessment.target_w95};

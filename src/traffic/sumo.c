@@ -758,13 +758,15 @@ static void sumo_report(void *state, char *buf, size_t n) {
     else if (k->done && !k->removed) { served++; tt += k->last - k->first; }
     else if (k->removed) removed++;
   }
-  int w = snprintf(buf, n,
-                   "vehicles served %zu, mean travel time over the road %.1f s, removed by SUMO %zu, turned away by the "
-                   "policy %zu; on the deck %.1f on average, %zu at most",
-                   served, served ? tt / (double)served : 0.0, removed, turned,
-                   c->n_snaps ? c->deck_sum / (double)c->n_snaps : 0.0, c->deck_max);
+  int w = wvbi_core_snprintf(
+      buf, n, /* the C locale: the manifest's bytes in any host */
+      "vehicles served %zu, mean travel time over the road %.1f s, removed by SUMO %zu, turned away by the "
+      "policy %zu; on the deck %.1f on average, %zu at most",
+      served, served ? tt / (double)served : 0.0, removed, turned,
+      c->n_snaps ? c->deck_sum / (double)c->n_snaps : 0.0, c->deck_max);
   if (c->api && w >= 0 && (size_t)w < n)
-    w += snprintf(buf + w, n - (size_t)w, "; %.1f s in SUMO, %.2f s mapping", c->sumo_seconds, c->map_seconds);
+    w += wvbi_core_snprintf(buf + w, n - (size_t)w, "; %.1f s in SUMO, %.2f s mapping", c->sumo_seconds,
+                            c->map_seconds);
   if (c->demand_report[0] && w >= 0 && (size_t)w < n) snprintf(buf + w, n - (size_t)w, "; %s", c->demand_report);
 }
 

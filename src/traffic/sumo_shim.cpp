@@ -12,6 +12,8 @@ namespace ns = libsumo;
 #define BACKEND "libsumo"
 #endif
 
+#include <locale.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -27,6 +29,23 @@ namespace {
 void put(char *err, size_t n, const char *what, const std::exception &e) {
   if (err && n) std::snprintf(err, n, "%s: %s: %s", BACKEND, what, e.what());
 }
+
+// SUMO reads the numbers of its files with strtod in the thread's locale: a host in a decimal-comma
+// locale got "Invalid Number Format (double) 0.1". Every call that reaches SUMO runs in the C locale,
+// for its thread only (docs/design.md, "Numbers in the C locale").
+locale_t c_locale() {
+  static const locale_t c = newlocale(LC_ALL_MASK, "C", (locale_t)0);
+  return c;
+}
+struct in_c_locale {
+  const locale_t old = c_locale() ? uselocale(c_locale()) : (locale_t)0;
+  in_c_locale() = default;
+  in_c_locale(const in_c_locale &) = delete;
+  in_c_locale &operator=(const in_c_locale &) = delete;
+  ~in_c_locale() {
+    if (c_locale()) uselocale(old);
+  }
+};
 
 // s into dst of n bytes, cut at n - 1 (as snprintf's "%s", without its parser: it is called for every
 // vehicle and step)
@@ -46,6 +65,7 @@ struct fixed {
 std::unordered_map<std::string, fixed> fixed_of;
 
 int start(const char *const *argv, int argc, int port, char *err, size_t n) {
+  const in_c_locale c;
   try {
     fixed_of.clear();
     std::vector<std::string> cmd(argv, argv + argc);
@@ -64,6 +84,7 @@ int start(const char *const *argv, int argc, int port, char *err, size_t n) {
 }
 
 int step_to(double t, char *err, size_t n) {
+  const in_c_locale c;
   try {
     ns::Simulation::step(t);
     return 0;
@@ -85,6 +106,7 @@ void vehicle_pose(const std::string &id, double xyz[3], double *angle) {
 }
 
 int pose(const char *id, double xyz[3], double *angle, char *err, size_t n) {
+  const in_c_locale c;
   try {
     vehicle_pose(id, xyz, angle);
     return 0;
@@ -95,6 +117,7 @@ int pose(const char *id, double xyz[3], double *angle, char *err, size_t n) {
 }
 
 int edge_vehicles(const char *edge, wvbi_sumo_state *out, int cap, char *err, size_t n) {
+  const in_c_locale c;
   try {
     const std::vector<std::string> ids = ns::Edge::getLastStepVehicleIDs(edge);
     int k = 0;
@@ -124,6 +147,7 @@ int edge_vehicles(const char *edge, wvbi_sumo_state *out, int cap, char *err, si
 }
 
 int set_edge_speed(const char *edge, double v, char *err, size_t n) {
+  const in_c_locale c;
   try {
     ns::Edge::setMaxSpeed(edge, v);
     return 0;
@@ -134,6 +158,7 @@ int set_edge_speed(const char *edge, double v, char *err, size_t n) {
 }
 
 int lanes(wvbi_sumo_lane_fn fn, void *ctx, char *err, size_t n) {
+  const in_c_locale c;
   double *xyz = nullptr; // malloc'd: no template of ours to export
   size_t cap = 0;
   try {
@@ -174,6 +199,7 @@ int lanes(wvbi_sumo_lane_fn fn, void *ctx, char *err, size_t n) {
 }
 
 int option(const char *name, char *out, size_t n_out, char *err, size_t n) {
+  const in_c_locale c;
   try {
     copy(out, n_out, ns::Simulation::getOption(name));
     return 0;
@@ -184,6 +210,7 @@ int option(const char *name, char *out, size_t n_out, char *err, size_t n) {
 }
 
 int vtypes(void (*fn)(void *ctx, const char *id), void *ctx, char *err, size_t n) {
+  const in_c_locale c;
   try {
     for (const std::string &id : ns::VehicleType::getIDList()) fn(ctx, id.c_str());
     return 0;
@@ -194,6 +221,7 @@ int vtypes(void (*fn)(void *ctx, const char *id), void *ctx, char *err, size_t n
 }
 
 int remove_vehicle(const char *id, char *err, size_t n) {
+  const in_c_locale c;
   try {
     ns::Vehicle::remove(id);
     return 0;
@@ -204,6 +232,7 @@ int remove_vehicle(const char *id, char *err, size_t n) {
 }
 
 void close_sim() {
+  const in_c_locale c;
   fixed_of.clear();
   try {
     ns::Simulation::close();

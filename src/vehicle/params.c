@@ -82,8 +82,7 @@ int wvbi_vehicle_params_load(const char *path, wvbi_vehicle_params **out, struct
   size_t len = 0;
   char *text = wvbi_output_yaml_read(path, "a vehicle file", &len, err);
   if (!text) return err ? err->status : WVBI_EINPUT;
-  cyaml_err_t ce =
-      cyaml_load_data((const uint8_t *)text, len, &cfg, &param_schema, (cyaml_data_t **)out, NULL);
+  const cyaml_err_t ce = (cyaml_err_t)wvbi_scenario_cyaml_load(text, len, &cfg, &param_schema, (void **)out);
   /* libcyaml loads a stream without a document (empty, comments only) as NULL */
   if (ce == CYAML_OK && !*out) {
     free(text);

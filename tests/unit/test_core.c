@@ -1,9 +1,10 @@
 /* Core: Philox4x32-10 known answers (Random123 kat_vectors), uniform range and
  * independence of keys, interpolation, segment search, DFTs of any length
  * against the O(n^2) sum, the content digest, programs started without fork,
- * decimal numbers. */
+ * decimal numbers, the C locale. */
 #include <errno.h>
 #include <limits.h>
+#include <locale.h>
 #include <pthread.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -328,6 +329,39 @@ static void test_parse_list(void **state) {
     if (wvbi_core_parse_list(*s, v, &n, 16) != -1) fail_msg("'%s' read as a list", *s);
 }
 
+/* Numbers in the C locale whatever the thread's: a decimal-comma locale is
+ * made for the test with localedef (Debian's package locales: the machine
+ * need not have it installed), then set for this thread only. */
+static void test_c_locale(void **state) {
+  (void)state;
+  char cmd[512], buf[64];
+  snprintf(cmd, sizeof cmd, "localedef -i de_DE -f UTF-8 '%s/de_DE.UTF-8' > '%s/localedef.log' 2>&1",
+           test_tmpdir, test_tmpdir);
+  assert_int_equal(system(cmd), 0);
+  assert_int_equal(setenv("LOCPATH", test_tmpdir, 1), 0);
+  const locale_t de = newlocale(LC_ALL_MASK, "de_DE.UTF-8", (locale_t)0);
+  assert_true(de != (locale_t)0);
+  wvbi_hash h0, h1;
+  wvbi_core_hash_init(&h0);
+  wvbi_core_hash_double(&h0, 12.5);
+  const locale_t old = uselocale(de);
+  snprintf(buf, sizeof buf, "%.2f", 0.5);
+  const int comma = strcmp(buf, "0,50") == 0; /* the control: the thread is in a decimal-comma locale */
+  double v = 0;
+  const int parsed = wvbi_core_parse_number("0.5", &v);
+  wvbi_core_snprintf(buf, sizeof buf, "%.2f %g", 0.5, 1.5e-7);
+  wvbi_error err = {0};
+  wvbi_error_set(&err, WVBI_EINPUT, "found %g", 2.5);
+  wvbi_core_hash_init(&h1);
+  wvbi_core_hash_double(&h1, 12.5);
+  uselocale(old);
+  freelocale(de);
+  assert_true(comma);
+  assert_true(parsed == 0 && v == 0.5);
+  assert_string_equal(buf, "0.50 1.5e-07");
+  assert_string_equal(err.msg, "found 2.5");
+  assert_true(h0.a == h1.a && h0.b == h1.b); /* the case keys */
+}
 
 int main(void) {
   const struct CMUnitTest tests[] = {
@@ -342,6 +376,7 @@ int main(void) {
       cmocka_unit_test(test_parse_number),
       cmocka_unit_test(test_parse_integer),
       cmocka_unit_test(test_parse_list),
+      cmocka_unit_test(test_c_locale),
   };
   return cmocka_run_group_tests(tests, tmpdir_setup, tmpdir_teardown);
 }
