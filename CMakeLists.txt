@@ -80,6 +80,7 @@ if(WVBI_SUMO)
   target_link_libraries(wvbi_sumo_libtraci PUBLIC wvbi::libtracicpp)
   foreach(t wvbi_sumo_libsumo wvbi_sumo_libtraci)
     target_compile_options(${t} PRIVATE -Wall -Wextra)
+    target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/include) # wvbi/core.h: messages
     set_target_properties(${t} PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
                                           POSITION_INDEPENDENT_CODE ON)
   endforeach()

@@ -42,9 +42,22 @@ typedef struct wvbi_error {
   char msg[4096];
 } wvbi_error;
 
-/* Sets err (if not NULL) and returns status. printf-style, in the C locale. */
+/* Sets err (if not NULL) and returns status. printf-style, written as
+ * wvbi_core_format_message writes (the C locale, long words shortened). */
 WVBI_API int wvbi_error_set(wvbi_error *err, int status, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
+
+/* A message into buf of n bytes (n >= 16): printf in the C locale, every word
+ * (a run without blanks: a path, a quoted value) of more than
+ * WVBI_CORE_WORD_MAX bytes shown as its first and last WVBI_CORE_WORD_KEPT
+ * bytes around "...", and a message still longer than buf shortened in its
+ * middle, so that the reason at its end is never cut. Returns its length. */
+#define WVBI_CORE_WORD_MAX 512
+#define WVBI_CORE_WORD_KEPT 200
+WVBI_API size_t wvbi_core_format_message(char *buf, size_t n, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+WVBI_API size_t wvbi_core_vformat_message(char *buf, size_t n, const char *fmt, va_list ap)
+    __attribute__((format(printf, 3, 0)));
 
 /* Numbers from users are decimal (docs/formats.md, "Numbers"): [+-] digits
  * [. digits] (or [+-] . digits), then an optional exponent e|E [+-] digits,

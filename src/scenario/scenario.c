@@ -30,7 +30,7 @@ static int need(resolve_ctx *c, int ok, const char *path, const char *fmt, ...) 
   char msg[800];
   va_list ap;
   va_start(ap, fmt);
-  wvbi_core_vsnprintf(msg, sizeof msg, fmt, ap);
+  wvbi_core_vformat_message(msg, sizeof msg, fmt, ap);
   va_end(ap);
   wvbi_scenario_yaml_error(c->ix, path, "%s", msg);
   return 0;
@@ -746,7 +746,7 @@ int wvbi_scenario_error(const wvbi_scenario *s, wvbi_error *err, int status, con
   char msg[2048];
   va_list ap;
   va_start(ap, fmt);
-  wvbi_core_vsnprintf(msg, sizeof msg, fmt, ap);
+  wvbi_core_vformat_message(msg, sizeof msg, fmt, ap);
   va_end(ap);
   int line = 1, col = 1;
   if (s->keys) wvbi_scenario_yaml_index_pos(&s->keys->ix, key, &line, &col);

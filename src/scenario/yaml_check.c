@@ -34,22 +34,17 @@ static void append_error(yaml_index *idx, int line, int col, const char *path, c
   idx->n_errors++;
   if (idx->n_errors > MAX_REPORTED) return;
   char buf[1024];
-  int n;
+  /* the file's path shortened when long, never the reason (wvbi_core_format_message) */
+  size_t n;
   if (idx->n_errors == MAX_REPORTED)
-    n = snprintf(buf, sizeof buf, "%s: more errors not shown\n", idx->file);
+    n = wvbi_core_format_message(buf, sizeof buf, "%s: more errors not shown\n", idx->file);
   else
-    n = snprintf(buf, sizeof buf, "%s:%d:%d: %s%s%s\n", idx->file, line, col, path,
-                 path[0] ? ": " : "", msg);
-  if (n < 0) return;
-  /* cut short (a long path and key): snprintf returned the untruncated length */
-  if ((size_t)n >= sizeof buf) {
-    n = (int)sizeof buf - 1;
-    buf[n - 1] = '\n';
-  }
+    n = wvbi_core_format_message(buf, sizeof buf, "%s:%d:%d: %s%s%s\n", idx->file, line, col, path,
+                                 path[0] ? ": " : "", msg);
   /* One line per error: control characters of a key or value (a quoted "\n") shown escaped. */
   char out[4 * sizeof buf];
   size_t k = 0;
-  for (int i = 0; i < n; i++) {
+  for (size_t i = 0; i < n; i++) {
     const unsigned char ch = (unsigned char)buf[i];
     if (i == n - 1 || (ch >= 0x20 && ch != 0x7f))
       out[k++] = (char)ch;
@@ -98,7 +93,7 @@ void wvbi_scenario_yaml_error(yaml_index *idx, const char *path, const char *fmt
   char msg[900];
   va_list ap;
   va_start(ap, fmt);
-  wvbi_core_vsnprintf(msg, sizeof msg, fmt, ap);
+  wvbi_core_vformat_message(msg, sizeof msg, fmt, ap);
   va_end(ap);
   int line, col;
   wvbi_scenario_yaml_index_pos(idx, path, &line, &col);
@@ -112,7 +107,7 @@ static void node_error(yaml_index *idx, const yaml_node_t *node, const char *pat
   char msg[900];
   va_list ap;
   va_start(ap, fmt);
-  wvbi_core_vsnprintf(msg, sizeof msg, fmt, ap);
+  wvbi_core_vformat_message(msg, sizeof msg, fmt, ap);
   va_end(ap);
   append_error(idx, (int)node->start_mark.line + 1, (int)node->start_mark.column + 1, path, msg);
 }

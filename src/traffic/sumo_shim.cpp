@@ -23,11 +23,15 @@ namespace ns = libsumo;
 #include <vector>
 
 #include "sumo_shim.h"
+extern "C" {
+#include "wvbi/core.h"
+}
 
 namespace {
 
+// SUMO's message, with a long path in it shortened, never its reason (wvbi_core_format_message)
 void put(char *err, size_t n, const char *what, const std::exception &e) {
-  if (err && n) std::snprintf(err, n, "%s: %s: %s", BACKEND, what, e.what());
+  if (err && n) wvbi_core_format_message(err, n, "%s: %s: %s", BACKEND, what, e.what());
 }
 
 // SUMO reads the numbers of its files with strtod in the thread's locale: a host in a decimal-comma

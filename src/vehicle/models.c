@@ -227,9 +227,10 @@ static const wvbi_vehicle_topology topologies[] = {
 /* An error "FILE: KEY...: message" about a key the file has: "FILE:LINE:COL: KEY...", as in scenario files.
  */
 static void locate(const struct wvbi_scenario_keys *keys, const char *path, wvbi_error *err) {
-  const size_t n = strlen(path);
-  if (!err || strncmp(err->msg, path, n) != 0 || strncmp(err->msg + n, ": ", 2) != 0) return;
-  const char *key = err->msg + n + 2;
+  char shown[WVBI_CORE_WORD_MAX + 8]; /* "FILE:" as the message shows it: a long path shortened */
+  const size_t n = wvbi_core_format_message(shown, sizeof shown, "%s:", path);
+  if (!err || n + 1 >= sizeof shown || strncmp(err->msg, shown, n) != 0 || err->msg[n] != ' ') return;
+  const char *key = err->msg + n + 1;
   int line = 0, col = 0;
   if (!wvbi_scenario_keys_find(keys, key, strcspn(key, ": "), &line, &col)) return;
   char rest[sizeof err->msg];

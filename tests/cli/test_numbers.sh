@@ -61,5 +61,28 @@ expect 2 "ahex.csv:40: column 'az_ms2': expected a decimal number, found '0x1p-3
 rows | sed '2s/,-40,0,20,13.45,0$/,-4e1,+0,2.0E+01,13.45,-.0/; 3s/,20,13.45,0$/,20.,1345e-2,0/' > rec.csv
 expect 0 "ok" -- "$wvbi" check replay.yaml
 
+# 2. a message keeps its reason: a word of more than 512 bytes (a path and what sticks to it, "PATH:3:18:") is
+# shown as its first and last 200 around "..."
+shown() { echo "${1:0:200}...${1: -200}"; }
+long=$(printf 'a/../%.0s' {1..1000})y.yaml  # 5006 bytes, beyond PATH_MAX
+out=$("$wvbi" check "$long" 2>&1)
+[ ${#out} -lt 600 ] && grep -qF "wvbi check: $(shown "$long:") cannot open: File name too long" <<< "$out" \
+  || { echo "FAIL: a path beyond PATH_MAX: ${#out} bytes, ...${out: -120}"; fail=1; }
+deep="$tmp/$(printf 'a-folder-name-of-forty-characters-long-%02d/' {1..14})"  # 600 bytes
+mkdir -p "$deep/v" && sed 's/mean_speed_ms: 15/mean_speed_ms: 1e9/' "$S" > "$deep/s.yaml"
+expect 2 "$(shown "$deep/s.yaml:25:18:") wind.mean_speed_ms: expected a value in [0, 100] m/s (a physical range), found 1e+09" -- "$wvbi" check "$deep/s.yaml"
+truck | sed 's/^body_mass_kg: .*/body_mass_kg: 1e300/' > "$deep/v/t.yaml"
+sed "s|direction: backward}|direction: backward, model: $deep/v/t.yaml}|" "$S" > lv.yaml
+expect 2 "lv.yaml:31:89: traffic.convoy.model: $(shown "$deep/v/t.yaml:9:15:") body_mass_kg: expected a value in [10, 100000] (a physical range), found 1e+300" -- "$wvbi" check lv.yaml
+rows | sed '4s/,13.45,/,0,/' > "$deep/rec.csv"
+sed "s|replay: rec.csv|replay: $deep/rec.csv|" replay.yaml > lr.yaml
+expect 2 "$(shown "$deep/rec.csv:4:") length_m: expected a length > 0, found 0" -- "$wvbi" check lr.yaml
+# a word of 512 bytes is shown whole
+mid="$tmp/$(head -c 240 /dev/zero | tr '\0' b)/$(head -c $((496 - ${#tmp} - 240)) /dev/zero | tr '\0' c)"
+mkdir -p "$mid" && cp "$deep/s.yaml" "$mid/"
+word="$mid/s.yaml:25:18:"
+expect 2 "wvbi check: $word wind.mean_speed_ms" -- "$wvbi" check "$mid/s.yaml"
+[ ${#word} -eq 512 ] || { echo "FAIL: the test's word is ${#word} bytes"; fail=1; }
+
 [ $fail -eq 0 ] && echo "numbers: ok"
 exit $fail

@@ -1,7 +1,7 @@
 /* Core: Philox4x32-10 known answers (Random123 kat_vectors), uniform range and
  * independence of keys, interpolation, segment search, DFTs of any length
  * against the O(n^2) sum, the content digest, programs started without fork,
- * decimal numbers, the C locale. */
+ * decimal numbers, messages that keep their reason, the C locale. */
 #include <errno.h>
 #include <limits.h>
 #include <locale.h>
@@ -329,6 +329,63 @@ static void test_parse_list(void **state) {
     if (wvbi_core_parse_list(*s, v, &n, 16) != -1) fail_msg("'%s' read as a list", *s);
 }
 
+/* A valid UTF-8 text: no character cut. */
+static int utf8_whole(const char *s) {
+  for (const unsigned char *p = (const unsigned char *)s; *p;) {
+    const int k = *p < 0x80             ? 0
+                  : (*p & 0xe0) == 0xc0 ? 1
+                  : (*p & 0xf0) == 0xe0 ? 2
+                  : (*p & 0xf8) == 0xf0 ? 3
+                                        : -1;
+    if (k < 0) return 0;
+    p++;
+    for (int i = 0; i < k; i++, p++)
+      if ((*p & 0xc0) != 0x80) return 0;
+  }
+  return 1;
+}
+
+/* Messages keep their reason: a word (a path) of more than 512 bytes is
+ * shown as its first and last 200 around "...", a message longer than its
+ * buffer loses its middle, never its end. */
+static void test_format_message(void **state) {
+  (void)state;
+  char word[5001], buf[4096], expect[600];
+  memset(word, 'a', sizeof word - 1);
+  word[sizeof word - 1] = '\0';
+  for (int i = 0; i < 200; i++)
+    word[i] = (char)('A' + i % 26), word[4800 + i] = (char)('a' + i % 26);
+  /* the word is "PATH:": its last 200 bytes hold the ':' */
+  snprintf(expect, sizeof expect, "%.200s...%s: cannot open: File name too long", word, word + 4801);
+  assert_int_equal(
+      wvbi_core_format_message(buf, sizeof buf, "%s: cannot open: %s", word, "File name too long"),
+      strlen(expect));
+  assert_string_equal(buf, expect);
+  /* 512 bytes stay whole */
+  word[512] = '\0';
+  wvbi_core_format_message(buf, sizeof buf, "x %s y", word);
+  assert_int_equal(strlen(buf), 516);
+  word[512] = 'a';
+  /* through wvbi_error_set, its fixed message: the reason after a path of 5000 bytes */
+  wvbi_error err = {0};
+  assert_int_equal(wvbi_error_set(&err, WVBI_EINPUT, "%s:3:18: key: expected %g, found %s", word, 0.5, "x"),
+                   WVBI_EINPUT);
+  assert_non_null(strstr(err.msg, "...") && strstr(err.msg, ":3:18: key: expected 0.5, found x"));
+  assert_true(strlen(err.msg) < 500 && err.status == WVBI_EINPUT);
+  /* UTF-8: two-byte characters are never cut */
+  char wide[1201] = "";
+  for (int i = 0; i < 600; i++)
+    memcpy(wide + 2 * i, "\xc3\xa9", 2);
+  wvbi_core_format_message(buf, sizeof buf, "%s!", wide);
+  assert_true(utf8_whole(buf) && strstr(buf, "...") && buf[strlen(buf) - 1] == '!');
+  /* too long for its buffer without a long word: the start and the end */
+  char small[40];
+  wvbi_core_format_message(small, sizeof small, "%s",
+                           "one two three four five six seven eight nine ten eleven");
+  assert_string_equal(small, "one two three fou ... t nine ten eleven");
+  assert_int_equal(strlen(small), sizeof small - 1);
+}
+
 /* Numbers in the C locale whatever the thread's: a decimal-comma locale is
  * made for the test with localedef (Debian's package locales: the machine
  * need not have it installed), then set for this thread only. */
@@ -376,6 +433,7 @@ int main(void) {
       cmocka_unit_test(test_parse_number),
       cmocka_unit_test(test_parse_integer),
       cmocka_unit_test(test_parse_list),
+      cmocka_unit_test(test_format_message),
       cmocka_unit_test(test_c_locale),
   };
   return cmocka_run_group_tests(tests, tmpdir_setup, tmpdir_teardown);
