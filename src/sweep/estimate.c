@@ -43,9 +43,13 @@ static double machine_bytes(void) {
   return avail;
 }
 
+/* A size that stays readable at any magnitude, 3 significant digits in B, kB,
+ * MB or GB: 1 byte was "0 MB". */
 static void human(double b, char *buf, size_t n) {
-  if (b >= 1e9) wvbi_core_snprintf(buf, n, "%.1f GB", b / 1e9);
-  else wvbi_core_snprintf(buf, n, "%.0f MB", b / 1e6);
+  static const char *const unit[4] = {"B", "kB", "MB", "GB"};
+  int k = 0;
+  for (; k < 3 && b >= 999.5; k++) b /= 1000; /* 999.5 would print as 1e+03 */
+  wvbi_core_snprintf(buf, n, b < 999.5 ? "%.3g %s" : "%.0f %s", b, unit[k]);
 }
 
 static void duration(double s, char *buf, size_t n) {

@@ -61,7 +61,15 @@ expect 2 "ahex.csv:40: column 'az_ms2': expected a decimal number, found '0x1p-3
 rows | sed '2s/,-40,0,20,13.45,0$/,-4e1,+0,2.0E+01,13.45,-.0/; 3s/,20,13.45,0$/,20.,1345e-2,0/' > rec.csv
 expect 0 "ok" -- "$wvbi" check replay.yaml
 
-# 2. a message keeps its reason: a word of more than 512 bytes (a path and what sticks to it, "PATH:3:18:") is
+# 2. sizes print in a unit that keeps them readable (1 byte was "0 MB")
+expect 2 "exceed the 1 B of --max-memory" -- "$wvbi" run "$S" --records 1 --max-memory 1 --out c2
+expect 2 "exceed the 1.5 kB of --max-memory" -- "$wvbi" run "$S" --records 1 --max-memory 1500 --out c2
+expect 2 "exceed the 2.5 MB of --max-memory" -- "$wvbi" run "$S" --records 1 --max-memory 2.5M --out c2
+out=$("$wvbi" run "$S" --records 1 --max-memory 1 --out c2 2>&1)
+grep -q " 0 MB" <<< "$out" && { echo "FAIL: a size printed as 0 MB: $out"; fail=1; }
+[ ! -e c2/cases.csv ] || { echo "FAIL: a refused run wrote results"; fail=1; }
+
+# 3. a message keeps its reason: a word of more than 512 bytes (a path and what sticks to it, "PATH:3:18:") is
 # shown as its first and last 200 around "..."
 shown() { echo "${1:0:200}...${1: -200}"; }
 long=$(printf 'a/../%.0s' {1..1000})y.yaml  # 5006 bytes, beyond PATH_MAX
