@@ -378,6 +378,13 @@ static int replay_row_add(replay_build *b, const replay_row *row, wvbi_error *er
   if (!k->type[0]) {
     snprintf(k->type, sizeof k->type, "%s", row->f[2]);
     snprintf(k->vclass, sizeof k->vclass, "%s", row->f[3]);
+  } else if (strcmp(k->type, row->f[2]) != 0 || strcmp(k->vclass, row->f[3]) != 0) {
+    /* a vehicle keeps its model from its first row: a change would be ignored */
+    return wvbi_error_set(
+        err, WVBI_EINPUT,
+        "%s:%zu: type: vehicle '%s' is of type '%s' (vClass %s) in its earlier rows, found type '%s' "
+        "(vClass %s): a vehicle keeps its type",
+        b->csv, row->line, id, k->type, k->vclass, row->f[2], row->f[3]);
   }
   double d[7];
   for (int q = 0; q < 7; q++)

@@ -92,5 +92,13 @@ word="$mid/s.yaml:25:18:"
 expect 2 "wvbi check: $word wind.mean_speed_ms" -- "$wvbi" check "$mid/s.yaml"
 [ ${#word} -eq 512 ] || { echo "FAIL: the test's word is ${#word} bytes"; fail=1; }
 
+# 4. a replay vehicle keeps its type: a change between rows was ignored (the model is chosen at its first row)
+rows | sed '4s/,truck,truck,/,car,passenger,/' > rec.csv
+expect 2 "rec.csv:4: type: vehicle 't1' is of type 'truck' (vClass truck) in its earlier rows, found type 'car' (vClass passenger)" -- "$wvbi" check replay.yaml
+rows | sed '5s/,truck,truck,/,truck,bus,/' > rec.csv
+expect 2 "rec.csv:5: type: vehicle 't1' is of type 'truck' (vClass truck) in its earlier rows, found type 'truck' (vClass bus)" -- "$wvbi" check replay.yaml
+expect 2 "a vehicle keeps its type" -- "$wvbi" run replay.yaml --records 1 --out c4
+[ ! -e c4/vehicles.csv ] || { echo "FAIL: a refused replay wrote results"; fail=1; }
+
 [ $fail -eq 0 ] && echo "numbers: ok"
 exit $fail
