@@ -182,6 +182,13 @@ static const char *const record_cols[N_COLS] = {"t_s",  "id",  "type",     "vcla
 #define REPLAY_MAX_SPEED (300.0 / 3.6 * (1.0 + 1e-12))
 /* the slack of a vehicle's step from row to row (docs/formats.md, "Recorded traffic") */
 #define REPLAY_SLACK_M 25.0
+/* physical ranges of a row (docs/formats.md, "Recorded traffic"): a length below any vehicle's (SUMO's
+   pedestrian is 0.215 m) or beyond the longest road train (53.5 m), a SUMO time beyond 10^6 s either side
+   of 0 (11.6 days; an analysis lasts at most 86 400 s; the first row is at SUMO's begin minus its step) is
+   an edit or a corrupt file */
+#define REPLAY_MIN_LENGTH 0.1
+#define REPLAY_MAX_LENGTH 60.0
+#define REPLAY_MAX_T 1e6
 
 /* One row of a recording: its fields in the order of record_cols, as the file
  * gives them back, and from the recorder the numbers it wrote (by column;
@@ -302,16 +309,21 @@ static int replay_lane(replay_build *b, const replay_row *row, wvbi_error *err) 
 static int replay_vehicle_check(replay_build *b, const replay_row *row, const known *k, double tt, const double *d,
                                 wvbi_error *err) {
   const wvbi_recording *r = b->r;
-  static const char *const expect[6] = {"1 (towards A2) or -1",
-                                        "a lane index >= 0",
+  static const char *const expect[7] = {"1 (towards A2) or -1",
+                                        "a lane index, an integer in [0, 999]",
                                         "a position on this scenario's road (platforms and deck)",
                                         "an eccentricity within half the deck width",
                                         "a speed in [0, 83.34] m/s (300 km/h)",
-                                        "a length > 0"};
-  const int ok[6] = {d[0] == 1 || d[0] == -1,    d[1] >= 0 && d[1] == floor(d[1]) && d[1] < 1000,
-                     d[2] >= b->x0 && d[2] <= b->x1, fabs(d[3]) <= b->half,
-                     d[4] >= 0 && d[4] <= REPLAY_MAX_SPEED, d[5] > 0};
-  for (int q = 0; q < 6; q++)
+                                        "a vehicle length in [0.1, 60] m",
+                                        "a lateral offset within half the deck width"};
+  const int ok[7] = {d[0] == 1 || d[0] == -1,
+                     d[1] >= 0 && d[1] == floor(d[1]) && d[1] < 1000,
+                     d[2] >= b->x0 && d[2] <= b->x1,
+                     fabs(d[3]) <= b->half,
+                     d[4] >= 0 && d[4] <= REPLAY_MAX_SPEED,
+                     d[5] >= REPLAY_MIN_LENGTH && d[5] <= REPLAY_MAX_LENGTH,
+                     fabs(d[6]) <= b->half};
+  for (int q = 0; q < 7; q++)
     if (!ok[q])
       return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: %s: expected %s, found %s", b->csv, row->line, record_cols[4 + q],
                             expect[q], row->f[4 + q]);
@@ -348,6 +360,10 @@ static int replay_row_add(replay_build *b, const replay_row *row, wvbi_error *er
   double tt;
   int rc = replay_number(b, row, 0, &tt, err);
   if (rc) return rc;
+  if (!(fabs(tt) <= REPLAY_MAX_T))
+    return wvbi_error_set(err, WVBI_EINPUT,
+                          "%s:%zu: t_s: expected a SUMO time in [-1e+06, 1e+06] s, found %s", b->csv,
+                          row->line, row->f[0]);
   if (r->n_all && tt < r->all[r->n_all - 1].t)
     return wvbi_error_set(err, WVBI_EINPUT,
                           "%s:%zu: t_s: expected rows in the order of wvbi traffic record, time never going back; found "

@@ -84,7 +84,7 @@ sed "s|direction: backward}|direction: backward, model: $deep/v/t.yaml}|" "$S" >
 expect 2 "lv.yaml:31:89: traffic.convoy.model: $(shown "$deep/v/t.yaml:9:15:") body_mass_kg: expected a value in [10, 100000] (a physical range), found 1e+300" -- "$wvbi" check lv.yaml
 rows | sed '4s/,13.45,/,0,/' > "$deep/rec.csv"
 sed "s|replay: rec.csv|replay: $deep/rec.csv|" replay.yaml > lr.yaml
-expect 2 "$(shown "$deep/rec.csv:4:") length_m: expected a length > 0, found 0" -- "$wvbi" check lr.yaml
+expect 2 "$(shown "$deep/rec.csv:4:") length_m: expected a vehicle length in [0.1, 60] m, found 0" -- "$wvbi" check lr.yaml
 # a word of 512 bytes is shown whole
 mid="$tmp/$(head -c 240 /dev/zero | tr '\0' b)/$(head -c $((496 - ${#tmp} - 240)) /dev/zero | tr '\0' c)"
 mkdir -p "$mid" && cp "$deep/s.yaml" "$mid/"
@@ -99,6 +99,21 @@ rows | sed '5s/,truck,truck,/,truck,bus,/' > rec.csv
 expect 2 "rec.csv:5: type: vehicle 't1' is of type 'truck' (vClass truck) in its earlier rows, found type 'truck' (vClass bus)" -- "$wvbi" check replay.yaml
 expect 2 "a vehicle keeps its type" -- "$wvbi" run replay.yaml --records 1 --out c4
 [ ! -e c4/vehicles.csv ] || { echo "FAIL: a refused replay wrote results"; fail=1; }
+
+# 5. replay rows in physical ranges: lengths, times, lateral offsets
+rng() { # LINE COLUMN-AND-MESSAGE SED-EXPRESSION
+  rows | sed "$3" > rec.csv
+  expect 2 "rec.csv:$1: $2" -- "$wvbi" check replay.yaml
+}
+rng 3 "length_m: expected a vehicle length in [0.1, 60] m, found 1e300" '3s/,13.45,/,1e300,/'
+rng 3 "length_m: expected a vehicle length in [0.1, 60] m, found 1e-300" '3s/,13.45,/,1e-300,/'
+rng 2 "length_m: expected a vehicle length in [0.1, 60] m, found 60.5" '2s/,13.45,/,60.5,/'
+rng 8 "t_s: expected a SUMO time in [-1e+06, 1e+06] s, found 1e300" '$a1e300,-,,,,,,,,,'
+rng 2 "t_s: expected a SUMO time in [-1e+06, 1e+06] s, found -2e6" '2s/^0,/-2e6,/'
+rng 3 "lat_m: expected a lateral offset within half the deck width, found 1e9" '3s/,0$/,1e9/'
+rng 3 "lat_m: expected a lateral offset within half the deck width, found -15.5" '3s/,0$/,-15.5/'
+rows | sed '2s/,13.45,/,0.1,/; 3s/,13.45,/,60,/; 4s/,0$/,15/' | sed '$a1e6,-,,,,,,,,,' > rec.csv
+expect 0 "ok" -- "$wvbi" check replay.yaml
 
 [ $fail -eq 0 ] && echo "numbers: ok"
 exit $fail

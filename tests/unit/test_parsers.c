@@ -306,11 +306,11 @@ static void test_replay_lane(void **state) {
   if (wvbi_scenario_load(sp, &s, &err)) fail_msg("%s", err.msg);
   wvbi_traffic_source src;
   assert_int_equal(wvbi_traffic_replay_create(s, rpath, &src, &err), WVBI_EINPUT);
-  expect_msg(&err, rpath, "@:7: lane: expected a lane index >= 0, found 1e300");
+  expect_msg(&err, rpath, "@:7: lane: expected a lane index, an integer in [0, 999], found 1e300");
   snprintf(text, sizeof text, "%s0,a,car,passenger,1,0.5,4.7,8.475,32.5,4.6,0\n", head_r);
   write_bytes("r.csv", text, strlen(text));
   assert_int_equal(wvbi_traffic_replay_create(s, rpath, &src, &err), WVBI_EINPUT);
-  expect_msg(&err, rpath, "@:6: lane: expected a lane index >= 0, found 0.5");
+  expect_msg(&err, rpath, "@:6: lane: expected a lane index, an integer in [0, 999], found 0.5");
   wvbi_scenario_free(s);
 }
 

@@ -215,7 +215,7 @@ static void test_errors_not_cached(void **state) {
                    "0.1,t1,truck,truck,1,0,-333,8.475,25,0,0\n");
   assert_int_equal(wvbi_traffic_replay_create(wide, bad, &src, &err), WVBI_EINPUT);
   assert_non_null(strstr(err.msg, bad));
-  assert_non_null(strstr(err.msg, ":2: length_m: expected a length > 0, found 0"));
+  assert_non_null(strstr(err.msg, ":2: length_m: expected a vehicle length in [0.1, 60] m, found 0"));
   assert_int_equal(wvbi_traffic_replay_create(wide, bad2, &src, &err), WVBI_EINPUT);
   assert_non_null(strstr(err.msg, bad2));
   wvbi_scenario_free(wide);

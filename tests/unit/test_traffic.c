@@ -324,11 +324,11 @@ static void test_replay_errors(void **state) {
   expect_replay_error("0.1,a,truck,truck,1,0,-333,12.125,25,13.45,0\n0.1,a,truck,truck,1,0,-330,12.125,25,13.45,0\n",
                       "3: id: vehicle 'a' is a second time in the step at t = 0.10000000000000001 s");
   expect_replay_error("0.1,a,truck,truck,0,0,-333,12.125,25,13.45,0\n", "2: direction: expected 1 (towards A2) or -1, found 0");
-  expect_replay_error("0.1,a,truck,truck,1,0.5,-333,12.125,25,13.45,0\n", "2: lane: expected a lane index >= 0, found 0.5");
+  expect_replay_error("0.1,a,truck,truck,1,0.5,-333,12.125,25,13.45,0\n", "2: lane: expected a lane index, an integer in [0, 999], found 0.5");
   expect_replay_error("0.1,a,truck,truck,1,0,-400,12.125,25,13.45,0\n", "2: x_m: expected a position on this scenario's road");
   expect_replay_error("0.1,a,truck,truck,1,0,-333,21,25,13.45,0\n", "2: e_m: expected an eccentricity within half the deck width");
   expect_replay_error("0.1,a,truck,truck,1,0,-333,12.125,nan,13.45,0\n", "2: column 'speed_ms': expected a decimal number, found 'nan'");
-  expect_replay_error("0.1,a,truck,truck,1,0,-333,12.125,25,0,0\n", "2: length_m: expected a length > 0, found 0");
+  expect_replay_error("0.1,a,truck,truck,1,0,-333,12.125,25,0,0\n", "2: length_m: expected a vehicle length in [0.1, 60] m, found 0");
   expect_replay_error(",lane,,,,,,12.125,,,\n0.1,a,truck,truck,1,0,-333,8.475,25,13.45,0\n",
                       "3: e_m: expected the eccentricity of one of the road's lanes");
   expect_replay_error("0.1,a,truck,truck,1,0,-333,12.125,25,13.45,0\n,lane,,,,,,12.125,,,\n", "3: t_s: expected a time");
