@@ -3,6 +3,7 @@ with PYTHONPATH and WVBI_LIB pointing at a temporary prefix)."""
 import locale
 import os
 import re
+import shutil
 import subprocess
 import threading
 
@@ -176,3 +177,18 @@ def test_the_host_s_locale_changes_nothing(tmp_path):
     assert sorted(de) == sorted(c)
     assert any(k.startswith(os.path.join("sweep", "cases")) for k in c) and "sumo/vehicles.csv" in c
     assert [k for k in c if c[k] != de[k]] == []
+
+
+def test_a_nul_in_a_path_raises_value_error(tmp_path):
+    # ctypes cut a path at its NUL: "s.yaml\0.bak" checked and ran s.yaml, "out\0x" wrote into out
+    shutil.copy(SHORT, tmp_path / "s.yaml")
+    s = str(tmp_path / "s.yaml")
+    calls = [lambda: wvbi.check(s + "\0.bak"), lambda: wvbi.check(os.fsencode(s) + b"\0.bak"),
+             lambda: wvbi.run(s + "\0.bak", records=1, out=tmp_path / "r1"),
+             lambda: wvbi.run(s, records=1, out=str(tmp_path / "r2") + "\0x"),
+             lambda: wvbi.sweep([s + "\0.bak"], wind_speeds=[10], speeds_kmh=[80], records=1, out=tmp_path / "s1"),
+             lambda: wvbi.sweep([s], wind_speeds=[10], speeds_kmh=[80], records=1, out=str(tmp_path / "s2") + "\0x")]
+    for call in calls:
+        with pytest.raises(ValueError, match="NUL"):
+            call()
+    assert not [n for n in ("r1", "r2", "s1", "s2") if (tmp_path / n).exists()]

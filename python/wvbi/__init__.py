@@ -91,6 +91,16 @@ _lib.wvbi_sweep_request_report.argtypes = [_P]
 _lib.wvbi_sweep_request_report.restype = ctypes.POINTER(_Report)
 
 
+def _path(what, p):
+    """A path argument (str, bytes or os.PathLike) as text for the library:
+    C strings end at a NUL, so a path with one would name another file
+    (os.fsencode keeps the NUL and ctypes cut there)."""
+    s = os.fsdecode(os.fspath(p))
+    if "\0" in s:
+        raise ValueError("wvbi: %s: a path with a NUL character, which would cut it short: %r" % (what, s))
+    return s
+
+
 def _raise(rc, err):
     if rc:
         raise Error(err.msg.decode("utf-8", "replace"), rc)
@@ -114,7 +124,7 @@ def check(scenario):
     x_m, and the deck length. Raises Error with the file:line:column messages."""
     err = _Error()
     s = _P()
-    _raise(_lib.wvbi_scenario_load(os.fsencode(scenario), ctypes.byref(s), ctypes.byref(err)), err)
+    _raise(_lib.wvbi_scenario_load(os.fsencode(_path("scenario", scenario)), ctypes.byref(s), ctypes.byref(err)), err)
     m = ctypes.POINTER(_Modes)()
     try:
         _raise(_lib.wvbi_adapt_modes(s, ctypes.byref(m), ctypes.byref(err)), err)
@@ -180,7 +190,7 @@ def _request(options):
         for key, value in options:
             if value is None:
                 continue
-            _raise(_lib.wvbi_sweep_request_set(q, key.encode(), _text(value).encode(), ctypes.byref(err)), err)
+            _raise(_lib.wvbi_sweep_request_set(q, key.encode(), os.fsencode(_text(value)), ctypes.byref(err)), err)
         _raise(_lib.wvbi_sweep_request_run(q, ctypes.byref(err)), err)
         rep = _lib.wvbi_sweep_request_report(q).contents
         return rep.n_records, rep.n_failed, rep.stopped.decode(), bool(rep.interrupted)
@@ -191,7 +201,8 @@ def _request(options):
 def run(scenario, out=None, records=None, wind_speed=None, speeds_kmh=None, seed=None):
     """`wvbi run`: one scenario at one U (default: its own) over its driving
     speeds and records. Returns Results (vehicles, deck, cases, summary, ...)."""
-    opts = [("mode", "run"), ("scenario", os.fspath(scenario)), ("out", out and os.fspath(out)), ("records", records),
+    opts = [("mode", "run"), ("scenario", _path("scenario", scenario)), ("out", out and _path("out", out)),
+            ("records", records),
             ("wind_speed", wind_speed), ("speeds_kmh", speeds_kmh), ("seed", seed), ("quiet", True)]
     n, failed, stopped, interrupted = _request(opts)
     folder = out if out is not None else _default_out(scenario)
@@ -204,9 +215,9 @@ def sweep(scenarios, wind_speeds, records, out, speeds_kmh=None, roads=None, cor
     (records: N or "auto"). Lists are Python lists or "A:B:STEP" strings."""
     if isinstance(scenarios, (str, os.PathLike)):
         scenarios = [scenarios]
-    opts = [("scenario", os.fspath(s)) for s in scenarios]
+    opts = [("scenario", _path("scenario", s)) for s in scenarios]
     opts += [("wind_speeds", wind_speeds), ("speeds_kmh", speeds_kmh), ("roads", roads), ("correlations", correlations),
-             ("wheel_radius", wheel_radius), ("records", records), ("out", os.fspath(out)), ("threads", threads),
+             ("wheel_radius", wheel_radius), ("records", records), ("out", _path("out", out)), ("threads", threads),
              ("resume", resume), ("seed", seed), ("quiet", True)]
     n, failed, stopped, interrupted = _request(opts)
     return Results(os.fspath(out), n, failed, stopped, interrupted)
