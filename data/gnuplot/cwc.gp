@@ -6,7 +6,7 @@ set termoption noenhanced
 set grid
 set xlabel 'U [m/s]'
 set ylabel 'V_C [km/h]'
-set xrange [@UMIN@:@UMAX@]
+@XRANGE@
 set yrange [0:150]
 set key bottom left
 set datafile missing '?'

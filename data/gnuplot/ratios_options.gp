@@ -7,6 +7,7 @@ set grid
 set xlabel 'V [km/h]'
 set style fill transparent solid 0.2 noborder
 set key top left
+@XRANGE@
 set datafile missing '?'
 N = @N@
 TITLES = '@TITLES@'

@@ -114,6 +114,41 @@ static void plot(plot_log *log, const char *name, size_t n_vars, const char *con
   free(out);
 }
 
+/* v as gnuplot reads it back: %g when that is v, else every digit (an axis
+ * end rounded inwards would clip the last point). */
+static void axis_number(double v, char *buf, size_t n) {
+  double back = 0;
+  wvbi_core_snprintf(buf, n, "%g", v);
+  if (wvbi_core_parse_number(buf, &back) || back != v) wvbi_core_snprintf(buf, n, "%.17g", v);
+}
+
+/* The x range of an axis whose values run from lo to hi. Values closer than
+ * `narrow` (10 and 10.00001 m/s, which the axis checks allow: gnuplot
+ * refused [10:10], and an autoscaled axis labelled every tick "10") get the
+ * range of a single value, `half` either side of their middle; others
+ * [lo:hi] when exact, else no range (gnuplot's autoscale). */
+static void axis_range(double lo, double hi, double narrow, double half, int exact, char *buf, size_t n) {
+  char a[40], b[40];
+  buf[0] = '\0';
+  if (hi - lo < narrow) {
+    wvbi_core_snprintf(buf, n, "set xrange [%g:%g]", 0.5 * (lo + hi) - half, 0.5 * (lo + hi) + half);
+  } else if (exact) {
+    axis_number(lo, a, sizeof a);
+    axis_number(hi, b, sizeof b);
+    wvbi_core_snprintf(buf, n, "set xrange [%s:%s]", a, b);
+  }
+}
+
+/* The wind speeds' and the driving speeds' smallest and largest values. */
+static void extents(const wvbi_results_set *rs, double u[2], double v[2]) {
+  u[0] = u[1] = rs->n_u ? rs->u[0] : 0;
+  for (size_t i = 1; i < rs->n_u; i++)
+    u[0] = fmin(u[0], rs->u[i]), u[1] = fmax(u[1], rs->u[i]);
+  v[0] = v[1] = rs->n_cases ? rs->cases[0].V : 0;
+  for (size_t i = 1; i < rs->n_cases; i++)
+    v[0] = fmin(v[0], rs->cases[i].V), v[1] = fmax(v[1], rs->cases[i].V);
+}
+
 /* For each panel of the critical wind curves, the indices among the convoy
  * groups (the curves' order in plot_cwc.dat) of the curves with a point:
  * "0 2 3". */
@@ -147,38 +182,33 @@ static void titles(const wvbi_results_set *rs, int convoy_only, char *buf, size_
 
 int wvbi_results_plots(const wvbi_results_set *rs, const char *dir, size_t deck_lines, int comparison, wvbi_error *err) {
   plot_log log = {.dir = dir, .failed = ""};
-  static const char *const keys[2] = {"N", "TITLES"};
   char nbuf[32], tbuf[8192];
-  const char *vals[2] = {nbuf, tbuf};
   size_t count = 0;
+  /* the axes: U in m/s, V in km/h (one value gets +-2.5 m/s, +-10 km/h) */
+  double u[2], v[2];
+  extents(rs, u, v);
+  char xr[128];
+  axis_range(v[0], v[1], 1.0, 10.0, 0, xr, sizeof xr);
   if (rs->n_groups == 1 && rs->n_u == 1) {
-    /* one curve: the ratios against V (Fig. 5), with room around a single speed */
-    char xr[128] = "";
-    if (rs->n_cases == 1) wvbi_core_snprintf(xr, sizeof xr, "set xrange [%g:%g]", rs->cases[0].V - 10, rs->cases[0].V + 10);
+    /* one curve: the ratios against V (Fig. 5) */
     const char *k1[1] = {"XRANGE"}, *v1[1] = {xr};
     plot(&log, "ratios_vs_speed", 1, k1, v1);
   } else {
     titles(rs, 0, tbuf, sizeof tbuf, &count);
     snprintf(nbuf, sizeof nbuf, "%zu", count);
-    plot(&log, "ratios_options", 2, keys, vals);
+    const char *k3[3] = {"N", "TITLES", "XRANGE"}, *v3[3] = {nbuf, tbuf, xr};
+    plot(&log, "ratios_options", 3, k3, v3);
   }
   titles(rs, 1, tbuf, sizeof tbuf, &count);
   if (count && rs->n_u >= 2) {
     /* the U axis given, so that a panel without any crossing still draws */
-    double lo = rs->u[0], hi = rs->u[0];
-    for (size_t i = 1; i < rs->n_u; i++) {
-      lo = fmin(lo, rs->u[i]);
-      hi = fmax(hi, rs->u[i]);
-    }
-    char a[32], b[32];
-    wvbi_core_snprintf(a, sizeof a, "%g", lo);
-    wvbi_core_snprintf(b, sizeof b, "%g", hi);
+    axis_range(u[0], u[1], 1.0, 2.5, 1, xr, sizeof xr);
     snprintf(nbuf, sizeof nbuf, "%zu", count);
     char curves[3][512];
     cwc_curves(rs, curves);
-    const char *k7[7] = {"N", "TITLES", "UMIN", "UMAX", "C0", "C1", "C2"},
-               *v7[7] = {nbuf, tbuf, a, b, curves[0], curves[1], curves[2]};
-    plot(&log, "cwc", 7, k7, v7);
+    const char *k6[6] = {"N", "TITLES", "XRANGE", "C0", "C1", "C2"},
+               *v6[6] = {nbuf, tbuf, xr, curves[0], curves[1], curves[2]};
+    plot(&log, "cwc", 6, k6, v6);
   }
   /* W95 against N_r needs two records at least: one gives a zero-width
    * interval, a single point at 0 on the plot's log scale */
@@ -189,9 +219,8 @@ int wvbi_results_plots(const wvbi_results_set *rs, const char *dir, size_t deck_
     plot(&log, "deck_profile", 1, k1, v1);
   }
   if (comparison) {
-    /* one wind speed: the U axis given (autoscaling a single U warned of an empty x range) */
-    char xr[128] = "";
-    if (rs->n_u == 1) wvbi_core_snprintf(xr, sizeof xr, "set xrange [%g:%g]", rs->u[0] - 2.5, rs->u[0] + 2.5);
+    /* one wind speed, or close ones: the U axis given (autoscaling a single U warned of an empty x range) */
+    axis_range(u[0], u[1], 1.0, 2.5, 0, xr, sizeof xr);
     const char *k1[1] = {"XRANGE"}, *v1[1] = {xr};
     plot(&log, "comparison", 1, k1, v1);
   }

@@ -115,5 +115,15 @@ rng 3 "lat_m: expected a lateral offset within half the deck width, found -15.5"
 rows | sed '2s/,13.45,/,0.1,/; 3s/,13.45,/,60,/; 4s/,0$/,15/' | sed '$a1e6,-,,,,,,,,,' > rec.csv
 expect 0 "ok" -- "$wvbi" check replay.yaml
 
+# 6. close wind speeds are plotted: 10 and 10.00001 m/s (the axis checks allow 1e-9 relative) made gnuplot
+# fail on xrange [10:10], and the sweep exit 1 with every table written
+expect 0 "wrote cw" -- "$wvbi" sweep "$S" --wind-speeds 10,10.00001 "${sw[@]}" --out cw
+grep -qx 'set xrange \[7.5:12.5\]' cw/cwc.gp && tail -c 8 cw/cwc.png | grep -q IEND \
+  || { echo "FAIL: close wind speeds: $(grep xrange cw/cwc.gp)"; fail=1; }
+# driving speeds alike (the axis labelled every tick 80.00000), and an axis end kept exact, not rounded inwards
+expect 0 "wrote rv" -- "$wvbi" run "$S" --speed-kmh 80,80.00001 --records 1 --out rv
+grep -qx 'set xrange \[70:90\]' rv/ratios_vs_speed.gp || { echo "FAIL: close driving speeds: $(grep xrange rv/ratios_vs_speed.gp)"; fail=1; }
+expect 0 "wrote wide" -- "$wvbi" sweep "$S" --wind-speeds 5,10.0000049 "${sw[@]}" --out wide
+grep -qx 'set xrange \[5:10.0000049\]' wide/cwc.gp || { echo "FAIL: wind axis end: $(grep xrange wide/cwc.gp)"; fail=1; }
 [ $fail -eq 0 ] && echo "numbers: ok"
 exit $fail
