@@ -386,6 +386,25 @@ static void test_format_message(void **state) {
   assert_int_equal(strlen(small), sizeof small - 1);
 }
 
+/* LeakSanitizer off (1) and on again (0) around an allocation of the C
+ * library's that it never frees, in a sanitizer build (-DWVBI_SANITIZE). */
+#if defined(__SANITIZE_ADDRESS__) /* gcc */
+#define TEST_LSAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) /* clang */
+#define TEST_LSAN 1
+#endif
+#endif
+#ifdef TEST_LSAN
+#include <sanitizer/lsan_interface.h>
+static void no_leak_check(int off) {
+  if (off) __lsan_disable();
+  else __lsan_enable();
+}
+#else
+static void no_leak_check(int off) { (void)off; }
+#endif
+
 /* Numbers in the C locale whatever the thread's: a decimal-comma locale is
  * made for the test with localedef (Debian's package locales: the machine
  * need not have it installed), then set for this thread only. */
@@ -396,7 +415,9 @@ static void test_c_locale(void **state) {
            test_tmpdir, test_tmpdir);
   assert_int_equal(system(cmd), 0);
   assert_int_equal(setenv("LOCPATH", test_tmpdir, 1), 0);
+  no_leak_check(1); /* glibc 2.36's newlocale keeps the 38-byte list it makes of LOCPATH */
   const locale_t de = newlocale(LC_ALL_MASK, "de_DE.UTF-8", (locale_t)0);
+  no_leak_check(0);
   assert_true(de != (locale_t)0);
   wvbi_hash h0, h1;
   wvbi_core_hash_init(&h0);
