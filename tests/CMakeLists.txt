@@ -87,6 +87,9 @@ set_tests_properties(deps_closure PROPERTIES LABELS deps SKIP_RETURN_CODE 77)
 # Includes point down the layers only (docs/design.md, "Layers").
 add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/structure/test_layers.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(layers PROPERTIES LABELS structure)
+# Numbers are read and printed through core (decimal, the C locale): no strtod, no %g in the library.
+add_test(NAME number_calls COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/structure/test_numbers.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(number_calls PROPERTIES LABELS structure)
 # Every exported symbol carries its folder's prefix (wvbi_<module>_).
 add_test(NAME symbols COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/structure/test_symbols.sh ${PROJECT_BINARY_DIR}
          ${PROJECT_SOURCE_DIR})
@@ -119,6 +122,9 @@ set_tests_properties(cli_out_lock PROPERTIES LABELS cli TIMEOUT 300)
 # Children die with their parent (issue 26): SIGTERM, Ctrl-C and SIGKILL during a CalculiX solve.
 add_test(NAME cli_children COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_children.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_children PROPERTIES LABELS cli TIMEOUT 300)
+# Numbers and messages (issue 26, item 6): decimal numbers, readable sizes, long paths, replay rows, close axes.
+add_test(NAME cli_numbers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_numbers.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_numbers PROPERTIES LABELS cli TIMEOUT 300)
 
 # The paper against wvbi (scripts/validate.py): the 2-record smoke version of
 # make validate, every row produced with finite numbers and a verdict (written in

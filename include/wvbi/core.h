@@ -3,8 +3,10 @@
 #ifndef WVBI_CORE_H
 #define WVBI_CORE_H
 
+#include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 
 /* The library's public functions: exported from libwvbi.so, every other
  * symbol is hidden (-fvisibility=hidden). */
@@ -40,9 +42,51 @@ typedef struct wvbi_error {
   char msg[4096];
 } wvbi_error;
 
-/* Sets err (if not NULL) and returns status. printf-style. */
+/* Sets err (if not NULL) and returns status. printf-style, written as
+ * wvbi_core_format_message writes (the C locale, long words shortened). */
 WVBI_API int wvbi_error_set(wvbi_error *err, int status, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
+
+/* A message into buf of n bytes (n >= 16): printf in the C locale, every word
+ * (a run without blanks: a path, a quoted value) of more than
+ * WVBI_CORE_WORD_MAX bytes shown as its first and last WVBI_CORE_WORD_KEPT
+ * bytes around "...", and a message still longer than buf shortened in its
+ * middle, so that the reason at its end is never cut. Returns its length. */
+#define WVBI_CORE_WORD_MAX 512
+#define WVBI_CORE_WORD_KEPT 200
+WVBI_API size_t wvbi_core_format_message(char *buf, size_t n, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+WVBI_API size_t wvbi_core_vformat_message(char *buf, size_t n, const char *fmt, va_list ap)
+    __attribute__((format(printf, 3, 0)));
+
+/* Numbers from users are decimal (docs/formats.md, "Numbers"): [+-] digits
+ * [. digits] (or [+-] . digits), then an optional exponent e|E [+-] digits,
+ * read in the C locale whatever the host's. Hexadecimal (0x10, 0x1p4), inf,
+ * nan, a decimal comma and blanks are not numbers. The number at the start of
+ * s: 0 with *v and *end (after it) set; -1 when s does not start with one;
+ * -2 when it is beyond a double's range (overflow, or underflow below
+ * DBL_MIN). */
+WVBI_API int wvbi_core_parse_number_prefix(const char *s, double *v, const char **end);
+/* All of s as one decimal number: as above, -1 also when anything follows it. */
+WVBI_API int wvbi_core_parse_number(const char *s, double *v);
+/* All of s as a decimal integer: digits with an optional '-' (no '+', no
+ * blanks, no 0x), in [lo, hi]: 0, -1 when it is not an integer, -2 when it
+ * is one outside [lo, hi]. */
+WVBI_API int wvbi_core_parse_integer(const char *s, long long lo, long long hi, long long *v);
+/* The same without a sign, in [0, hi]. */
+WVBI_API int wvbi_core_parse_unsigned(const char *s, unsigned long long hi, unsigned long long *v);
+
+/* printf in the C locale ('.' before the decimals) whatever the calling
+ * thread's or the process's locale: the thread's locale is the C one for the
+ * call only (uselocale), the process's is never changed (no setlocale). */
+WVBI_API int wvbi_core_snprintf(char *buf, size_t n, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+WVBI_API int wvbi_core_vsnprintf(char *buf, size_t n, const char *fmt, va_list ap)
+    __attribute__((format(printf, 3, 0)));
+WVBI_API int wvbi_core_fprintf(FILE *f, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* fn(ctx) with the calling thread in the C locale: around a library that
+ * reads numbers in the thread's locale (libcyaml's strtod). Returns fn's. */
+WVBI_API int wvbi_core_in_c_locale(int (*fn)(void *ctx), void *ctx);
 
 /* Index i of the segment [x[i], x[i+1]] holding xq in a strictly increasing
  * grid of n >= 2 points, clamped to [0, n-2]. Bisection, O(log n). */

@@ -98,8 +98,8 @@ static int no_mechanism(const wvbi_scenario *s, const wvbi_modes *m, wvbi_error 
     char list[1024] = "";
     size_t used = 0;
     for (size_t i = 0; i < s->bridge.fe.n_supports && used < sizeof list; i++) {
-      const int w = snprintf(list + used, sizeof list - used, "%s%s at %g m", i ? ", " : "", s->bridge.fe.supports[i].name,
-                             s->bridge.fe.supports[i].x);
+      const int w = wvbi_core_snprintf(list + used, sizeof list - used, "%s%s at %g m", i ? ", " : "",
+                                       s->bridge.fe.supports[i].name, s->bridge.fe.supports[i].x);
       if (w > 0) used += (size_t)w;
     }
     return wvbi_scenario_error(s, err, WVBI_EINPUT, "bridge.fe.supports",

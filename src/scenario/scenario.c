@@ -30,7 +30,7 @@ static int need(resolve_ctx *c, int ok, const char *path, const char *fmt, ...) 
   char msg[800];
   va_list ap;
   va_start(ap, fmt);
-  vsnprintf(msg, sizeof msg, fmt, ap);
+  wvbi_core_vformat_message(msg, sizeof msg, fmt, ap);
   va_end(ap);
   wvbi_scenario_yaml_error(c->ix, path, "%s", msg);
   return 0;
@@ -126,9 +126,8 @@ static void resolve_restraint(resolve_ctx *c, const char *text, const char *path
   if (!text) return;
   if (strcmp(text, "fixed") == 0) { *type = WVBI_SCENARIO_FIXED; return; }
   if (strcmp(text, "free") == 0) return;
-  char *end = NULL;
-  double k = strtod(text, &end);
-  if (need(c, end != text && *end == '\0' && isfinite(k) && k > 0, path,
+  double k = 0;
+  if (need(c, wvbi_core_parse_number(text, &k) == 0 && k > 0, path,
            "expected fixed, free or a spring stiffness > 0, found '%s'", text)) {
     *type = WVBI_SCENARIO_SPRING;
     *k_out = k;
@@ -601,10 +600,10 @@ static void resolve_analysis(resolve_ctx *c, const raw_analysis *a) {
       s->analysis.records_auto = 1;
       s->analysis.records = 0;
     } else {
-      char *end = NULL;
-      long v = strtol(a->records, &end, 10);
-      if (need(c, end != a->records && *end == '\0' && v >= 1 && v <= WVBI_MAX_RECORDS, "analysis.records",
-               "expected a number of records in [1, %d] or auto, found '%s'", WVBI_MAX_RECORDS, a->records))
+      unsigned long long v = 0;
+      if (need(c, wvbi_core_parse_unsigned(a->records, WVBI_MAX_RECORDS, &v) == 0 && v >= 1,
+               "analysis.records", "expected a number of records in [1, %d] or auto, found '%s'",
+               WVBI_MAX_RECORDS, a->records))
         s->analysis.records = (size_t)v;
     }
   }
@@ -753,7 +752,7 @@ int wvbi_scenario_error(const wvbi_scenario *s, wvbi_error *err, int status, con
   char msg[2048];
   va_list ap;
   va_start(ap, fmt);
-  vsnprintf(msg, sizeof msg, fmt, ap);
+  wvbi_core_vformat_message(msg, sizeof msg, fmt, ap);
   va_end(ap);
   int line = 1, col = 1;
   if (s->keys) wvbi_scenario_yaml_index_pos(&s->keys->ix, key, &line, &col);
@@ -771,6 +770,26 @@ static char *name_from_path(const char *path) {
   return n;
 }
 
+typedef struct cyaml_call {
+  const char *text;
+  size_t len;
+  const cyaml_config_t *cfg;
+  const cyaml_schema_value_t *schema;
+  void **out;
+} cyaml_call;
+
+static int cyaml_call_load(void *ctx) {
+  const cyaml_call *c = ctx;
+  return (int)cyaml_load_data((const uint8_t *)c->text, c->len, c->cfg, c->schema, (cyaml_data_t **)c->out,
+                              NULL);
+}
+
+int wvbi_scenario_cyaml_load(const char *text, size_t len, const struct cyaml_config *cfg,
+                             const struct cyaml_schema_value *schema, void **out) {
+  cyaml_call c = {text, len, cfg, schema, out};
+  return wvbi_core_in_c_locale(cyaml_call_load, &c);
+}
+
 int wvbi_scenario_load(const char *path, wvbi_scenario **out, wvbi_error *err) {
   *out = NULL;
   size_t len = 0;
@@ -784,8 +803,8 @@ int wvbi_scenario_load(const char *path, wvbi_scenario **out, wvbi_error *err) {
     return WVBI_EINPUT;
   }
   raw_scenario *raw = NULL;
-  cyaml_err_t ce = cyaml_load_data((const uint8_t *)text, len, &wvbi_scenario_cyaml_config,
-                                   &wvbi_scenario_schema, (cyaml_data_t **)&raw, NULL);
+  const cyaml_err_t ce = (cyaml_err_t)wvbi_scenario_cyaml_load(text, len, &wvbi_scenario_cyaml_config,
+                                                               &wvbi_scenario_schema, (void **)&raw);
   free(text);
   if (ce != CYAML_OK) {
     wvbi_scenario_yaml_index_free(&ix);

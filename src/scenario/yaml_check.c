@@ -34,22 +34,17 @@ static void append_error(yaml_index *idx, int line, int col, const char *path, c
   idx->n_errors++;
   if (idx->n_errors > MAX_REPORTED) return;
   char buf[1024];
-  int n;
+  /* the file's path shortened when long, never the reason (wvbi_core_format_message) */
+  size_t n;
   if (idx->n_errors == MAX_REPORTED)
-    n = snprintf(buf, sizeof buf, "%s: more errors not shown\n", idx->file);
+    n = wvbi_core_format_message(buf, sizeof buf, "%s: more errors not shown\n", idx->file);
   else
-    n = snprintf(buf, sizeof buf, "%s:%d:%d: %s%s%s\n", idx->file, line, col, path,
-                 path[0] ? ": " : "", msg);
-  if (n < 0) return;
-  /* cut short (a long path and key): snprintf returned the untruncated length */
-  if ((size_t)n >= sizeof buf) {
-    n = (int)sizeof buf - 1;
-    buf[n - 1] = '\n';
-  }
+    n = wvbi_core_format_message(buf, sizeof buf, "%s:%d:%d: %s%s%s\n", idx->file, line, col, path,
+                                 path[0] ? ": " : "", msg);
   /* One line per error: control characters of a key or value (a quoted "\n") shown escaped. */
   char out[4 * sizeof buf];
   size_t k = 0;
-  for (int i = 0; i < n; i++) {
+  for (size_t i = 0; i < n; i++) {
     const unsigned char ch = (unsigned char)buf[i];
     if (i == n - 1 || (ch >= 0x20 && ch != 0x7f))
       out[k++] = (char)ch;
@@ -98,7 +93,7 @@ void wvbi_scenario_yaml_error(yaml_index *idx, const char *path, const char *fmt
   char msg[900];
   va_list ap;
   va_start(ap, fmt);
-  vsnprintf(msg, sizeof msg, fmt, ap);
+  wvbi_core_vformat_message(msg, sizeof msg, fmt, ap);
   va_end(ap);
   int line, col;
   wvbi_scenario_yaml_index_pos(idx, path, &line, &col);
@@ -112,7 +107,7 @@ static void node_error(yaml_index *idx, const yaml_node_t *node, const char *pat
   char msg[900];
   va_list ap;
   va_start(ap, fmt);
-  vsnprintf(msg, sizeof msg, fmt, ap);
+  wvbi_core_vformat_message(msg, sizeof msg, fmt, ap);
   va_end(ap);
   append_error(idx, (int)node->start_mark.line + 1, (int)node->start_mark.column + 1, path, msg);
 }
@@ -143,25 +138,24 @@ static void check_int(yaml_index *idx, const yaml_node_t *node, const char *wher
     return;
   }
   const unsigned bits = size >= 8 ? 64 : (unsigned)(8 * size);
-  errno = 0;
   if (is_signed) {
-    const long long v = strtoll(s, NULL, 10);
+    long long v;
     const long long hi = bits == 64 ? LLONG_MAX : (1LL << (bits - 1)) - 1, lo = -hi - 1;
-    if (errno == ERANGE || v < lo || v > hi)
+    if (wvbi_core_parse_integer(s + (*s == '+'), lo, hi, &v))
       node_error(idx, node, where, "expected an integer from %lld to %lld, found %s", lo, hi, found);
   } else {
-    const unsigned long long v = strtoull(s, NULL, 10);
+    unsigned long long v;
     const unsigned long long hi = bits == 64 ? ULLONG_MAX : (1ULL << bits) - 1;
-    if (errno == ERANGE || v > hi)
+    if (wvbi_core_parse_unsigned(s + (*s == '+'), hi, &v))
       node_error(idx, node, where, "expected a non-negative integer up to %llu, found %s", hi, found);
   }
 }
 
+/* A decimal number (libcyaml's strtod also reads 0x10, 0x1p4 and, in the
+ * host's locale, "0,5"; it is run in the C locale: wvbi_scenario_load). */
 static int scalar_is_float(const char *s) {
-  char *end = NULL;
-  errno = 0;
-  double v = strtod(s, &end);
-  return end != s && *end == '\0' && errno != ERANGE && isfinite(v);
+  double v;
+  return wvbi_core_parse_number(s, &v) == 0;
 }
 
 static int scalar_is_bool(const char *s) {
@@ -281,7 +275,7 @@ static void walk(yaml_index *idx, yaml_document_t *doc, yaml_node_t *node,
   case CYAML_INT:
   case CYAML_UINT: check_int(idx, node, where, s, found, schema->type == CYAML_INT, schema->data_size); break;
   case CYAML_FLOAT:
-    if (!scalar_is_float(s)) node_error(idx, node, where, "expected a number, found %s", found);
+    if (!scalar_is_float(s)) node_error(idx, node, where, "expected a decimal number, found %s", found);
     break;
   case CYAML_BOOL:
     if (!scalar_is_bool(s)) node_error(idx, node, where, "expected true or false, found %s", found);

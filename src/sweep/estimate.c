@@ -14,38 +14,48 @@
 #include "sweep/sweep_impl.h"
 #include "wvbi/adapt.h"
 
+/* The number at the start of the first line of file path that begins with key (a number, "max": none). */
+static double number_in(const char *path, const char *key) {
+  FILE *f = fopen(path, "r");
+  double v = INFINITY;
+  if (!f) return v;
+  char line[256];
+  const size_t k = strlen(key);
+  while (fgets(line, sizeof line, f))
+    if (strncmp(line, key, k) == 0) {
+      const char *p = line + k;
+      while (*p == ' ') p++;
+      if (wvbi_core_parse_number_prefix(p, &v, NULL)) v = INFINITY;
+      break;
+    }
+  fclose(f);
+  return v;
+}
+
 /* Bytes the machine can give: MemAvailable and the cgroup's limit, the smaller. */
 static double machine_bytes(void) {
-  double avail = INFINITY;
-  FILE *f = fopen("/proc/meminfo", "r");
-  if (f) {
-    char line[256];
-    while (fgets(line, sizeof line, f)) {
-      double kb;
-      if (sscanf(line, "MemAvailable: %lf kB", &kb) == 1) avail = kb * 1024.0;
-    }
-    fclose(f);
-  }
+  double avail = number_in("/proc/meminfo", "MemAvailable:") * 1024.0;
   static const char *limits[2] = {"/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory/memory.limit_in_bytes"};
   for (int k = 0; k < 2; k++) {
-    f = fopen(limits[k], "r");
-    if (!f) continue;
-    double v;
-    if (fscanf(f, "%lf", &v) == 1 && v > 0 && v < avail) avail = v;
-    fclose(f);
+    const double v = number_in(limits[k], "");
+    if (v > 0 && v < avail) avail = v;
   }
   return avail;
 }
 
+/* A size that stays readable at any magnitude, 3 significant digits in B, kB,
+ * MB or GB: 1 byte was "0 MB". */
 static void human(double b, char *buf, size_t n) {
-  if (b >= 1e9) snprintf(buf, n, "%.1f GB", b / 1e9);
-  else snprintf(buf, n, "%.0f MB", b / 1e6);
+  static const char *const unit[4] = {"B", "kB", "MB", "GB"};
+  int k = 0;
+  for (; k < 3 && b >= 999.5; k++) b /= 1000; /* 999.5 would print as 1e+03 */
+  wvbi_core_snprintf(buf, n, b < 999.5 ? "%.3g %s" : "%.0f %s", b, unit[k]);
 }
 
 static void duration(double s, char *buf, size_t n) {
-  if (s < 90) snprintf(buf, n, "%.0f s", s);
-  else if (s < 5400) snprintf(buf, n, "%.0f min", s / 60);
-  else snprintf(buf, n, "%.1f h", s / 3600);
+  if (s < 90) wvbi_core_snprintf(buf, n, "%.0f s", s);
+  else if (s < 5400) wvbi_core_snprintf(buf, n, "%.0f min", s / 60);
+  else wvbi_core_snprintf(buf, n, "%.1f h", s / 3600);
 }
 
 int sweep_estimate(const sweep_plan *p, wvbi_error *err) {
@@ -98,8 +108,8 @@ int sweep_estimate(const sweep_plan *p, wvbi_error *err) {
   human(limit, b, sizeof b);
   duration(serial + seconds / (double)(threads * p->size), c, sizeof c);
   if (p->rank == 0 && !o->quiet)
-    fprintf(stderr, "wvbi: estimate: %s of memory (%d worker%s), about %s%s\n", a, threads, threads > 1 ? "s" : "", c,
-            p->size > 1 ? " with every rank" : "");
+    wvbi_core_fprintf(stderr, "wvbi: estimate: %s of memory (%d worker%s), about %s%s\n", a, threads,
+                      threads > 1 ? "s" : "", c, p->size > 1 ? " with every rank" : "");
   if (total > limit)
     return wvbi_error_set(err, WVBI_EINPUT,
                           "the %s this needs exceed the %s %s: fewer threads, a shorter record (wind.duration_s), "

@@ -182,6 +182,13 @@ static const char *const record_cols[N_COLS] = {"t_s",  "id",  "type",     "vcla
 #define REPLAY_MAX_SPEED (300.0 / 3.6 * (1.0 + 1e-12))
 /* the slack of a vehicle's step from row to row (docs/formats.md, "Recorded traffic") */
 #define REPLAY_SLACK_M 25.0
+/* physical ranges of a row (docs/formats.md, "Recorded traffic"): a length below any vehicle's (SUMO's
+   pedestrian is 0.215 m) or beyond the longest road train (53.5 m), a SUMO time beyond 10^6 s either side
+   of 0 (11.6 days; an analysis lasts at most 86 400 s; the first row is at SUMO's begin minus its step) is
+   an edit or a corrupt file */
+#define REPLAY_MIN_LENGTH 0.1
+#define REPLAY_MAX_LENGTH 60.0
+#define REPLAY_MAX_T 1e6
 
 /* One row of a recording: its fields in the order of record_cols, as the file
  * gives them back, and from the recorder the numbers it wrote (by column;
@@ -270,8 +277,8 @@ static int replay_number(replay_build *b, const replay_row *row, int k, double *
     return WVBI_OK;
   }
   if (wvbi_output_csv_parse_double(s, v))
-    return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: column '%s': expected a finite number, found '%s'", b->csv,
-                          row->line, record_cols[k], s);
+    return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: column '%s': expected a decimal number, found '%s'",
+                          b->csv, row->line, record_cols[k], s);
   if (strlen(s) < sizeof b->memo[k]) {
     strcpy(b->memo[k], s);
     b->memo_v[k] = *v;
@@ -303,16 +310,21 @@ static int replay_lane(replay_build *b, const replay_row *row, wvbi_error *err) 
 static int replay_vehicle_check(replay_build *b, const replay_row *row, const known *k, double tt, const double *d,
                                 wvbi_error *err) {
   const wvbi_recording *r = b->r;
-  static const char *const expect[6] = {"1 (towards A2) or -1",
-                                        "a lane index >= 0",
+  static const char *const expect[7] = {"1 (towards A2) or -1",
+                                        "a lane index, an integer in [0, 999]",
                                         "a position on this scenario's road (platforms and deck)",
                                         "an eccentricity within half the deck width",
                                         "a speed in [0, 83.34] m/s (300 km/h)",
-                                        "a length > 0"};
-  const int ok[6] = {d[0] == 1 || d[0] == -1,    d[1] >= 0 && d[1] == floor(d[1]) && d[1] < 1000,
-                     d[2] >= b->x0 && d[2] <= b->x1, fabs(d[3]) <= b->half,
-                     d[4] >= 0 && d[4] <= REPLAY_MAX_SPEED, d[5] > 0};
-  for (int q = 0; q < 6; q++)
+                                        "a vehicle length in [0.1, 60] m",
+                                        "a lateral offset within half the deck width"};
+  const int ok[7] = {d[0] == 1 || d[0] == -1,
+                     d[1] >= 0 && d[1] == floor(d[1]) && d[1] < 1000,
+                     d[2] >= b->x0 && d[2] <= b->x1,
+                     fabs(d[3]) <= b->half,
+                     d[4] >= 0 && d[4] <= REPLAY_MAX_SPEED,
+                     d[5] >= REPLAY_MIN_LENGTH && d[5] <= REPLAY_MAX_LENGTH,
+                     fabs(d[6]) <= b->half};
+  for (int q = 0; q < 7; q++)
     if (!ok[q])
       return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: %s: expected %s, found %s", b->csv, row->line, record_cols[4 + q],
                             expect[q], row->f[4 + q]);
@@ -349,6 +361,10 @@ static int replay_row_add(replay_build *b, const replay_row *row, wvbi_error *er
   double tt;
   int rc = replay_number(b, row, 0, &tt, err);
   if (rc) return rc;
+  if (!(fabs(tt) <= REPLAY_MAX_T))
+    return wvbi_error_set(err, WVBI_EINPUT,
+                          "%s:%zu: t_s: expected a SUMO time in [-1e+06, 1e+06] s, found %s", b->csv,
+                          row->line, row->f[0]);
   if (r->n_all && tt < r->all[r->n_all - 1].t)
     return wvbi_error_set(err, WVBI_EINPUT,
                           "%s:%zu: t_s: expected rows in the order of wvbi traffic record, time never going back; found "
@@ -376,9 +392,18 @@ static int replay_row_add(replay_build *b, const replay_row *row, wvbi_error *er
     return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: id: vehicle '%s' is a second time in the step at t = %.17g s",
                           b->csv, row->line, id, tt);
   k->seen = b->serial;
-  if (!k->type && (!(k->type = wvbi_traffic_names_add(b->ids.names, row->f[2])) ||
-                   !(k->vclass = wvbi_traffic_names_add(b->ids.names, row->f[3]))))
-    return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+  if (!k->type) {
+    if (!(k->type = wvbi_traffic_names_add(b->ids.names, row->f[2])) ||
+        !(k->vclass = wvbi_traffic_names_add(b->ids.names, row->f[3])))
+      return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+  } else if (strcmp(k->type, row->f[2]) != 0 || strcmp(k->vclass, row->f[3]) != 0) {
+    /* a vehicle keeps its model from its first row: a change would be ignored */
+    return wvbi_error_set(
+        err, WVBI_EINPUT,
+        "%s:%zu: type: vehicle '%s' is of type '%s' (vClass %s) in its earlier rows, found type '%s' "
+        "(vClass %s): a vehicle keeps its type",
+        b->csv, row->line, id, k->type, k->vclass, row->f[2], row->f[3]);
+  }
   double d[7];
   for (int q = 0; q < 7; q++)
     if ((rc = replay_number(b, row, 4 + q, &d[q], err))) return rc;
@@ -755,13 +780,15 @@ static void sumo_report(void *state, char *buf, size_t n) {
     else if (k->done && !k->removed) { served++; tt += k->last - k->first; }
     else if (k->removed) removed++;
   }
-  int w = snprintf(buf, n,
-                   "vehicles served %zu, mean travel time over the road %.1f s, removed by SUMO %zu, turned away by the "
-                   "policy %zu; on the deck %.1f on average, %zu at most",
-                   served, served ? tt / (double)served : 0.0, removed, turned,
-                   c->n_snaps ? c->deck_sum / (double)c->n_snaps : 0.0, c->deck_max);
+  int w = wvbi_core_snprintf(
+      buf, n, /* the C locale: the manifest's bytes in any host */
+      "vehicles served %zu, mean travel time over the road %.1f s, removed by SUMO %zu, turned away by the "
+      "policy %zu; on the deck %.1f on average, %zu at most",
+      served, served ? tt / (double)served : 0.0, removed, turned,
+      c->n_snaps ? c->deck_sum / (double)c->n_snaps : 0.0, c->deck_max);
   if (c->api && w >= 0 && (size_t)w < n)
-    w += snprintf(buf + w, n - (size_t)w, "; %.1f s in SUMO, %.2f s mapping", c->sumo_seconds, c->map_seconds);
+    w += wvbi_core_snprintf(buf + w, n - (size_t)w, "; %.1f s in SUMO, %.2f s mapping", c->sumo_seconds,
+                            c->map_seconds);
   if (c->demand_report[0] && w >= 0 && (size_t)w < n) snprintf(buf + w, n - (size_t)w, "; %s", c->demand_report);
 }
 

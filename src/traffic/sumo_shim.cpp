@@ -12,6 +12,8 @@ namespace ns = libsumo;
 #define BACKEND "libsumo"
 #endif
 
+#include <locale.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -21,12 +23,33 @@ namespace ns = libsumo;
 #include <vector>
 
 #include "sumo_shim.h"
+extern "C" {
+#include "wvbi/core.h"
+}
 
 namespace {
 
+// SUMO's message, with a long path in it shortened, never its reason (wvbi_core_format_message)
 void put(char *err, size_t n, const char *what, const std::exception &e) {
-  if (err && n) std::snprintf(err, n, "%s: %s: %s", BACKEND, what, e.what());
+  if (err && n) wvbi_core_format_message(err, n, "%s: %s: %s", BACKEND, what, e.what());
 }
+
+// SUMO reads the numbers of its files with strtod in the thread's locale: a host in a decimal-comma
+// locale got "Invalid Number Format (double) 0.1". Every call that reaches SUMO runs in the C locale,
+// for its thread only (docs/design.md, "Numbers in the C locale").
+locale_t c_locale() {
+  static const locale_t c = newlocale(LC_ALL_MASK, "C", (locale_t)0);
+  return c;
+}
+struct in_c_locale {
+  const locale_t old = c_locale() ? uselocale(c_locale()) : (locale_t)0;
+  in_c_locale() = default;
+  in_c_locale(const in_c_locale &) = delete;
+  in_c_locale &operator=(const in_c_locale &) = delete;
+  ~in_c_locale() {
+    if (c_locale()) uselocale(old);
+  }
+};
 
 void put_other(char *err, size_t n, const char *what) {
   if (err && n) std::snprintf(err, n, "%s: %s: an exception that is no std::exception", BACKEND, what);
@@ -51,6 +74,7 @@ struct fixed {
 std::unordered_map<std::string, fixed> fixed_of;
 
 int start(const char *const *argv, int argc, int port, char *err, size_t n) {
+  const in_c_locale c;
   try {
     fixed_of.clear();
     std::vector<std::string> cmd(argv, argv + argc);
@@ -72,6 +96,7 @@ int start(const char *const *argv, int argc, int port, char *err, size_t n) {
 }
 
 int step_to(double t, char *err, size_t n) {
+  const in_c_locale c;
   try {
     ns::Simulation::step(t);
     return 0;
@@ -96,6 +121,7 @@ void vehicle_pose(const std::string &id, double xyz[3], double *angle) {
 }
 
 int pose(const char *id, double xyz[3], double *angle, char *err, size_t n) {
+  const in_c_locale c;
   try {
     vehicle_pose(id, xyz, angle);
     return 0;
@@ -109,6 +135,7 @@ int pose(const char *id, double xyz[3], double *angle, char *err, size_t n) {
 }
 
 int edge_vehicles(const char *edge, wvbi_sumo_state *out, int cap, char *err, size_t n) {
+  const in_c_locale c;
   try {
     const std::vector<std::string> ids = ns::Edge::getLastStepVehicleIDs(edge);
     int k = 0;
@@ -141,6 +168,7 @@ int edge_vehicles(const char *edge, wvbi_sumo_state *out, int cap, char *err, si
 }
 
 int set_edge_speed(const char *edge, double v, char *err, size_t n) {
+  const in_c_locale c;
   try {
     ns::Edge::setMaxSpeed(edge, v);
     return 0;
@@ -154,6 +182,7 @@ int set_edge_speed(const char *edge, double v, char *err, size_t n) {
 }
 
 int lanes(wvbi_sumo_lane_fn fn, void *ctx, char *err, size_t n) {
+  const in_c_locale c;
   double *xyz = nullptr; // malloc'd: no template of ours to export
   size_t cap = 0;
   try {
@@ -198,6 +227,7 @@ int lanes(wvbi_sumo_lane_fn fn, void *ctx, char *err, size_t n) {
 }
 
 int option(const char *name, char *out, size_t n_out, char *err, size_t n) {
+  const in_c_locale c;
   try {
     copy(out, n_out, ns::Simulation::getOption(name));
     return 0;
@@ -211,6 +241,7 @@ int option(const char *name, char *out, size_t n_out, char *err, size_t n) {
 }
 
 int vtypes(void (*fn)(void *ctx, const char *id), void *ctx, char *err, size_t n) {
+  const in_c_locale c;
   try {
     for (const std::string &id : ns::VehicleType::getIDList()) fn(ctx, id.c_str());
     return 0;
@@ -224,6 +255,7 @@ int vtypes(void (*fn)(void *ctx, const char *id), void *ctx, char *err, size_t n
 }
 
 int remove_vehicle(const char *id, char *err, size_t n) {
+  const in_c_locale c;
   try {
     ns::Vehicle::remove(id);
     return 0;
@@ -237,6 +269,7 @@ int remove_vehicle(const char *id, char *err, size_t n) {
 }
 
 int version(char *out, size_t n_out, char *err, size_t n) {
+  const in_c_locale c;
   try {
     copy(out, n_out, ns::Simulation::getVersion().second);
     return 0;
@@ -250,6 +283,7 @@ int version(char *out, size_t n_out, char *err, size_t n) {
 }
 
 void close_sim() {
+  const in_c_locale c;
   fixed_of.clear();
   try {
     ns::Simulation::close();

@@ -1,8 +1,11 @@
 /* Core: Philox4x32-10 known answers (Random123 kat_vectors), uniform range and
  * independence of keys, interpolation, segment search, DFTs of any length
  * against the O(n^2) sum, the content digest, programs started without fork,
- * in their own process group, dying with their parent and stopped on request. */
+ * in their own process group, dying with their parent and stopped on request;
+ * decimal numbers, messages that keep their reason, the C locale. */
 #include <errno.h>
+#include <limits.h>
+#include <locale.h>
 #include <pthread.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -327,6 +330,209 @@ static void test_spawn_stop(void **state) {
   prctl(PR_SET_CHILD_SUBREAPER, 0);
 }
 
+/* Numbers from users are decimal (docs/formats.md, "Numbers"): what strtod
+ * reads besides (hexadecimal, inf, nan) is refused, and what is decimal reads
+ * to strtod's correctly rounded double. */
+static void test_parse_number(void **state) {
+  (void)state;
+  static const struct {
+    const char *s;
+    double v;
+  } ok[] = {{"2.385", 2.385},
+            {"-1e-3", -1e-3},
+            {"+4.5E+02", 450},
+            {".5", 0.5},
+            {"5.", 5},
+            {"-0", 0},
+            {"0.1", 0.1},
+            {"1.7976931348623157e308", 1.7976931348623157e308},
+            {"2.2250738585072014e-308", 2.2250738585072014e-308},
+            {"0e999999", 0},
+            {"007", 7}};
+  for (size_t i = 0; i < sizeof ok / sizeof ok[0]; i++) {
+    double v = -1;
+    if (wvbi_core_parse_number(ok[i].s, &v) != 0 || v != ok[i].v) fail_msg("'%s' read as %.17g", ok[i].s, v);
+  }
+  static const char *const bad[] = {"0x10", "0X10",  "-0x10", "0x1p4", "0x",  "inf",  "-inf", "infinity",
+                                    "nan",  "NAN",   ".",     "",      "+",   "--1",  " 1",   "1 ",
+                                    "1,5",  "1_000", "e5",    "1e",    "1e+", "1.5.5"};
+  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+    double v = 1;
+    if (wvbi_core_parse_number(bad[i], &v) != -1 || v != 1)
+      fail_msg("'%s' read as a number (%.17g)", bad[i], v);
+  }
+  static const char *const range[] = {"1e999", "-1e999", "1e-400", "1.8e308"};
+  for (size_t i = 0; i < sizeof range / sizeof range[0]; i++) {
+    double v = 1;
+    if (wvbi_core_parse_number(range[i], &v) != -2) fail_msg("'%s' is beyond a double's range", range[i]);
+  }
+  /* a prefix: the number and what follows it */
+  static const struct {
+    const char *s;
+    double v;
+    const char *rest;
+  } pre[] = {{"12.5abc", 12.5, "abc"}, {"0x10", 0, "x10"},  {"-0X1p4", 0, "X1p4"},
+             {"5e", 5, "e"},           {"1e+5x", 1e5, "x"}, {"3:4", 3, ":4"},
+             {"2.5,1", 2.5, ",1"},     {"10x", 10, "x"},    {"0.0x1", 0, "x1"}};
+  for (size_t i = 0; i < sizeof pre / sizeof pre[0]; i++) {
+    double v = -1;
+    const char *end = NULL;
+    assert_int_equal(wvbi_core_parse_number_prefix(pre[i].s, &v, &end), 0);
+    if (v != pre[i].v) fail_msg("'%s' read as %.17g", pre[i].s, v);
+    assert_string_equal(end, pre[i].rest);
+  }
+}
+
+static void test_parse_integer(void **state) {
+  (void)state;
+  long long v = 0;
+  unsigned long long u = 0;
+  assert_int_equal(wvbi_core_parse_integer("-5", -10, 10, &v), 0);
+  assert_true(v == -5);
+  assert_int_equal(wvbi_core_parse_integer("-9223372036854775808", LLONG_MIN, LLONG_MAX, &v), 0);
+  assert_true(v == LLONG_MIN);
+  assert_int_equal(wvbi_core_parse_integer("9223372036854775808", LLONG_MIN, LLONG_MAX, &v), -2);
+  assert_int_equal(wvbi_core_parse_integer("11", -10, 10, &v), -2);
+  assert_int_equal(wvbi_core_parse_integer("-1", 0, 10, &v), -2);
+  for (const char *const *s = (const char *const[]){"+5", "0x10", " 5", "5 ", "", "-", "5.0", "1e3", NULL};
+       *s; s++)
+    if (wvbi_core_parse_integer(*s, -100, 10000, &v) != -1) fail_msg("'%s' read as an integer", *s);
+  assert_int_equal(wvbi_core_parse_unsigned("18446744073709551615", ULLONG_MAX, &u), 0);
+  assert_true(u == ULLONG_MAX);
+  assert_int_equal(wvbi_core_parse_unsigned("18446744073709551616", ULLONG_MAX, &u), -2);
+  assert_int_equal(wvbi_core_parse_unsigned("-0", 10, &u), -1);
+  assert_int_equal(wvbi_core_parse_unsigned("0x10", 100, &u), -1);
+}
+
+static void test_parse_list(void **state) {
+  (void)state;
+  double v[16];
+  size_t n = 0;
+  assert_int_equal(wvbi_core_parse_list("0:25:5", v, &n, 16), 0);
+  assert_int_equal(n, 6);
+  assert_true(v[5] == 25);
+  assert_int_equal(wvbi_core_parse_list("10,12.5", v, &n, 16), 0);
+  assert_true(n == 2 && v[1] == 12.5);
+  assert_int_equal(wvbi_core_parse_list("0:100:1", v, &n, 16), -2);
+  /* strtod's and sscanf's hexadecimal (0:0x14:5 was 0:20:5), and what is no list */
+  for (const char *const *s = (const char *const[]){"0x10", "0:0x14:5", "10,0x14", "10,inf", "nan", "1e999",
+                                                    "0:10:5x", "0:10", "10,", ",10", "-1", "10;20", NULL};
+       *s; s++)
+    if (wvbi_core_parse_list(*s, v, &n, 16) != -1) fail_msg("'%s' read as a list", *s);
+}
+
+/* A valid UTF-8 text: no character cut. */
+static int utf8_whole(const char *s) {
+  for (const unsigned char *p = (const unsigned char *)s; *p;) {
+    const int k = *p < 0x80             ? 0
+                  : (*p & 0xe0) == 0xc0 ? 1
+                  : (*p & 0xf0) == 0xe0 ? 2
+                  : (*p & 0xf8) == 0xf0 ? 3
+                                        : -1;
+    if (k < 0) return 0;
+    p++;
+    for (int i = 0; i < k; i++, p++)
+      if ((*p & 0xc0) != 0x80) return 0;
+  }
+  return 1;
+}
+
+/* Messages keep their reason: a word (a path) of more than 512 bytes is
+ * shown as its first and last 200 around "...", a message longer than its
+ * buffer loses its middle, never its end. */
+static void test_format_message(void **state) {
+  (void)state;
+  char word[5001], buf[4096], expect[600];
+  memset(word, 'a', sizeof word - 1);
+  word[sizeof word - 1] = '\0';
+  for (int i = 0; i < 200; i++)
+    word[i] = (char)('A' + i % 26), word[4800 + i] = (char)('a' + i % 26);
+  /* the word is "PATH:": its last 200 bytes hold the ':' */
+  snprintf(expect, sizeof expect, "%.200s...%s: cannot open: File name too long", word, word + 4801);
+  assert_int_equal(
+      wvbi_core_format_message(buf, sizeof buf, "%s: cannot open: %s", word, "File name too long"),
+      strlen(expect));
+  assert_string_equal(buf, expect);
+  /* 512 bytes stay whole */
+  word[512] = '\0';
+  wvbi_core_format_message(buf, sizeof buf, "x %s y", word);
+  assert_int_equal(strlen(buf), 516);
+  word[512] = 'a';
+  /* through wvbi_error_set, its fixed message: the reason after a path of 5000 bytes */
+  wvbi_error err = {0};
+  assert_int_equal(wvbi_error_set(&err, WVBI_EINPUT, "%s:3:18: key: expected %g, found %s", word, 0.5, "x"),
+                   WVBI_EINPUT);
+  assert_non_null(strstr(err.msg, "...") && strstr(err.msg, ":3:18: key: expected 0.5, found x"));
+  assert_true(strlen(err.msg) < 500 && err.status == WVBI_EINPUT);
+  /* UTF-8: two-byte characters are never cut */
+  char wide[1201] = "";
+  for (int i = 0; i < 600; i++)
+    memcpy(wide + 2 * i, "\xc3\xa9", 2);
+  wvbi_core_format_message(buf, sizeof buf, "%s!", wide);
+  assert_true(utf8_whole(buf) && strstr(buf, "...") && buf[strlen(buf) - 1] == '!');
+  /* too long for its buffer without a long word: the start and the end */
+  char small[40];
+  wvbi_core_format_message(small, sizeof small, "%s",
+                           "one two three four five six seven eight nine ten eleven");
+  assert_string_equal(small, "one two three fou ... t nine ten eleven");
+  assert_int_equal(strlen(small), sizeof small - 1);
+}
+
+/* LeakSanitizer off (1) and on again (0) around an allocation of the C
+ * library's that it never frees, in a sanitizer build (-DWVBI_SANITIZE). */
+#if defined(__SANITIZE_ADDRESS__) /* gcc */
+#define TEST_LSAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) /* clang */
+#define TEST_LSAN 1
+#endif
+#endif
+#ifdef TEST_LSAN
+#include <sanitizer/lsan_interface.h>
+static void no_leak_check(int off) {
+  if (off) __lsan_disable();
+  else __lsan_enable();
+}
+#else
+static void no_leak_check(int off) { (void)off; }
+#endif
+
+/* Numbers in the C locale whatever the thread's: a decimal-comma locale is
+ * made for the test with localedef (Debian's package locales: the machine
+ * need not have it installed), then set for this thread only. */
+static void test_c_locale(void **state) {
+  (void)state;
+  char cmd[512], buf[64];
+  snprintf(cmd, sizeof cmd, "localedef -i de_DE -f UTF-8 '%s/de_DE.UTF-8' > '%s/localedef.log' 2>&1",
+           test_tmpdir, test_tmpdir);
+  assert_int_equal(system(cmd), 0);
+  assert_int_equal(setenv("LOCPATH", test_tmpdir, 1), 0);
+  no_leak_check(1); /* glibc 2.36's newlocale keeps the 38-byte list it makes of LOCPATH */
+  const locale_t de = newlocale(LC_ALL_MASK, "de_DE.UTF-8", (locale_t)0);
+  no_leak_check(0);
+  assert_true(de != (locale_t)0);
+  wvbi_hash h0, h1;
+  wvbi_core_hash_init(&h0);
+  wvbi_core_hash_double(&h0, 12.5);
+  const locale_t old = uselocale(de);
+  snprintf(buf, sizeof buf, "%.2f", 0.5);
+  const int comma = strcmp(buf, "0,50") == 0; /* the control: the thread is in a decimal-comma locale */
+  double v = 0;
+  const int parsed = wvbi_core_parse_number("0.5", &v);
+  wvbi_core_snprintf(buf, sizeof buf, "%.2f %g", 0.5, 1.5e-7);
+  wvbi_error err = {0};
+  wvbi_error_set(&err, WVBI_EINPUT, "found %g", 2.5);
+  wvbi_core_hash_init(&h1);
+  wvbi_core_hash_double(&h1, 12.5);
+  uselocale(old);
+  freelocale(de);
+  assert_true(comma);
+  assert_true(parsed == 0 && v == 0.5);
+  assert_string_equal(buf, "0.50 1.5e-07");
+  assert_string_equal(err.msg, "found 2.5");
+  assert_true(h0.a == h1.a && h0.b == h1.b); /* the case keys */
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_philox_known_answers),
@@ -339,6 +545,11 @@ int main(void) {
       cmocka_unit_test(test_spawn),
       cmocka_unit_test(test_spawn_group_and_parent_death),
       cmocka_unit_test(test_spawn_stop),
+      cmocka_unit_test(test_parse_number),
+      cmocka_unit_test(test_parse_integer),
+      cmocka_unit_test(test_parse_list),
+      cmocka_unit_test(test_format_message),
+      cmocka_unit_test(test_c_locale),
   };
   return cmocka_run_group_tests(tests, tmpdir_setup, tmpdir_teardown);
 }

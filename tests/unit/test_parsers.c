@@ -306,11 +306,11 @@ static void test_replay_lane(void **state) {
   if (wvbi_scenario_load(sp, &s, &err)) fail_msg("%s", err.msg);
   wvbi_traffic_source src;
   assert_int_equal(wvbi_traffic_replay_create(s, rpath, &src, &err), WVBI_EINPUT);
-  expect_msg(&err, rpath, "@:7: lane: expected a lane index >= 0, found 1e300");
+  expect_msg(&err, rpath, "@:7: lane: expected a lane index, an integer in [0, 999], found 1e300");
   snprintf(text, sizeof text, "%s0,a,car,passenger,1,0.5,4.7,8.475,32.5,4.6,0\n", head_r);
   write_bytes("r.csv", text, strlen(text));
   assert_int_equal(wvbi_traffic_replay_create(s, rpath, &src, &err), WVBI_EINPUT);
-  expect_msg(&err, rpath, "@:6: lane: expected a lane index >= 0, found 0.5");
+  expect_msg(&err, rpath, "@:6: lane: expected a lane index, an integer in [0, 999], found 0.5");
   wvbi_scenario_free(s);
 }
 
@@ -396,7 +396,7 @@ static void test_many_errors(void **state) {
 static void test_messages_one_line(void **state) {
   (void)state;
   expect_text_error("bridge:\n  model: queensferry-like\nwind:\n  mean_speed_ms: \"2\\n\\t3\"\n",
-                    "@:4:18: wind.mean_speed_ms: expected a number, found '2\\n\\t3'\n");
+                    "@:4:18: wind.mean_speed_ms: expected a decimal number, found '2\\n\\t3'\n");
   expect_text_error("bridge:\n  model: queensferry-like\n? \"a\\nb\"\n: 1\n",
                     "@:3:3: a\\nb: unknown key (expected one of: name, bridge,");
   char dir[400], key[700], text[1000];
