@@ -6,7 +6,8 @@
 # recording with its ids made 64, 255 and 4096 characters long replays to the
 # short one's results; vehicle files named with 64 and 250 characters
 # (+ .yaml: a file system's longest name) are the model's whole name in the
-# results; a scenario 4000 characters deep in folders runs. Before, ids were
+# results; a scenario 4000 characters deep in folders runs, and one deeper
+# than PATH_MAX is refused with the reason. Before, ids were
 # cut at 63 characters (a replay vehicle made again at every step: ten times
 # the rows), and the axis and the vehicles map refused longer ids.
 #   usage: test_long_ids.sh WVBI SOURCE_DIR
@@ -74,6 +75,13 @@ while [ ${#p} -lt 3900 ]; do p="$p/$(pad d 200)"; done
 mkdir -p "$p" && cp "$tmp/n0/s.yaml" "$tmp/n0/c.sumocfg" "$tmp/n0/n.net.xml" "$tmp/n0/r.rou.xml" "$p/"
 run "$p/s.yaml" "$tmp/deep-out"
 check "cmp -s '$tmp/r0/vehicles.csv' '$tmp/deep-out/vehicles.csv'" "a scenario ${#p} characters deep: other results"
+
+# a scenario path longer than the kernel's PATH_MAX: refused, the reason kept (the path shortened in the middle)
+p=$tmp/deeper
+for i in $(seq 1 18); do p="$p/$(pad d 230)"; done
+out=$("$wvbi" check "$p/s.yaml" 2>&1); rc=$?
+check "[ $rc -eq 2 ] && grep -q '\.\.\..*/s.yaml: cannot open: File name too long' <<< \"\$out\"" \
+  "a scenario path of ${#p} characters: exit $rc, $(tail -c 200 <<< "$out")"
 
 [ $fail -eq 0 ] && echo "long ids: ok (SUMO and replay ids of 64, 255 and 4096 characters, vehicle files, a deep scenario path)"
 exit $fail
