@@ -953,6 +953,17 @@ int wvbi_traffic_sumo_check(const wvbi_scenario *s, wvbi_error *err) {
                                "above): %s",
                                s->traffic.sumocfg, why);
   }
+  /* SUMO's step: wvbi interpolates its vehicles linearly between two steps
+   * (what a step of a second or less makes of a vehicle's motion); a step of
+   * 2^32 s kept SUMO busy for minutes in its first step (the fuzzer's) */
+  const double step = api->delta();
+  if (!(step > 0 && step <= 1.0)) {
+    wvbi_traffic_session_close(api);
+    return wvbi_scenario_error(s, err, WVBI_EINPUT, "traffic.sumocfg",
+                               "%s: SUMO's step-length is %g s: expected (0, 1] s (wvbi interpolates the vehicles "
+                               "linearly between SUMO's steps; the shipped configurations step 0.1 s)",
+                               s->traffic.sumocfg, step);
+  }
   /* Every route is loaded (--route-steps 0): a route file SUMO would refuse
    * as it reads ahead during a run is refused here. Which vehicle types the
    * routes use (through flows and distributions) is known only as SUMO

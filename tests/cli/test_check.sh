@@ -96,6 +96,11 @@ sed 's|r.rou.xml|cut.rou.xml|' "$tmp/sumo/c.sumocfg" > "$tmp/sumo/cut.sumocfg"
 sed 's|sumocfg: c.sumocfg|sumocfg: cut.sumocfg|' "$tmp/sumo/s.yaml" > "$tmp/sumo/cut.yaml"
 refused route-cut "$tmp/sumo/cut.yaml" "traffic.sumocfg: SUMO does not start on .*cut.sumocfg"
 
+# SUMO's step 2^32 s (the fuzzer's: SUMO's first step ran for minutes): refused, steps of (0, 1] s
+sed 's|<step-length value="0.1"/>|<step-length value="4294967296"/>|' "$tmp/sumo/c.sumocfg" > "$tmp/sumo/step.sumocfg"
+sed 's|sumocfg: c.sumocfg|sumocfg: step.sumocfg|' "$tmp/sumo/s.yaml" > "$tmp/sumo/step.yaml"
+refused step-length "$tmp/sumo/step.yaml" "traffic.sumocfg: .*step.sumocfg: SUMO's step-length is 4.29497e+09 s: expected (0, 1\] s"
+
 # --setup-only: exit 0, SUMO recorded, no results
 "$wvbi" run "$tmp/sumo/s.yaml" --setup-only --out "$tmp/so" > so.log 2>&1 || { echo "FAIL: --setup-only: $(tail -1 so.log)"; fail=1; }
 check "grep -q 'set up only' so.log && [ -s so/traffic/small-net_policy0.csv ] && [ ! -e so/cases.csv ] && [ -z \"\$(find so/cases -name 'r*.csv')\" ]" \

@@ -393,7 +393,10 @@ def run_cli(cmd, cwd, timeout, env, retry=True):
 UPSTREAM = re.compile(r"lib(sumocpp|tracicpp|xerces-c|proj|gdal|fox)")
 
 
-def upstream_crash(err):
+def upstream_crash(err, rc=None):
+    # an assertion of SUMO's own source (Debian builds SUMO with them): "wvbi: ./src/netload/X.cpp:395: ... Assertion"
+    if rc == -6 and re.search(r"^\S+: \./src/[\w/]+\.(cpp|h):\d+: .*Assertion", err, re.M):
+        return True
     frames = re.findall(r"^\s*#([0-3]) 0x[0-9a-f]+ in .*$", err, re.M)
     lines = [l for l in err.splitlines() if re.match(r"^\s*#[0-3] 0x", l)]
     return bool(frames) and bool(re.search(r"AddressSanitizer: (SEGV|stack-overflow|heap-buffer|heap-use|ABRT)|"
@@ -525,9 +528,10 @@ def mutator(wvbi, sd, seconds, seed, timeout, findings, work):
             steps.append(["assess-accel", "a.csv", "--weighting", rng.choice(["Wk", "Wd"])])
         else:
             steps.append(["check", scn])
-        problem, stage = None, None
+        problem, stage, last_rc = None, None, None
         for k, step in enumerate(steps):
             rc, out, err, _ = run_cli([wvbi] + step, case, timeout, env)
+            last_rc = rc
             stats["assess" if target == "accel" else "check"] += 1
             problem, stage = cli_problem(rc, err), " ".join(step)
             if problem or target == "accel":
@@ -536,6 +540,7 @@ def mutator(wvbi, sd, seconds, seed, timeout, findings, work):
                 # the property: what check accepts, the run's set-up accepts (exactly as checked)
                 setup = ["run", scn, "--setup-only", "--out", "setup"]
                 rc2, _, err2, _ = run_cli([wvbi] + setup, case, timeout, run_env)
+                last_rc = rc2
                 stats["setup"] += 1
                 problem, stage, err = cli_problem(rc2, err2), " ".join(setup), err2
                 if not problem and rc2 == 2:
@@ -551,12 +556,13 @@ def mutator(wvbi, sd, seconds, seed, timeout, findings, work):
                 if "traffic    convoy" in out:
                     runstep += ["--speed-kmh", "80"]
                 rc, out2, err2, _ = run_cli([wvbi] + runstep, case, timeout, run_env)
+                last_rc = rc
                 stats["run"] += 1
                 problem, stage = cli_problem(rc, err2), " ".join(runstep)
                 if not problem and rc == 0:
                     problem = nonfinite_output(os.path.join(case, "out"))
                 err = err2
-        if problem and upstream_crash(err):
+        if problem and upstream_crash(err, last_rc):
             d = os.path.join(findings, "upstream-%03d-%s" % (len(stats["upstream"]) + 1, target))
             shutil.rmtree(d, ignore_errors=True)
             shutil.copytree(case, d, ignore=shutil.ignore_patterns("out", "setup"))
