@@ -69,6 +69,12 @@ for n in 64 250; do
     "a vehicle file named with $n characters: other results than car"
 done
 
+# a vehicle file named by a path of 4096 characters: refused at the documented limit (PATH_MAX), the key named
+sed "s|model: car}|model: $(pad /tmp/v 4091).yaml}|" "$tmp/n0/replay.yaml" > "$tmp/n0/vf4096.yaml"
+out=$("$wvbi" check "$tmp/n0/vf4096.yaml" 2>&1); rc=$?
+check "[ $rc -eq 2 ] && grep -q 'vehicles\[0\].model: expected a text of at most 4095 characters' <<< \"\$out\"" \
+  "a vehicle file path of 4096 characters: exit $rc, $(tail -c 300 <<< "$out")"
+
 # a scenario 4000 characters deep
 p=$tmp/deep
 while [ ${#p} -lt 3900 ]; do p="$p/$(pad d 200)"; done
