@@ -25,6 +25,12 @@ wvbi_unit_test(test_vehicle)
 wvbi_unit_test(test_parsers) # hostile input (issue 13, tests/fuzz)
 wvbi_unit_test(test_output)
 wvbi_unit_test(test_recording) # recordings parsed once per process (src/traffic/recording.c)
+wvbi_unit_test(test_adapt)
+wvbi_unit_test(test_results)
+wvbi_unit_test(test_study)
+wvbi_unit_test(test_sweep) # the request parser the CLI and Python share, the plan's case folders
+target_compile_definitions(test_study PRIVATE WVBI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(test_sweep PRIVATE WVBI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_test(NAME cli_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_errors.sh $<TARGET_FILE:wvbi>
          ${CMAKE_CURRENT_SOURCE_DIR})
