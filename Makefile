@@ -8,7 +8,7 @@ JOBS     ?= $(shell nproc 2>/dev/null || echo 2)
 # Under CI warnings are errors and the unit tests also run with ASan+UBSan.
 CMAKE_FLAGS ?= $(if $(CI),-DWVBI_WERROR=ON,)
 
-.PHONY: all deps build demo test validate fuzz bench install clean
+.PHONY: all deps build demo test validate fuzz bench install clean docs
 
 all: build
 
@@ -50,6 +50,11 @@ fuzz: build
 # BEFORE=aa71ac1, the commit before issue 15). Raw output in $(BUILD)/bench-logs.
 bench: deps
 	BUILD=$(BUILD) QUICK=$(QUICK) BEFORE=$(BEFORE) JOBS=$(JOBS) bash scripts/bench.sh
+
+# make docs: the generated parts of the docs written from the code (docs/design.md's
+# module graph); `make test` fails when they differ (CTest layers).
+docs:
+	/usr/bin/python3 tests/structure/check_layers.py . --write-doc
 
 # make install PREFIX=P: the program, libwvbi.so, headers, wvbi.pc, the CMake
 # package, the data and the Python layer (README, "Install").
