@@ -105,6 +105,11 @@ set_tests_properties(symbols PROPERTIES LABELS structure)
 # find_package) and Python.
 add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(install PROPERTIES LABELS install TIMEOUT 600)
+# docs/scenario.md's key tables against the schema, both ways; each command's --help against the README.
+add_test(NAME docs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/structure/test_docs.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs PROPERTIES LABELS structure)
+add_test(NAME cli_help COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_help.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_help PROPERTIES LABELS cli)
 # Every public header stands alone and includes twice.
 add_test(NAME headers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/structure/test_headers.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(headers PROPERTIES LABELS structure)

@@ -27,7 +27,7 @@ static const cli_command commands[] = {
     {"wind", cli_wind, "write one record of the turbulent wind field"},
     {"run", cli_run, "run the analysis: safety and comfort ratios with record statistics"},
     {"assess-accel", cli_assess_accel, "ISO 2631 weighted RMS of a measured acceleration record"},
-    {"traffic", cli_traffic, "record the trajectories of a SUMO run for replay"},
+    {"traffic", cli_traffic, "SUMO traffic: record it for replay, inspect the deck in the network, build demand"},
     {"sweep", cli_sweep, "sweep scenarios over wind speeds, speeds, roads, ... (threads, MPI, resume)"},
 };
 
