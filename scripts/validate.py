@@ -47,10 +47,10 @@ SPEEDS = list(range(60, 141, 10))  # paper §4: 60-140 km/h every 10 km/h
 VEH_WHY = ("open question; candidate: the labelled default of the vehicle's aerodynamic coefficients "
            "(data/vehicle_aero/README.md: C_S = 7.699 sin ψ fitted to the 36.9 kN datum, C_L, C_R assumed)")
 ROAD_WHY = ("open question; the road enters through the truck's tyres only: a candidate is the paper's Eq. 3 "
-            "(√γ, more correlated lines than the isotropic surface wvbi synthesises, reference §10)")
+            "(√γ, more correlated lines than the isotropic surface wvbi synthesises, docs/reference.md §10)")
 DISK_WHY = ("open question: on wvbi's n^-2 road a 0.3 m disk removes only waves shorter than about 1 m, which "
             "carry little of the cabin's vertical response (see the disk filter row of the road model); the "
-            "paper's 5 % may come from its misprinted Eq. 21 (reference §10)")
+            "paper's 5 % may come from its misprinted Eq. 21 (docs/reference.md §10)")
 RATIOS = ["accident", "overturning", "sideslip", "comfort_centroid", "comfort_driver", "ped_lateral",
           "ped_vertical"]
 
@@ -288,7 +288,7 @@ def table1(d):
         if q.startswith("3 ") or q.startswith("12 "):
             why = ("labelled assumption: truck12 reads Table 2's roll terms with the full track (docs/model.md, "
                    "'The truck and Table 1'); Table 2 read literally gives 2.56 and 8.20 Hz (paper "
-                   "inconsistency between its Tables 1 and 2, reference §2)")
+                   "inconsistency between its Tables 1 and 2, docs/reference.md §2)")
         d.row("Table 1, vehicle (truck12, 12 DOF)", "mode " + q, "%.2f Hz" % ref, "%.2f Hz" % v, "—", "R3",
               ("agrees within 1 %% (%s)" % pct(v / ref - 1)) if ok else "differs (%s)" % pct(v / ref - 1), why, [v])
     d.row("Table 1, vehicle (truck12, 12 DOF)", "wheel modes 5-10", "3.64-5.45 Hz (six)",
@@ -321,7 +321,7 @@ def side_force(d):
           "1", "R4 (side_force_n of the vehicle history on the approach platform)",
           ("agrees within 1 %% (%s)" % pct(mean / 36.9e3 - 1)) if within(mean, 36.9e3, 0.01) else "differs",
           "labelled assumption: the paper's coefficient tables are not published; the default table's "
-          "C_S(33.2°) is set from this datum (reference §3), so this checks the force chain (ψ, V_r, ρ, A_v), "
+          "C_S(33.2°) is set from this datum (docs/reference.md §3), so this checks the force chain (ψ, V_r, ρ, A_v), "
           "not the table", [mean, fs.min(), fs.max()])
 
 
@@ -696,7 +696,7 @@ def coherence(files, seg=10000, dx=0.01):
 
 
 def road_model(d):
-    """The road surface itself: the isotropic coherence (reference §4, Eq. 2-4) and the disk filter (Eq. 21)."""
+    """The road surface itself: the isotropic coherence (docs/reference.md §4, Eq. 2-4) and the disk filter (Eq. 21)."""
     scn = os.path.join(d.src, "scenarios/queensferry-convoy.yaml")
     sec = "Figs. 14-15: the road model (analytic references, not paper figures)"
     recs = [1] if d.smoke else [1, 2, 3, 4]
@@ -717,12 +717,12 @@ def road_model(d):
         rows.append((n0, float(np.mean(gam[band])), x * k1(x)))
     err = max(abs(a - b) for _, a, b in rows)
     tol = 3 / math.sqrt(5 * nseg)  # three standard errors of a band of 5 bins
-    d.row(sec, "isotropic coherence of two lines 2.2 m apart, γ = x K1(x), x = 2πnρ (reference §4)",
+    d.row(sec, "isotropic coherence of two lines 2.2 m apart, γ = x K1(x), x = 2πnρ (docs/reference.md §4)",
           "x K1(x): " + ", ".join("%.3f" % b for _, _, b in rows) + " at n = 0.02, 0.05, 0.1, 0.2, 0.5 c/m",
           ", ".join("%.3f" % a for _, a, _ in rows) + " (estimated from %d segments of 100 m)" % nseg,
           str(len(recs)), "R11 (cross-spectrum of r_leeward_m, r_windward_m)",
           "agrees within %.2f (3 standard errors)" % tol if err <= tol else "differs (%.2f)" % err,
-          "the paper's Eq. 3 would give √γ (reference §10); wvbi synthesises the isotropic cross-spectrum"
+          "the paper's Eq. 3 would give √γ (docs/reference.md §10); wvbi synthesises the isotropic cross-spectrum"
           if err <= tol else "open question", [a for _, a, _ in rows])
     band = (nfreq >= 0.05) & (nfreq <= 2.0)
     for corr, want in (("full", 1.0), ("none", 0.0)):
@@ -749,10 +749,10 @@ def road_model(d):
     rms = float(np.std(rf) / np.std(r))
     # high spatial frequencies are attenuated: RMS of the first differences over 1 cm
     dr = float(np.std(np.diff(rf)) / np.std(np.diff(r)))
-    d.row(sec, "disk filter (Eq. 21 as corrected, reference §10): the disk rides on the profile, r̄ ≥ r",
+    d.row(sec, "disk filter (Eq. 21 as corrected, docs/reference.md §10): the disk rides on the profile, r̄ ≥ r",
           "r̄ = max_P [r(x_P) + √(R² − d²)] − R ≥ r", "min(r̄ − r) = %.2e m; RMS r̄/r = %.4f; RMS of 1 cm "
           "slopes r̄/r = %.3f" % (below, rms, dr), "1", "R12", "agrees" if below >= -1e-9 and dr < 1 else "differs",
-          "the printed Eq. 21, r + √(R² + d²), is a misprint (reference §10); the paper's |r̄| ≤ |r| (§5.3) "
+          "the printed Eq. 21, r + √(R² + d²), is a misprint (docs/reference.md §10); the paper's |r̄| ≤ |r| (§5.3) "
           "does not hold pointwise: a disk bridges the hollows (r̄ ≥ r) and smooths only the short waves, so the "
           "RMS hardly changes on an n^-2 road", [below, rms, dr])
 
@@ -782,7 +782,9 @@ def write_report(d, path, seconds):
     L.append("- records: %s" % ("2 (smoke run: the verdicts of 2 records are not meaningful)" if d.smoke else
                                 "N_r = 100 for Figs. 5-8 (the paper's bootstrap sample, §4.1), N_r = 20 (the paper's "
                                 "N_r,ref) for Figs. 12-15 and the critical speeds"))
-    L.append("- the paper: `paper/` of the project's shared folder; its known misprints: reference §10.")
+    L.append("- the paper: A. Camara et al., \"Complete framework of wind-vehicle-bridge interaction with random road "
+             "surfaces\", *Journal of Sound and Vibration* 458 (2019) 197–217; its known misprints: "
+             "docs/reference.md §10.")
     L.append("- verdicts: *agrees within X* (the tolerance used); *differs*, and why: a paper inconsistency, a "
              "labelled assumption (named in docs/model.md or docs/pedestrian-limits.md), or an open question.\n")
     counts = {}
@@ -805,9 +807,10 @@ def write_report(d, path, seconds):
     L.append("- §5.1: the reductions 8.3 %, 117 %, 8.5 % and 219 % are relative to the reduced speed, not 'with "
              "respect to the flat pavement' (which would be 7.7 %, 54 %, 7.8 % and 69 %).")
     L.append("- Table 1 and Table 2: the roll frequencies 2.86 and 14.51 Hz do not follow from Table 2 read "
-             "literally (2.56 and 8.20 Hz); reference §2.")
+             "literally (2.56 and 8.20 Hz); docs/reference.md §2.")
     L.append("- §3 and Table 2: the truck is 8 m long in §3 and 13.45 m in Table 2.")
-    L.append("- Eq. 13 (side-slip), Eq. 3 (second wheel line), Eq. 21 (disk model): misprints, reference §10.\n")
+    L.append("- Eq. 13 (side-slip), Eq. 3 (second wheel line), Eq. 21 (disk model): misprints, "
+             "docs/reference.md §10.\n")
     L.append("## Runs\n")
     L.append("`$WORK` is the work folder (`%s` for this report); commands run from the source tree, `wvbi` is the "
              "program of the build tree. Times are wall-clock on the machine above.\n" %

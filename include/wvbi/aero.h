@@ -34,7 +34,7 @@ typedef struct wvbi_deck_rfa {
 } wvbi_deck_rfa;
 
 /* Flat plate with Jones' approximation of Wagner's function for lift and
- * moment (reference §6), quasi-steady drag and lateral-motion terms. */
+ * moment (docs/reference.md §6), quasi-steady drag and lateral-motion terms. */
 WVBI_API void wvbi_aero_rfa_flat_plate(const wvbi_deck_section *s, wvbi_deck_rfa *rfa);
 
 /* Flutter derivatives H1..H4*, A1..A4* implied by an RFA at reduced

@@ -12,7 +12,7 @@
 #include "wvbi/engine.h"
 #include "wvbi/traffic.h"
 
-/* |W(f)| of the ISO 2631-1 weightings (reference §7): kind 'k' (Wk, vertical)
+/* |W(f)| of the ISO 2631-1 weightings (docs/reference.md §7): kind 'k' (Wk, vertical)
  * or 'd' (Wd, lateral). */
 WVBI_API double wvbi_assess_weighting(char kind, double f);
 
@@ -44,7 +44,7 @@ WVBI_API void wvbi_assess_rms_free(wvbi_assess_rms *w);
 
 /* Accident ratios at one instant (Eq. 12, 13): overturning by the load
  * transfer ratio |F_ZL - F_ZW| / (F_ZL + F_ZW); side-slip
- * max(0, (|F_YW + F_YL| - mu F_ZW) / (mu F_ZL)) (reference §10 reading).
+ * max(0, (|F_YW + F_YL| - mu F_ZW) / (mu F_ZL)) (docs/reference.md §10).
  * A wheel with F_z <= 0 is off the road: its capacity is zero and its F_Y is
  * not counted. Every wheel of one side off the road: overturning 1 (the
  * vehicle is tipping), side-slip |F_Y| / (mu F_Z) of the side on the road;

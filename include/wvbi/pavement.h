@@ -12,7 +12,7 @@
 
 /* Transverse correlation of the wheel lines. */
 typedef enum wvbi_pavement_correlation {
-  WVBI_PAVEMENT_ISOTROPIC = 0, /* the isotropic surface (Eq. 19, reference §4) */
+  WVBI_PAVEMENT_ISOTROPIC = 0, /* the isotropic surface (Eq. 3-4, docs/reference.md §4) */
   WVBI_PAVEMENT_FULL,          /* the two lines of a wheel pair identical */
   WVBI_PAVEMENT_UNCORRELATED   /* independent lines */
 } wvbi_pavement_correlation;
@@ -31,7 +31,7 @@ WVBI_API double wvbi_pavement_class_gd0(char cls);
 /* ISO 8608 displacement PSD G_d(n) = G_d(n0) (n/n0)^-w [m^3]. */
 WVBI_API double wvbi_pavement_psd(double gd0, double n0, double waviness, double n);
 
-/* Disk model (Eq. 21, as corrected in reference §10): height of a rigid wheel
+/* Disk model (Eq. 21, as corrected in docs/reference.md §10): height of a rigid wheel
  * of radius R resting on the profile, minus R. r has n points spaced dr;
  * out may not alias r. R = 0 copies r. */
 WVBI_API void wvbi_pavement_disk_filter(const float *r, size_t n, double dr, double radius, float *out);

@@ -1,5 +1,5 @@
 /* wvbi stats: record-to-record statistics (paper §4.1, Eq. 20) and critical
- * wind curves (paper §5.1; reference §8). */
+ * wind curves (paper §5.1). */
 #ifndef WVBI_STATS_H
 #define WVBI_STATS_H
 

@@ -1,5 +1,5 @@
 /* wvbi wind: three-dimensional turbulent wind over the deck and the approach
- * platforms (paper Eq. 1, §3; reference §5), by the spectral representation
+ * platforms (paper Eq. 1, §3; docs/reference.md §5), by the spectral representation
  * method (Shinozuka & Deodatis 1991; Deodatis 1996): per frequency the
  * cross-spectral matrix of all points is factorised (Cholesky: in closed form
  * for points on one line, by LAPACK otherwise) and the field is synthesised
@@ -16,7 +16,7 @@
 enum { WVBI_WIND_U = 0, WVBI_WIND_V = 1, WVBI_WIND_W = 2 };
 
 /* One-sided von Karman spectrum S(n) [m^2/s^2/Hz] of component c with
- * standard deviation sigma, integral length L, mean speed U (reference §5). */
+ * standard deviation sigma, integral length L, mean speed U (docs/reference.md §5). */
 WVBI_API double wvbi_wind_spectrum(int component, double n, double U, double sigma, double L);
 
 typedef struct wvbi_wind_spec {

@@ -1,4 +1,4 @@
-/* Deck wind forces (paper Eq. 9-11; reference §6). Aerodynamic convention
+/* Deck wind forces (paper Eq. 9-11; docs/reference.md §6). Aerodynamic convention
  * inside: drag along +y (the wind), lift up (+z), angle theta and moment nose-up
  * for a wind blowing along +y, i.e. theta = -alpha and M_nose-up = -M_x. */
 #include <cblas.h>

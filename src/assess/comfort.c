@@ -1,4 +1,4 @@
-/* Comfort and accident ratios (paper Eq. 12-18; reference §7, §10). */
+/* Comfort and accident ratios (paper Eq. 12-18; docs/reference.md §7, §10). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -12,7 +12,7 @@ static double quad2(double c0, double c1, double c2, double w) {
   return re * re + im * im;
 }
 
-/* ISO 2631-1 weighting filters (reference §7), |H(j 2 pi f)| as the product
+/* ISO 2631-1 weighting filters (docs/reference.md §7), |H(j 2 pi f)| as the product
  * of its factors' magnitudes (real arithmetic: it is evaluated at every
  * frequency bin of every comfort record). */
 double wvbi_assess_weighting(char kind, double f) {
@@ -171,7 +171,7 @@ int wvbi_assess_accident(const double *Fz, const double *Fy, const int *leeward,
   }
   *eo = fabs(zl - zw) / (zl + zw); /* Eq. 12: 1 with a side off the road */
   if (zl > 0 && zw > 0) {
-    /* Eq. 13 as read in reference §10: the windward wheels slide first; the
+    /* Eq. 13 as read in docs/reference.md §10: the windward wheels slide first; the
      * rest of the lateral demand must be carried by the leeward ones. */
     *es = fmax(0.0, (fabs(y) - mu * zw) / (mu * zl));
     return 0;

@@ -1,4 +1,4 @@
-/* Coherence of the isotropic road surface (paper Eq. 4; reference §4):
+/* Coherence of the isotropic road surface (paper Eq. 4; docs/reference.md §4):
  * gamma(x) = 2^(1-nu)/Gamma(nu) x^nu K_nu(x), x = 2 pi n rho, nu = w/2.
  * K_1 by the polynomial approximations of Abramowitz & Stegun 9.8.3, 9.8.7,
  * 9.8.8 (|error| < 2.2e-7); any other order by the integral

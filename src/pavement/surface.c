@@ -1,10 +1,10 @@
-/* Random road surface (paper Eq. 2-4, 19; reference §4 and §10).
+/* Random road surface (paper Eq. 2-4, 19; docs/reference.md §4, §10).
  *
  * Every wheel line is synthesised at once, per spatial frequency, from the
  * cross-spectral matrix S_ij(n) = G_d(n) gamma(2 pi n |y_i - y_j|) of the
  * isotropic surface: S = G_d L L^T (Cholesky, LAPACK dpotrf) and line i gets
  * sqrt(2 G_d dn) sum_{j<=i} L_ij cos(2 pi n x + theta_j) (Eq. 2-3 in the
- * cross-spectral form of reference §10, which reproduces the isotropic
+ * cross-spectral form of docs/reference.md §10, which reproduces the isotropic
  * cross-spectrum exactly; the printed Eq. 3 with sqrt(G_d,x) does not).
  * The harmonic sum is evaluated with one inverse real FFT per line (FFTW3).
  *

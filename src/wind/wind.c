@@ -3,7 +3,7 @@
  * for each component c and frequency n_k = k/T, the cross-spectral matrix of
  * the points is S_c(n_k) R_c(n_k) with the exponential coherence
  * R_ij = exp(-a d_ij), a = C_c n_k / U, d_ij the distance of points i and j
- * (reference §5); R = L L^T and point j gets
+ * (docs/reference.md §5); R = L L^T and point j gets
  *   f_j(t) = sum_k sqrt(2 S_c(n_k) dn) sum_{m<=j} L_jm cos(2 pi n_k t + phi_mk),
  * evaluated for all t at once by one inverse real FFT per point (FFTW3).
  * Points share one height, so S_c is the same at every point and only R is

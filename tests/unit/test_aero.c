@@ -1,5 +1,5 @@
 /* Deck aerodynamics: the flat-plate indicial model against the closed-form
- * flutter derivatives of reference §6, the rational fit of a flutter table,
+ * flutter derivatives of docs/reference.md §6, the rational fit of a flutter table,
  * and the modal mean and buffeting forces against hand sums. */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -14,7 +14,7 @@
 
 static const wvbi_deck_section plate = {39.8, 0.12, 0.0, 0.0, 0.0, 2 * M_PI, M_PI / 2};
 
-/* T(K) for Jones' Phi(s) = 1 - 0.165 e^-0.091s - 0.335 e^-0.6s (reference §6). */
+/* T(K) for Jones' Phi(s) = 1 - 0.165 e^-0.091s - 0.335 e^-0.6s (docs/reference.md §6). */
 static void jones_T(double K, double *re, double *im) {
   const double a[2] = {0.165, 0.335}, b[2] = {0.091, 0.6};
   *re = 1.0;
@@ -36,7 +36,7 @@ static void test_flat_plate_derivatives(void **state) {
     wvbi_aero_rfa_flutter_derivatives(&r, K, H, A);
     jones_T(K, &re, &im);
     const double CLp = plate.dC_L, CMp = plate.dC_M, CD = plate.C_D;
-    /* reference §6 (lift and h down): H1, H4, A2, A3 keep their sign in wvbi's
+    /* docs/reference.md §6 (lift and h down): H1, H4, A2, A3 keep their sign in wvbi's
      * convention (lift and h up); H2, H3, A1, A4 change sign. */
     assert_near(H[0], -(CLp + CD) * re / K, 1e-12);
     assert_near(H[3], (CLp + CD) * im / K, 1e-12);

@@ -115,7 +115,7 @@ static void test_weighted_pair(void **state) {
   }
 }
 
-/* The filters reproduce the ISO 2631-1 band table (reference iso2631_band_weights.csv). */
+/* The filters reproduce the ISO 2631-1 band table (docs/reference.md §7). */
 static void test_weighting_table(void **state) {
   (void)state;
   /* fc_exact, Wk, Wd from the table */
@@ -142,7 +142,7 @@ static void test_accident_ratios(void **state) {
   const double fy[4] = {-4000, -4000, -3500, -3500};
   wvbi_assess_accident(fz, fy, lee, 4, 0.9, &eo, &es);
   assert_near(eo, 30.0 / 70.0, 1e-12);
-  /* Side-slip (Eq. 13, reference §10): (15000 - 0.9 * 20000) / (0.9 * 50000) < 0 -> 0 */
+  /* Side-slip (Eq. 13, docs/reference.md §10): (15000 - 0.9 * 20000) / (0.9 * 50000) < 0 -> 0 */
   assert_near(es, 0.0, 1e-15);
   const double fy2[4] = {-15000, -15000, -13000, -13000};
   wvbi_assess_accident(fz, fy2, lee, 4, 0.9, &eo, &es);

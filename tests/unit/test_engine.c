@@ -614,7 +614,7 @@ static void test_truck_frequencies(void **state) {
   const int idx[6] = {0, 1, 2, 3, 10, 11};
   for (int k = 0; k < 6; k++) assert_rel(f[idx[k]], table1[k], 0.01);
   for (int k = 4; k < 10; k++) assert_true(f[k] >= 3.60 && f[k] <= 5.50);
-  /* Table 2 read literally: the roll modes at 2.56 and 8.20 Hz (reference §2). */
+  /* Table 2 read literally: the roll modes at 2.56 and 8.20 Hz (docs/reference.md §2). */
   assert_int_equal(wvbi_vehicle_model_load("truck12-table2", &tr, NULL), 0);
   assert_int_equal(wvbi_vehicle_frequencies(&tr, f, NULL), 0);
   assert_near(f[2], 2.56, 0.01);

@@ -291,7 +291,7 @@ static void test_disk_filter(void **state) {
   for (size_t k = (size_t)(0.05 / dn); (double)k * dn < 0.1; k++) { raw_low += W.sxx[k]; filt_low += F.sxx[k]; }
   double raw_hi = 0, filt_hi = 0;
   for (size_t k = (size_t)(10.0 / dn); (double)k * dn < 30.0; k++) { raw_hi += W.sxx[k]; filt_hi += F.sxx[k]; }
-  /* Short waves are bridged, the more the shorter (reference §10: the rim
+  /* Short waves are bridged, the more the shorter (docs/reference.md §10: the rim
    * follows the profile where its curvature is below 1/R, so on a class B road
    * the effect is a few per cent, as the paper's §5.3 finds). */
   print_message("disk filter R = 0.3 m, road B: PSD ratio %.3f above 1/R, %.3f in 10-30 cycles/m, %.3f at 0.05-0.1\n",
