@@ -94,6 +94,10 @@ set_tests_properties(number_calls PROPERTIES LABELS structure)
 add_test(NAME symbols COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/structure/test_symbols.sh ${PROJECT_BINARY_DIR}
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(symbols PROPERTIES LABELS structure)
+# README.md, CONTRIBUTING.md and docs/ point inside the repository, at files and headings that exist
+# (tests/structure/check_links.py); no text cites the unpublished reference by section.
+add_test(NAME doc_links COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/structure/test_links.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(doc_links PROPERTIES LABELS structure)
 
 # Installed to a temporary prefix and used as a library: C (pkg-config and
 # find_package) and Python.
