@@ -1,6 +1,8 @@
 /* wvbi traffic record SCENARIO.yaml --out FILE: records the mapped state of a
  * SUMO run for traffic.kind: replay. wvbi traffic inspect SCENARIO.yaml: what
- * the mapping of the SUMO network onto the scenario's bridge found. */
+ * the mapping of the SUMO network onto the scenario's bridge found. wvbi
+ * traffic demand SCENARIO.yaml --out DIR: the SUMO demand built from the
+ * scenario's hourly counts, kept. */
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>

@@ -93,8 +93,8 @@ int sweep_estimate(const sweep_plan *p, wvbi_error *err) {
       for (size_t i = 0; i < sc->n_v; i++) case_steps += fmin(steps, len / (sc->v[i] / 3.6) / s->analysis.dt);
     }
     const double records = (double)o->records;
-    /* per step with the assessment, the default scenario's convoy (docs/performance.md, issue 15): 12.7 us for
-     * 59 modes and 9 trucks */
+    /* per step with the assessment: 13.7 us for the default convoy's 59 modes and 9 trucks, against the
+     * 12.7 us it took when this was fitted (issue 15; today's step: docs/performance.md) */
     const double per_step = 0.55e-9 * (nm * nm + 40.0 * fmin(vehicles, 100.0) * nm) + 1e-7;
     seconds += records * ((double)o->n_u * (double)sc->n_opt * case_steps * per_step +
                           (double)o->n_u * 1.1e-8 * 3 * M * N);
