@@ -53,7 +53,7 @@ include(WvbiDeps)
 # include/wvbi/. Its objects are built once and make both the static library
 # (the wvbi program, tests and benchmarks, which reach internal functions) and
 # the installed shared library, which exports only the WVBI_API functions.
-file(GLOB WVBI_SRC src/core/*.c src/output/*.c src/scenario/*.c src/stats/*.c src/bridge/*.c src/pavement/*.c
+file(GLOB WVBI_SRC src/core/*.c src/io/*.c src/scenario/*.c src/stats/*.c src/bridge/*.c src/pavement/*.c
      src/wind/*.c src/vehicle/*.c src/aero/*.c src/adapt/*.c src/engine/*.c src/traffic/*.c src/assess/*.c
      src/study/*.c src/results/*.c src/sweep/*.c)
 list(FILTER WVBI_SRC EXCLUDE REGEX "/sweep/mpi\\.c$")

@@ -1,6 +1,6 @@
 /* Benchmark: the doubles of a peak-hour traffic recording (561k rows of time,
  * position 0-2700 m, eccentricity, speed 0-40 m/s, length, lateral offset:
- * 3.4 million) as %.17g text, by snprintf and by wvbi_output_format_double.
+ * 3.4 million) as %.17g text, by snprintf and by wvbi_io_format_double.
  * Prints the median of 5 runs (or WVBI_BENCH_REPS) of each, and their ratio
  * (machine-independent); checks that both wrote the same bytes. */
 #include <stdint.h>
@@ -10,7 +10,7 @@
 
 #include "bench_util.h"
 
-#include "output/output_impl.h"
+#include "io/io_impl.h"
 
 #define ROWS 561000
 #define COLS 6
@@ -44,8 +44,8 @@ static double run(const double *v, char *out, int ours, size_t *len) {
   const double t0 = bench_now();
   char *o = out;
   for (size_t i = 0; i < (size_t)ROWS * COLS; i++) {
-    o += ours ? wvbi_output_format_double(o, v[i], 17)
-              : (size_t)snprintf(o, WVBI_OUTPUT_NUMBER_LEN, "%.*g", 17, v[i]);
+    o += ours ? wvbi_io_format_double(o, v[i], 17)
+              : (size_t)snprintf(o, WVBI_IO_NUMBER_LEN, "%.*g", 17, v[i]);
     *o++ = i % COLS == COLS - 1 ? '\n' : ',';
   }
   *len = (size_t)(o - out);
@@ -54,8 +54,8 @@ static double run(const double *v, char *out, int ours, size_t *len) {
 
 int main(void) {
   double *v = malloc(sizeof *v * ROWS * COLS);
-  char *a = malloc((size_t)ROWS * COLS * WVBI_OUTPUT_NUMBER_LEN),
-       *b = malloc((size_t)ROWS * COLS * WVBI_OUTPUT_NUMBER_LEN);
+  char *a = malloc((size_t)ROWS * COLS * WVBI_IO_NUMBER_LEN),
+       *b = malloc((size_t)ROWS * COLS * WVBI_IO_NUMBER_LEN);
   if (!v || !a || !b) return 2;
   fill(v);
   const int reps = bench_reps(5);
@@ -74,7 +74,7 @@ int main(void) {
   const double ms = ts[reps / 2], mw = tw[reps / 2];
   printf("%d doubles (%zu bytes of CSV), median of %d:\n", ROWS * COLS, na, reps);
   printf("  snprintf %%.17g            %8.3f s  %6.1f ns/double\n", ms, 1e9 * ms / (ROWS * COLS));
-  printf("  wvbi_output_format_double %8.3f s  %6.1f ns/double  (%.1f x faster)\n", mw,
+  printf("  wvbi_io_format_double %8.3f s  %6.1f ns/double  (%.1f x faster)\n", mw,
          1e9 * mw / (ROWS * COLS), ms / mw);
   bench_emit("format_snprintf_s", ms);
   bench_emit("format_wvbi_s", mw);

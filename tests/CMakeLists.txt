@@ -23,7 +23,7 @@ wvbi_unit_test(test_stats)
 wvbi_unit_test(test_traffic)
 wvbi_unit_test(test_vehicle)
 wvbi_unit_test(test_parsers) # hostile input (issue 13, tests/fuzz)
-wvbi_unit_test(test_output)
+wvbi_unit_test(test_io)
 wvbi_unit_test(test_recording) # recordings parsed once per process (src/traffic/recording.c)
 
 add_test(NAME cli_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_errors.sh $<TARGET_FILE:wvbi>

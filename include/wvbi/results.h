@@ -12,7 +12,7 @@
 #include <stdint.h>
 
 #include "wvbi/core.h"
-#include "wvbi/output.h"
+#include "wvbi/io.h"
 #include "wvbi/scenario.h"
 #include "wvbi/stats.h"
 

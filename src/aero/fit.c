@@ -11,17 +11,17 @@
 #include <string.h>
 
 #include "wvbi/aero.h"
-#include "wvbi/output.h"
+#include "wvbi/io.h"
 
 int wvbi_aero_flutter_load(const char *csv, wvbi_flutter_table *t, wvbi_error *err) {
   memset(t, 0, sizeof *t);
   wvbi_csv_table tab;
-  int rc = wvbi_output_csv_read(csv, &tab, err);
+  int rc = wvbi_io_csv_read(csv, &tab, err);
   if (rc) return rc;
   static const char *cols[9] = {"K", "H1", "H2", "H3", "H4", "A1", "A2", "A3", "A4"};
   long ci[9];
   for (int k = 0; k < 9; k++)
-    if ((ci[k] = wvbi_output_csv_column(&tab, cols[k])) < 0) {
+    if ((ci[k] = wvbi_io_csv_column(&tab, cols[k])) < 0) {
       rc = wvbi_error_set(err, WVBI_EINPUT, "%s:1: expected columns K,H1,H2,H3,H4,A1,A2,A3,A4, missing %s", csv, cols[k]);
       goto done;
     }
@@ -33,7 +33,7 @@ int wvbi_aero_flutter_load(const char *csv, wvbi_flutter_table *t, wvbi_error *e
   for (size_t r = 0; r < tab.n_rows; r++) {
     double v[9];
     for (int k = 0; k < 9; k++)
-      if ((rc = wvbi_output_csv_get_double(&tab, r, (size_t)ci[k], &v[k], err))) goto done;
+      if ((rc = wvbi_io_csv_get_double(&tab, r, (size_t)ci[k], &v[k], err))) goto done;
     if (!(v[0] > 0) || (r > 0 && !(v[0] > t->K[r - 1]))) {
       rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: K must be > 0 and increasing, found %g", csv, tab.line[r], v[0]);
       goto done;
@@ -45,7 +45,7 @@ int wvbi_aero_flutter_load(const char *csv, wvbi_flutter_table *t, wvbi_error *e
     }
   }
 done:
-  wvbi_output_csv_table_free(&tab);
+  wvbi_io_csv_table_free(&tab);
   return rc;
 }
 

@@ -4,7 +4,7 @@
 #include <string.h>
 
 #include "wvbi/assess.h"
-#include "wvbi/output.h"
+#include "wvbi/io.h"
 
 /* |c0 + c1 s + c2 s^2|^2 at s = j w. */
 static double quad2(double c0, double c1, double c2, double w) {
@@ -185,19 +185,19 @@ int wvbi_assess_accident(const double *Fz, const double *Fy, const int *leeward,
 int wvbi_assess_ped_curves_load(const char *csv, wvbi_ped_curves *c, wvbi_error *err) {
   memset(c, 0, sizeof *c);
   wvbi_csv_table t;
-  int rc = wvbi_output_csv_read(csv, &t, err);
+  int rc = wvbi_io_csv_read(csv, &t, err);
   if (rc) return rc;
-  long ci[3] = {wvbi_output_csv_column(&t, "fc_hz"), wvbi_output_csv_column(&t, "vertical_ms2"), wvbi_output_csv_column(&t, "lateral_ms2")};
+  long ci[3] = {wvbi_io_csv_column(&t, "fc_hz"), wvbi_io_csv_column(&t, "vertical_ms2"), wvbi_io_csv_column(&t, "lateral_ms2")};
   if (ci[0] < 0 || ci[1] < 0 || ci[2] < 0) rc = wvbi_error_set(err, WVBI_EINPUT, "%s:1: expected columns fc_hz,vertical_ms2,lateral_ms2", csv);
   else if (t.n_rows < 1 || t.n_rows > 64) rc = wvbi_error_set(err, WVBI_EINPUT, "%s: expected 1 to 64 rows", csv);
   for (size_t r = 0; !rc && r < t.n_rows; r++) {
-    if ((rc = wvbi_output_csv_get_double(&t, r, (size_t)ci[0], &c->fc[r], err))) break;
-    if ((rc = wvbi_output_csv_get_double(&t, r, (size_t)ci[1], &c->vertical[r], err))) break;
-    if ((rc = wvbi_output_csv_get_double(&t, r, (size_t)ci[2], &c->lateral[r], err))) break;
+    if ((rc = wvbi_io_csv_get_double(&t, r, (size_t)ci[0], &c->fc[r], err))) break;
+    if ((rc = wvbi_io_csv_get_double(&t, r, (size_t)ci[1], &c->vertical[r], err))) break;
+    if ((rc = wvbi_io_csv_get_double(&t, r, (size_t)ci[2], &c->lateral[r], err))) break;
     if (!(c->vertical[r] > 0) || !(c->lateral[r] > 0) || (r > 0 && !(c->fc[r] > c->fc[r - 1])))
       rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: expected increasing fc_hz and admissible accelerations > 0", csv, t.line[r]);
   }
   c->n = rc ? 0 : t.n_rows;
-  wvbi_output_csv_table_free(&t);
+  wvbi_io_csv_table_free(&t);
   return rc;
 }

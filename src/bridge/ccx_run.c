@@ -21,7 +21,7 @@
 #include <unistd.h>
 
 #include "wvbi/bridge.h"
-#include "wvbi/output.h"
+#include "wvbi/io.h"
 
 /* Finds ccx on PATH (execvp would, but the cache key wants its real path). */
 static int find_ccx(char *out, size_t n) {
@@ -153,7 +153,7 @@ static int solve(const char *inp, const char *text, size_t len, const char *dir,
   }
   char record[128];
   snprintf(path, sizeof path, "%s/complete", part);
-  if (!rc && (run_record(part, record, sizeof record) || wvbi_output_write_text(path, record, err)))
+  if (!rc && (run_record(part, record, sizeof record) || wvbi_io_write_text(path, record, err)))
     rc = wvbi_error_set(err, WVBI_EIO, "%s: cannot record the run", part);
   if (!rc) rc = keep_run(part, dir, err);
   if (rc && !failed) wvbi_core_remove_dir(part);

@@ -5,7 +5,7 @@
 #include <string.h>
 
 #include "wvbi/bridge.h"
-#include "wvbi/output.h"
+#include "wvbi/io.h"
 
 static int parse_kind(const char *s, wvbi_mode_kind *k) {
   static const char *names[] = {"vertical", "lateral", "torsional", "coupled"};
@@ -16,10 +16,10 @@ static int parse_kind(const char *s, wvbi_mode_kind *k) {
 
 static int import_frequencies(const char *path, wvbi_csv_table *t,
                               long cols[4], wvbi_error *err) {
-  int rc = wvbi_output_csv_read(path, t, err);
+  int rc = wvbi_io_csv_read(path, t, err);
   if (rc) return rc;
   static const char *names[4] = {"mode", "frequency_hz", "damping_ratio", "kind"};
-  for (int i = 0; i < 4; i++) cols[i] = wvbi_output_csv_column(t, names[i]);
+  for (int i = 0; i < 4; i++) cols[i] = wvbi_io_csv_column(t, names[i]);
   if (cols[0] < 0 || cols[1] < 0)
     return wvbi_error_set(err, WVBI_EINPUT, "%s:1: expected columns mode,frequency_hz[,damping_ratio[,kind]], found '%s%s'",
                           path, t->header[0], t->n_cols > 1 ? ",..." : "");
@@ -33,8 +33,8 @@ int wvbi_bridge_modes_import(const char *freq_csv, const char *shapes_csv, doubl
   wvbi_csv_table ft, st;
   long fc[4];
   int rc = import_frequencies(freq_csv, &ft, fc, err);
-  if (rc) { wvbi_output_csv_table_free(&ft); return rc; }
-  if ((rc = wvbi_output_csv_read(shapes_csv, &st, err))) { wvbi_output_csv_table_free(&ft); return rc; }
+  if (rc) { wvbi_io_csv_table_free(&ft); return rc; }
+  if ((rc = wvbi_io_csv_read(shapes_csv, &st, err))) { wvbi_io_csv_table_free(&ft); return rc; }
   const size_t nm = ft.n_rows, nn = st.n_rows;
   wvbi_modes *m = NULL;
   if (strcmp(st.header[0], "x_m") != 0) {
@@ -55,19 +55,19 @@ int wvbi_bridge_modes_import(const char *freq_csv, const char *shapes_csv, doubl
   if (!m) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto done; }
   for (size_t j = 0; j < nm; j++) {
     double num, f, xi = default_damping;
-    if ((rc = wvbi_output_csv_get_double(&ft, j, (size_t)fc[0], &num, err))) goto done;
+    if ((rc = wvbi_io_csv_get_double(&ft, j, (size_t)fc[0], &num, err))) goto done;
     if (num != (double)(j + 1)) {
       rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: expected mode %zu (modes numbered 1, 2, ... in order), found %s",
                           freq_csv, ft.line[j], j + 1, ft.rows[j][fc[0]]);
       goto done;
     }
-    if ((rc = wvbi_output_csv_get_double(&ft, j, (size_t)fc[1], &f, err))) goto done;
+    if ((rc = wvbi_io_csv_get_double(&ft, j, (size_t)fc[1], &f, err))) goto done;
     if (!(f > 0) || (j > 0 && f < m->freq_hz[j - 1])) {
       rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: frequency_hz must be > 0 and not decreasing, found %s",
                           freq_csv, ft.line[j], ft.rows[j][fc[1]]);
       goto done;
     }
-    if (fc[2] >= 0 && (rc = wvbi_output_csv_get_double(&ft, j, (size_t)fc[2], &xi, err))) goto done;
+    if (fc[2] >= 0 && (rc = wvbi_io_csv_get_double(&ft, j, (size_t)fc[2], &xi, err))) goto done;
     if (!(xi >= 0 && xi < 1)) {
       rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: damping_ratio must be in [0, 1), found %g",
                           freq_csv, fc[2] >= 0 ? ft.line[j] : 0, xi);
@@ -95,7 +95,7 @@ int wvbi_bridge_modes_import(const char *freq_csv, const char *shapes_csv, doubl
     }
   }
   for (size_t i = 0; i < nn; i++) {
-    if ((rc = wvbi_output_csv_get_double(&st, i, 0, &m->x[i], err))) goto done;
+    if ((rc = wvbi_io_csv_get_double(&st, i, 0, &m->x[i], err))) goto done;
     if (i > 0 && !(m->x[i] > m->x[i - 1])) {
       rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: x_m must be strictly increasing, found %s after %s",
                           shapes_csv, st.line[i], st.rows[i][0], st.rows[i - 1][0]);
@@ -104,7 +104,7 @@ int wvbi_bridge_modes_import(const char *freq_csv, const char *shapes_csv, doubl
     for (size_t j = 0; j < nm; j++)
       for (size_t c = 0; c < 3; c++) {
         double *v = &m->phi[(j * nn + i) * 3 + c];
-        if ((rc = wvbi_output_csv_get_double(&st, i, 1 + 3 * j + c, v, err))) goto done;
+        if ((rc = wvbi_io_csv_get_double(&st, i, 1 + 3 * j + c, v, err))) goto done;
         if (!(fabs(*v) < WVBI_BRIDGE_MAX_SHAPE)) {
           rc = wvbi_error_set(
               err, WVBI_EINPUT,
@@ -131,45 +131,45 @@ int wvbi_bridge_modes_import(const char *freq_csv, const char *shapes_csv, doubl
   m = NULL;
 done:
   wvbi_bridge_modes_free(m);
-  wvbi_output_csv_table_free(&ft);
-  wvbi_output_csv_table_free(&st);
+  wvbi_io_csv_table_free(&ft);
+  wvbi_io_csv_table_free(&st);
   return rc;
 }
 
 int wvbi_bridge_modes_export(const wvbi_modes *m, const char *freq_csv, const char *shapes_csv,
                       wvbi_error *err) {
   wvbi_csv_writer w;
-  int rc = wvbi_output_csv_open(&w, freq_csv, err);
+  int rc = wvbi_io_csv_open(&w, freq_csv, err);
   if (rc) return rc;
-  wvbi_output_csv_field_str(&w, "mode");
-  wvbi_output_csv_field_str(&w, "frequency_hz");
-  wvbi_output_csv_field_str(&w, "damping_ratio");
-  wvbi_output_csv_field_str(&w, "kind");
-  wvbi_output_csv_end_row(&w);
+  wvbi_io_csv_field_str(&w, "mode");
+  wvbi_io_csv_field_str(&w, "frequency_hz");
+  wvbi_io_csv_field_str(&w, "damping_ratio");
+  wvbi_io_csv_field_str(&w, "kind");
+  wvbi_io_csv_end_row(&w);
   for (size_t j = 0; j < m->n_modes; j++) {
-    wvbi_output_csv_field_long(&w, (long)(j + 1));
-    wvbi_output_csv_field_double(&w, m->freq_hz[j]);
-    wvbi_output_csv_field_double(&w, m->damping[j]);
-    wvbi_output_csv_field_str(&w, wvbi_bridge_mode_kind_str(m->kind[j]));
-    wvbi_output_csv_end_row(&w);
+    wvbi_io_csv_field_long(&w, (long)(j + 1));
+    wvbi_io_csv_field_double(&w, m->freq_hz[j]);
+    wvbi_io_csv_field_double(&w, m->damping[j]);
+    wvbi_io_csv_field_str(&w, wvbi_bridge_mode_kind_str(m->kind[j]));
+    wvbi_io_csv_end_row(&w);
   }
-  if ((rc = wvbi_output_csv_close(&w, err))) return rc;
-  if ((rc = wvbi_output_csv_open(&w, shapes_csv, err))) return rc;
-  wvbi_output_csv_field_str(&w, "x_m");
+  if ((rc = wvbi_io_csv_close(&w, err))) return rc;
+  if ((rc = wvbi_io_csv_open(&w, shapes_csv, err))) return rc;
+  wvbi_io_csv_field_str(&w, "x_m");
   for (size_t j = 0; j < m->n_modes; j++) {
     char name[32];
     static const char *comp[3] = {"p", "h", "alpha"};
     for (int c = 0; c < 3; c++) {
       snprintf(name, sizeof name, "%s_%zu", comp[c], j + 1);
-      wvbi_output_csv_field_str(&w, name);
+      wvbi_io_csv_field_str(&w, name);
     }
   }
-  wvbi_output_csv_end_row(&w);
+  wvbi_io_csv_end_row(&w);
   for (size_t i = 0; i < m->n_nodes; i++) {
-    wvbi_output_csv_field_double(&w, m->x[i]);
+    wvbi_io_csv_field_double(&w, m->x[i]);
     for (size_t j = 0; j < m->n_modes; j++)
-      for (size_t c = 0; c < 3; c++) wvbi_output_csv_field_double(&w, m->phi[(j * m->n_nodes + i) * 3 + c]);
-    wvbi_output_csv_end_row(&w);
+      for (size_t c = 0; c < 3; c++) wvbi_io_csv_field_double(&w, m->phi[(j * m->n_nodes + i) * 3 + c]);
+    wvbi_io_csv_end_row(&w);
   }
-  return wvbi_output_csv_close(&w, err);
+  return wvbi_io_csv_close(&w, err);
 }

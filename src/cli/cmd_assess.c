@@ -6,7 +6,7 @@
 
 #include "cli/cli.h"
 #include "wvbi/assess.h"
-#include "wvbi/output.h"
+#include "wvbi/io.h"
 
 static const char *assess_help =
     "usage: wvbi assess-accel FILE.csv --weighting Wk|Wd [--column NAME] [--dt S]\n"
@@ -45,8 +45,8 @@ static double printed_unit(const char *s) {
  * else the line that is not. */
 static int uniform_step(const wvbi_csv_table *t, size_t tc, double *dt, wvbi_error *err) {
   double t0, t1;
-  int rc = wvbi_output_csv_get_double(t, 0, tc, &t0, err);
-  if (!rc) rc = wvbi_output_csv_get_double(t, t->n_rows - 1, tc, &t1, err);
+  int rc = wvbi_io_csv_get_double(t, 0, tc, &t0, err);
+  if (!rc) rc = wvbi_io_csv_get_double(t, t->n_rows - 1, tc, &t1, err);
   if (rc) return rc;
   *dt = (t1 - t0) / (double)(t->n_rows - 1);
   if (!(*dt > 0)) return wvbi_error_set(err, WVBI_EINPUT, "%s: t_s must increase, from %g to %g s", t->path, t0, t1);
@@ -57,7 +57,7 @@ static int uniform_step(const wvbi_csv_table *t, size_t tc, double *dt, wvbi_err
   const double slack = unit < 0.25 * *dt ? fmax(1e-3 * *dt, 1.0001 * unit) : 1e-3 * *dt;
   for (size_t r = 1; r < t->n_rows; r++) {
     double ti;
-    if ((rc = wvbi_output_csv_get_double(t, r, tc, &ti, err))) return rc;
+    if ((rc = wvbi_io_csv_get_double(t, r, tc, &ti, err))) return rc;
     if (!(fabs(ti - prev - *dt) <= slack))
       return wvbi_error_set(err, WVBI_EINPUT,
                             "%s:%zu: t_s = %g s: expected uniform sampling, %g s after the row before (found %g s)", t->path,
@@ -81,18 +81,18 @@ int cli_assess_accel(int argc, char **argv) {
   }
   wvbi_error err = {0};
   wvbi_csv_table t;
-  int rc = wvbi_output_csv_read(file, &t, &err);
+  int rc = wvbi_io_csv_read(file, &t, &err);
   double *a = NULL;
   if (rc) goto done;
   long col = -1;
-  if (column) col = wvbi_output_csv_column(&t, column);
+  if (column) col = wvbi_io_csv_column(&t, column);
   else
     for (size_t c = 0; c < t.n_cols && col < 0; c++)
       if (!strncmp(t.header[c], "a_", 2) || !strncmp(t.header[c], "az", 2) || !strncmp(t.header[c], "ay", 2) || !strncmp(t.header[c], "acc", 3))
         col = (long)c;
   if (col < 0) { rc = wvbi_error_set(&err, WVBI_EINPUT, "%s:1: no acceleration column%s%s", file, column ? " named " : " (use --column)", column ? column : ""); goto done; }
   if (t.n_rows < 16) { rc = wvbi_error_set(&err, WVBI_EINPUT, "%s: expected at least 16 samples, found %zu", file, t.n_rows); goto done; }
-  long tc = wvbi_output_csv_column(&t, "t_s");
+  long tc = wvbi_io_csv_column(&t, "t_s");
   if (val[2] && !(dt >= 1e-5 && dt <= 1.0)) {
     rc = wvbi_error_set(&err, WVBI_EINPUT, "--dt: expected a time step in [1e-05, 1] s, found %s", val[2]);
     goto done;
@@ -118,7 +118,7 @@ int cli_assess_accel(int argc, char **argv) {
   a = malloc(t.n_rows * sizeof *a);
   if (!a) { rc = wvbi_error_set(&err, WVBI_ENOMEM, "out of memory"); goto done; }
   for (size_t r = 0; r < t.n_rows; r++) {
-    if ((rc = wvbi_output_csv_get_double(&t, r, (size_t)col, &a[r], &err))) goto done;
+    if ((rc = wvbi_io_csv_get_double(&t, r, (size_t)col, &a[r], &err))) goto done;
     if (fabs(a[r]) > 1e4) {
       rc = wvbi_error_set(&err, WVBI_EINPUT, "%s:%zu: column '%s': expected an acceleration within +-1e4 m/s^2 (1000 g), found %g",
                           file, t.line[r], t.header[col], a[r]);
@@ -135,6 +135,6 @@ int cli_assess_accel(int argc, char **argv) {
 done:
   if (rc) cli_report("assess-accel", &err);
   free(a);
-  wvbi_output_csv_table_free(&t);
+  wvbi_io_csv_table_free(&t);
   return cli_exit_code(rc);
 }

@@ -4,7 +4,7 @@
 #include <string.h>
 
 #include "cli/cli.h"
-#include "wvbi/output.h"
+#include "wvbi/io.h"
 
 static const char *modes_help =
     "usage: wvbi modes SCENARIO.yaml [--out DIR] [--no-plot]\n"
@@ -76,9 +76,9 @@ int cli_modes(int argc, char **argv) {
   if (m->n_modes > 12) printf("  ... %zu more up to %.3f Hz\n", m->n_modes - 12, m->freq_hz[m->n_modes - 1]);
   gp = plot_script(s, m);
   char *gp_path = wvbi_core_path_join(dir, "modes.gp");
-  if (gp && gp_path && !(rc = wvbi_output_write_text(gp_path, gp, &err)) && plot) {
+  if (gp && gp_path && !(rc = wvbi_io_write_text(gp_path, gp, &err)) && plot) {
     wvbi_error perr = {0};
-    if (wvbi_output_run_gnuplot(dir, "modes.gp", &perr)) cli_report("modes", &perr);
+    if (wvbi_io_run_gnuplot(dir, "modes.gp", &perr)) cli_report("modes", &perr);
     else printf("wrote %s/modes.png\n", dir);
   }
   free(gp_path);

@@ -4,7 +4,7 @@
 #include <string.h>
 
 #include "cli/cli.h"
-#include "wvbi/output.h"
+#include "wvbi/io.h"
 #include "wvbi/pavement.h"
 
 static const char *pavement_help =
@@ -56,39 +56,39 @@ static char *plot_script(const char *csv, int filtered, int all) {
 static int write_csv(const char *path, const wvbi_surface *s, const wvbi_surface_spec *sp, long lee,
                      long win, int all, wvbi_error *err) {
   wvbi_csv_writer w;
-  int rc = wvbi_output_csv_open(&w, path, err);
+  int rc = wvbi_io_csv_open(&w, path, err);
   if (rc) return rc;
-  wvbi_output_csv_field_str(&w, "x_m");
+  wvbi_io_csv_field_str(&w, "x_m");
   if (all) {
     for (size_t l = 0; l < s->n_lines; l++) {
       char name[48];
       snprintf(name, sizeof name, "r_y%+.3f_m", sp->lines[l].y);
-      wvbi_output_csv_field_str(&w, name);
+      wvbi_io_csv_field_str(&w, name);
     }
   } else {
-    wvbi_output_csv_field_str(&w, "r_leeward_m");
-    wvbi_output_csv_field_str(&w, "r_windward_m");
+    wvbi_io_csv_field_str(&w, "r_leeward_m");
+    wvbi_io_csv_field_str(&w, "r_windward_m");
     if (s->n_radii) {
-      wvbi_output_csv_field_str(&w, "r_leeward_filtered_m");
-      wvbi_output_csv_field_str(&w, "r_windward_filtered_m");
+      wvbi_io_csv_field_str(&w, "r_leeward_filtered_m");
+      wvbi_io_csv_field_str(&w, "r_windward_filtered_m");
     }
   }
-  wvbi_output_csv_end_row(&w);
+  wvbi_io_csv_end_row(&w);
   for (size_t i = 0; i < s->n_points; i++) {
-    wvbi_output_csv_field_double_prec(&w, s->x0 + (double)i * s->dr, 10);
+    wvbi_io_csv_field_double_prec(&w, s->x0 + (double)i * s->dr, 10);
     if (all) {
-      for (size_t l = 0; l < s->n_lines; l++) wvbi_output_csv_field_double_prec(&w, s->r[l * s->n_points + i], 7);
+      for (size_t l = 0; l < s->n_lines; l++) wvbi_io_csv_field_double_prec(&w, s->r[l * s->n_points + i], 7);
     } else {
-      wvbi_output_csv_field_double_prec(&w, s->r[(size_t)lee * s->n_points + i], 7);
-      wvbi_output_csv_field_double_prec(&w, s->r[(size_t)win * s->n_points + i], 7);
+      wvbi_io_csv_field_double_prec(&w, s->r[(size_t)lee * s->n_points + i], 7);
+      wvbi_io_csv_field_double_prec(&w, s->r[(size_t)win * s->n_points + i], 7);
       if (s->n_radii) {
-        wvbi_output_csv_field_double_prec(&w, s->r_filtered[(size_t)lee * s->n_points + i], 7);
-        wvbi_output_csv_field_double_prec(&w, s->r_filtered[(size_t)win * s->n_points + i], 7);
+        wvbi_io_csv_field_double_prec(&w, s->r_filtered[(size_t)lee * s->n_points + i], 7);
+        wvbi_io_csv_field_double_prec(&w, s->r_filtered[(size_t)win * s->n_points + i], 7);
       }
     }
-    wvbi_output_csv_end_row(&w);
+    wvbi_io_csv_end_row(&w);
   }
-  return wvbi_output_csv_close(&w, err);
+  return wvbi_io_csv_close(&w, err);
 }
 
 int cli_pavement(int argc, char **argv) {
@@ -162,10 +162,10 @@ int cli_pavement(int argc, char **argv) {
   char *gp = plot_script(path, surf->n_radii > 0 && !all, all);
   char gp_path[4096];
   snprintf(gp_path, sizeof gp_path, "%.*s.gp", (int)(strlen(path) > 4 ? strlen(path) - 4 : strlen(path)), path);
-  if (gp && !wvbi_output_write_text(gp_path, gp, &err)) {
+  if (gp && !wvbi_io_write_text(gp_path, gp, &err)) {
     const char *gb = strrchr(gp_path, '/');
     wvbi_error perr = {0};
-    if (wvbi_output_run_gnuplot(dir, gb ? gb + 1 : gp_path, &perr)) cli_report("pavement", &perr);
+    if (wvbi_io_run_gnuplot(dir, gb ? gb + 1 : gp_path, &perr)) cli_report("pavement", &perr);
   }
   free(gp);
 done:

@@ -8,7 +8,7 @@
 #include <string.h>
 
 #include "cli/cli.h"
-#include "wvbi/output.h"
+#include "wvbi/io.h"
 #include "wvbi/pavement.h"
 #include "wvbi/traffic.h"
 #include "wvbi/vehicle.h"
@@ -183,9 +183,9 @@ static int plot_network(const char *dir, const wvbi_scenario *s, const wvbi_traf
   else snprintf(out, len + 1, "%s", tpl);
   free(tpl);
   snprintf(path, sizeof path, "%s/network.gp", dir);
-  rc = wvbi_output_write_text(path, out, err);
+  rc = wvbi_io_write_text(path, out, err);
   free(out);
-  if (!rc) rc = wvbi_output_run_gnuplot(dir, "network.gp", err);
+  if (!rc) rc = wvbi_io_run_gnuplot(dir, "network.gp", err);
   return rc;
 }
 

@@ -5,7 +5,7 @@
 #include <string.h>
 
 #include "cli/cli.h"
-#include "wvbi/output.h"
+#include "wvbi/io.h"
 #include "wvbi/wind.h"
 
 static const char *wind_help =
@@ -115,21 +115,21 @@ int cli_wind(int argc, char **argv) {
     path = wvbi_core_path_join(dir, name);
   }
   if ((rc = wvbi_core_mkdir_p(dir, &err))) goto done;
-  if ((rc = wvbi_output_csv_open(&w, path, &err))) goto done;
+  if ((rc = wvbi_io_csv_open(&w, path, &err))) goto done;
   static const char *cols[5] = {"t_s", "x_m", "u_ms", "v_ms", "w_ms"};
-  for (int c = 0; c < 5; c++) wvbi_output_csv_field_str(&w, cols[c]);
-  wvbi_output_csv_end_row(&w);
+  for (int c = 0; c < 5; c++) wvbi_io_csv_field_str(&w, cols[c]);
+  wvbi_io_csv_end_row(&w);
   for (size_t i = 0; i < rec->n_steps; i++)
     for (size_t p = 0; p < np; p++) {
       double v[3];
       const double t = (double)i * rec->dt;
       wvbi_wind_sample(rec, px[p], t, v);
-      wvbi_output_csv_field_double_prec(&w, t, 10);
-      wvbi_output_csv_field_double_prec(&w, px[p], 10);
-      for (int c = 0; c < 3; c++) wvbi_output_csv_field_double_prec(&w, v[c], 7);
-      wvbi_output_csv_end_row(&w);
+      wvbi_io_csv_field_double_prec(&w, t, 10);
+      wvbi_io_csv_field_double_prec(&w, px[p], 10);
+      for (int c = 0; c < 3; c++) wvbi_io_csv_field_double_prec(&w, v[c], 7);
+      wvbi_io_csv_end_row(&w);
     }
-  if ((rc = wvbi_output_csv_close(&w, &err))) goto done;
+  if ((rc = wvbi_io_csv_close(&w, &err))) goto done;
   printf("wrote %s: record %ld, U = %g m/s, %zu points x %zu steps of %g s\n", path, record, U, np, rec->n_steps, rec->dt);
   const char *base = strrchr(path, '/');
   base = base ? base + 1 : path;
@@ -139,12 +139,12 @@ int cli_wind(int argc, char **argv) {
   char *gp = plot_script(base, png, np, px);
   char *gp_path = wvbi_core_path_join(dir, gpn);
   wvbi_error perr = {0};
-  if (gp && gp_path && !wvbi_output_write_text(gp_path, gp, &perr) && wvbi_output_run_gnuplot(dir, gpn, &perr))
+  if (gp && gp_path && !wvbi_io_write_text(gp_path, gp, &perr) && wvbi_io_run_gnuplot(dir, gpn, &perr))
     cli_report("wind", &perr);
   free(gp);
   free(gp_path);
 done:
-  if (w.f) wvbi_output_csv_abort(&w);
+  if (w.f) wvbi_io_csv_abort(&w);
   if (rc) cli_report("wind", &err);
   free(px);
   free(path);

@@ -252,7 +252,7 @@ int wvbi_results_write_manifest(const wvbi_results_set *rs, const wvbi_results_m
     else {
       strcpy(text, head);
       strcat(text, e.buf);
-      rc = wvbi_output_write_text(path, text, err);
+      rc = wvbi_io_write_text(path, text, err);
       free(text);
     }
   }

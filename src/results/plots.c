@@ -49,7 +49,7 @@ static void plots_finish(plot_log *log) {
     snprintf(script, sizeof script, "%s.gp", name);
     snprintf(png, sizeof png, "%s/%s.png", log->dir, name);
     wvbi_error e = {0};
-    if (wvbi_output_wait_gnuplot(log->drawing[i].pid, log->dir, script, &e)) {
+    if (wvbi_io_wait_gnuplot(log->drawing[i].pid, log->dir, script, &e)) {
       remove(png);
       plot_failed(log, name, e.msg);
     } else if (!png_complete(png)) {
@@ -103,7 +103,7 @@ static void plot(plot_log *log, const char *name, size_t n_vars, const char *con
   snprintf(png, sizeof png, "%s/%s.png", dir, name);
   if (log->n_drawing == MAX_PLOTS) plots_finish(log);
   long pid = 0;
-  if (!out || wvbi_output_write_text(path, out, &e) || wvbi_output_start_gnuplot(dir, script, &pid, &e)) {
+  if (!out || wvbi_io_write_text(path, out, &e) || wvbi_io_start_gnuplot(dir, script, &pid, &e)) {
     remove(png);
     plot_failed(log, name, e.msg);
   } else {

@@ -103,25 +103,25 @@ void wvbi_results_case_label(const wvbi_results_set *rs, size_t i, char *buf, si
 static void case_columns(wvbi_csv_writer *w, const wvbi_results_set *rs, size_t i) {
   const wvbi_results_case *c = &rs->cases[i];
   const wvbi_results_group *g = &rs->groups[c->group];
-  wvbi_output_csv_field_str(w, g->scenario);
-  wvbi_output_csv_field_double_prec(w, rs->u[c->iu], 10);
-  wvbi_output_csv_field_str(w, g->road);
-  wvbi_output_csv_field_str(w, wvbi_scenario_correlation_name(g->corr));
-  wvbi_output_csv_field_double_prec(w, g->wheel_radius, 10);
-  wvbi_output_csv_field_double_prec(w, c->V, 10);
+  wvbi_io_csv_field_str(w, g->scenario);
+  wvbi_io_csv_field_double_prec(w, rs->u[c->iu], 10);
+  wvbi_io_csv_field_str(w, g->road);
+  wvbi_io_csv_field_str(w, wvbi_scenario_correlation_name(g->corr));
+  wvbi_io_csv_field_double_prec(w, g->wheel_radius, 10);
+  wvbi_io_csv_field_double_prec(w, c->V, 10);
 }
 
 static void header(wvbi_csv_writer *w, const char *const *cols, size_t n, int ratios) {
-  for (size_t i = 0; i < n; i++) wvbi_output_csv_field_str(w, cols[i]);
-  for (int k = 0; ratios && k < WVBI_N_RATIOS; k++) wvbi_output_csv_field_str(w, wvbi_scenario_ratio_name((wvbi_ratio)k));
-  wvbi_output_csv_end_row(w);
+  for (size_t i = 0; i < n; i++) wvbi_io_csv_field_str(w, cols[i]);
+  for (int k = 0; ratios && k < WVBI_N_RATIOS; k++) wvbi_io_csv_field_str(w, wvbi_scenario_ratio_name((wvbi_ratio)k));
+  wvbi_io_csv_end_row(w);
 }
 
 
 static int open_in(wvbi_csv_writer *w, const char *dir, const char *name, wvbi_error *err) {
   char path[4400];
   snprintf(path, sizeof path, "%s/%s", dir, name);
-  return wvbi_output_csv_open(w, path, err);
+  return wvbi_io_csv_open(w, path, err);
 }
 
 /* cases.csv: one row per case and record analysed. */
@@ -135,11 +135,11 @@ static int write_cases(const wvbi_results_set *rs, size_t n, const char *dir, wv
     for (size_t r = 1; r <= n; r++) {
       if (!analysed(rs, i, r)) continue;
       case_columns(&w, rs, i);
-      wvbi_output_csv_field_long(&w, (long)r);
-      for (int k = 0; k < WVBI_N_RATIOS; k++) wvbi_output_csv_field_double_prec(&w, wvbi_results_peak(rs, i, r)[k], 10);
-      wvbi_output_csv_end_row(&w);
+      wvbi_io_csv_field_long(&w, (long)r);
+      for (int k = 0; k < WVBI_N_RATIOS; k++) wvbi_io_csv_field_double_prec(&w, wvbi_results_peak(rs, i, r)[k], 10);
+      wvbi_io_csv_end_row(&w);
     }
-  return wvbi_output_csv_close(&w, err);
+  return wvbi_io_csv_close(&w, err);
 }
 
 /* summary.csv: per case and ratio, the record statistics. */
@@ -156,18 +156,18 @@ static int write_summary(const wvbi_results_set *rs, size_t n, const char *dir, 
       wvbi_stats st;
       if ((rc = wvbi_results_stats(rs, i, k, n, 0, &st))) break;
       case_columns(&w, rs, i);
-      wvbi_output_csv_field_str(&w, wvbi_scenario_ratio_name((wvbi_ratio)k));
-      wvbi_output_csv_field_long(&w, (long)m);
+      wvbi_io_csv_field_str(&w, wvbi_scenario_ratio_name((wvbi_ratio)k));
+      wvbi_io_csv_field_long(&w, (long)m);
       const double v[5] = {st.mean, st.std, st.ci_low, st.ci_high, st.w95};
-      for (int q = 0; q < 5; q++) wvbi_output_csv_field_double_prec(&w, v[q], 10);
-      wvbi_output_csv_end_row(&w);
+      for (int q = 0; q < 5; q++) wvbi_io_csv_field_double_prec(&w, v[q], 10);
+      wvbi_io_csv_end_row(&w);
     }
   }
   if (rc) {
-    wvbi_output_csv_abort(&w);
+    wvbi_io_csv_abort(&w);
     return wvbi_error_set(err, rc, "summary: out of memory");
   }
-  return wvbi_output_csv_close(&w, err);
+  return wvbi_io_csv_close(&w, err);
 }
 
 /* The sample sizes of w95.csv: every N up to 100, then N growing by 5 % (and
@@ -228,25 +228,25 @@ static int write_w95(const wvbi_results_set *rs, size_t n, const char *dir, wvbi
         seen[q] = 1;
         const double v = w95[i * per + (size_t)k * (n + 1) + q];
         case_columns(&w, rs, i);
-        wvbi_output_csv_field_str(&w, wvbi_scenario_ratio_name((wvbi_ratio)k));
-        wvbi_output_csv_field_long(&w, (long)q);
-        wvbi_output_csv_field_double_prec(&w, v, 10);
-        wvbi_output_csv_end_row(&w);
+        wvbi_io_csv_field_str(&w, wvbi_scenario_ratio_name((wvbi_ratio)k));
+        wvbi_io_csv_field_long(&w, (long)q);
+        wvbi_io_csv_field_double_prec(&w, v, 10);
+        wvbi_io_csv_end_row(&w);
         wmax[q * WVBI_N_RATIOS + (size_t)k] = fmax(wmax[q * WVBI_N_RATIOS + (size_t)k], v);
       }
   }
   free(w95);
-  if (!(rc = wvbi_output_csv_close(&w, err)) && !(rc = open_in(&w, dir, "w95_max.csv", err))) {
+  if (!(rc = wvbi_io_csv_close(&w, err)) && !(rc = open_in(&w, dir, "w95_max.csv", err))) {
     static const char *c1[] = {"n_records"};
     header(&w, c1, 1, 1);
     for (size_t q = 1; q <= n; q++) {
       if (!seen[q]) continue; /* a size no case has */
-      wvbi_output_csv_field_long(&w, (long)q);
+      wvbi_io_csv_field_long(&w, (long)q);
       for (int k = 0; k < WVBI_N_RATIOS; k++)
-        wvbi_output_csv_field_double_prec(&w, fmax(wmax[q * WVBI_N_RATIOS + (size_t)k], 1e-6), 8);
-      wvbi_output_csv_end_row(&w);
+        wvbi_io_csv_field_double_prec(&w, fmax(wmax[q * WVBI_N_RATIOS + (size_t)k], 1e-6), 8);
+      wvbi_io_csv_end_row(&w);
     }
-    rc = wvbi_output_csv_close(&w, err);
+    rc = wvbi_io_csv_close(&w, err);
   }
   free(wmax);
   free(use);
@@ -279,18 +279,18 @@ static int write_cwc(const wvbi_results_set *rs, size_t n, const char *dir, wvbi
         size_t ns = 0;
         const double vc = wvbi_results_critical_speed(rs, g, iu, cwc_ratios[q], n, &ns);
         if (!ns) continue;
-        wvbi_output_csv_field_str(&w, gr->scenario);
-        wvbi_output_csv_field_str(&w, gr->road);
-        wvbi_output_csv_field_str(&w, wvbi_scenario_correlation_name(gr->corr));
-        wvbi_output_csv_field_str(&w, wvbi_scenario_ratio_name((wvbi_ratio)cwc_ratios[q]));
-        wvbi_output_csv_field_double_prec(&w, rs->u[iu], 10);
-        if (isnan(vc)) wvbi_output_csv_field_str(&w, "");
-        else wvbi_output_csv_field_double_prec(&w, vc, 10);
-        wvbi_output_csv_field_double_prec(&w, gr->wheel_radius, 10);
-        wvbi_output_csv_end_row(&w);
+        wvbi_io_csv_field_str(&w, gr->scenario);
+        wvbi_io_csv_field_str(&w, gr->road);
+        wvbi_io_csv_field_str(&w, wvbi_scenario_correlation_name(gr->corr));
+        wvbi_io_csv_field_str(&w, wvbi_scenario_ratio_name((wvbi_ratio)cwc_ratios[q]));
+        wvbi_io_csv_field_double_prec(&w, rs->u[iu], 10);
+        if (isnan(vc)) wvbi_io_csv_field_str(&w, "");
+        else wvbi_io_csv_field_double_prec(&w, vc, 10);
+        wvbi_io_csv_field_double_prec(&w, gr->wheel_radius, 10);
+        wvbi_io_csv_end_row(&w);
       }
   }
-  return wvbi_output_csv_close(&w, err);
+  return wvbi_io_csv_close(&w, err);
 }
 
 /* ---- plot data ------------------------------------------------------------- */
@@ -324,7 +324,7 @@ static int text_write(text *t, const char *dir, const char *name, wvbi_error *er
   char path[4400];
   snprintf(path, sizeof path, "%s/%s", dir, name);
   int rc = t->bad ? wvbi_error_set(err, WVBI_ENOMEM, "%s: out of memory", path)
-                  : wvbi_output_write_text(path, t->s ? t->s : "", err);
+                  : wvbi_io_write_text(path, t->s ? t->s : "", err);
   free(t->s);
   memset(t, 0, sizeof *t);
   return rc;
@@ -414,15 +414,15 @@ int wvbi_results_write_deck_profile(const char *dir, const double *x, size_t n_n
   wvbi_csv_writer w;
   int rc = open_in(&w, dir, "deck_profile.csv", err);
   if (rc) return rc;
-  wvbi_output_csv_field_str(&w, "x_m");
-  for (size_t l = 0; l < n_lines; l++) wvbi_output_csv_field_str(&w, line_names[l]);
-  wvbi_output_csv_end_row(&w);
+  wvbi_io_csv_field_str(&w, "x_m");
+  for (size_t l = 0; l < n_lines; l++) wvbi_io_csv_field_str(&w, line_names[l]);
+  wvbi_io_csv_end_row(&w);
   for (size_t i = 0; i < n_nodes; i++) {
-    wvbi_output_csv_field_double_prec(&w, x[i], 10);
-    for (size_t l = 0; l < n_lines; l++) wvbi_output_csv_field_double_prec(&w, deck ? deck[(l * n_nodes + i) * 4 + 1] : 0.0, 8);
-    wvbi_output_csv_end_row(&w);
+    wvbi_io_csv_field_double_prec(&w, x[i], 10);
+    for (size_t l = 0; l < n_lines; l++) wvbi_io_csv_field_double_prec(&w, deck ? deck[(l * n_nodes + i) * 4 + 1] : 0.0, 8);
+    wvbi_io_csv_end_row(&w);
   }
-  return wvbi_output_csv_close(&w, err);
+  return wvbi_io_csv_close(&w, err);
 }
 
 int wvbi_results_write_tables(const wvbi_results_set *rs, size_t n, const char *dir, wvbi_error *err) {
@@ -461,13 +461,13 @@ void wvbi_results_comparison_row(wvbi_csv_writer *w, const char *scenario, doubl
     s += v[t];
     above += v[t] > 1.0;
   }
-  wvbi_output_csv_field_str(w, scenario);
-  wvbi_output_csv_field_double_prec(w, U, 10);
-  wvbi_output_csv_field_str(w, vclass);
-  wvbi_output_csv_field_str(w, ratio);
-  wvbi_output_csv_field_long(w, (long)n);
+  wvbi_io_csv_field_str(w, scenario);
+  wvbi_io_csv_field_double_prec(w, U, 10);
+  wvbi_io_csv_field_str(w, vclass);
+  wvbi_io_csv_field_str(w, ratio);
+  wvbi_io_csv_field_long(w, (long)n);
   const double x[5] = {s / (double)n, wvbi_stats_percentile(v, n, 0.5), wvbi_stats_percentile(v, n, 0.95), v[n - 1],
                        above / (double)n};
-  for (int z = 0; z < 5; z++) wvbi_output_csv_field_double_prec(w, x[z], 10);
-  wvbi_output_csv_end_row(w);
+  for (int z = 0; z < 5; z++) wvbi_io_csv_field_double_prec(w, x[z], 10);
+  wvbi_io_csv_end_row(w);
 }

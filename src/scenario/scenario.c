@@ -13,7 +13,7 @@
 #include <unistd.h>
 
 #include "scenario/scenario_impl.h"
-#include "wvbi/output.h"
+#include "wvbi/io.h"
 
 #define GET(ptr, def) ((ptr) ? *(ptr) : (def))
 
@@ -793,7 +793,7 @@ int wvbi_scenario_cyaml_load(const char *text, size_t len, const struct cyaml_co
 int wvbi_scenario_load(const char *path, wvbi_scenario **out, wvbi_error *err) {
   *out = NULL;
   size_t len = 0;
-  char *text = wvbi_output_yaml_read(path, "a scenario file", &len, err);
+  char *text = wvbi_io_yaml_read(path, "a scenario file", &len, err);
   if (!text) return err ? err->status : WVBI_EINPUT;
   yaml_index ix;
   if (wvbi_scenario_yaml_check(&ix, path, text, len, &wvbi_scenario_schema) > 0) {

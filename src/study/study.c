@@ -10,7 +10,7 @@
 
 #include "study/study_impl.h"
 #include "wvbi/adapt.h"
-#include "wvbi/output.h"
+#include "wvbi/io.h"
 #include "wvbi/study.h"
 #include "wvbi/traffic.h"
 
@@ -177,28 +177,28 @@ static int history_step(void *ctx, const wvbi_engine *e) {
       const wvbi_engine_vehicle *v = wvbi_engine_vehicle_at(e, (long)sl);
       if (!v->active || !wants_vehicle(h, v->id)) continue;
       wvbi_csv_writer *w = &h->veh;
-      wvbi_output_csv_field_double_prec(w, t, 10);
-      wvbi_output_csv_field_long(w, v->id);
-      wvbi_output_csv_field_double_prec(w, v->x, 10);
-      for (size_t i = 0; i < 12; i++) wvbi_output_csv_field_double_prec(w, i < v->model->n_dof ? v->q[i] : 0.0, 8);
-      for (size_t c = 0; c < 4; c++) wvbi_output_csv_field_double_prec(w, c < v->model->n_contacts ? v->Fz[c] : 0.0, 8);
-      for (size_t c = 0; c < 4; c++) wvbi_output_csv_field_double_prec(w, c < v->model->n_contacts ? v->Fy[c] : 0.0, 8);
-      wvbi_output_csv_field_double_prec(w, v->a_driver[0], 8);
-      wvbi_output_csv_field_double_prec(w, v->a_driver[1], 8);
-      wvbi_output_csv_field_double_prec(w, v->side_force, 8);
-      for (size_t c = 0; c < 4; c++) wvbi_output_csv_field_double_prec(w, c < v->model->n_contacts ? v->road[c] : 0.0, 8);
-      wvbi_output_csv_end_row(w);
+      wvbi_io_csv_field_double_prec(w, t, 10);
+      wvbi_io_csv_field_long(w, v->id);
+      wvbi_io_csv_field_double_prec(w, v->x, 10);
+      for (size_t i = 0; i < 12; i++) wvbi_io_csv_field_double_prec(w, i < v->model->n_dof ? v->q[i] : 0.0, 8);
+      for (size_t c = 0; c < 4; c++) wvbi_io_csv_field_double_prec(w, c < v->model->n_contacts ? v->Fz[c] : 0.0, 8);
+      for (size_t c = 0; c < 4; c++) wvbi_io_csv_field_double_prec(w, c < v->model->n_contacts ? v->Fy[c] : 0.0, 8);
+      wvbi_io_csv_field_double_prec(w, v->a_driver[0], 8);
+      wvbi_io_csv_field_double_prec(w, v->a_driver[1], 8);
+      wvbi_io_csv_field_double_prec(w, v->side_force, 8);
+      for (size_t c = 0; c < 4; c++) wvbi_io_csv_field_double_prec(w, c < v->model->n_contacts ? v->road[c] : 0.0, 8);
+      wvbi_io_csv_end_row(w);
     }
   if (h->deck_open)
     for (size_t k = 0; k < h->s->output.n_deck_history; k++) {
       double d[3], a[2];
       wvbi_engine_deck_response(e, h->s->output.deck_history[k], 0.0, d, a, h->work);
       wvbi_csv_writer *w = &h->deck;
-      wvbi_output_csv_field_double_prec(w, t, 10);
-      wvbi_output_csv_field_double_prec(w, h->s->output.deck_history[k], 10);
-      for (int c = 0; c < 3; c++) wvbi_output_csv_field_double_prec(w, d[c], 8);
-      for (int c = 0; c < 2; c++) wvbi_output_csv_field_double_prec(w, a[c], 8);
-      wvbi_output_csv_end_row(w);
+      wvbi_io_csv_field_double_prec(w, t, 10);
+      wvbi_io_csv_field_double_prec(w, h->s->output.deck_history[k], 10);
+      for (int c = 0; c < 3; c++) wvbi_io_csv_field_double_prec(w, d[c], 8);
+      for (int c = 0; c < 2; c++) wvbi_io_csv_field_double_prec(w, a[c], 8);
+      wvbi_io_csv_end_row(w);
     }
   return 0;
 }
@@ -210,27 +210,27 @@ static int history_open(history *h, const wvbi_scenario *s, const char *prefix, 
   char path[4200];
   if (s->output.n_vehicle_history) {
     snprintf(path, sizeof path, "%svehicle_history.csv", prefix);
-    int rc = wvbi_output_csv_open(&h->veh, path, err);
+    int rc = wvbi_io_csv_open(&h->veh, path, err);
     if (rc) return rc;
     h->veh_open = 1;
     static const char *dof[12] = {"y", "z", "roll", "pitch", "yw1", "yw2", "yw3", "yw4", "zw1", "zw2", "zw3", "zw4"};
-    wvbi_output_csv_field_str(&h->veh, "t_s");
-    wvbi_output_csv_field_str(&h->veh, "vehicle_id");
-    wvbi_output_csv_field_str(&h->veh, "x_m");
-    for (int i = 0; i < 12; i++) wvbi_output_csv_field_str(&h->veh, dof[i]);
+    wvbi_io_csv_field_str(&h->veh, "t_s");
+    wvbi_io_csv_field_str(&h->veh, "vehicle_id");
+    wvbi_io_csv_field_str(&h->veh, "x_m");
+    for (int i = 0; i < 12; i++) wvbi_io_csv_field_str(&h->veh, dof[i]);
     const char *rest[] = {"Fz_1", "Fz_2", "Fz_3", "Fz_4", "Fy_1", "Fy_2", "Fy_3", "Fy_4", "ay_driver", "az_driver",
                           "side_force_n", "r_1", "r_2", "r_3", "r_4"};
-    for (size_t i = 0; i < sizeof rest / sizeof rest[0]; i++) wvbi_output_csv_field_str(&h->veh, rest[i]);
-    wvbi_output_csv_end_row(&h->veh);
+    for (size_t i = 0; i < sizeof rest / sizeof rest[0]; i++) wvbi_io_csv_field_str(&h->veh, rest[i]);
+    wvbi_io_csv_end_row(&h->veh);
   }
   if (s->output.n_deck_history) {
     snprintf(path, sizeof path, "%sdeck_history.csv", prefix);
-    int rc = wvbi_output_csv_open(&h->deck, path, err);
+    int rc = wvbi_io_csv_open(&h->deck, path, err);
     if (rc) return rc;
     h->deck_open = 1;
     const char *cols[] = {"t_s", "x_m", "p_m", "h_m", "alpha_rad", "ay_ms2", "az_ms2"};
-    for (size_t i = 0; i < 7; i++) wvbi_output_csv_field_str(&h->deck, cols[i]);
-    wvbi_output_csv_end_row(&h->deck);
+    for (size_t i = 0; i < 7; i++) wvbi_io_csv_field_str(&h->deck, cols[i]);
+    wvbi_io_csv_end_row(&h->deck);
   }
   return WVBI_OK;
 }
@@ -244,12 +244,12 @@ static int history_close(history *h, int ok, wvbi_error *err) {
       fprintf(stderr, "wvbi: warning: %s: output.vehicle_history[%zu]: vehicle %ld was never on the road: no rows in %s\n",
               h->s->path, i, h->s->output.vehicle_history[i], h->veh.path);
   if (h->veh_open) {
-    if (ok) rc = wvbi_output_csv_close(&h->veh, err);
-    else wvbi_output_csv_abort(&h->veh);
+    if (ok) rc = wvbi_io_csv_close(&h->veh, err);
+    else wvbi_io_csv_abort(&h->veh);
   }
   if (h->deck_open) {
-    if (ok && !rc) rc = wvbi_output_csv_close(&h->deck, err);
-    else wvbi_output_csv_abort(&h->deck);
+    if (ok && !rc) rc = wvbi_io_csv_close(&h->deck, err);
+    else wvbi_io_csv_abort(&h->deck);
   }
   return rc;
 }

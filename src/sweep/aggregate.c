@@ -9,7 +9,7 @@
 #include <unistd.h>
 
 #include "sweep/sweep_impl.h"
-#include "wvbi/output.h"
+#include "wvbi/io.h"
 
 /* The peaks of case i on record r: 0, 1 when it was not analysed, or an error status. */
 static int read_peaks(const sweep_plan *p, size_t i, size_t r, double *pk, long *at_max_iter, wvbi_error *err) {
@@ -17,21 +17,21 @@ static int read_peaks(const sweep_plan *p, size_t i, size_t r, double *pk, long 
   sweep_path(p, i, r, ".csv", path, sizeof path);
   if (!sweep_exists(path)) return 1;
   wvbi_csv_table t;
-  int rc = wvbi_output_csv_read(path, &t, err);
+  int rc = wvbi_io_csv_read(path, &t, err);
   if (!rc && t.n_rows != 1) rc = wvbi_error_set(err, WVBI_EIO, "%s: expected one row of peak ratios", path);
   for (int k = 0; k < WVBI_N_RATIOS && !rc; k++) {
-    const long c = wvbi_output_csv_column(&t, wvbi_scenario_ratio_name((wvbi_ratio)k));
+    const long c = wvbi_io_csv_column(&t, wvbi_scenario_ratio_name((wvbi_ratio)k));
     rc = c < 0 ? wvbi_error_set(err, WVBI_EIO, "%s:1: no column %s", path, wvbi_scenario_ratio_name((wvbi_ratio)k))
-               : wvbi_output_csv_get_double(&t, 0, (size_t)c, &pk[k], err);
+               : wvbi_io_csv_get_double(&t, 0, (size_t)c, &pk[k], err);
   }
   *at_max_iter = 0;
-  const long c = rc ? -1 : wvbi_output_csv_column(&t, "steps_at_max_iter");
+  const long c = rc ? -1 : wvbi_io_csv_column(&t, "steps_at_max_iter");
   double v = 0;
-  if (c >= 0 && !(rc = wvbi_output_csv_get_double(&t, 0, (size_t)c, &v, err))) {
+  if (c >= 0 && !(rc = wvbi_io_csv_get_double(&t, 0, (size_t)c, &v, err))) {
     if (!(v >= 0 && v < 1e15 && v == floor(v))) rc = wvbi_error_set(err, WVBI_EIO, "%s:2: steps_at_max_iter: expected a count", path);
     else *at_max_iter = (long)v;
   }
-  if (t.header) wvbi_output_csv_table_free(&t);
+  if (t.header) wvbi_io_csv_table_free(&t);
   return rc;
 }
 
@@ -104,9 +104,9 @@ static int class_values(const sweep_plan *p, size_t k, size_t iu, size_t n, vcla
       sweep_path(p, i, r, ".vehicles.csv", path, sizeof path);
       if (!sweep_exists(path)) continue;
       wvbi_csv_table t;
-      if ((rc = wvbi_output_csv_read(path, &t, err))) break;
-      const long cc = wvbi_output_csv_column(&t, "vclass"), ca = wvbi_output_csv_column(&t, "eta_accident"),
-                 cd = wvbi_output_csv_column(&t, "eta_comfort_driver");
+      if ((rc = wvbi_io_csv_read(path, &t, err))) break;
+      const long cc = wvbi_io_csv_column(&t, "vclass"), ca = wvbi_io_csv_column(&t, "eta_accident"),
+                 cd = wvbi_io_csv_column(&t, "eta_comfort_driver");
       if (cc < 0 || ca < 0 || cd < 0) rc = wvbi_error_set(err, WVBI_EIO, "%s:1: not a table of vehicle ratios", path);
       for (size_t q = 0; q < t.n_rows && !rc; q++) {
         size_t j = 0;
@@ -116,11 +116,11 @@ static int class_values(const sweep_plan *p, size_t k, size_t iu, size_t n, vcla
           snprintf(cl[(*ncl)++].name, sizeof cl[0].name, "%.31s", t.rows[q][cc]);
         }
         double a, d;
-        if (!(rc = wvbi_output_csv_get_double(&t, q, (size_t)ca, &a, err)) &&
-            !(rc = wvbi_output_csv_get_double(&t, q, (size_t)cd, &d, err)) && (vals_push(&cl[j].acc, a) || vals_push(&cl[j].comf, d)))
+        if (!(rc = wvbi_io_csv_get_double(&t, q, (size_t)ca, &a, err)) &&
+            !(rc = wvbi_io_csv_get_double(&t, q, (size_t)cd, &d, err)) && (vals_push(&cl[j].acc, a) || vals_push(&cl[j].comf, d)))
           rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
       }
-      wvbi_output_csv_table_free(&t);
+      wvbi_io_csv_table_free(&t);
     }
   }
   return rc;
@@ -154,11 +154,11 @@ static int write_comparison(const sweep_plan *p, size_t n, int *written, wvbi_er
       }
     }
   if (rc) {
-    wvbi_output_csv_abort(&w);
+    wvbi_io_csv_abort(&w);
     return rc;
   }
   *written = 1;
-  return wvbi_output_csv_close(&w, err);
+  return wvbi_io_csv_close(&w, err);
 }
 
 /* ---- wvbi run: every vehicle and deck point -------------------------------- */
@@ -168,19 +168,19 @@ static int write_comparison(const sweep_plan *p, size_t n, int *written, wvbi_er
 static int merge_one(wvbi_csv_writer *w, const char *path, const char *label, size_t r, double U, const int *precision,
                      wvbi_error *err) {
   wvbi_csv_table t;
-  int rc = wvbi_output_csv_read(path, &t, err);
+  int rc = wvbi_io_csv_read(path, &t, err);
   for (size_t q = 0; q < t.n_rows && !rc; q++) {
-    wvbi_output_csv_field_str(w, label);
-    wvbi_output_csv_field_long(w, (long)r);
-    wvbi_output_csv_field_double_prec(w, U, 10);
+    wvbi_io_csv_field_str(w, label);
+    wvbi_io_csv_field_long(w, (long)r);
+    wvbi_io_csv_field_double_prec(w, U, 10);
     for (size_t c = 0; c < t.n_cols && !rc; c++) {
       double x;
-      if (!precision[c]) wvbi_output_csv_field_str(w, t.rows[q][c]);
-      else if (!(rc = wvbi_output_csv_get_double(&t, q, c, &x, err))) wvbi_output_csv_field_double_prec(w, x, precision[c]);
+      if (!precision[c]) wvbi_io_csv_field_str(w, t.rows[q][c]);
+      else if (!(rc = wvbi_io_csv_get_double(&t, q, c, &x, err))) wvbi_io_csv_field_double_prec(w, x, precision[c]);
     }
-    wvbi_output_csv_end_row(w);
+    wvbi_io_csv_end_row(w);
   }
-  if (t.header) wvbi_output_csv_table_free(&t);
+  if (t.header) wvbi_io_csv_table_free(&t);
   return rc;
 }
 
@@ -190,12 +190,12 @@ static int merge(const sweep_plan *p, const wvbi_results_set *rs, size_t n, cons
   char path[SWEEP_PATH + 64];
   snprintf(path, sizeof path, "%s/%s", p->o->out, name);
   wvbi_csv_writer w;
-  int rc = wvbi_output_csv_open(&w, path, err);
+  int rc = wvbi_io_csv_open(&w, path, err);
   if (rc) return rc;
   static const char *const pre[3] = {"case", "record", "wind_speed_ms"};
-  for (int c = 0; c < 3; c++) wvbi_output_csv_field_str(&w, pre[c]);
-  for (size_t c = 0; c < ncols; c++) wvbi_output_csv_field_str(&w, cols[c]);
-  wvbi_output_csv_end_row(&w);
+  for (int c = 0; c < 3; c++) wvbi_io_csv_field_str(&w, pre[c]);
+  for (size_t c = 0; c < ncols; c++) wvbi_io_csv_field_str(&w, cols[c]);
+  wvbi_io_csv_end_row(&w);
   for (size_t r = 1; r <= n && !rc; r++)
     for (size_t i = 0; i < p->n_cases && !rc; i++) {
       sweep_path(p, i, r, suffix, path, sizeof path);
@@ -205,10 +205,10 @@ static int merge(const sweep_plan *p, const wvbi_results_set *rs, size_t n, cons
       rc = merge_one(&w, path, label, r, p->o->u[p->cases[i].iu], precision, err);
     }
   if (rc) {
-    wvbi_output_csv_abort(&w);
+    wvbi_io_csv_abort(&w);
     return rc;
   }
-  return wvbi_output_csv_close(&w, err);
+  return wvbi_io_csv_close(&w, err);
 }
 
 /* deck_profile.csv (Fig. 12a): the deck of the analysis with the largest
@@ -232,14 +232,14 @@ static int deck_profile(const sweep_plan *p, const wvbi_results_set *rs, size_t 
   char path[SWEEP_PATH + 64];
   sweep_path(p, bi, br, ".deck.csv", path, sizeof path);
   wvbi_csv_table t;
-  int rc = wvbi_output_csv_read(path, &t, err);
+  int rc = wvbi_io_csv_read(path, &t, err);
   if (rc) return rc;
   double *deck = calloc(st->n_lines * m->n_nodes * 4 + 1, sizeof *deck);
   if (!deck) rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
   if (!rc && t.n_rows != st->n_lines * m->n_nodes) rc = wvbi_error_set(err, WVBI_EIO, "%s: expected a row per deck node and line", path);
   for (size_t q = 0; q < t.n_rows && !rc; q++)
-    for (size_t k = 0; k < 4 && !rc; k++) rc = wvbi_output_csv_get_double(&t, q, 2 + k, &deck[q * 4 + k], err);
-  wvbi_output_csv_table_free(&t);
+    for (size_t k = 0; k < 4 && !rc; k++) rc = wvbi_io_csv_get_double(&t, q, 2 + k, &deck[q * 4 + k], err);
+  wvbi_io_csv_table_free(&t);
   if (!rc) rc = wvbi_results_write_deck_profile(p->o->out, m->x, m->n_nodes, st->n_lines, (char(*)[16])st->line_name, deck, err);
   if (!rc) *n_lines = st->n_lines;
   free(deck);

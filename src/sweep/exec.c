@@ -19,7 +19,7 @@
 #endif
 
 #include "sweep/sweep_impl.h"
-#include "wvbi/output.h"
+#include "wvbi/io.h"
 #include "wvbi/traffic.h"
 
 /* ---- processes ---------------------------------------------------------- */
@@ -111,54 +111,54 @@ static int keep_vehicle(void *ctx, const wvbi_vehicle_result *r) {
 }
 
 static void header(wvbi_csv_writer *w, const char *const *cols, size_t n) {
-  for (size_t i = 0; i < n; i++) wvbi_output_csv_field_str(w, cols[i]);
-  wvbi_output_csv_end_row(w);
+  for (size_t i = 0; i < n; i++) wvbi_io_csv_field_str(w, cols[i]);
+  wvbi_io_csv_end_row(w);
 }
 
 static int write_vehicles(const char *path, const vrow_buf *vb, const wvbi_study *st, wvbi_error *err) {
   wvbi_csv_writer w;
-  int rc = wvbi_output_csv_open(&w, path, err);
+  int rc = wvbi_io_csv_open(&w, path, err);
   if (rc) return rc;
   header(&w, sweep_vehicle_cols, SWEEP_VEHICLE_COLS);
   for (size_t i = 0; i < vb->n; i++) {
     const wvbi_vehicle_result *v = &vb->v[i];
-    if (v->name && v->name[0]) wvbi_output_csv_field_str(&w, v->name);
-    else wvbi_output_csv_field_long(&w, v->id);
-    wvbi_output_csv_field_str(&w, v->model);
-    wvbi_output_csv_field_str(&w, v->vclass);
-    wvbi_output_csv_field_long(&w, v->lane);
-    wvbi_output_csv_field_str(&w, v->direction > 0 ? "forward" : "backward");
+    if (v->name && v->name[0]) wvbi_io_csv_field_str(&w, v->name);
+    else wvbi_io_csv_field_long(&w, v->id);
+    wvbi_io_csv_field_str(&w, v->model);
+    wvbi_io_csv_field_str(&w, v->vclass);
+    wvbi_io_csv_field_long(&w, v->lane);
+    wvbi_io_csv_field_str(&w, v->direction > 0 ? "forward" : "backward");
     const double x[10] = {v->speed_kmh, v->t_enter, v->t_exit, v->eta_overturning, v->eta_sideslip, v->eta_accident,
                           v->eta_comfort_centroid, v->eta_comfort_driver, v->t_peak, v->x_peak};
-    for (int k = 0; k < 10; k++) wvbi_output_csv_field_double(&w, x[k]);
-    wvbi_output_csv_field_long(&w, v->lost_contact);
-    wvbi_output_csv_field_double(&w, v->t_wheel_off);
-    wvbi_output_csv_field_long(&w, v->side_off);
-    wvbi_output_csv_field_long(&w, v->removed);
+    for (int k = 0; k < 10; k++) wvbi_io_csv_field_double(&w, x[k]);
+    wvbi_io_csv_field_long(&w, v->lost_contact);
+    wvbi_io_csv_field_double(&w, v->t_wheel_off);
+    wvbi_io_csv_field_long(&w, v->side_off);
+    wvbi_io_csv_field_long(&w, v->removed);
     /* the vehicle's mass as its model (and variant: its drawn payload) has it */
     double mass = 0;
     for (size_t k = 0; k < st->reg.n; k++)
       if (strcmp(st->reg.models[k].name, v->model) == 0) mass = st->reg.models[k].mass;
-    wvbi_output_csv_field_double(&w, mass);
-    wvbi_output_csv_end_row(&w);
+    wvbi_io_csv_field_double(&w, mass);
+    wvbi_io_csv_end_row(&w);
   }
-  return wvbi_output_csv_close(&w, err);
+  return wvbi_io_csv_close(&w, err);
 }
 
 static int write_deck(const char *path, const wvbi_study *st, const double *deck, wvbi_error *err) {
   wvbi_csv_writer w;
-  int rc = wvbi_output_csv_open(&w, path, err);
+  int rc = wvbi_io_csv_open(&w, path, err);
   if (rc) return rc;
   header(&w, sweep_deck_cols, 6);
   const wvbi_modes *m = st->m;
   for (size_t l = 0; l < st->n_lines; l++)
     for (size_t i = 0; i < m->n_nodes; i++) {
-      wvbi_output_csv_field_double(&w, m->x[i]);
-      wvbi_output_csv_field_str(&w, st->line_name[l]);
-      for (int k = 0; k < 4; k++) wvbi_output_csv_field_double(&w, deck[(l * m->n_nodes + i) * 4 + (size_t)k]);
-      wvbi_output_csv_end_row(&w);
+      wvbi_io_csv_field_double(&w, m->x[i]);
+      wvbi_io_csv_field_str(&w, st->line_name[l]);
+      for (int k = 0; k < 4; k++) wvbi_io_csv_field_double(&w, deck[(l * m->n_nodes + i) * 4 + (size_t)k]);
+      wvbi_io_csv_end_row(&w);
     }
-  return wvbi_output_csv_close(&w, err);
+  return wvbi_io_csv_close(&w, err);
 }
 
 /* The files of one analysis: its vehicles, its deck (details), then its peaks,
@@ -175,18 +175,18 @@ static int write_analysis(const sweep_plan *p, size_t i, size_t r, const wvbi_st
   if (rc) return rc;
   sweep_path(p, i, r, ".csv", path, sizeof path);
   wvbi_csv_writer w;
-  if ((rc = wvbi_output_csv_open(&w, path, err))) return rc;
-  for (int k = 0; k < WVBI_N_RATIOS; k++) wvbi_output_csv_field_str(&w, wvbi_scenario_ratio_name((wvbi_ratio)k));
-  wvbi_output_csv_field_str(&w, "n_vehicles");
-  wvbi_output_csv_field_str(&w, "lost_contact");
-  wvbi_output_csv_field_str(&w, "steps_at_max_iter");
-  wvbi_output_csv_end_row(&w);
-  for (int k = 0; k < WVBI_N_RATIOS; k++) wvbi_output_csv_field_double(&w, res->peak[k]);
-  wvbi_output_csv_field_long(&w, (long)res->n_vehicles);
-  wvbi_output_csv_field_long(&w, res->lost_contact);
-  wvbi_output_csv_field_long(&w, res->steps_at_max_iter);
-  wvbi_output_csv_end_row(&w);
-  return wvbi_output_csv_close(&w, err);
+  if ((rc = wvbi_io_csv_open(&w, path, err))) return rc;
+  for (int k = 0; k < WVBI_N_RATIOS; k++) wvbi_io_csv_field_str(&w, wvbi_scenario_ratio_name((wvbi_ratio)k));
+  wvbi_io_csv_field_str(&w, "n_vehicles");
+  wvbi_io_csv_field_str(&w, "lost_contact");
+  wvbi_io_csv_field_str(&w, "steps_at_max_iter");
+  wvbi_io_csv_end_row(&w);
+  for (int k = 0; k < WVBI_N_RATIOS; k++) wvbi_io_csv_field_double(&w, res->peak[k]);
+  wvbi_io_csv_field_long(&w, (long)res->n_vehicles);
+  wvbi_io_csv_field_long(&w, res->lost_contact);
+  wvbi_io_csv_field_long(&w, res->steps_at_max_iter);
+  wvbi_io_csv_end_row(&w);
+  return wvbi_io_csv_close(&w, err);
 }
 
 /* A failed analysis: recorded with its reason and the sweep goes on, or (run)
@@ -203,7 +203,7 @@ static void failed(exec_ctx *c, size_t i, size_t r, const wvbi_error *e) {
   char path[SWEEP_PATH + 64];
   sweep_path(c->p, i, r, ".failed", path, sizeof path);
   wvbi_error ignore;
-  wvbi_output_write_text(path, e->msg, &ignore);
+  wvbi_io_write_text(path, e->msg, &ignore);
 #pragma omp atomic
   c->failed++;
 }

@@ -15,7 +15,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "wvbi/output.h"
+#include "wvbi/io.h"
 #include "wvbi/traffic.h"
 
 /* ---- the counts file ---------------------------------------------------------- */
@@ -30,12 +30,12 @@ void wvbi_traffic_counts_free(wvbi_traffic_counts *c) {
 int wvbi_traffic_counts_read(const char *csv, wvbi_traffic_counts *out, wvbi_error *err) {
   memset(out, 0, sizeof *out);
   wvbi_csv_table t;
-  int rc = wvbi_output_csv_read(csv, &t, err);
+  int rc = wvbi_io_csv_read(csv, &t, err);
   if (rc) return rc;
   static const char *const cols[4] = {"hour", "direction", "class", "vehicles"};
   long ci[4];
   for (int k = 0; k < 4; k++)
-    if ((ci[k] = wvbi_output_csv_column(&t, cols[k])) < 0) {
+    if ((ci[k] = wvbi_io_csv_column(&t, cols[k])) < 0) {
       rc = wvbi_error_set(err, WVBI_EINPUT, "%s:1: expected the columns hour,direction,class,vehicles (missing %s)", csv,
                           cols[k]);
       goto done;
@@ -46,8 +46,8 @@ int wvbi_traffic_counts_read(const char *csv, wvbi_traffic_counts *out, wvbi_err
     wvbi_traffic_count *c = &out->rows[out->n++];
     c->line = t.line[r];
     double h, v;
-    if ((rc = wvbi_output_csv_get_double(&t, r, (size_t)ci[0], &h, err)) ||
-        (rc = wvbi_output_csv_get_double(&t, r, (size_t)ci[3], &v, err)))
+    if ((rc = wvbi_io_csv_get_double(&t, r, (size_t)ci[0], &h, err)) ||
+        (rc = wvbi_io_csv_get_double(&t, r, (size_t)ci[3], &v, err)))
       goto done;
     const char *dir = t.rows[r][ci[1]], *cls = t.rows[r][ci[2]];
     const char *bad = NULL;
@@ -73,7 +73,7 @@ int wvbi_traffic_counts_read(const char *csv, wvbi_traffic_counts *out, wvbi_err
       }
   }
 done:
-  wvbi_output_csv_table_free(&t);
+  wvbi_io_csv_table_free(&t);
   if (rc) wvbi_traffic_counts_free(out);
   return rc;
 }
@@ -130,7 +130,7 @@ static char *xml_escaped(const char *s) {
 }
 
 static int write_file(const char *path, const char *text, wvbi_error *err) {
-  return wvbi_output_write_text(path, text, err);
+  return wvbi_io_write_text(path, text, err);
 }
 
 /* The network's entries (edges no link leads to) and exits (edges without

@@ -15,7 +15,7 @@
 
 #include "traffic/recording_impl.h"
 #include "traffic/sumo_shim.h"
-#include "wvbi/output.h"
+#include "wvbi/io.h"
 #include "wvbi/rng.h"
 #include "wvbi/traffic.h"
 #include "wvbi/vehicle.h"
@@ -276,7 +276,7 @@ static int replay_number(replay_build *b, const replay_row *row, int k, double *
     *v = b->memo_v[k];
     return WVBI_OK;
   }
-  if (wvbi_output_csv_parse_double(s, v))
+  if (wvbi_io_csv_parse_double(s, v))
     return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: column '%s': expected a decimal number, found '%s'",
                           b->csv, row->line, record_cols[k], s);
   if (strlen(s) < sizeof b->memo[k]) {
@@ -497,7 +497,7 @@ static int replay_parse(const wvbi_scenario *s, const char *csv, const char *buf
   *out = NULL;
   replay_build *b = replay_build_new(s, csv, err);
   if (!b) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
-  int rc = wvbi_output_csv_scan(csv, buf, len, replay_scan_row, b, err);
+  int rc = wvbi_io_csv_scan(csv, buf, len, replay_scan_row, b, err);
   if (!rc) rc = b->failed; /* the CSV's own errors first, as when it was read whole before its rows */
   if (!rc && !(*out = replay_build_finish(b, err))) rc = err ? err->status : WVBI_EINPUT;
   replay_build_free(b);
@@ -578,10 +578,10 @@ static void build_row(sumo_src *c, const char *const *f, const double *num) {
 static void record_snapshot(sumo_src *c, const snapshot *s) {
   wvbi_csv_writer *w = c->rec;
   if (s->n == 0) {
-    wvbi_output_csv_field_double(w, s->t);
-    wvbi_output_csv_field_str(w, "-");
-    for (int k = 2; k < N_COLS; k++) wvbi_output_csv_field_str(w, "");
-    wvbi_output_csv_end_row(w);
+    wvbi_io_csv_field_double(w, s->t);
+    wvbi_io_csv_field_str(w, "-");
+    for (int k = 2; k < N_COLS; k++) wvbi_io_csv_field_str(w, "");
+    wvbi_io_csv_end_row(w);
     const char *f[N_COLS] = {"#", "-", "", "", "", "", "", "", "", "", ""};
     const double num[N_COLS] = {written(s->t)};
     build_row(c, f, num);
@@ -589,15 +589,15 @@ static void record_snapshot(sumo_src *c, const snapshot *s) {
   for (size_t i = 0; i < s->n; i++) {
     const snap_vehicle *v = &s->v[i];
     const known *k = &c->ids.v[v->id - 1];
-    wvbi_output_csv_field_double(w, s->t);
-    wvbi_output_csv_field_str(w, k->name);
-    wvbi_output_csv_field_str(w, k->type);
-    wvbi_output_csv_field_str(w, k->vclass);
-    wvbi_output_csv_field_long(w, v->dir);
-    wvbi_output_csv_field_long(w, v->lane);
+    wvbi_io_csv_field_double(w, s->t);
+    wvbi_io_csv_field_str(w, k->name);
+    wvbi_io_csv_field_str(w, k->type);
+    wvbi_io_csv_field_str(w, k->vclass);
+    wvbi_io_csv_field_long(w, v->dir);
+    wvbi_io_csv_field_long(w, v->lane);
     const double x[5] = {v->x, v->e, v->speed, v->length, v->lat};
-    for (int q = 0; q < 5; q++) wvbi_output_csv_field_double(w, x[q]);
-    wvbi_output_csv_end_row(w);
+    for (int q = 0; q < 5; q++) wvbi_io_csv_field_double(w, x[q]);
+    wvbi_io_csv_end_row(w);
     const char *f[N_COLS] = {"#", k->name, k->type, k->vclass, "#", "#", "#", "#", "#", "#", "#"};
     const double num[N_COLS] = {written(s->t), 0, 0, 0, v->dir, v->lane, written(v->x), written(v->e),
                                 written(v->speed), written(v->length), written(v->lat)};
@@ -796,7 +796,7 @@ static void sumo_free(void *state) {
   sumo_src *c = state;
   if (!c) return;
   if (c->api && c->started) wvbi_traffic_session_close(c->api);
-  if (c->rec) wvbi_output_csv_abort(c->rec); /* a recording not finished leaves no file */
+  if (c->rec) wvbi_io_csv_abort(c->rec); /* a recording not finished leaves no file */
   replay_build_free(c->build);
   wvbi_traffic_recording_release(c->recording);
   free(c->prev.v);
@@ -1120,18 +1120,18 @@ static int sumo_create(const wvbi_scenario *s, double U, wvbi_csv_writer *rec, w
     c->rec = rec;
     char line[sizeof KEY_PREFIX + 33];
     snprintf(line, sizeof line, KEY_PREFIX "%s", key);
-    wvbi_output_csv_comment(rec, line);
-    for (int k = 0; k < N_COLS; k++) wvbi_output_csv_field_str(rec, record_cols[k]);
-    wvbi_output_csv_end_row(rec);
+    wvbi_io_csv_comment(rec, line);
+    for (int k = 0; k < N_COLS; k++) wvbi_io_csv_field_str(rec, record_cols[k]);
+    wvbi_io_csv_end_row(rec);
     c->build = replay_build_new(s, rec->path, NULL); /* none without memory: the replay reads the file */
     c->build_line = 2; /* the key's line and the header */
     /* the road's lanes first (the wheel lines of a replay): no time, id "lane" */
     for (size_t i = 0; i < c->map->n_road_lanes; i++) {
       for (int k = 0; k < N_COLS; k++)
-        if (k == 1) wvbi_output_csv_field_str(rec, "lane");
-        else if (k == 7) wvbi_output_csv_field_double(rec, c->map->road_e[i]);
-        else wvbi_output_csv_field_str(rec, "");
-      wvbi_output_csv_end_row(rec);
+        if (k == 1) wvbi_io_csv_field_str(rec, "lane");
+        else if (k == 7) wvbi_io_csv_field_double(rec, c->map->road_e[i]);
+        else wvbi_io_csv_field_str(rec, "");
+      wvbi_io_csv_end_row(rec);
       const char *f[N_COLS] = {"", "lane", "", "", "", "", "", "#", "", "", ""};
       const double num[N_COLS] = {[7] = written(c->map->road_e[i])};
       build_row(c, f, num);
@@ -1171,14 +1171,14 @@ int wvbi_traffic_recording_key_read(const char *csv, char hex[33]) {
 int wvbi_traffic_record(const wvbi_scenario *s, double U, const char *csv, char *report, size_t n, wvbi_error *err) {
   wvbi_csv_writer *w = calloc(1, sizeof *w);
   if (!w) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
-  int rc = wvbi_output_csv_open(w, csv, err);
+  int rc = wvbi_io_csv_open(w, csv, err);
   if (rc) {
     free(w);
     return rc;
   }
   wvbi_traffic_source src;
   if ((rc = sumo_create(s, U, w, &src, err))) {
-    wvbi_output_csv_abort(w);
+    wvbi_io_csv_abort(w);
     free(w);
     return rc;
   }
@@ -1195,8 +1195,8 @@ int wvbi_traffic_record(const wvbi_scenario *s, double U, const char *csv, char 
   c->rec = NULL;
   replay_build *b = c->build;
   c->build = NULL;
-  if (!rc) rc = wvbi_output_csv_close(w, err);
-  else wvbi_output_csv_abort(w);
+  if (!rc) rc = wvbi_io_csv_close(w, err);
+  else wvbi_io_csv_abort(w);
   free(w);
   /* its replays (a run's, a sweep's) then read no file */
   if (!rc) build_offer(s, csv, b);

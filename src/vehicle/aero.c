@@ -2,18 +2,18 @@
 #include <math.h>
 #include <string.h>
 
-#include "wvbi/output.h"
+#include "wvbi/io.h"
 #include "wvbi/vehicle.h"
 
 int wvbi_vehicle_aero_load(const char *csv, wvbi_vehicle_aero *a, wvbi_error *err) {
   memset(a, 0, sizeof *a);
   wvbi_csv_table t;
-  int rc = wvbi_output_csv_read(csv, &t, err);
+  int rc = wvbi_io_csv_read(csv, &t, err);
   if (rc) return rc;
   static const char *cols[7] = {"psi_deg", "C_D", "C_S", "C_L", "C_R", "C_P", "C_Y"};
   long ci[7];
   for (int k = 0; k < 7; k++)
-    if ((ci[k] = wvbi_output_csv_column(&t, cols[k])) < 0) {
+    if ((ci[k] = wvbi_io_csv_column(&t, cols[k])) < 0) {
       rc = wvbi_error_set(err, WVBI_EINPUT, "%s:1: expected column %s (psi_deg,C_D,C_S,C_L,C_R,C_P,C_Y)", csv, cols[k]);
       goto done;
     }
@@ -23,16 +23,16 @@ int wvbi_vehicle_aero_load(const char *csv, wvbi_vehicle_aero *a, wvbi_error *er
   }
   a->n = t.n_rows;
   for (size_t r = 0; r < t.n_rows; r++) {
-    if ((rc = wvbi_output_csv_get_double(&t, r, (size_t)ci[0], &a->psi_deg[r], err))) goto done;
+    if ((rc = wvbi_io_csv_get_double(&t, r, (size_t)ci[0], &a->psi_deg[r], err))) goto done;
     if (a->psi_deg[r] < 0 || a->psi_deg[r] > 90 || (r > 0 && !(a->psi_deg[r] > a->psi_deg[r - 1]))) {
       rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: psi_deg must increase within [0, 90], found %g", csv, t.line[r], a->psi_deg[r]);
       goto done;
     }
     for (int k = 0; k < 6; k++)
-      if ((rc = wvbi_output_csv_get_double(&t, r, (size_t)ci[k + 1], &a->c[k][r], err))) goto done;
+      if ((rc = wvbi_io_csv_get_double(&t, r, (size_t)ci[k + 1], &a->c[k][r], err))) goto done;
   }
 done:
-  wvbi_output_csv_table_free(&t);
+  wvbi_io_csv_table_free(&t);
   return rc;
 }
 

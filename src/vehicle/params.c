@@ -7,7 +7,7 @@
 #include <unistd.h>
 
 #include "vehicle/vehicle_impl.h"
-#include "wvbi/output.h"
+#include "wvbi/io.h"
 
 #define OPTP (CYAML_FLAG_OPTIONAL | CYAML_FLAG_POINTER)
 #define F(key, member) CYAML_FIELD_FLOAT_PTR(key, OPTP, wvbi_vehicle_params, member)
@@ -80,7 +80,7 @@ int wvbi_vehicle_params_load(const char *path, wvbi_vehicle_params **out, struct
   cyaml_config_t cfg = {.log_fn = log_to_buffer, .log_ctx = log, .mem_fn = cyaml_mem,
                         .log_level = CYAML_LOG_ERROR, .flags = CYAML_CFG_DEFAULT};
   size_t len = 0;
-  char *text = wvbi_output_yaml_read(path, "a vehicle file", &len, err);
+  char *text = wvbi_io_yaml_read(path, "a vehicle file", &len, err);
   if (!text) return err ? err->status : WVBI_EINPUT;
   const cyaml_err_t ce = (cyaml_err_t)wvbi_scenario_cyaml_load(text, len, &cfg, &param_schema, (void **)out);
   /* libcyaml loads a stream without a document (empty, comments only) as NULL */

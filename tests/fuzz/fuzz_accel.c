@@ -8,7 +8,7 @@
 #include "fuzz_util.h"
 
 #include "wvbi/assess.h"
-#include "wvbi/output.h"
+#include "wvbi/io.h"
 
 int LLVMFuzzerInitialize(int *argc, char ***argv);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
@@ -32,19 +32,19 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   fz_write("a.csv", data, size);
   wvbi_csv_table t;
   wvbi_error err = {0};
-  int rc = wvbi_output_csv_read(fz_path("a.csv"), &t, &err);
+  int rc = wvbi_io_csv_read(fz_path("a.csv"), &t, &err);
   fz_check_error(rc, &err);
   if (rc) return 0;
   for (size_t r = 0; r < t.n_rows; r++)
     if (t.line[r] < 2 || (r > 0 && t.line[r] <= t.line[r - 1]))
       fz_finding("csv: row %zu on line %zu", r, t.line[r]);
-  const long col = accel_column(&t), tc = wvbi_output_csv_column(&t, "t_s");
+  const long col = accel_column(&t), tc = wvbi_io_csv_column(&t, "t_s");
   double dt = 0.01, *a = NULL;
   if (col < 0 || t.n_rows < 16) goto done;
   if (tc >= 0) {
     double t0, t1;
-    if (wvbi_output_csv_get_double(&t, 0, (size_t)tc, &t0, &err) ||
-        wvbi_output_csv_get_double(&t, t.n_rows - 1, (size_t)tc, &t1, &err))
+    if (wvbi_io_csv_get_double(&t, 0, (size_t)tc, &t0, &err) ||
+        wvbi_io_csv_get_double(&t, t.n_rows - 1, (size_t)tc, &t1, &err))
       goto done;
     dt = (t1 - t0) / (double)(t.n_rows - 1);
     if (!(dt > 0)) goto done;
@@ -52,7 +52,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   a = malloc(t.n_rows * sizeof *a);
   int moderate = dt >= 1e-6;
   for (size_t r = 0; a && r < t.n_rows; r++) {
-    if (wvbi_output_csv_get_double(&t, r, (size_t)col, &a[r], &err)) goto done;
+    if (wvbi_io_csv_get_double(&t, r, (size_t)col, &a[r], &err)) goto done;
     moderate &= fabs(a[r]) <= 1e6;
   }
   double aw = 0.0;
@@ -60,6 +60,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   if (!rc && moderate && !isfinite(aw)) fz_finding("assess-accel: a_w = %g", aw);
 done:
   free(a);
-  wvbi_output_csv_table_free(&t);
+  wvbi_io_csv_table_free(&t);
   return 0;
 }

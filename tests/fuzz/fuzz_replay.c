@@ -8,7 +8,7 @@
  * it), not a fault of the reader. */
 #include "fuzz_util.h"
 
-#include "wvbi/output.h"
+#include "wvbi/io.h"
 #include "wvbi/traffic.h"
 
 int LLVMFuzzerInitialize(int *argc, char ***argv);
@@ -41,7 +41,7 @@ int LLVMFuzzerInitialize(int *argc, char ***argv) {
 /* Every recorded number of the file is within +-1e6. */
 static int moderate(const char *path) {
   wvbi_csv_table t;
-  if (wvbi_output_csv_read(path, &t, NULL)) return 0;
+  if (wvbi_io_csv_read(path, &t, NULL)) return 0;
   int ok = 1;
   for (size_t r = 0; ok && r < t.n_rows; r++)
     for (size_t c = 0; ok && c < t.n_cols; c++) {
@@ -49,7 +49,7 @@ static int moderate(const char *path) {
       const double v = strtod(t.rows[r][c], &end);
       if (end != t.rows[r][c] && !(fabs(v) <= 1e6)) ok = 0;
     }
-  wvbi_output_csv_table_free(&t);
+  wvbi_io_csv_table_free(&t);
   return ok;
 }
 

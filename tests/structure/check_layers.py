@@ -14,7 +14,7 @@ import sys
 
 # Lowest first. Physics modules take plain spec structs; adapt reads the
 # scenario for them; observers and the run loop sit with traffic.
-LAYERS = ["core", "output", "scenario", "stats", "bridge", "pavement", "wind", "vehicle", "aero", "adapt",
+LAYERS = ["core", "io", "scenario", "stats", "bridge", "pavement", "wind", "vehicle", "aero", "adapt",
           "engine", "traffic", "assess", "study", "results", "sweep", "cli"]
 HEADER_MODULE = {"rng": "core", "sweep_mpi": "sweep"}  # public headers named otherwise than their module
 RANK = {m: i for i, m in enumerate(LAYERS)}

@@ -19,7 +19,7 @@
 #include "wvbi/adapt.h"
 #include "wvbi/assess.h"
 #include "wvbi/bridge.h"
-#include "wvbi/output.h"
+#include "wvbi/io.h"
 #include "wvbi/scenario.h"
 #include "wvbi/traffic.h"
 #include "wvbi/vehicle.h"

@@ -9,7 +9,7 @@
 #include <cmocka.h>
 
 #include "test_util.h"
-#include "wvbi/output.h"
+#include "wvbi/io.h"
 #include "wvbi/results.h"
 #include "wvbi/rng.h"
 #include "wvbi/stats.h"
@@ -71,8 +71,8 @@ static void test_w95_sizes(void **state) {
   char path[128];
   snprintf(path, sizeof path, "%s/w95.csv", test_tmpdir);
   wvbi_csv_table t;
-  assert_int_equal(wvbi_output_csv_read(path, &t, &err), 0);
-  const long cn = wvbi_output_csv_column(&t, "n_records"), cr = wvbi_output_csv_column(&t, "ratio");
+  assert_int_equal(wvbi_io_csv_read(path, &t, &err), 0);
+  const long cn = wvbi_io_csv_column(&t, "n_records"), cr = wvbi_io_csv_column(&t, "ratio");
   assert_true(cn >= 0 && cr >= 0);
   size_t rows = 0, last = 0, prev = 0, below = 0;
   for (size_t r = 0; r < t.n_rows; r++) {
@@ -88,11 +88,11 @@ static void test_w95_sizes(void **state) {
   assert_int_equal(below, 100);
   assert_int_equal(last, n);
   assert_true(rows < 160);
-  wvbi_output_csv_table_free(&t);
+  wvbi_io_csv_table_free(&t);
   snprintf(path, sizeof path, "%s/w95_max.csv", test_tmpdir);
-  assert_int_equal(wvbi_output_csv_read(path, &t, &err), 0);
+  assert_int_equal(wvbi_io_csv_read(path, &t, &err), 0);
   assert_int_equal(t.n_rows, rows);
-  wvbi_output_csv_table_free(&t);
+  wvbi_io_csv_table_free(&t);
   wvbi_results_set_free(&rs);
 }
 

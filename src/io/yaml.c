@@ -8,7 +8,7 @@
 #include <stdlib.h>
 #include <yaml.h>
 
-#include "wvbi/output.h"
+#include "wvbi/io.h"
 
 /* Walks the events up to the first level beyond the limit, or to a second
  * document (the loaders read the first and would ignore the rest). A syntax
@@ -46,7 +46,7 @@ static int check_depth(const char *path, const char *text, size_t len, const cha
   return rc;
 }
 
-char *wvbi_output_yaml_read(const char *path, const char *what, size_t *len, wvbi_error *err) {
+char *wvbi_io_yaml_read(const char *path, const char *what, size_t *len, wvbi_error *err) {
   size_t n = 0;
   char *text = wvbi_core_read_file_max(path, WVBI_YAML_MAX_BYTES, what, &n, err);
   if (!text) return NULL;

@@ -6,9 +6,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "wvbi/output.h"
+#include "wvbi/io.h"
 
-int wvbi_output_write_text(const char *path, const char *text, wvbi_error *err) {
+int wvbi_io_write_text(const char *path, const char *text, wvbi_error *err) {
   size_t n = strlen(path) + 8;
   char *tmp = malloc(n);
   if (!tmp) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
@@ -23,7 +23,7 @@ int wvbi_output_write_text(const char *path, const char *text, wvbi_error *err) 
   return rc;
 }
 
-int wvbi_output_start_gnuplot(const char *dir, const char *script, long *pid, wvbi_error *err) {
+int wvbi_io_start_gnuplot(const char *dir, const char *script, long *pid, wvbi_error *err) {
   fflush(stdout);
   fflush(stderr);
   /* in the folder of the data; gnuplot's messages go to stderr; no shell sees the paths */
@@ -35,7 +35,7 @@ int wvbi_output_start_gnuplot(const char *dir, const char *script, long *pid, wv
   return WVBI_OK;
 }
 
-int wvbi_output_wait_gnuplot(long pid, const char *dir, const char *script, wvbi_error *err) {
+int wvbi_io_wait_gnuplot(long pid, const char *dir, const char *script, wvbi_error *err) {
   int st = 0;
   const int e = wvbi_core_spawn_wait(pid, &st);
   if (e == EINTR) return wvbi_error_set(err, WVBI_EIO, "gnuplot interrupted: %s/%s not drawn", dir, script);
@@ -47,8 +47,8 @@ int wvbi_output_wait_gnuplot(long pid, const char *dir, const char *script, wvbi
   return WVBI_OK;
 }
 
-int wvbi_output_run_gnuplot(const char *dir, const char *script, wvbi_error *err) {
+int wvbi_io_run_gnuplot(const char *dir, const char *script, wvbi_error *err) {
   long pid;
-  const int rc = wvbi_output_start_gnuplot(dir, script, &pid, err);
-  return rc ? rc : wvbi_output_wait_gnuplot(pid, dir, script, err);
+  const int rc = wvbi_io_start_gnuplot(dir, script, &pid, err);
+  return rc ? rc : wvbi_io_wait_gnuplot(pid, dir, script, err);
 }

@@ -14,7 +14,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "output/output_impl.h"
+#include "io/io_impl.h"
 #include "wvbi/core.h"
 
 #ifdef __SIZEOF_INT128__
@@ -107,7 +107,7 @@ static size_t format_fast(char *buf, int neg, uint64_t m, int E, int P) {
 }
 #endif
 
-size_t wvbi_output_format_double(char *buf, double v, int digits) {
+size_t wvbi_io_format_double(char *buf, double v, int digits) {
 #ifdef __SIZEOF_INT128__
   uint64_t bits;
   memcpy(&bits, &v, sizeof bits);
@@ -127,15 +127,15 @@ size_t wvbi_output_format_double(char *buf, double v, int digits) {
   }
 #endif
   const int n =
-      wvbi_core_snprintf(buf, WVBI_OUTPUT_NUMBER_LEN, "%.*g", digits, v); /* '.' in any host locale */
+      wvbi_core_snprintf(buf, WVBI_IO_NUMBER_LEN, "%.*g", digits, v); /* '.' in any host locale */
   if (n < 0) {
     buf[0] = '\0';
     return 0;
   }
-  return (size_t)n < WVBI_OUTPUT_NUMBER_LEN ? (size_t)n : WVBI_OUTPUT_NUMBER_LEN - 1;
+  return (size_t)n < WVBI_IO_NUMBER_LEN ? (size_t)n : WVBI_IO_NUMBER_LEN - 1;
 }
 
-size_t wvbi_output_format_long(char *buf, long v) {
+size_t wvbi_io_format_long(char *buf, long v) {
   /* the magnitude in unsigned arithmetic: -LONG_MIN overflows a long */
   unsigned long u = v < 0 ? 0ul - (unsigned long)v : (unsigned long)v;
   char tmp[24];

@@ -1,4 +1,4 @@
-/* Output: the number formatter of the CSV writer against glibc's snprintf
+/* io: the number formatter of the CSV writer against glibc's snprintf
  * ("%.*g", "%ld"), byte for byte, on random doubles in and out of its exact
  * integer range and on the cases where rounding is delicate (ties, a carry
  * into the next decade, the range's edges); and the writer's files. */
@@ -15,9 +15,9 @@
 
 #include <cmocka.h> /* after setjmp.h, stdarg.h and stddef.h */
 
-#include "output/output_impl.h"
+#include "io/io_impl.h"
 #include "test_util.h"
-#include "wvbi/output.h"
+#include "wvbi/io.h"
 
 /* The binades of the formatter's integer path, 2^-17 <= |v| < 2^50 (format.c). */
 #define FAST_E_MIN (-17)
@@ -38,8 +38,8 @@ static double from_bits(uint64_t b) {
 
 /* The formatter and snprintf on v; the first difference fails with both. */
 static void check(double v, int digits) {
-  char got[WVBI_OUTPUT_NUMBER_LEN], want[64];
-  const size_t n = wvbi_output_format_double(got, v, digits);
+  char got[WVBI_IO_NUMBER_LEN], want[64];
+  const size_t n = wvbi_io_format_double(got, v, digits);
   snprintf(want, sizeof want, "%.*g", digits, v);
   if (strcmp(got, want) != 0 || n != strlen(want))
     fail_msg("%a (%.17g) with %d digits: formatted '%s' (length %zu), snprintf '%s'", v, v, digits, got, n,
@@ -83,8 +83,8 @@ static void test_known(void **state) {
                {1e17, 17, "1e+17"},
                {5e-324, 17, "4.9406564584124654e-324"}};
   for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
-    char b[WVBI_OUTPUT_NUMBER_LEN];
-    wvbi_output_format_double(b, cases[i].v, cases[i].digits);
+    char b[WVBI_IO_NUMBER_LEN];
+    wvbi_io_format_double(b, cases[i].v, cases[i].digits);
     if (strcmp(b, cases[i].s) != 0)
       fail_msg("%a with %d digits: '%s', expected '%s'", cases[i].v, cases[i].digits, b, cases[i].s);
   }
@@ -199,8 +199,8 @@ static void test_long(void **state) {
   for (size_t i = 0; i < sizeof special / sizeof special[0] + 10000; i++) {
     const long v =
         i < sizeof special / sizeof special[0] ? special[i] : (long)(splitmix(&s) >> (splitmix(&s) % 64));
-    char got[WVBI_OUTPUT_NUMBER_LEN], want[32];
-    const size_t n = wvbi_output_format_long(got, v);
+    char got[WVBI_IO_NUMBER_LEN], want[32];
+    const size_t n = wvbi_io_format_long(got, v);
     snprintf(want, sizeof want, "%ld", v);
     if (strcmp(got, want) != 0 || n != strlen(want))
       fail_msg("%ld: formatted '%s', snprintf '%s'", v, got, want);
@@ -214,17 +214,17 @@ static void test_writer(void **state) {
   char path[128];
   snprintf(path, sizeof path, "%s/w.csv", test_tmpdir);
   wvbi_csv_writer w;
-  assert_int_equal(wvbi_output_csv_open(&w, path, NULL), 0);
-  wvbi_output_csv_field_str(&w, "x");
-  wvbi_output_csv_field_str(&w, "a,b");
-  wvbi_output_csv_end_row(&w);
-  wvbi_output_csv_field_double(&w, 2699.9812345678);
-  wvbi_output_csv_field_double(&w, -0.0);
-  wvbi_output_csv_field_double_prec(&w, 1.0 / 3, 10);
-  wvbi_output_csv_field_double_prec(&w, 1.0 / 3, 20); /* beyond 17 digits: printf */
-  wvbi_output_csv_field_long(&w, -42);
-  wvbi_output_csv_end_row(&w);
-  assert_int_equal(wvbi_output_csv_close(&w, NULL), 0);
+  assert_int_equal(wvbi_io_csv_open(&w, path, NULL), 0);
+  wvbi_io_csv_field_str(&w, "x");
+  wvbi_io_csv_field_str(&w, "a,b");
+  wvbi_io_csv_end_row(&w);
+  wvbi_io_csv_field_double(&w, 2699.9812345678);
+  wvbi_io_csv_field_double(&w, -0.0);
+  wvbi_io_csv_field_double_prec(&w, 1.0 / 3, 10);
+  wvbi_io_csv_field_double_prec(&w, 1.0 / 3, 20); /* beyond 17 digits: printf */
+  wvbi_io_csv_field_long(&w, -42);
+  wvbi_io_csv_end_row(&w);
+  assert_int_equal(wvbi_io_csv_close(&w, NULL), 0);
   char want[256];
   snprintf(want, sizeof want, "x,\"a,b\"\n%.17g,0,%.10g,%.20g,-42\n", 2699.9812345678, 1.0 / 3, 1.0 / 3);
   size_t len = 0;
@@ -233,13 +233,13 @@ static void test_writer(void **state) {
   assert_string_equal(got, want);
   free(got);
 
-  assert_int_equal(wvbi_output_csv_open(&w, path, NULL), 0);
-  wvbi_output_csv_field_double(&w, 1);
-  wvbi_output_csv_end_row(&w);
-  wvbi_output_csv_field_double(&w, NAN);
-  wvbi_output_csv_end_row(&w);
+  assert_int_equal(wvbi_io_csv_open(&w, path, NULL), 0);
+  wvbi_io_csv_field_double(&w, 1);
+  wvbi_io_csv_end_row(&w);
+  wvbi_io_csv_field_double(&w, NAN);
+  wvbi_io_csv_end_row(&w);
   wvbi_error err = {0};
-  assert_int_equal(wvbi_output_csv_close(&w, &err), WVBI_ENUMERIC);
+  assert_int_equal(wvbi_io_csv_close(&w, &err), WVBI_ENUMERIC);
   assert_non_null(strstr(err.msg, "non-finite number in data row 1, column 1"));
   char tmp[140];
   snprintf(tmp, sizeof tmp, "%s.tmp", path);
@@ -254,13 +254,13 @@ static void test_parse_field(void **state) {
                                                           {"1.5\r", 1.5}, {"+.25", 0.25}};
   for (size_t i = 0; i < sizeof ok / sizeof ok[0]; i++) {
     double v = 0;
-    assert_int_equal(wvbi_output_csv_parse_double(ok[i].s, &v), 0);
+    assert_int_equal(wvbi_io_csv_parse_double(ok[i].s, &v), 0);
     assert_true(v == ok[i].v);
   }
   static const char *const bad[] = {"0x10", "0x1p-3", "inf", "nan", "1,5", "1e999", "", " ", "1.5 x", "1.5\r2"};
   for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
     double v = 7;
-    if (wvbi_output_csv_parse_double(bad[i], &v) != -1 || v != 7) fail_msg("'%s' read as %.17g", bad[i], v);
+    if (wvbi_io_csv_parse_double(bad[i], &v) != -1 || v != 7) fail_msg("'%s' read as %.17g", bad[i], v);
   }
 }
 

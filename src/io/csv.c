@@ -8,8 +8,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "output/output_impl.h"
-#include "wvbi/output.h"
+#include "io/io_impl.h"
+#include "wvbi/io.h"
 
 /* The rows of a table (pointers and text in one block) come from chunks of at
  * least 1 MiB: a recording of a peak hour is 561 000 rows of 11 fields, one
@@ -117,8 +117,8 @@ static void on_row(int c, void *data) {
   if (st->row(st->ctx, st->row_line, st->fields, n)) st->bad = 2;
 }
 
-int wvbi_output_csv_scan(const char *path, const char *buf, size_t len, wvbi_csv_row_fn row, void *ctx,
-                         wvbi_error *err) {
+int wvbi_io_csv_scan(const char *path, const char *buf, size_t len, wvbi_csv_row_fn row, void *ctx,
+                     wvbi_error *err) {
   /* A UTF-8 byte-order mark (spreadsheet exports) is not part of the first name. */
   size_t pos = len >= 3 && memcmp(buf, "\xef\xbb\xbf", 3) == 0 ? 3 : 0;
   /* Fields are C strings: a NUL would cut one short ("0.15\0garbage" read as 0.15). */
@@ -213,20 +213,20 @@ static int table_row(void *ctx, size_t line, char **fields, size_t n) {
   return 0;
 }
 
-int wvbi_output_csv_read(const char *path, wvbi_csv_table *t, wvbi_error *err) {
+int wvbi_io_csv_read(const char *path, wvbi_csv_table *t, wvbi_error *err) {
   memset(t, 0, sizeof *t);
   size_t len = 0;
   char *buf = wvbi_core_read_file(path, &len, err);
   if (!buf) return err ? err->status : WVBI_EINPUT;
   int rc = (t->path = strdup(path)) ? WVBI_OK : wvbi_error_set(err, WVBI_ENOMEM, "%s: out of memory", path);
   table_state ts = {t, 0};
-  if (!rc) rc = wvbi_output_csv_scan(path, buf, len, table_row, &ts, err);
+  if (!rc) rc = wvbi_io_csv_scan(path, buf, len, table_row, &ts, err);
   free(buf);
-  if (rc) wvbi_output_csv_table_free(t);
+  if (rc) wvbi_io_csv_table_free(t);
   return rc;
 }
 
-void wvbi_output_csv_table_free(wvbi_csv_table *t) {
+void wvbi_io_csv_table_free(wvbi_csv_table *t) {
   if (!t) return;
   free(t->header);
   free(t->rows);
@@ -236,13 +236,13 @@ void wvbi_output_csv_table_free(wvbi_csv_table *t) {
   memset(t, 0, sizeof *t);
 }
 
-long wvbi_output_csv_column(const wvbi_csv_table *t, const char *name) {
+long wvbi_io_csv_column(const wvbi_csv_table *t, const char *name) {
   for (size_t c = 0; c < t->n_cols; c++)
     if (strcmp(t->header[c], name) == 0) return (long)c;
   return -1;
 }
 
-int wvbi_output_csv_parse_double(const char *s, double *out) {
+int wvbi_io_csv_parse_double(const char *s, double *out) {
   /* blanks around it, as strtod allowed them (a quoted " 1.5", a CR) */
   while (*s == ' ' || *s == '\t') s++;
   const char *end = NULL;
@@ -254,9 +254,9 @@ int wvbi_output_csv_parse_double(const char *s, double *out) {
   return 0;
 }
 
-int wvbi_output_csv_get_double(const wvbi_csv_table *t, size_t r, size_t c, double *out, wvbi_error *err) {
+int wvbi_io_csv_get_double(const wvbi_csv_table *t, size_t r, size_t c, double *out, wvbi_error *err) {
   const char *s = t->rows[r][c];
-  if (wvbi_output_csv_parse_double(s, out))
+  if (wvbi_io_csv_parse_double(s, out))
     return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: column '%s': expected a decimal number, found '%s'",
                           t->path, t->line[r], t->header[c], s);
   return WVBI_OK;
@@ -264,20 +264,20 @@ int wvbi_output_csv_get_double(const wvbi_csv_table *t, size_t r, size_t c, doub
 
 /* ---- writing ---------------------------------------------------------------- */
 
-int wvbi_output_csv_open(wvbi_csv_writer *w, const char *path, wvbi_error *err) {
+int wvbi_io_csv_open(wvbi_csv_writer *w, const char *path, wvbi_error *err) {
   memset(w, 0, sizeof *w);
   w->path = strdup(path);
   size_t n = strlen(path) + 8;
   w->tmp_path = malloc(n);
   if (!w->path || !w->tmp_path) {
-    wvbi_output_csv_abort(w);
+    wvbi_io_csv_abort(w);
     return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
   }
   snprintf(w->tmp_path, n, "%s.tmp", path);
   w->f = fopen(w->tmp_path, "w");
   if (!w->f) {
     int e = errno;
-    wvbi_output_csv_abort(w);
+    wvbi_io_csv_abort(w);
     return wvbi_error_set(err, WVBI_EIO, "%s: cannot write: %s", path, strerror(e));
   }
   return WVBI_OK;
@@ -293,15 +293,15 @@ static void sep(wvbi_csv_writer *w) {
   if (w->col++ > 0) putc_unlocked(',', w->f);
 }
 
-void wvbi_output_csv_field_str(wvbi_csv_writer *w, const char *s) {
+void wvbi_io_csv_field_str(wvbi_csv_writer *w, const char *s) {
   sep(w);
   if (strpbrk(s, ",\"\n\r")) csv_fwrite(w->f, s, strlen(s));
   else put(w, s, strlen(s));
 }
 
-void wvbi_output_csv_field_double(wvbi_csv_writer *w, double v) { wvbi_output_csv_field_double_prec(w, v, 17); }
+void wvbi_io_csv_field_double(wvbi_csv_writer *w, double v) { wvbi_io_csv_field_double_prec(w, v, 17); }
 
-void wvbi_output_csv_field_double_prec(wvbi_csv_writer *w, double v, int digits) {
+void wvbi_io_csv_field_double_prec(wvbi_csv_writer *w, double v, int digits) {
   if (!isfinite(v) && !w->failed) {
     w->failed = 1;
     w->bad_row = w->row + 1;
@@ -313,32 +313,32 @@ void wvbi_output_csv_field_double_prec(wvbi_csv_writer *w, double v, int digits)
     wvbi_core_fprintf(w->f, "%.*g", digits, v);
     return;
   }
-  char b[WVBI_OUTPUT_NUMBER_LEN];
-  put(w, b, wvbi_output_format_double(b, v, digits));
+  char b[WVBI_IO_NUMBER_LEN];
+  put(w, b, wvbi_io_format_double(b, v, digits));
 }
 
-void wvbi_output_csv_field_long(wvbi_csv_writer *w, long v) {
+void wvbi_io_csv_field_long(wvbi_csv_writer *w, long v) {
   sep(w);
-  char b[WVBI_OUTPUT_NUMBER_LEN];
-  put(w, b, wvbi_output_format_long(b, v));
+  char b[WVBI_IO_NUMBER_LEN];
+  put(w, b, wvbi_io_format_long(b, v));
 }
 
-void wvbi_output_csv_comment(wvbi_csv_writer *w, const char *text) {
+void wvbi_io_csv_comment(wvbi_csv_writer *w, const char *text) {
   if (w->row || w->col || strpbrk(text, "\n\r")) return; /* before the header only, one line */
   fprintf(w->f, "# %s\n", text);
 }
 
-void wvbi_output_csv_end_row(wvbi_csv_writer *w) {
+void wvbi_io_csv_end_row(wvbi_csv_writer *w) {
   putc_unlocked('\n', w->f);
   w->col = 0;
   w->row++;
 }
 
-int wvbi_output_csv_close(wvbi_csv_writer *w, wvbi_error *err) {
+int wvbi_io_csv_close(wvbi_csv_writer *w, wvbi_error *err) {
   if (w->failed) {
     int rc = wvbi_error_set(err, WVBI_ENUMERIC, "%s: a non-finite number in data row %zu, column %zu: not written", w->path,
                             w->bad_row > 0 ? w->bad_row - 1 : 0, w->bad_col);
-    wvbi_output_csv_abort(w);
+    wvbi_io_csv_abort(w);
     return rc;
   }
   int bad = (fflush(w->f) != 0) | ferror(w->f) | (fclose(w->f) != 0);
@@ -346,7 +346,7 @@ int wvbi_output_csv_close(wvbi_csv_writer *w, wvbi_error *err) {
   if (bad || rename(w->tmp_path, w->path) != 0) {
     int e = errno;
     int rc = wvbi_error_set(err, WVBI_EIO, "%s: cannot write: %s", w->path, strerror(e));
-    wvbi_output_csv_abort(w);
+    wvbi_io_csv_abort(w);
     return rc;
   }
   free(w->path);
@@ -355,7 +355,7 @@ int wvbi_output_csv_close(wvbi_csv_writer *w, wvbi_error *err) {
   return WVBI_OK;
 }
 
-void wvbi_output_csv_abort(wvbi_csv_writer *w) {
+void wvbi_io_csv_abort(wvbi_csv_writer *w) {
   if (w->f) fclose(w->f);
   if (w->tmp_path) remove(w->tmp_path);
   free(w->path);

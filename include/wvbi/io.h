@@ -1,7 +1,7 @@
-/* wvbi output: CSV tables (libcsv) read and written atomically, YAML input
+/* wvbi io: CSV tables (libcsv) read and written atomically, YAML input
  * within limits, text files, and gnuplot started without a shell. */
-#ifndef WVBI_OUTPUT_H
-#define WVBI_OUTPUT_H
+#ifndef WVBI_IO_H
+#define WVBI_IO_H
 
 #include <stdio.h>
 
@@ -20,25 +20,25 @@ typedef struct wvbi_csv_table {
 
 /* Reads a CSV file with a header. Rows with a different number of fields are
  * an error naming the line. */
-WVBI_API int wvbi_output_csv_read(const char *path, wvbi_csv_table *t, wvbi_error *err);
-WVBI_API void wvbi_output_csv_table_free(wvbi_csv_table *t);
+WVBI_API int wvbi_io_csv_read(const char *path, wvbi_csv_table *t, wvbi_error *err);
+WVBI_API void wvbi_io_csv_table_free(wvbi_csv_table *t);
 /* The rows of CSV text buf[0..len) (a file's bytes, named path in the
  * messages) one by one, the header first (lines that start with # before it
  * are comments: a recording's key): row(ctx, line, fields, n) with the
  * line the row starts on and its n NUL-terminated fields, valid during the
  * call; a nonzero return is out of memory. The same checks and messages as
- * wvbi_output_csv_read (which reads through it), reported after the last row:
+ * wvbi_io_csv_read (which reads through it), reported after the last row:
  * a caller that checks rows itself reports its own errors only when this
  * returns WVBI_OK. */
 typedef int (*wvbi_csv_row_fn)(void *ctx, size_t line, char **fields, size_t n);
-WVBI_API int wvbi_output_csv_scan(const char *path, const char *buf, size_t len, wvbi_csv_row_fn row, void *ctx,
-                                  wvbi_error *err);
+WVBI_API int wvbi_io_csv_scan(const char *path, const char *buf, size_t len, wvbi_csv_row_fn row, void *ctx,
+                              wvbi_error *err);
 /* Column index of a header name, -1 when absent. */
-WVBI_API long wvbi_output_csv_column(const wvbi_csv_table *t, const char *name);
+WVBI_API long wvbi_io_csv_column(const wvbi_csv_table *t, const char *name);
 /* s as a decimal number (wvbi_core_parse_number; blanks around it allowed): 0, or -1 when it is not one. */
-WVBI_API int wvbi_output_csv_parse_double(const char *s, double *out);
+WVBI_API int wvbi_io_csv_parse_double(const char *s, double *out);
 /* Parses field (r, c) as a decimal number; error names file, line and column. */
-WVBI_API int wvbi_output_csv_get_double(const wvbi_csv_table *t, size_t r, size_t c, double *out, wvbi_error *err);
+WVBI_API int wvbi_io_csv_get_double(const wvbi_csv_table *t, size_t r, size_t c, double *out, wvbi_error *err);
 
 /* A CSV file written to PATH.tmp and renamed to PATH on close, so a result
  * file appears complete or not at all. */
@@ -52,23 +52,23 @@ typedef struct wvbi_csv_writer {
   size_t bad_row, bad_col;
 } wvbi_csv_writer;
 
-WVBI_API int wvbi_output_csv_open(wvbi_csv_writer *w, const char *path, wvbi_error *err);
-WVBI_API void wvbi_output_csv_field_str(wvbi_csv_writer *w, const char *s);
+WVBI_API int wvbi_io_csv_open(wvbi_csv_writer *w, const char *path, wvbi_error *err);
+WVBI_API void wvbi_io_csv_field_str(wvbi_csv_writer *w, const char *s);
 /* %.17g: doubles round-trip exactly. */
-WVBI_API void wvbi_output_csv_field_double(wvbi_csv_writer *w, double v);
+WVBI_API void wvbi_io_csv_field_double(wvbi_csv_writer *w, double v);
 /* Shorter form (%.*g) for large tables that need no exact round trip. */
-WVBI_API void wvbi_output_csv_field_double_prec(wvbi_csv_writer *w, double v, int digits);
-WVBI_API void wvbi_output_csv_field_long(wvbi_csv_writer *w, long v);
-WVBI_API void wvbi_output_csv_end_row(wvbi_csv_writer *w);
-/* A line "# text" before the header (wvbi_output_csv_scan passes over it);
+WVBI_API void wvbi_io_csv_field_double_prec(wvbi_csv_writer *w, double v, int digits);
+WVBI_API void wvbi_io_csv_field_long(wvbi_csv_writer *w, long v);
+WVBI_API void wvbi_io_csv_end_row(wvbi_csv_writer *w);
+/* A line "# text" before the header (wvbi_io_csv_scan passes over it);
  * nothing once a field is written, or when text holds a line break. */
-WVBI_API void wvbi_output_csv_comment(wvbi_csv_writer *w, const char *text);
+WVBI_API void wvbi_io_csv_comment(wvbi_csv_writer *w, const char *text);
 /* Flushes, closes and renames into place. On error (a write failed, or a
  * non-finite number was given: no result file ever holds NaN or inf) the
  * temporary is removed and the error names the file. */
-WVBI_API int wvbi_output_csv_close(wvbi_csv_writer *w, wvbi_error *err);
+WVBI_API int wvbi_io_csv_close(wvbi_csv_writer *w, wvbi_error *err);
 /* Abandons the file: removes the temporary, leaves no output. */
-WVBI_API void wvbi_output_csv_abort(wvbi_csv_writer *w);
+WVBI_API void wvbi_io_csv_abort(wvbi_csv_writer *w);
 
 /* A YAML file (scenario, vehicle file) read whole within the limits of
  * docs/scenario.md, "Limits": at most WVBI_YAML_MAX_BYTES, collections nested
@@ -76,17 +76,17 @@ WVBI_API void wvbi_output_csv_abort(wvbi_csv_writer *w);
  * 64 levels, the limit of WHAT"). Caller frees. */
 #define WVBI_YAML_MAX_BYTES ((size_t)1 << 20)
 #define WVBI_YAML_MAX_DEPTH 64
-WVBI_API char *wvbi_output_yaml_read(const char *path, const char *what, size_t *len, wvbi_error *err);
+WVBI_API char *wvbi_io_yaml_read(const char *path, const char *what, size_t *len, wvbi_error *err);
 
 /* Writes a text file atomically (tmp + rename). */
-WVBI_API int wvbi_output_write_text(const char *path, const char *text, wvbi_error *err);
+WVBI_API int wvbi_io_write_text(const char *path, const char *text, wvbi_error *err);
 
 /* Runs gnuplot on a script in directory dir (the script is kept so users can
  * edit it). Returns 0 on success; a missing gnuplot is reported, not fatal. */
-WVBI_API int wvbi_output_run_gnuplot(const char *dir, const char *script, wvbi_error *err);
+WVBI_API int wvbi_io_run_gnuplot(const char *dir, const char *script, wvbi_error *err);
 /* The same in two halves, so that several plots draw at once: gnuplot
  * started (its process id in *pid), then waited for. */
-WVBI_API int wvbi_output_start_gnuplot(const char *dir, const char *script, long *pid, wvbi_error *err);
-WVBI_API int wvbi_output_wait_gnuplot(long pid, const char *dir, const char *script, wvbi_error *err);
+WVBI_API int wvbi_io_start_gnuplot(const char *dir, const char *script, long *pid, wvbi_error *err);
+WVBI_API int wvbi_io_wait_gnuplot(long pid, const char *dir, const char *script, wvbi_error *err);
 
 #endif
