@@ -1,5 +1,6 @@
 /* wvbi io: CSV tables (libcsv) read and written atomically, YAML input
- * within limits, text files, and gnuplot started without a shell. */
+ * within limits and checked against a schema with the keys' positions, text
+ * files, and gnuplot started without a shell. */
 #ifndef WVBI_IO_H
 #define WVBI_IO_H
 
@@ -77,6 +78,46 @@ WVBI_API void wvbi_io_csv_abort(wvbi_csv_writer *w);
 #define WVBI_YAML_MAX_BYTES ((size_t)1 << 20)
 #define WVBI_YAML_MAX_DEPTH 64
 WVBI_API char *wvbi_io_yaml_read(const char *path, const char *what, size_t *len, wvbi_error *err);
+
+/* The positioned YAML checker (docs/design.md, "Scenario checking"): a
+ * document walked alongside the libcyaml schema its loader will use, with the
+ * position of every key path, so that each error reads
+ * "file:line:col: key: message" (libcyaml names neither the file nor the full
+ * key path). The schema and config arguments are libcyaml's
+ * (const cyaml_schema_value_t *, const cyaml_config_t *), passed untyped so
+ * that this header needs no libcyaml; the keys are opaque. */
+typedef struct wvbi_io_yaml_keys wvbi_io_yaml_keys;
+
+/* Parses text (named file in the messages, copied), records the position of
+ * every key path and checks it against the schema: syntax, unknown keys,
+ * types, required keys, list lengths. The errors stay in the keys, for the
+ * caller to add its own (wvbi_io_yaml_error) and report all at once. NULL
+ * when out of memory; freed with wvbi_io_yaml_keys_free. */
+WVBI_API wvbi_io_yaml_keys *wvbi_io_yaml_index(const char *file, const char *text, size_t len,
+                                               const void *schema);
+/* The same as a status: WVBI_OK with the keys in *keys, or WVBI_EINPUT with
+ * the errors in err, one a line (the last without its line break), *keys NULL. */
+WVBI_API int wvbi_io_yaml_check(const char *file, const char *text, size_t len, const void *schema,
+                                wvbi_io_yaml_keys **keys, wvbi_error *err);
+/* Adds "file:line:col: key: message" at the key's place (its nearest parent
+ * written, else 1:1). */
+WVBI_API void wvbi_io_yaml_error(wvbi_io_yaml_keys *keys, const char *key, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+/* The number of errors, and their messages one a line (the first 11, then
+ * "FILE: more errors not shown"; NULL: none kept). */
+WVBI_API size_t wvbi_io_yaml_errors(const wvbi_io_yaml_keys *keys);
+WVBI_API const char *wvbi_io_yaml_messages(const wvbi_io_yaml_keys *keys);
+/* The position of a key path, or of its nearest parent written, else 1:1. */
+WVBI_API void wvbi_io_yaml_pos(const wvbi_io_yaml_keys *keys, const char *key, int *line, int *col);
+/* The position of key[0..key_len) itself (no parent): 1, or 0 when absent. */
+WVBI_API int wvbi_io_yaml_find(const wvbi_io_yaml_keys *keys, const char *key, size_t key_len, int *line,
+                               int *col);
+WVBI_API void wvbi_io_yaml_keys_free(wvbi_io_yaml_keys *keys);
+/* cyaml_load_data(text, len, config, schema, out) in the C locale: libcyaml
+ * reads floats with strtod in the thread's locale, so a host in a
+ * decimal-comma locale had "0.5" read as 0. Returns libcyaml's cyaml_err_t. */
+WVBI_API int wvbi_io_yaml_load(const char *text, size_t len, const void *config, const void *schema,
+                               void **out);
 
 /* Writes a text file atomically (tmp + rename). */
 WVBI_API int wvbi_io_write_text(const char *path, const char *text, wvbi_error *err);

@@ -8,6 +8,7 @@
 #include <stdint.h>
 
 #include "wvbi/core.h"
+#include "wvbi/io.h"
 
 #define WVBI_MAX_LANES 16
 #define WVBI_MAX_SIDEWALKS 8
@@ -88,8 +89,6 @@ typedef struct wvbi_deck_geometry {
   double sidewalk_e[WVBI_MAX_SIDEWALKS]; /* Sidewalk lines, +y [m]. Default: +18.5, -18.5. */
 } wvbi_deck_geometry;
 
-struct wvbi_scenario_keys; /* where each key of a scenario file is written */
-
 #define WVBI_MAX_AXIS_POINTS 512
 #define WVBI_MAX_AXIS_EDGES 64
 
@@ -123,7 +122,7 @@ typedef struct wvbi_scenario {
   char *path;  /* Scenario file as given. */
   char *dir;   /* Its folder: relative paths resolve against it. */
   char *name;  /* Default: file name. */
-  struct wvbi_scenario_keys *keys; /* The file's key positions, for wvbi_scenario_error (opaque). */
+  wvbi_io_yaml_keys *keys; /* The file's key positions, for wvbi_scenario_error (opaque). */
 
   struct {
     wvbi_bridge_model model;
@@ -267,25 +266,5 @@ WVBI_API void wvbi_scenario_free(wvbi_scenario *s);
  * more than the file (the modes, the speeds of a sweep). Returns status. */
 WVBI_API int wvbi_scenario_error(const wvbi_scenario *s, wvbi_error *err, int status, const char *key, const char *fmt, ...)
     __attribute__((format(printf, 5, 6)));
-
-/* The scenario's YAML checker for another file of the project (vehicle files):
- * checks text against a libcyaml schema (syntax, unknown keys, types, finite
- * numbers, required keys) with errors as `file:line:col: key: message`, and
- * keeps the keys' positions in *keys (freed with wvbi_scenario_keys_free; it
- * refers to file, which must outlive it). */
-struct cyaml_schema_value;
-WVBI_API int wvbi_scenario_keys_check(const char *file, const char *text, size_t len,
-                                      const struct cyaml_schema_value *schema,
-                                      struct wvbi_scenario_keys **keys, wvbi_error *err);
-/* cyaml_load_data(text, len, cfg, schema, out) in the C locale: libcyaml
- * reads floats with strtod in the thread's locale, so a host in a
- * decimal-comma locale had "0.5" read as 0. Returns libcyaml's cyaml_err_t. */
-struct cyaml_config;
-WVBI_API int wvbi_scenario_cyaml_load(const char *text, size_t len, const struct cyaml_config *cfg,
-                                      const struct cyaml_schema_value *schema, void **out);
-/* The position of a key path written in the file (no parent fallback): 1, or 0 when absent. */
-WVBI_API int wvbi_scenario_keys_find(const struct wvbi_scenario_keys *keys, const char *key, size_t key_len,
-                                     int *line, int *col);
-WVBI_API void wvbi_scenario_keys_free(struct wvbi_scenario_keys *keys);
 
 #endif

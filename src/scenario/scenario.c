@@ -1,6 +1,6 @@
-/* Scenario loading: schema check with positions (yaml_check.c), libcyaml load
- * into raw structs (schema.c), then defaults and physical validation into the
- * resolved wvbi_scenario. Defaults and units: docs/scenario.md. */
+/* Scenario loading: schema check with positions (wvbi_io_yaml_index), libcyaml
+ * load into raw structs (schema.c), then defaults and physical validation into
+ * the resolved wvbi_scenario. Defaults and units: docs/scenario.md. */
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
@@ -18,7 +18,7 @@
 #define GET(ptr, def) ((ptr) ? *(ptr) : (def))
 
 typedef struct resolve_ctx {
-  yaml_index *ix;
+  wvbi_io_yaml_keys *ix;
   wvbi_scenario *s;
 } resolve_ctx;
 
@@ -32,7 +32,7 @@ static int need(resolve_ctx *c, int ok, const char *path, const char *fmt, ...) 
   va_start(ap, fmt);
   wvbi_core_vformat_message(msg, sizeof msg, fmt, ap);
   va_end(ap);
-  wvbi_scenario_yaml_error(c->ix, path, "%s", msg);
+  wvbi_io_yaml_error(c->ix, path, "%s", msg);
   return 0;
 }
 
@@ -755,7 +755,7 @@ int wvbi_scenario_error(const wvbi_scenario *s, wvbi_error *err, int status, con
   wvbi_core_vformat_message(msg, sizeof msg, fmt, ap);
   va_end(ap);
   int line = 1, col = 1;
-  if (s->keys) wvbi_scenario_yaml_index_pos(&s->keys->ix, key, &line, &col);
+  if (s->keys) wvbi_io_yaml_pos(s->keys, key, &line, &col);
   return wvbi_error_set(err, status, "%s:%d:%d: %s: %s", s->path, line, col, key, msg);
 }
 
@@ -770,24 +770,12 @@ static char *name_from_path(const char *path) {
   return n;
 }
 
-typedef struct cyaml_call {
-  const char *text;
-  size_t len;
-  const cyaml_config_t *cfg;
-  const cyaml_schema_value_t *schema;
-  void **out;
-} cyaml_call;
-
-static int cyaml_call_load(void *ctx) {
-  const cyaml_call *c = ctx;
-  return (int)cyaml_load_data((const uint8_t *)c->text, c->len, c->cfg, c->schema, (cyaml_data_t **)c->out,
-                              NULL);
-}
-
-int wvbi_scenario_cyaml_load(const char *text, size_t len, const struct cyaml_config *cfg,
-                             const struct cyaml_schema_value *schema, void **out) {
-  cyaml_call c = {text, len, cfg, schema, out};
-  return wvbi_core_in_c_locale(cyaml_call_load, &c);
+/* Every error found in the file, one a line, as err (WVBI_EINPUT); the keys freed. */
+static int report(wvbi_io_yaml_keys *ix, wvbi_error *err) {
+  const char *msg = wvbi_io_yaml_messages(ix);
+  const int rc = wvbi_error_set(err, WVBI_EINPUT, "%s", msg ? msg : "invalid scenario\n");
+  wvbi_io_yaml_keys_free(ix);
+  return rc;
 }
 
 int wvbi_scenario_load(const char *path, wvbi_scenario **out, wvbi_error *err) {
@@ -795,31 +783,29 @@ int wvbi_scenario_load(const char *path, wvbi_scenario **out, wvbi_error *err) {
   size_t len = 0;
   char *text = wvbi_io_yaml_read(path, "a scenario file", &len, err);
   if (!text) return err ? err->status : WVBI_EINPUT;
-  yaml_index ix;
-  if (wvbi_scenario_yaml_check(&ix, path, text, len, &wvbi_scenario_schema) > 0) {
-    wvbi_error_set(err, WVBI_EINPUT, "%s", ix.errors ? ix.errors : "invalid scenario\n");
-    wvbi_scenario_yaml_index_free(&ix);
+  wvbi_io_yaml_keys *ix = wvbi_io_yaml_index(path, text, len, &wvbi_scenario_schema);
+  if (!ix || wvbi_io_yaml_errors(ix) > 0) {
     free(text);
-    return WVBI_EINPUT;
+    return ix ? report(ix, err) : wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
   }
   raw_scenario *raw = NULL;
-  const cyaml_err_t ce = (cyaml_err_t)wvbi_scenario_cyaml_load(text, len, &wvbi_scenario_cyaml_config,
-                                                               &wvbi_scenario_schema, (void **)&raw);
+  const cyaml_err_t ce = (cyaml_err_t)wvbi_io_yaml_load(text, len, &wvbi_scenario_cyaml_config,
+                                                        &wvbi_scenario_schema, (void **)&raw);
   free(text);
   if (ce != CYAML_OK) {
-    wvbi_scenario_yaml_index_free(&ix);
+    wvbi_io_yaml_keys_free(ix);
     return wvbi_error_set(err, WVBI_EINPUT, "%s: %s", path, cyaml_strerror(ce));
   }
   wvbi_scenario *s = calloc(1, sizeof *s);
   if (!s) {
     cyaml_free(&wvbi_scenario_cyaml_config, &wvbi_scenario_schema, raw, 0);
-    wvbi_scenario_yaml_index_free(&ix);
+    wvbi_io_yaml_keys_free(ix);
     return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
   }
   s->path = strdup(path);
   s->dir = wvbi_core_dirname(path);
   s->name = raw->name ? strdup(raw->name) : name_from_path(path);
-  resolve_ctx c = {&ix, s};
+  resolve_ctx c = {ix, s};
   if (raw->name) check_name(&c, raw->name);
   resolve_bridge(&c, raw->bridge);
   resolve_wind(&c, raw->wind);
@@ -839,60 +825,18 @@ int wvbi_scenario_load(const char *path, wvbi_scenario **out, wvbi_error *err) {
   }
   cross_checks(&c);
   cyaml_free(&wvbi_scenario_cyaml_config, &wvbi_scenario_schema, raw, 0);
-  int rc = WVBI_OK;
-  if (ix.n_errors > 0) {
-    rc = wvbi_error_set(err, WVBI_EINPUT, "%s", ix.errors);
+  if (wvbi_io_yaml_errors(ix) > 0) {
     wvbi_scenario_free(s);
-    s = NULL;
-    wvbi_scenario_yaml_index_free(&ix);
-  } else if ((s->keys = calloc(1, sizeof *s->keys))) {
-    s->keys->ix = ix; /* kept for wvbi_scenario_error */
-    s->keys->ix.file = s->path;
-  } else {
-    wvbi_scenario_yaml_index_free(&ix);
+    return report(ix, err);
   }
+  s->keys = ix; /* kept for wvbi_scenario_error */
   *out = s;
-  return rc;
-}
-
-int wvbi_scenario_keys_check(const char *file, const char *text, size_t len,
-                             const struct cyaml_schema_value *schema, struct wvbi_scenario_keys **keys,
-                             wvbi_error *err) {
-  *keys = calloc(1, sizeof **keys);
-  if (!*keys) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
-  if (wvbi_scenario_yaml_check(&(*keys)->ix, file, text, len, schema) == 0) return WVBI_OK;
-  char *msg = (*keys)->ix.errors;
-  const size_t n = msg ? strlen(msg) : 0;
-  if (n && msg[n - 1] == '\n') msg[n - 1] = '\0';
-  const int rc = wvbi_error_set(err, WVBI_EINPUT, "%s", n ? msg : "invalid file");
-  wvbi_scenario_keys_free(*keys);
-  *keys = NULL;
-  return rc;
-}
-
-int wvbi_scenario_keys_find(const struct wvbi_scenario_keys *keys, const char *key, size_t key_len, int *line,
-                            int *col) {
-  for (size_t i = 0; keys && i < keys->ix.n; i++)
-    if (strlen(keys->ix.e[i].path) == key_len && strncmp(keys->ix.e[i].path, key, key_len) == 0) {
-      *line = keys->ix.e[i].line;
-      *col = keys->ix.e[i].col;
-      return 1;
-    }
-  return 0;
-}
-
-void wvbi_scenario_keys_free(struct wvbi_scenario_keys *keys) {
-  if (!keys) return;
-  wvbi_scenario_yaml_index_free(&keys->ix);
-  free(keys);
+  return WVBI_OK;
 }
 
 void wvbi_scenario_free(wvbi_scenario *s) {
   if (!s) return;
-  if (s->keys) {
-    wvbi_scenario_yaml_index_free(&s->keys->ix);
-    free(s->keys);
-  }
+  wvbi_io_yaml_keys_free(s->keys);
   free(s->path);
   free(s->dir);
   free(s->name);

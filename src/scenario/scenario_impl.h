@@ -1,5 +1,5 @@
-/* Private to the scenario module: the raw libcyaml structures, the schema,
- * and the position index / schema checker built on libyaml. */
+/* Private to the scenario module: the raw libcyaml structures and the schema
+ * (checked with positions by the io module's YAML checker, wvbi/io.h). */
 #ifndef WVBI_SCENARIO_IMPL_H
 #define WVBI_SCENARIO_IMPL_H
 
@@ -195,36 +195,5 @@ typedef struct raw_scenario {
 
 extern const cyaml_schema_value_t wvbi_scenario_schema;
 extern const cyaml_config_t wvbi_scenario_cyaml_config;
-
-/* ---- position index and schema check (libyaml) ---- */
-typedef struct yaml_index_entry {
-  char *path;
-  int line, col; /* 1-based position of the value */
-} yaml_index_entry;
-
-typedef struct yaml_index {
-  const char *file;
-  yaml_index_entry *e;
-  size_t n, cap;
-  char *errors;    /* accumulated messages, one per line */
-  size_t n_errors;
-} yaml_index;
-
-/* The key positions a loaded scenario keeps (wvbi_scenario_error). */
-struct wvbi_scenario_keys {
-  yaml_index ix;
-};
-
-/* Parses text, records the position of every key path and checks it against
- * the schema: syntax, unknown keys, types, required keys, list lengths.
- * Returns the number of errors (messages in idx->errors). */
-size_t wvbi_scenario_yaml_check(yaml_index *idx, const char *file, const char *text, size_t len,
-                       const cyaml_schema_value_t *schema);
-void wvbi_scenario_yaml_index_free(yaml_index *idx);
-/* Position of a key path; falls back to the nearest parent present, then 1:1. */
-void wvbi_scenario_yaml_index_pos(const yaml_index *idx, const char *path, int *line, int *col);
-/* Appends "file:line:col: path: message" for a path. */
-void wvbi_scenario_yaml_error(yaml_index *idx, const char *path, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
 
 #endif

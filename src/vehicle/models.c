@@ -226,13 +226,13 @@ static const wvbi_vehicle_topology topologies[] = {
 
 /* An error "FILE: KEY...: message" about a key the file has: "FILE:LINE:COL: KEY...", as in scenario files.
  */
-static void locate(const struct wvbi_scenario_keys *keys, const char *path, wvbi_error *err) {
+static void locate(const wvbi_io_yaml_keys *keys, const char *path, wvbi_error *err) {
   char shown[WVBI_CORE_WORD_MAX + 8]; /* "FILE:" as the message shows it: a long path shortened */
   const size_t n = wvbi_core_format_message(shown, sizeof shown, "%s:", path);
   if (!err || n + 1 >= sizeof shown || strncmp(err->msg, shown, n) != 0 || err->msg[n] != ' ') return;
   const char *key = err->msg + n + 1;
   int line = 0, col = 0;
-  if (!wvbi_scenario_keys_find(keys, key, strcspn(key, ": "), &line, &col)) return;
+  if (!wvbi_io_yaml_find(keys, key, strcspn(key, ": "), &line, &col)) return;
   char rest[sizeof err->msg];
   snprintf(rest, sizeof rest, "%s", key);
   wvbi_error_set(err, err->status, "%s:%d:%d: %s", path, line, col, rest);
@@ -313,7 +313,7 @@ int wvbi_vehicle_model_load(const char *name_or_path, wvbi_vehicle_model *m, wvb
     return wvbi_error_set(err, WVBI_EINPUT, "vehicle model %s: a file name of at most 255 characters (with .yaml)", path);
   snprintf(m->name, sizeof m->name, "%.*s", (int)(strlen(base) - 5), base);
   wvbi_vehicle_params *p = NULL;
-  struct wvbi_scenario_keys *keys = NULL;
+  wvbi_io_yaml_keys *keys = NULL;
   int rc = wvbi_vehicle_params_load(path, &p, &keys, err);
   if (rc) {
     if (access(path, R_OK) != 0)
@@ -369,7 +369,7 @@ int wvbi_vehicle_model_load(const char *name_or_path, wvbi_vehicle_model *m, wvb
   }
 done:
   if (rc) locate(keys, path, err);
-  wvbi_scenario_keys_free(keys);
+  wvbi_io_yaml_keys_free(keys);
   wvbi_vehicle_params_free(p);
   return rc;
 }

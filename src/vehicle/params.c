@@ -71,7 +71,7 @@ static void log_to_buffer(cyaml_log_t level, void *ctx, const char *fmt, va_list
   if (n < 900) vsnprintf(buf + n, 1000 - n, fmt, args);
 }
 
-int wvbi_vehicle_params_load(const char *path, wvbi_vehicle_params **out, struct wvbi_scenario_keys **keys,
+int wvbi_vehicle_params_load(const char *path, wvbi_vehicle_params **out, wvbi_io_yaml_keys **keys,
                              wvbi_error *err) {
   *out = NULL;
   if (keys) *keys = NULL;
@@ -82,7 +82,7 @@ int wvbi_vehicle_params_load(const char *path, wvbi_vehicle_params **out, struct
   size_t len = 0;
   char *text = wvbi_io_yaml_read(path, "a vehicle file", &len, err);
   if (!text) return err ? err->status : WVBI_EINPUT;
-  const cyaml_err_t ce = (cyaml_err_t)wvbi_scenario_cyaml_load(text, len, &cfg, &param_schema, (void **)out);
+  const cyaml_err_t ce = (cyaml_err_t)wvbi_io_yaml_load(text, len, &cfg, &param_schema, (void **)out);
   /* libcyaml loads a stream without a document (empty, comments only) as NULL */
   if (ce == CYAML_OK && !*out) {
     free(text);
@@ -91,9 +91,9 @@ int wvbi_vehicle_params_load(const char *path, wvbi_vehicle_params **out, struct
                           "(topology: twelve-dof, quarter-car or moving-force, ...)",
                           path);
   }
-  /* the scenario's checker on the same schema: its errors name line, column and key, libcyaml's do not */
-  struct wvbi_scenario_keys *own = NULL;
-  int rc = wvbi_scenario_keys_check(path, text, len, &param_schema, &own, err);
+  /* the checker of scenario files on this schema: its errors name line, column and key, libcyaml's do not */
+  wvbi_io_yaml_keys *own = NULL;
+  int rc = wvbi_io_yaml_check(path, text, len, &param_schema, &own, err);
   free(text);
   if (!rc && ce != CYAML_OK) {
     for (char *p = log; *p; p++)
@@ -107,7 +107,7 @@ int wvbi_vehicle_params_load(const char *path, wvbi_vehicle_params **out, struct
   if (!rc && keys)
     *keys = own;
   else
-    wvbi_scenario_keys_free(own);
+    wvbi_io_yaml_keys_free(own);
   return rc;
 }
 

@@ -2,7 +2,7 @@
 #ifndef WVBI_VEHICLE_IMPL_H
 #define WVBI_VEHICLE_IMPL_H
 
-#include "wvbi/scenario.h" /* the keys' positions, as in scenario files */
+#include "wvbi/io.h" /* the keys' positions, as in scenario files */
 #include "wvbi/vehicle.h"
 
 /* One entry of a vehicle file's variants (payload and body). */
@@ -26,8 +26,8 @@ typedef struct wvbi_vehicle_params {
 
 /* Loads and checks a vehicle file against its schema (types, unknown keys,
  * finite numbers), errors at file:line:col: key. keys (may be NULL) receives
- * the positions of its keys for later errors (wvbi_scenario_keys_free). */
-int wvbi_vehicle_params_load(const char *path, wvbi_vehicle_params **out, struct wvbi_scenario_keys **keys,
+ * the positions of its keys for later errors (wvbi_io_yaml_keys_free). */
+int wvbi_vehicle_params_load(const char *path, wvbi_vehicle_params **out, wvbi_io_yaml_keys **keys,
                              wvbi_error *err);
 void wvbi_vehicle_params_free(wvbi_vehicle_params *p);
 

@@ -1,7 +1,9 @@
 /* io: the number formatter of the CSV writer against glibc's snprintf
  * ("%.*g", "%ld"), byte for byte, on random doubles in and out of its exact
  * integer range and on the cases where rounding is delicate (ties, a carry
- * into the next decade, the range's edges); and the writer's files. */
+ * into the next decade, the range's edges); the writer's files; and the
+ * positioned YAML checker on a schema of its own (scenario and vehicle files
+ * test it through their loaders). */
 #include <errno.h>
 #include <float.h>
 #include <limits.h>
@@ -14,6 +16,7 @@
 #include <string.h>
 
 #include <cmocka.h> /* after setjmp.h, stdarg.h and stddef.h */
+#include <cyaml/cyaml.h>
 
 #include "io/io_impl.h"
 #include "test_util.h"
@@ -264,11 +267,106 @@ static void test_parse_field(void **state) {
   }
 }
 
+/* The checker's schema: a name, an optional speed, a list of one to three numbers. */
+typedef struct doc {
+  char *name;
+  double *speed_ms;
+  double *list;
+  unsigned list_count;
+} doc;
+static const cyaml_schema_value_t doc_float = {CYAML_VALUE_FLOAT(CYAML_FLAG_DEFAULT, double)};
+static const cyaml_schema_field_t doc_fields[] = {
+    CYAML_FIELD_STRING_PTR("name", CYAML_FLAG_POINTER, doc, name, 1, 15),
+    CYAML_FIELD_FLOAT_PTR("speed_ms", CYAML_FLAG_OPTIONAL | CYAML_FLAG_POINTER, doc, speed_ms),
+    CYAML_FIELD_SEQUENCE("list", CYAML_FLAG_OPTIONAL | CYAML_FLAG_POINTER, doc, list, &doc_float, 1, 3),
+    CYAML_FIELD_END};
+static const cyaml_schema_value_t doc_schema = {CYAML_VALUE_MAPPING(CYAML_FLAG_POINTER, doc, doc_fields)};
+static const cyaml_config_t doc_config = {.mem_fn = cyaml_mem, .log_level = CYAML_LOG_ERROR};
+
+static const char doc_text[] = "name: deck\nspeed_ms: 12.5\nlist:\n  - 1\n  - 2.5\n";
+
+/* Every key path's place, a parent's for a key not written, 1:1 for none;
+ * the file's name is the keys' own copy. */
+static void test_yaml_positions(void **state) {
+  (void)state;
+  char file[16] = "d.yaml";
+  wvbi_io_yaml_keys *k = wvbi_io_yaml_index(file, doc_text, strlen(doc_text), &doc_schema);
+  assert_non_null(k);
+  memset(file, 0, sizeof file);
+  assert_int_equal(wvbi_io_yaml_errors(k), 0);
+  assert_null(wvbi_io_yaml_messages(k));
+  int line = 0, col = 0;
+  assert_int_equal(wvbi_io_yaml_find(k, "speed_ms: ignored", 8, &line, &col), 1);
+  assert_int_equal(line, 2);
+  assert_int_equal(col, 11);
+  assert_int_equal(wvbi_io_yaml_find(k, "list[1]", 7, &line, &col), 1);
+  assert_int_equal(line, 5);
+  assert_int_equal(col, 5);
+  assert_int_equal(wvbi_io_yaml_find(k, "list[2]", 7, &line, &col), 0);
+  wvbi_io_yaml_pos(k, "list[2]", &line, &col); /* its parent, the list */
+  assert_int_equal(line, 4);
+  assert_int_equal(col, 3);
+  wvbi_io_yaml_pos(k, "bridge.deck", &line, &col);
+  assert_int_equal(line, 1);
+  assert_int_equal(col, 1);
+  wvbi_io_yaml_error(k, "list[1]", "expected at most %d, found %s", 2, "2.5");
+  wvbi_io_yaml_error(k, "wind", "required here");
+  assert_int_equal(wvbi_io_yaml_errors(k), 2);
+  assert_string_equal(wvbi_io_yaml_messages(k), "d.yaml:5:5: list[1]: expected at most 2, found 2.5\n"
+                                                "d.yaml:1:1: wind: required here\n");
+  wvbi_io_yaml_keys_free(k);
+  wvbi_io_yaml_keys_free(NULL);
+}
+
+/* The schema's errors at their places, at most 11 shown; as a status, one a
+ * line without the last line break, and no keys. */
+static void test_yaml_errors(void **state) {
+  (void)state;
+  static const char bad[] = "name: deck\nspeedms: 1\nlist: [1, x, 3, 4]\n";
+  wvbi_io_yaml_keys *k = NULL;
+  wvbi_error err = {0};
+  assert_int_equal(wvbi_io_yaml_check("b.yaml", bad, strlen(bad), &doc_schema, &k, &err), WVBI_EINPUT);
+  assert_null(k);
+  assert_string_equal(err.msg, "b.yaml:2:1: speedms: unknown key (expected one of: name, speed_ms, list)\n"
+                               "b.yaml:3:7: list: expected a list of 1 to 3 entries, found 4\n"
+                               "b.yaml:3:11: list[1]: expected a decimal number, found 'x'");
+  assert_int_equal(wvbi_io_yaml_check("d.yaml", doc_text, strlen(doc_text), &doc_schema, &k, &err), WVBI_OK);
+  assert_non_null(k);
+  wvbi_io_yaml_keys_free(k);
+
+  k = wvbi_io_yaml_index("d.yaml", doc_text, strlen(doc_text), &doc_schema);
+  assert_non_null(k);
+  for (int i = 0; i < 20; i++) wvbi_io_yaml_error(k, "name", "error %d", i);
+  assert_int_equal(wvbi_io_yaml_errors(k), 20);
+  const char *m = wvbi_io_yaml_messages(k);
+  size_t lines = 0;
+  for (const char *p = m; (p = strchr(p, '\n')); p++) lines++;
+  assert_int_equal(lines, 12);
+  assert_non_null(strstr(m, "d.yaml:1:7: name: error 10\nd.yaml: more errors not shown\n"));
+  wvbi_io_yaml_keys_free(k);
+}
+
+/* libcyaml's load through wvbi_io_yaml_load: the values, in the C locale. */
+static void test_yaml_load(void **state) {
+  (void)state;
+  doc *d = NULL;
+  const int rc = wvbi_io_yaml_load(doc_text, strlen(doc_text), &doc_config, &doc_schema, (void **)&d);
+  assert_int_equal(rc, CYAML_OK);
+  assert_non_null(d);
+  assert_string_equal(d->name, "deck");
+  assert_true(d->speed_ms && *d->speed_ms == 12.5);
+  assert_int_equal(d->list_count, 2);
+  assert_true(d->list[1] == 2.5);
+  cyaml_free(&doc_config, &doc_schema, d, 0);
+}
+
 int main(void) {
-  const struct CMUnitTest tests[] = {cmocka_unit_test(test_known),        cmocka_unit_test(test_fast_random),
-                                     cmocka_unit_test(test_whole_range),  cmocka_unit_test(test_edges),
-                                     cmocka_unit_test(test_decade_carry), cmocka_unit_test(test_ties),
-                                     cmocka_unit_test(test_long),         cmocka_unit_test(test_writer),
-                                     cmocka_unit_test(test_parse_field)};
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_known),          cmocka_unit_test(test_fast_random),
+      cmocka_unit_test(test_whole_range),    cmocka_unit_test(test_edges),
+      cmocka_unit_test(test_decade_carry),   cmocka_unit_test(test_ties),
+      cmocka_unit_test(test_long),           cmocka_unit_test(test_writer),
+      cmocka_unit_test(test_parse_field),    cmocka_unit_test(test_yaml_positions),
+      cmocka_unit_test(test_yaml_errors),    cmocka_unit_test(test_yaml_load)};
   return cmocka_run_group_tests(tests, tmpdir_setup, tmpdir_teardown);
 }

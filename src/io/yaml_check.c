@@ -1,7 +1,11 @@
 /* Schema check of a YAML document against the libcyaml schema, with the
  * position of every key path, so that each error names file:line:column and
- * the key (libcyaml itself reports neither the file nor the full key path). */
+ * the key (libcyaml itself reports neither the file nor the full key path).
+ * The positions are kept for the caller's later errors (a scenario's
+ * physical ranges, a vehicle file's values); libcyaml's load, in the C
+ * locale, is here too: scenario and vehicle files both use them. */
 #include <ctype.h>
+#include <cyaml/cyaml.h>
 #include <errno.h>
 #include <limits.h>
 #include <math.h>
@@ -12,14 +16,27 @@
 #include <strings.h>
 #include <yaml.h>
 
-#include "scenario/scenario_impl.h"
+#include "wvbi/io.h"
 
 #define MAX_REPORTED 12
 
-static void index_add(yaml_index *idx, const char *path, const yaml_node_t *node) {
+typedef struct key_pos {
+  char *path;
+  int line, col; /* 1-based position of the value */
+} key_pos;
+
+struct wvbi_io_yaml_keys {
+  char *file;   /* named in the messages (owned) */
+  key_pos *e;   /* every key path written, in the order read */
+  size_t n, cap;
+  char *errors; /* accumulated messages, one per line */
+  size_t n_errors;
+};
+
+static void index_add(wvbi_io_yaml_keys *idx, const char *path, const yaml_node_t *node) {
   if (idx->n == idx->cap) {
     size_t cap = idx->cap ? idx->cap * 2 : 128;
-    yaml_index_entry *ne = realloc(idx->e, cap * sizeof *ne);
+    key_pos *ne = realloc(idx->e, cap * sizeof *ne);
     if (!ne) return;
     idx->e = ne;
     idx->cap = cap;
@@ -30,7 +47,7 @@ static void index_add(yaml_index *idx, const char *path, const yaml_node_t *node
   idx->n++;
 }
 
-static void append_error(yaml_index *idx, int line, int col, const char *path, const char *msg) {
+static void append_error(wvbi_io_yaml_keys *idx, int line, int col, const char *path, const char *msg) {
   idx->n_errors++;
   if (idx->n_errors > MAX_REPORTED) return;
   char buf[1024];
@@ -63,7 +80,7 @@ static void append_error(yaml_index *idx, int line, int col, const char *path, c
   idx->errors = ne;
 }
 
-void wvbi_scenario_yaml_index_pos(const yaml_index *idx, const char *path, int *line, int *col) {
+void wvbi_io_yaml_pos(const wvbi_io_yaml_keys *idx, const char *path, int *line, int *col) {
   char *p = strdup(path);
   *line = *col = 1;
   while (p) {
@@ -83,7 +100,7 @@ void wvbi_scenario_yaml_index_pos(const yaml_index *idx, const char *path, int *
   free(p);
 }
 
-void wvbi_scenario_yaml_error(yaml_index *idx, const char *path, const char *fmt, ...) {
+void wvbi_io_yaml_error(wvbi_io_yaml_keys *idx, const char *path, const char *fmt, ...) {
   /* Past the messages shown only the count matters: the position lookup is a
    * scan of the index, and 38 000 failing entries made it quadratic (10 s). */
   if (idx->n_errors >= MAX_REPORTED) {
@@ -96,13 +113,13 @@ void wvbi_scenario_yaml_error(yaml_index *idx, const char *path, const char *fmt
   wvbi_core_vformat_message(msg, sizeof msg, fmt, ap);
   va_end(ap);
   int line, col;
-  wvbi_scenario_yaml_index_pos(idx, path, &line, &col);
+  wvbi_io_yaml_pos(idx, path, &line, &col);
   append_error(idx, line, col, path, msg);
 }
 
-static void node_error(yaml_index *idx, const yaml_node_t *node, const char *path,
+static void node_error(wvbi_io_yaml_keys *idx, const yaml_node_t *node, const char *path,
                        const char *fmt, ...) __attribute__((format(printf, 4, 5)));
-static void node_error(yaml_index *idx, const yaml_node_t *node, const char *path,
+static void node_error(wvbi_io_yaml_keys *idx, const yaml_node_t *node, const char *path,
                        const char *fmt, ...) {
   char msg[900];
   va_list ap;
@@ -124,7 +141,7 @@ static void describe(const yaml_node_t *n, char *buf, size_t size) {
 /* An integer of a field of `size` bytes, as libcyaml will read it: libcyaml
  * parses with base 0 (010 is octal 8) and refuses a value out of range with
  * "Invalid value" and no position, so both are reported here. */
-static void check_int(yaml_index *idx, const yaml_node_t *node, const char *where, const char *s,
+static void check_int(wvbi_io_yaml_keys *idx, const yaml_node_t *node, const char *where, const char *s,
                       const char *found, int is_signed, size_t size) {
   const char *d = s + (*s == '+' || (is_signed && *s == '-'));
   if (!isdigit((unsigned char)*d) || d[strspn(d, "0123456789")] != '\0') {
@@ -152,7 +169,7 @@ static void check_int(yaml_index *idx, const yaml_node_t *node, const char *wher
 }
 
 /* A decimal number (libcyaml's strtod also reads 0x10, 0x1p4 and, in the
- * host's locale, "0,5"; it is run in the C locale: wvbi_scenario_load). */
+ * host's locale, "0,5"; it is run in the C locale: wvbi_io_yaml_load). */
 static int scalar_is_float(const char *s) {
   double v;
   return wvbi_core_parse_number(s, &v) == 0;
@@ -165,10 +182,10 @@ static int scalar_is_bool(const char *s) {
   return 0;
 }
 
-static void walk(yaml_index *idx, yaml_document_t *doc, yaml_node_t *node,
+static void walk(wvbi_io_yaml_keys *idx, yaml_document_t *doc, yaml_node_t *node,
                  const cyaml_schema_value_t *schema, const char *path);
 
-static void walk_mapping(yaml_index *idx, yaml_document_t *doc, yaml_node_t *node,
+static void walk_mapping(wvbi_io_yaml_keys *idx, yaml_document_t *doc, yaml_node_t *node,
                          const cyaml_schema_value_t *schema, const char *path) {
   const cyaml_schema_field_t *fields = schema->mapping.fields;
   size_t nf = 0;
@@ -219,7 +236,7 @@ static void walk_mapping(yaml_index *idx, yaml_document_t *doc, yaml_node_t *nod
   free(seen);
 }
 
-static void walk(yaml_index *idx, yaml_document_t *doc, yaml_node_t *node,
+static void walk(wvbi_io_yaml_keys *idx, yaml_document_t *doc, yaml_node_t *node,
                  const cyaml_schema_value_t *schema, const char *path) {
   char found[96];
   describe(node, found, sizeof found);
@@ -303,28 +320,25 @@ static void walk(yaml_index *idx, yaml_document_t *doc, yaml_node_t *node,
 }
 
 /* libyaml's error, at its place. */
-static void parser_error(yaml_index *idx, const yaml_parser_t *parser) {
+static void parser_error(wvbi_io_yaml_keys *idx, const yaml_parser_t *parser) {
   char msg[600];
   snprintf(msg, sizeof msg, "malformed YAML: %s%s%s", parser->problem ? parser->problem : "syntax error",
            parser->context ? " " : "", parser->context ? parser->context : "");
   append_error(idx, (int)parser->problem_mark.line + 1, (int)parser->problem_mark.column + 1, "", msg);
 }
 
-size_t wvbi_scenario_yaml_check(yaml_index *idx, const char *file, const char *text, size_t len,
-                       const cyaml_schema_value_t *schema) {
-  memset(idx, 0, sizeof *idx);
-  idx->file = file;
+static void check(wvbi_io_yaml_keys *idx, const char *text, size_t len, const cyaml_schema_value_t *schema) {
   yaml_parser_t parser;
   yaml_document_t doc;
   if (!yaml_parser_initialize(&parser)) {
     append_error(idx, 1, 1, "", "cannot initialise the YAML parser");
-    return idx->n_errors;
+    return;
   }
   yaml_parser_set_input_string(&parser, (const unsigned char *)text, len);
   if (!yaml_parser_load(&parser, &doc)) {
     parser_error(idx, &parser);
     yaml_parser_delete(&parser);
-    return idx->n_errors;
+    return;
   }
   yaml_node_t *root = yaml_document_get_root_node(&doc);
   if (!root) append_error(idx, 1, 1, "", "empty scenario file, expected a mapping with a 'bridge' section");
@@ -343,12 +357,72 @@ size_t wvbi_scenario_yaml_check(yaml_index *idx, const char *file, const char *t
     yaml_document_delete(&more);
   }
   yaml_parser_delete(&parser);
-  return idx->n_errors;
 }
 
-void wvbi_scenario_yaml_index_free(yaml_index *idx) {
-  for (size_t i = 0; i < idx->n; i++) free(idx->e[i].path);
-  free(idx->e);
-  free(idx->errors);
-  memset(idx, 0, sizeof *idx);
+wvbi_io_yaml_keys *wvbi_io_yaml_index(const char *file, const char *text, size_t len,
+                                      const void *schema) {
+  wvbi_io_yaml_keys *keys = calloc(1, sizeof *keys);
+  if (keys) keys->file = strdup(file);
+  if (!keys || !keys->file) {
+    free(keys);
+    return NULL;
+  }
+  check(keys, text, len, schema);
+  return keys;
+}
+
+int wvbi_io_yaml_check(const char *file, const char *text, size_t len, const void *schema,
+                       wvbi_io_yaml_keys **keys, wvbi_error *err) {
+  *keys = wvbi_io_yaml_index(file, text, len, schema);
+  if (!*keys) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+  if ((*keys)->n_errors == 0) return WVBI_OK;
+  char *msg = (*keys)->errors;
+  const size_t n = msg ? strlen(msg) : 0;
+  if (n && msg[n - 1] == '\n') msg[n - 1] = '\0';
+  const int rc = wvbi_error_set(err, WVBI_EINPUT, "%s", n ? msg : "invalid file");
+  wvbi_io_yaml_keys_free(*keys);
+  *keys = NULL;
+  return rc;
+}
+
+size_t wvbi_io_yaml_errors(const wvbi_io_yaml_keys *keys) { return keys->n_errors; }
+
+const char *wvbi_io_yaml_messages(const wvbi_io_yaml_keys *keys) { return keys->errors; }
+
+int wvbi_io_yaml_find(const wvbi_io_yaml_keys *keys, const char *key, size_t key_len, int *line, int *col) {
+  for (size_t i = 0; keys && i < keys->n; i++)
+    if (strlen(keys->e[i].path) == key_len && strncmp(keys->e[i].path, key, key_len) == 0) {
+      *line = keys->e[i].line;
+      *col = keys->e[i].col;
+      return 1;
+    }
+  return 0;
+}
+
+void wvbi_io_yaml_keys_free(wvbi_io_yaml_keys *keys) {
+  if (!keys) return;
+  for (size_t i = 0; i < keys->n; i++) free(keys->e[i].path);
+  free(keys->e);
+  free(keys->errors);
+  free(keys->file);
+  free(keys);
+}
+
+typedef struct cyaml_call {
+  const char *text;
+  size_t len;
+  const cyaml_config_t *cfg;
+  const cyaml_schema_value_t *schema;
+  void **out;
+} cyaml_call;
+
+static int cyaml_call_load(void *ctx) {
+  const cyaml_call *c = ctx;
+  return (int)cyaml_load_data((const uint8_t *)c->text, c->len, c->cfg, c->schema, (cyaml_data_t **)c->out,
+                              NULL);
+}
+
+int wvbi_io_yaml_load(const char *text, size_t len, const void *config, const void *schema, void **out) {
+  cyaml_call c = {text, len, config, schema, out};
+  return wvbi_core_in_c_locale(cyaml_call_load, &c);
 }
