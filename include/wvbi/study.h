@@ -6,6 +6,7 @@
 #define WVBI_STUDY_H
 
 #include <stdint.h>
+#include <stdio.h>
 
 #include "wvbi/aero.h"
 #include "wvbi/assess.h"
@@ -57,6 +58,15 @@ WVBI_API int wvbi_study_check(const wvbi_scenario *s, const wvbi_modes *m, const
  * analysis.speeds_kmh, sweep.speeds_kmh, else the convoy's speed) into v,
  * at most cap: what wvbi check checks. Returns their number. */
 WVBI_API size_t wvbi_study_check_speeds(const wvbi_scenario *s, double *v, size_t cap);
+
+/* wvbi traffic inspect: what the mapping of the scenario's SUMO network onto
+ * its bridge finds, written to out as text (the axis and the road, the road
+ * lanes against the deck's cross-section, every lane on the road) with the
+ * warnings (beyond the deck, crossing or merging, off the wheel lines of the
+ * road surface a study makes, gaps, listed edges off the road), their number
+ * in *n_warnings; with plot_dir, also plot_dir/network.png. */
+WVBI_API int wvbi_study_inspect(wvbi_scenario *s, FILE *out, const char *plot_dir, size_t *n_warnings,
+                                wvbi_error *err);
 
 WVBI_API int wvbi_study_create(wvbi_scenario *s, const wvbi_modes *m, double U, wvbi_study **out, wvbi_error *err);
 /* The same with the lane centres the traffic drives on given (n_lanes of

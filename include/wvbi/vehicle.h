@@ -113,14 +113,21 @@ WVBI_API int wvbi_vehicle_variant_pick(const wvbi_vehicle_model *m, double u);
 WVBI_API double wvbi_vehicle_variant_uniform(uint64_t seed, const char *id);
 
 /* Vehicle models loaded once and looked up by name. */
+#define WVBI_VEHICLE_MAX_MODELS 16
 typedef struct wvbi_vehicle_registry {
   size_t n;
-  wvbi_vehicle_model models[16];
-  char ref[16][4096]; /* the name or file each was asked by */
+  wvbi_vehicle_model models[WVBI_VEHICLE_MAX_MODELS];
+  char ref[WVBI_VEHICLE_MAX_MODELS][4096]; /* the name or file each was asked by */
 } wvbi_vehicle_registry;
 
 /* The model called name, loaded with wvbi_vehicle_model_load on first use. */
 WVBI_API const wvbi_vehicle_model *wvbi_vehicle_registry_get(wvbi_vehicle_registry *r, const char *name, wvbi_error *err);
+
+/* The half tracks b [m] the road surface's wheel lines are laid for (e -+ b
+ * about each lane): each model's once, in the order they were loaded (0: a
+ * single track on the lane's centre); 1.1 m (the truck's, Table 2) when
+ * there is no model. Returns their number, 1 to WVBI_VEHICLE_MAX_MODELS. */
+WVBI_API size_t wvbi_vehicle_registry_half_tracks(const wvbi_vehicle_registry *r, double b[WVBI_VEHICLE_MAX_MODELS]);
 
 /* A topology: a const table of functions that build a model from its file. */
 typedef struct wvbi_vehicle_topology {

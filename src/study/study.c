@@ -107,15 +107,8 @@ fail:
 
 int wvbi_study_surface_spec(const wvbi_study *st, const char *road, wvbi_correlation corr, double wheel_radius,
                             wvbi_surface_spec *out, wvbi_error *err) {
-  /* the wheel tracks of every vehicle model of the study */
-  double b[16];
-  size_t nb = 0;
-  for (size_t i = 0; i < st->reg.n; i++) {
-    int seen = 0;
-    for (size_t k = 0; k < nb; k++) seen |= fabs(b[k] - st->reg.models[i].half_track) < 1e-9;
-    if (!seen) b[nb++] = st->reg.models[i].half_track; /* 0: a single track on the lane's centre */
-  }
-  if (!nb) b[nb++] = 1.1;
+  double b[WVBI_VEHICLE_MAX_MODELS]; /* the wheel tracks of every vehicle model of the study */
+  const size_t nb = wvbi_vehicle_registry_half_tracks(&st->reg, b);
   if (!st->n_lanes) return wvbi_adapt_surface_spec(st->s, road, corr, wheel_radius, b, nb, out, err);
   return wvbi_adapt_surface_spec_lanes(st->s, road, corr, wheel_radius, st->lane_e, st->n_lanes, b, nb, out, err);
 }

@@ -153,11 +153,35 @@ static void test_variant_errors(void **state) {
   expect_error(two, "quarter-car", "", "variants: only twelve-dof vehicles carry a payload");
 }
 
+/* The half tracks the road surface is laid for, one selection for the study
+ * and traffic inspect: each model's once, in load order (truck12 and its
+ * payload variant share 1.1 m), 0 for a single-track model, 1.1 m without
+ * models. */
+static void test_half_tracks(void **state) {
+  (void)state;
+  wvbi_vehicle_registry *reg = calloc(1, sizeof *reg);
+  assert_non_null(reg);
+  double b[WVBI_VEHICLE_MAX_MODELS];
+  assert_int_equal(wvbi_vehicle_registry_half_tracks(reg, b), 1);
+  assert_true(b[0] == 1.1);
+  const char *names[] = {"car", "truck12", "truck12-payload", "moving_force", "bus", "car"};
+  wvbi_error err = {0};
+  for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
+    if (!wvbi_vehicle_registry_get(reg, names[i], &err)) fail_msg("%s: %s", names[i], err.msg);
+  assert_int_equal(reg->n, 5);
+  const size_t n = wvbi_vehicle_registry_half_tracks(reg, b);
+  const double want[4] = {0.75, 1.1, 0.0, 1.05};
+  assert_int_equal(n, 4);
+  for (size_t k = 0; k < n; k++) assert_true(b[k] == want[k]);
+  free(reg);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_distribution),
       cmocka_unit_test(test_payload_model),
       cmocka_unit_test(test_variant_errors),
+      cmocka_unit_test(test_half_tracks),
   };
   return cmocka_run_group_tests(tests, tmpdir_setup, tmpdir_teardown);
 }
