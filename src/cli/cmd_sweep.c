@@ -93,7 +93,8 @@ int cli_sweep(int argc, char **argv) {
   int prc = cli_parse(argc, argv, "sweep", sweep_opts, N_OPT, sweep_help, val, pos, 16, &n_pos);
   if (prc) return prc < 0 ? CLI_OK : prc;
   if (!n_pos || !val[O_RECORDS] || !val[O_OUT]) {
-    fprintf(stderr, "wvbi sweep: scenarios, --wind-speeds, --records and --out are required\n\n%s", sweep_help);
+    fprintf(stderr, "wvbi sweep: scenarios, --records and --out are required (and --wind-speeds, unless each scenario has "
+            "sweep.wind_speeds_ms)\n\n%s", sweep_help);
     return CLI_USAGE;
   }
   wvbi_error err = {0};
