@@ -48,7 +48,7 @@ WVBI_API void wvbi_bridge_modes_cutoff(wvbi_modes *m, double fmax_hz);
  * an error (bad input). */
 WVBI_API int wvbi_bridge_modes_independent(const wvbi_modes *m, double *condition, size_t *alike_j, size_t *alike_k,
                                            double *cosine, wvbi_error *err);
-/* The largest condition number wvbi accepts (docs/model.md, "Modes"): 10^4
+/* The largest condition number wvbi accepts (docs/model.md, "Bridge modal model (Stage 1)"): 10^4
  * times that of the shipped CalculiX model's 80 modes on its deck nodes
  * (1.1e6; the built-in decks' are 1.0-1.03). */
 #define WVBI_MODES_MAX_CONDITION 1e10
@@ -185,7 +185,7 @@ WVBI_API int wvbi_bridge_ccx_import(const wvbi_bridge_ccx_spec *spec, wvbi_modes
 WVBI_API double wvbi_bridge_ccx_deck_share(const wvbi_modes *m, size_t j, double deck_mass, double deck_mass_moment);
 
 /* Runs ccx on inp, unless that model was solved before: in cache/ccx/<hash
- * of the .inp's bytes and of the ccx program>/, the .dat at *dat (caller
+ * of the .inp's bytes and of the ccx program's bytes>/, the .dat at *dat (caller
  * frees). The .inp must be self-contained (no *INCLUDE) and hold its
  * *FREQUENCY step and *NODE PRINT of the deck set. */
 WVBI_API int wvbi_bridge_ccx_run(const char *inp, const char *cache, char **dat, wvbi_error *err);

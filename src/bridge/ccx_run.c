@@ -1,6 +1,6 @@
 /* CalculiX run by wvbi for bridge.model: ccx when no output is given: ccx on
  * a copy of the .inp in a cache folder named by the hash of the .inp's bytes
- * (and of the ccx program), so a model is solved once however many runs,
+ * (and of the ccx program's bytes), so a model is solved once however many runs,
  * sweeps and checks use it, and a changed model is never taken for the old
  * one. ccx is started without a shell; the run is made in a scratch folder of
  * its own and renamed into place when complete, with a record of its
@@ -23,7 +23,7 @@
 #include "wvbi/bridge.h"
 #include "wvbi/io.h"
 
-/* Finds ccx on PATH (execvp would, but the cache key wants its real path). */
+/* Finds ccx on PATH, as execvp would: the file whose bytes the cache key hashes. */
 static int find_ccx(char *out, size_t n) {
   const char *path = getenv("PATH");
   char buf[8192];
@@ -182,8 +182,11 @@ int wvbi_bridge_ccx_run(const char *inp, const char *cache, char **dat, wvbi_err
   }
   wvbi_hash h;
   wvbi_core_hash_init(&h);
-  wvbi_core_hash_str(&h, "ccx run");
-  wvbi_core_hash_str(&h, ccx);
+  wvbi_core_hash_str(&h, "ccx run, the program's bytes");
+  if ((rc = wvbi_core_hash_file(&h, ccx, err))) { /* its content, not its name: an upgraded ccx solves again */
+    free(text);
+    return rc;
+  }
   wvbi_core_hash_bytes(&h, text, len);
   char hex[33];
   wvbi_core_hash_hex(&h, hex);

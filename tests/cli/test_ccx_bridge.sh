@@ -41,5 +41,14 @@ sed "s|inp: ccx-beam.inp|inp: $tmp/beam2.inp|" "$src/tests/data/ccx-beam.yaml" >
 out=$(WVBI_CACHE="$tmp/cache" "$wvbi" check "$tmp/beam2.yaml" 2>&1)
 grep -q "solving the CalculiX model" <<< "$out" || { echo "FAIL: a changed model was taken from the cache"; fail=1; }
 [ "$(ls "$tmp/cache/ccx" | wc -l)" -eq 2 ] || { echo "FAIL: the cache: $(ls "$tmp/cache/ccx")"; fail=1; }
+# the key holds the ccx program's bytes, not its name: the same program under
+# another path is the same run; another program (one byte more) solves again
+mkdir -p "$tmp/bin1" "$tmp/bin2"
+cp "$(readlink -f "$(command -v ccx)")" "$tmp/bin1/ccx"
+{ cat "$tmp/bin1/ccx"; printf '\0'; } > "$tmp/bin2/ccx"; chmod +x "$tmp/bin2/ccx"
+out=$(PATH="$tmp/bin1:$PATH" WVBI_CACHE="$tmp/cache" "$wvbi" check "$src/tests/data/ccx-beam.yaml" 2>&1)
+grep -q "solving the CalculiX model" <<< "$out" && { echo "FAIL: the same ccx at another path solved again"; fail=1; }
+out=$(PATH="$tmp/bin2:$PATH" WVBI_CACHE="$tmp/cache" "$wvbi" check "$src/tests/data/ccx-beam.yaml" 2>&1)
+grep -q "solving the CalculiX model" <<< "$out" || { echo "FAIL: another ccx program was taken from the cache: $out"; fail=1; }
 [ $fail -eq 0 ] && echo "ccx bridge: ok"
 exit $fail
