@@ -63,7 +63,8 @@ static const cyaml_schema_field_t deck_fields[] = {
     CYAML_FIELD_FLOAT_PTR("lane_width_m", OPTP, raw_deck, lane_width_m),
     CYAML_FIELD_FLOAT_PTR("median_width_m", OPTP, raw_deck, median_width_m),
     CYAML_FIELD_SEQUENCE("lane_eccentricities_m", OPTP, raw_deck, lane_eccentricities_m, &float_entry, 2, WVBI_MAX_LANES),
-    CYAML_FIELD_SEQUENCE("sidewalk_eccentricities_m", OPTP, raw_deck, sidewalk_eccentricities_m, &float_entry, 0, WVBI_MAX_SIDEWALKS),
+    CYAML_FIELD_SEQUENCE("sidewalk_eccentricities_m", OPTP, raw_deck, sidewalk_eccentricities_m, &float_entry, 0,
+                         WVBI_MAX_SIDEWALKS - 1), /* the deck's centre is the eighth pedestrian line */
     CYAML_FIELD_END};
 
 static const cyaml_schema_field_t aero_fields[] = {

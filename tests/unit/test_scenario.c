@@ -117,6 +117,9 @@ static void test_syntax_and_schema_errors(void **state) {
 
 static void test_value_errors(void **state) {
   (void)state;
+  /* the study's pedestrian lines are the deck's centre and at most 7 sidewalks: an 8th refused, not dropped */
+  expect_error("bridge:\n  model: queensferry-like\n  deck:\n    sidewalk_eccentricities_m: [1, 2, 3, 4, 5, 6, 7, 8]\n",
+               "bridge.deck.sidewalk_eccentricities_m: expected a list of 0 to 7 entries, found 8");
   expect_error("bridge:\n  model: queensferry-like\n  damping_ratio: 1.5\n",
                "@:3:18: bridge.damping_ratio: expected a damping ratio in [0, 1), found 1.5");
   expect_error("bridge:\n  model: queensferry-like\nanalysis:\n  dt_s: 0\n",
