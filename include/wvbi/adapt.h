@@ -16,11 +16,12 @@
 
 /* The beam-line deck of the scenario's bridge: the built-in queensferry-like
  * deck or bridge.fe. out owns copies of the supports and stays: free with
- * wvbi_adapt_fe_deck_free. Not for model: import (WVBI_EINPUT). */
+ * wvbi_adapt_fe_deck_free. Not for imported modes, model import or ccx
+ * (WVBI_EINPUT). */
 WVBI_API int wvbi_adapt_fe_deck(const wvbi_scenario *s, wvbi_fe_deck *out, wvbi_error *err);
 WVBI_API void wvbi_adapt_fe_deck_free(wvbi_fe_deck *d);
 
-/* Builds the modal model the scenario asks for (built-in, FE or import), with
+/* Builds the modal model the scenario asks for (built-in, FE, import or ccx), with
  * the cut-off, selection and damping applied, and sets s->deck.length from it. */
 WVBI_API int wvbi_adapt_modes(wvbi_scenario *s, wvbi_modes **out, wvbi_error *err);
 

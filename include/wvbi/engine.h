@@ -33,7 +33,7 @@ typedef struct wvbi_engine_config {
   size_t max_vehicles;              /* Slots. Default: 64. */
   double tol;                       /* Coupling iteration tolerance: the a-posteriori estimate of the error
                                        of the bridge's modal state, |q - q*|_inf / |q|_inf, at each step's end
-                                       (docs/model.md, "Coupled solve"). Default: 1e-10. */
+                                       (docs/model.md, "Coupled system (Eq. 5) and time integration"). Default: 1e-10. */
   double lane_change_s;             /* A lane change moves the wheels across over this time [s]. Default: 3. */
   int max_iter;                     /* Default: 20. */
 } wvbi_engine_config;
@@ -98,7 +98,7 @@ WVBI_API const double *wvbi_engine_bridge_qdd(const wvbi_engine *e);
 WVBI_API int wvbi_engine_last_iterations(const wvbi_engine *e);
 /* 1 when the last step's final iteration settled (changed the bridge state by
  * at most tol |q|): the vehicles on the deck kept its solves, the final pass
- * did not solve them again (docs/model.md, "Coupled solve"). */
+ * did not solve them again (docs/model.md, "Coupled system (Eq. 5) and time integration"). */
 WVBI_API int wvbi_engine_last_settled(const wvbi_engine *e);
 /* Steps whose coupling iteration stopped at max_iter with its error estimate
  * above tol, and (worst, may be NULL) the largest such estimate relative to

@@ -154,7 +154,7 @@ typedef struct wvbi_scenario {
     double coherence[3];    /* C_u, C_v, C_w decay. Default: 10, 6.5, 6.5. */
     double duration;        /* [s]. Default: 600. */
     double air_density;     /* rho [kg/m^3]. Default: 1.25. */
-    double point_spacing;   /* Along the platforms [m]. Default: deck element length. */
+    double point_spacing;   /* Along the platforms [m]. Default: 10. */
     double cutoff_hz;       /* Highest frequency synthesised [Hz]. Default: 5. */
   } wind;
 

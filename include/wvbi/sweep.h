@@ -89,8 +89,9 @@ WVBI_API void wvbi_sweep_request_free(wvbi_sweep_request *q);
  * with vehicles.csv, deck.csv and time histories, recomputed, stopping at the
  * first failure; sweep: the default), scenario (once per scenario),
  * wind_speeds, speeds_kmh, roads, correlations, wheel_radius (lists: A:B:STEP
- * or x1,x2,...), records (N or auto), seed, threads, out, and the flags
- * resume, fresh, details, stop_on_failure, quiet (true/false). */
+ * or x1,x2,...), records (N or auto), seed, threads, max_memory (bytes, or
+ * with K, M, G), out, and the flags resume, fresh, details, stop_on_failure,
+ * quiet, setup_only (true/false). */
 WVBI_API int wvbi_sweep_request_set(wvbi_sweep_request *q, const char *key, const char *value, wvbi_error *err);
 /* The options, for what text cannot say (comm, stop). */
 WVBI_API wvbi_sweep_options *wvbi_sweep_request_options(wvbi_sweep_request *q);

@@ -71,7 +71,7 @@ typedef struct wvbi_vehicle_model {
   wvbi_contact_def contact[WVBI_VEHICLE_MAX_CONTACTS];
   double mass;               /* Total mass [kg]. */
   double half_track;         /* b [m] (0: one wheel line). */
-  double wheel_radius;       /* R_W [m] for the disk filter. */
+  double wheel_radius;       /* [m] informative: the disk filter takes pavement.wheel_radius_m. */
   double length;             /* Overall length [m]. */
   /* Body DOFs for wind loads and observers (-1 when absent). */
   int dof_y, dof_z, dof_roll, dof_pitch;

@@ -235,7 +235,8 @@ def sweep(scenarios, wind_speeds, records, out, speeds_kmh=None, roads=None, cor
 
 
 def _default_out(scenario):
-    # output.dir of the scenario (default results/<name>): ask the library through a check of the file
+    # results/<name>, the name read from the file's `name:` key with a regular expression: the scenario's
+    # output.dir is not seen (the library's own folder is asked for by the public-API issue, 33)
     import re
     name = os.path.splitext(os.path.basename(os.fspath(scenario)))[0]
     with open(scenario, encoding="utf-8") as f:

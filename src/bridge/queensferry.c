@@ -1,4 +1,4 @@
-/* The built-in `queensferry-like` deck (docs/model.md, "Built-in bridge").
+/* The built-in `queensferry-like` deck (docs/model.md, "The `queensferry-like` deck").
  * Geometry after the reference paper §3 and Fig. 2 (2643 m continuous deck,
  * two 650 m main spans, towers T1-T2-T3, piers P1-P10, cable-stayed region
  * P7-P10); span lengths of the approaches and every section property are

@@ -940,7 +940,7 @@ static int couple(wvbi_engine *e, double t1, wvbi_error *err) {
     if (!switched && it >= 3 && dq_prev > 0 && dq > 1e-13 * qmax) e->rho = fmax(e->rho_floor, dq / dq_prev);
     /* What tol bounds: the error of the bridge state, |q - q*|_inf <=
      * rho/(1 - rho) |dq|_inf for a contraction with factor rho, relative to
-     * |q|_inf (docs/model.md, "Coupled solve"). rho unknown counts as 0.5
+     * |q|_inf (docs/model.md, "Coupled system (Eq. 5) and time integration"). rho unknown counts as 0.5
      * (the estimate is then dq itself); a measured rho >= 1 gives no bound. */
     const double est = e->rho < 1.0 ? dq * e->rho / (1.0 - e->rho) : INFINITY;
     /* The vehicles of this iteration were solved against the bridge state

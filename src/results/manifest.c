@@ -210,7 +210,7 @@ int wvbi_results_write_manifest(const wvbi_results_set *rs, const wvbi_results_m
   kv_num(&e, "analyses_failed", (double)m->n_failed);
   kv_str(&e, "stopped", m->stopped ? m->stopped : "no (all records done)");
   /* the coupling iteration (each scenario's analysis.coupling_tol and
-   * coupling_max_iter; docs/model.md, "Coupled solve") */
+   * coupling_max_iter; docs/model.md, "Coupled system (Eq. 5) and time integration") */
   str(&e, "coupling");
   map_begin(&e, 1);
   kv_num(&e, "steps_at_max_iter", (double)m->steps_at_max_iter);

@@ -732,7 +732,7 @@ static void resolve_rest(resolve_ctx *c, const raw_scenario *r) {
 }
 
 /* Checks across keys that the file alone settles (the rest, which needs the
- * modes or a sweep's speeds: wvbi_adapt_check). */
+ * modes or a sweep's speeds: wvbi_study_check, src/study/check.c). */
 static void cross_checks(resolve_ctx *c) {
   const wvbi_scenario *s = c->s;
   if (!isfinite(s->analysis.dt) || !(s->analysis.dt > 0)) return;

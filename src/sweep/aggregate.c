@@ -1,7 +1,8 @@
 /* The analyses of a sweep into its results: the peaks of every analysis
  * (r####.csv) into a results set, the per-vehicle rows into comparison.csv,
  * and for wvbi run the per-vehicle and deck tables merged into vehicles.csv
- * and deck.csv; all read with the CSV module. Rank 0 only. */
+ * and deck.csv; all read with the io module's CSV reader (wvbi_io_csv_*).
+ * Rank 0 only. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

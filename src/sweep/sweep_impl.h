@@ -1,5 +1,7 @@
-/* Private to the sweep module: the plan (plan.c), its execution (exec.c) and
- * the aggregation of its analyses into results (aggregate.c). */
+/* Private to the sweep module: the plan (plan.c), its execution (exec.c),
+ * the aggregation of its analyses into results (aggregate.c), and what they
+ * share: the output folder's lock (lock.c), the estimate (estimate.c) and
+ * the content keys (keys.c). */
 #ifndef WVBI_SWEEP_IMPL_H
 #define WVBI_SWEEP_IMPL_H
 
