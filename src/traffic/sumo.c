@@ -14,53 +14,14 @@
 #include <time.h>
 
 #include "traffic/recording_impl.h"
+#include "traffic/sumo_impl.h"
 #include "traffic/sumo_shim.h"
 #include "wvbi/io.h"
 #include "wvbi/rng.h"
 #include "wvbi/traffic.h"
 #include "wvbi/vehicle.h"
 
-/* The vehicles seen so far, by name: open addressing on the names gives the known id or 0. */
-typedef struct id_table {
-  known *v; /* v[id - 1] */
-  size_t n, cap;
-  long *hash;
-  size_t hash_cap;
-  name_pool *names; /* where the names of new vehicles are copied */
-} id_table;
-
-typedef struct replay_build replay_build;
-
-typedef struct sumo_src {
-  const wvbi_scenario *s;
-  const wvbi_sumo_api *api;  /* NULL when replaying */
-  int started;
-  wvbi_traffic_map *map;     /* live */
-  wvbi_csv_writer *rec;      /* recording (wvbi_traffic_record) */
-  replay_build *build;       /* recording: the rows written, read as a replay reads them */
-  size_t build_line;         /* the line of the file they are on */
-  const wvbi_recording *recording; /* replay: shared, read only (recording.c) */
-  size_t next;               /* replay: the next of its snapshots */
-  snapshot prev, cur;
-  long serial;               /* of cur */
-  double t_end;
-  size_t max_veh;
-  id_table ids;              /* live: as SUMO's vehicles appear; replay: a copy of the recording's */
-  int closing;               /* the policy turns classes away */
-  wvbi_sumo_state *buf;
-  wvbi_vehicle_registry *reg; /* the mapped models, for their variants */
-  name_pool pool;            /* live: the names of its vehicles */
-  struct { const char *id, *type, *vclass; } *names; /* of the live snapshot's new vehicles (the shim's) */
-  size_t cap_names;
-  char demand_dir[4200];     /* the counts' demand, removed with the source */
-  char demand_report[512];
-  double sumo_seconds;       /* time spent in SUMO */
-  double map_seconds;        /* time spent mapping vehicles onto the road */
-  double deck_sum;           /* vehicles on the deck, summed over snapshots */
-  size_t deck_max, n_snaps;
-} sumo_src;
-
-static int snap_push(snapshot *s, const snap_vehicle *v) {
+int wvbi_traffic_snapshot_push(snapshot *s, const snap_vehicle *v) {
   if (s->n == s->cap) {
     size_t cap = s->cap ? 2 * s->cap : 64;
     snap_vehicle *nv = realloc(s->v, cap * sizeof *nv);
@@ -93,7 +54,7 @@ static int hash_grow(id_table *t) {
   return 0;
 }
 
-static known *lookup(id_table *t, const char *name, int create) {
+known *wvbi_traffic_ids_lookup(id_table *t, const char *name, int create) {
   if (t->hash_cap) {
     for (size_t k = name_hash(name) & (t->hash_cap - 1); t->hash[k]; k = (k + 1) & (t->hash_cap - 1))
       if (strcmp(t->v[t->hash[k] - 1].name, name) == 0) return &t->v[t->hash[k] - 1];
@@ -169,12 +130,9 @@ static int is_closed(const sumo_src *c, const char *vclass) {
 /* What a recording holds and how it is made (its columns, the mapping of
  * SUMO's vehicles onto the axis): in its key beside the physics version. */
 #define RECORDING_FORMAT 1
-/* its first line: "# " KEY_PREFIX and the key's 32 hex digits */
-#define KEY_PREFIX "wvbi traffic record, key "
 
-#define N_COLS 11
-static const char *const record_cols[N_COLS] = {"t_s",  "id",  "type",     "vclass",   "direction", "lane",
-                                                "x_m",  "e_m", "speed_ms", "length_m", "lat_m"};
+const char *const wvbi_traffic_record_cols[N_COLS] = {"t_s",  "id",  "type",     "vclass",   "direction", "lane",
+                                                      "x_m",  "e_m", "speed_ms", "length_m", "lat_m"};
 
 /* ---- recordings read ---------------------------------------------------------- */
 
@@ -190,33 +148,6 @@ static const char *const record_cols[N_COLS] = {"t_s",  "id",  "type",     "vcla
 #define REPLAY_MAX_LENGTH 60.0
 #define REPLAY_MAX_T 1e6
 
-/* One row of a recording: its fields in the order of record_cols, as the file
- * gives them back, and from the recorder the numbers it wrote (by column;
- * NULL: parsed from the fields). */
-typedef struct replay_row {
-  size_t line;
-  const char *f[N_COLS];
-  const double *num;
-} replay_row;
-
-/* A recording read row by row into r, with what the checks of its rows follow. */
-struct replay_build {
-  const char *csv;             /* the file, for the messages */
-  double half, x0, x1;         /* the scenario's road (replay_bounds) */
-  wvbi_recording *r;
-  size_t cap_all;
-  id_table ids;                /* r's vehicles while they are read, by name */
-  long serial;                 /* of the last snapshot */
-  long ci[N_COLS];             /* scan: the file's column of each of record_cols */
-  int have_header;
-  int failed;                  /* the status of the first error in a row (in *err): no more rows */
-  wvbi_error *err;
-  /* scan: the last text of each number column and its value (a step's rows share t_s, most rows
-     lat_m, many direction, lane, e_m and length_m: one strtod each saved) */
-  char memo[N_COLS][24];
-  double memo_v[N_COLS];
-};
-
 /* The road a recording's rows are checked against: |e| <= half, x in [x0, x1] (1 m of slack at the ends). */
 static void replay_bounds(const wvbi_scenario *s, double *half, double *x0, double *x1) {
   *half = 0.5 * s->deck.width;
@@ -226,8 +157,8 @@ static void replay_bounds(const wvbi_scenario *s, double *half, double *x0, doub
 
 /* The cache key of a recording's bytes as this scenario reads them (its
  * road): of the bytes in buf, or (buf NULL) of file csv read in pieces. */
-static int replay_key(const wvbi_scenario *s, const char *csv, const char *buf, size_t len, wvbi_recording_key *key,
-                      wvbi_error *err) {
+int wvbi_traffic_replay_key(const wvbi_scenario *s, const char *csv, const char *buf, size_t len,
+                            wvbi_recording_key *key, wvbi_error *err) {
   double half, x0, x1;
   replay_bounds(s, &half, &x0, &x1);
   if (buf) {
@@ -241,7 +172,7 @@ static int replay_key(const wvbi_scenario *s, const char *csv, const char *buf, 
 }
 
 /* err: where the rows' errors go (NULL: the recorder's build, which only gives up). */
-static replay_build *replay_build_new(const wvbi_scenario *s, const char *csv, wvbi_error *err) {
+replay_build *wvbi_traffic_replay_build_new(const wvbi_scenario *s, const char *csv, wvbi_error *err) {
   replay_build *b = calloc(1, sizeof *b);
   if (b && !(b->r = calloc(1, sizeof *b->r))) {
     free(b);
@@ -255,7 +186,7 @@ static replay_build *replay_build_new(const wvbi_scenario *s, const char *csv, w
   return b;
 }
 
-static void replay_build_free(replay_build *b) {
+void wvbi_traffic_replay_build_free(replay_build *b) {
   if (!b) return;
   if (b->r) {
     b->r->ids = b->ids.v;
@@ -278,7 +209,7 @@ static int replay_number(replay_build *b, const replay_row *row, int k, double *
   }
   if (wvbi_io_csv_parse_double(s, v))
     return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: column '%s': expected a decimal number, found '%s'",
-                          b->csv, row->line, record_cols[k], s);
+                          b->csv, row->line, wvbi_traffic_record_cols[k], s);
   if (strlen(s) < sizeof b->memo[k]) {
     strcpy(b->memo[k], s);
     b->memo_v[k] = *v;
@@ -326,7 +257,7 @@ static int replay_vehicle_check(replay_build *b, const replay_row *row, const kn
                      fabs(d[6]) <= b->half};
   for (int q = 0; q < 7; q++)
     if (!ok[q])
-      return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: %s: expected %s, found %s", b->csv, row->line, record_cols[4 + q],
+      return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: %s: expected %s, found %s", b->csv, row->line, wvbi_traffic_record_cols[4 + q],
                             expect[q], row->f[4 + q]);
   if (r->n_road_lanes) {
     size_t q = 0;
@@ -355,7 +286,7 @@ static int replay_vehicle_check(replay_build *b, const replay_row *row, const kn
 
 /* One row into the recording, checked (file:line, what was expected): the
  * one reading of a row, for the file's rows and for the recorder's. */
-static int replay_row_add(replay_build *b, const replay_row *row, wvbi_error *err) {
+int wvbi_traffic_replay_row_add(replay_build *b, const replay_row *row, wvbi_error *err) {
   wvbi_recording *r = b->r;
   if (!row->f[0][0]) return replay_lane(b, row, err);
   double tt;
@@ -386,7 +317,7 @@ static int replay_row_add(replay_build *b, const replay_row *row, wvbi_error *er
   if (strcmp(id, "-") == 0) return WVBI_OK;
   if (!id[0])
     return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: id: expected a vehicle id or -, found nothing", b->csv, row->line);
-  known *k = lookup(&b->ids, id, 1);
+  known *k = wvbi_traffic_ids_lookup(&b->ids, id, 1);
   if (!k) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
   if (k->seen == b->serial)
     return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: id: vehicle '%s' is a second time in the step at t = %.17g s",
@@ -423,13 +354,13 @@ static int replay_row_add(replay_build *b, const replay_row *row, wvbi_error *er
   v.length = d[5];
   v.lat = d[6];
   v.front = v.x + v.dir * 0.5 * v.length;
-  if (snap_push(&r->all[r->n_all - 1], &v)) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+  if (wvbi_traffic_snapshot_push(&r->all[r->n_all - 1], &v)) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
   return WVBI_OK;
 }
 
 /* The recording read, its memory trimmed to what it holds: b->r, or NULL
  * and an error. */
-static wvbi_recording *replay_build_finish(replay_build *b, wvbi_error *err) {
+wvbi_recording *wvbi_traffic_replay_build_finish(replay_build *b, wvbi_error *err) {
   wvbi_recording *r = b->r;
   if (!r->n_all) {
     wvbi_error_set(err, WVBI_EINPUT, "%s: no SUMO steps", b->csv);
@@ -468,7 +399,7 @@ static int replay_scan_row(void *ctx, size_t line, char **fields, size_t n) {
     for (size_t c = n; c-- > 0;) {
       if (strcmp(fields[c], "edge") == 0) edge = (long)c;
       for (int k = 0; k < N_COLS; k++)
-        if (strcmp(fields[c], record_cols[k]) == 0) b->ci[k] = (long)c;
+        if (strcmp(fields[c], wvbi_traffic_record_cols[k]) == 0) b->ci[k] = (long)c;
     }
     if (edge >= 0 && b->ci[6] < 0)
       b->failed = wvbi_error_set(
@@ -481,12 +412,12 @@ static int replay_scan_row(void *ctx, size_t line, char **fields, size_t n) {
       if (b->ci[k] < 0)
         b->failed = wvbi_error_set(b->err, WVBI_EINPUT,
                                    "%s:%zu: expected the columns of wvbi traffic record (missing %s)", b->csv,
-                                   line, record_cols[k]);
+                                   line, wvbi_traffic_record_cols[k]);
     return 0;
   }
   replay_row row = {.line = line};
   for (int k = 0; k < N_COLS; k++) row.f[k] = fields[b->ci[k]];
-  b->failed = replay_row_add(b, &row, b->err);
+  b->failed = wvbi_traffic_replay_row_add(b, &row, b->err);
   return 0;
 }
 
@@ -495,24 +426,24 @@ static int replay_scan_row(void *ctx, size_t line, char **fields, size_t n) {
 static int replay_parse(const wvbi_scenario *s, const char *csv, const char *buf, size_t len, wvbi_recording **out,
                         wvbi_error *err) {
   *out = NULL;
-  replay_build *b = replay_build_new(s, csv, err);
+  replay_build *b = wvbi_traffic_replay_build_new(s, csv, err);
   if (!b) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
   int rc = wvbi_io_csv_scan(csv, buf, len, replay_scan_row, b, err);
   if (!rc) rc = b->failed; /* the CSV's own errors first, as when it was read whole before its rows */
-  if (!rc && !(*out = replay_build_finish(b, err))) rc = err ? err->status : WVBI_EINPUT;
-  replay_build_free(b);
+  if (!rc && !(*out = wvbi_traffic_replay_build_finish(b, err))) rc = err ? err->status : WVBI_EINPUT;
+  wvbi_traffic_replay_build_free(b);
   return rc;
 }
 
 /* The recording in file csv as this scenario reads it: from the process's
  * cache when the same bytes were read (or recorded) before, else parsed
  * once for every thread. A reference for the caller (release it). */
-static int replay_get(const wvbi_scenario *s, const char *csv, const wvbi_recording **out, wvbi_error *err) {
+int wvbi_traffic_replay_get(const wvbi_scenario *s, const char *csv, const wvbi_recording **out, wvbi_error *err) {
   *out = NULL;
   /* the file's digest first (read in pieces): a recording already parsed is
    * not read whole again (68 MB for a peak hour) */
   wvbi_recording_key key;
-  int rc = replay_key(s, csv, NULL, 0, &key, err);
+  int rc = wvbi_traffic_replay_key(s, csv, NULL, 0, &key, err);
   if (rc) return rc;
   const wvbi_recording *r = wvbi_traffic_recording_acquire(&key);
   if (r) {
@@ -525,7 +456,7 @@ static int replay_get(const wvbi_scenario *s, const char *csv, const wvbi_record
   if (!buf) rc = err && err->status ? err->status : WVBI_EINPUT;
   else rc = replay_parse(s, csv, buf, len, &parsed, err);
   wvbi_recording_key read_key;
-  if (buf) replay_key(s, csv, buf, len, &read_key, NULL);
+  if (buf) wvbi_traffic_replay_key(s, csv, buf, len, &read_key, NULL);
   if (!rc && memcmp(&read_key, &key, sizeof key) != 0) {
     /* the file changed between its digest and its reading: what was parsed
      * is the recording of the bytes read, cached under their key */
@@ -570,7 +501,7 @@ static void build_row(sumo_src *c, const char *const *f, const double *num) {
   }
   replay_row row = {.line = c->build_line, .num = num};
   memcpy(row.f, f, sizeof row.f);
-  b->failed = replay_row_add(b, &row, NULL);
+  b->failed = wvbi_traffic_replay_row_add(b, &row, NULL);
 }
 
 /* One SUMO step of a recording: a row per vehicle, or a row with id "-" when
@@ -610,9 +541,9 @@ static void record_snapshot(sumo_src *c, const snapshot *s) {
  * the page cache: tens of ms for a peak hour, against seconds to parse it). */
 static void build_offer(const wvbi_scenario *s, const char *csv, replay_build *b) {
   if (!b || b->failed) return;
-  wvbi_recording *r = replay_build_finish(b, NULL);
+  wvbi_recording *r = wvbi_traffic_replay_build_finish(b, NULL);
   wvbi_recording_key key;
-  if (r && replay_key(s, csv, NULL, 0, &key, NULL) == WVBI_OK) wvbi_traffic_recording_offer(&key, r);
+  if (r && wvbi_traffic_replay_key(s, csv, NULL, 0, &key, NULL) == WVBI_OK) wvbi_traffic_recording_offer(&key, r);
   else wvbi_traffic_recording_free(r);
 }
 
@@ -638,25 +569,25 @@ static int live_snapshot(sumo_src *c, snapshot *out, wvbi_error *err) {
       const wvbi_sumo_state *st = &c->buf[i];
       wvbi_traffic_mapped mv;
       if (!wvbi_traffic_map_vehicle(m, g, st->lane, st->xyz, st->angle, st->length, &mv)) continue;
-      known *kn = lookup(&c->ids, st->id, 0);
+      known *kn = wvbi_traffic_ids_lookup(&c->ids, st->id, 0);
       if (kn && kn->turned_away) continue;
       /* Operator policy: classes closed to the deck are turned away on the approach platform. */
       if (c->closing && (mv.direction > 0 ? mv.x < 0.0 : mv.x > m->road.length) && is_closed(c, st->vclass)) {
-        if (!kn && !(kn = lookup(&c->ids, st->id, 1))) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+        if (!kn && !(kn = wvbi_traffic_ids_lookup(&c->ids, st->id, 1))) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
         kn->turned_away = 1;
         c->api->remove(st->id, msg, sizeof msg);
         continue;
       }
       snap_vehicle v = {kn ? kn->id : 0, -1, mv.direction, mv.lane, mv.x, mv.front, mv.e, st->speed, st->length, st->lat};
       /* a new vehicle's names for its entry below (the others' are known) */
-      if (snap_push(out, &v) || (!kn && name_push(c, out->n - 1, st)))
+      if (wvbi_traffic_snapshot_push(out, &v) || (!kn && name_push(c, out->n - 1, st)))
         return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
     }
     c->map_seconds += wvbi_core_now() - t1;
   }
   for (size_t i = 0; i < out->n; i++) {
     if (out->v[i].id) continue;
-    known *kn = lookup(&c->ids, c->names[i].id, 1);
+    known *kn = wvbi_traffic_ids_lookup(&c->ids, c->names[i].id, 1);
     if (!kn || !(kn->type = wvbi_traffic_names_add(&c->pool, c->names[i].type)) ||
         !(kn->vclass = wvbi_traffic_names_add(&c->pool, c->names[i].vclass)))
       return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
@@ -667,7 +598,7 @@ static int live_snapshot(sumo_src *c, snapshot *out, wvbi_error *err) {
 }
 
 /* Identity, model and bookkeeping of the vehicles of a new snapshot. */
-static int index_snapshot(sumo_src *c, snapshot *cur, const snapshot *prev, wvbi_error *err) {
+int wvbi_traffic_snapshot_index(sumo_src *c, snapshot *cur, const snapshot *prev, wvbi_error *err) {
   const long serial = ++c->serial;
   for (size_t i = 0; i < cur->n; i++) {
     snap_vehicle *v = &cur->v[i];
@@ -719,14 +650,14 @@ static int advance(sumo_src *c, wvbi_error *err) {
     const snapshot *s = &c->recording->all[c->next++];
     c->cur.t = s->t;
     for (size_t i = 0; i < s->n; i++)
-      if (snap_push(&c->cur, &s->v[i])) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+      if (wvbi_traffic_snapshot_push(&c->cur, &s->v[i])) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
   }
   size_t on_deck = 0;
   for (size_t i = 0; i < c->cur.n; i++) on_deck += c->cur.v[i].x >= 0.0 && c->cur.v[i].x <= c->s->deck.length;
   c->deck_sum += (double)on_deck;
   c->n_snaps++;
   if (on_deck > c->deck_max) c->deck_max = on_deck;
-  return index_snapshot(c, &c->cur, &c->prev, err);
+  return wvbi_traffic_snapshot_index(c, &c->cur, &c->prev, err);
 }
 
 static long sumo_at(void *state, double t, wvbi_traffic_vehicle *out, size_t cap, wvbi_error *err) {
@@ -792,12 +723,12 @@ static void sumo_report(void *state, char *buf, size_t n) {
   if (c->demand_report[0] && w >= 0 && (size_t)w < n) snprintf(buf + w, n - (size_t)w, "; %s", c->demand_report);
 }
 
-static void sumo_free(void *state) {
+void wvbi_traffic_sumo_src_free(void *state) {
   sumo_src *c = state;
   if (!c) return;
   if (c->api && c->started) wvbi_traffic_session_close(c->api);
   if (c->rec) wvbi_io_csv_abort(c->rec); /* a recording not finished leaves no file */
-  replay_build_free(c->build);
+  wvbi_traffic_replay_build_free(c->build);
   wvbi_traffic_recording_release(c->recording);
   free(c->prev.v);
   free(c->cur.v);
@@ -813,9 +744,10 @@ static void sumo_free(void *state) {
   free(c);
 }
 
-static const wvbi_traffic_ops sumo_ops = {"sumo", sumo_at, sumo_end, sumo_max, sumo_removed, sumo_report, sumo_free};
+const wvbi_traffic_ops wvbi_traffic_sumo_src_ops = {"sumo", sumo_at, sumo_end, sumo_max, sumo_removed, sumo_report,
+                                                    wvbi_traffic_sumo_src_free};
 
-static sumo_src *src_new(const wvbi_scenario *s) {
+sumo_src *wvbi_traffic_sumo_src_new(const wvbi_scenario *s) {
   sumo_src *c = calloc(1, sizeof *c);
   if (!c) return NULL;
   c->s = s;
@@ -838,7 +770,7 @@ static void add_lane(void *ctx, const char *id, const char *edge, double width, 
   }
 }
 
-static int read_net(const wvbi_sumo_api *api, wvbi_traffic_net *net, wvbi_error *err) {
+int wvbi_traffic_net_read(const wvbi_sumo_api *api, wvbi_traffic_net *net, wvbi_error *err) {
   char msg[512] = "";
   memset(net, 0, sizeof *net);
   if (api->lanes(add_lane, net, msg, sizeof msg)) {
@@ -856,8 +788,8 @@ static int read_net(const wvbi_sumo_api *api, wvbi_traffic_net *net, wvbi_error 
 /* routes: route files that replace the configuration's (NULL: its own).
  * all_routes: every route loaded at the start (--route-steps 0), so that a
  * route file SUMO would refuse later, as it reads ahead, is refused now. */
-static int start_sumo(const wvbi_scenario *s, const wvbi_sumo_api *api, const char *routes, int all_routes,
-                      wvbi_error *err) {
+int wvbi_traffic_sumo_start(const wvbi_scenario *s, const wvbi_sumo_api *api, const char *routes, int all_routes,
+                            wvbi_error *err) {
   char seed[32];
   snprintf(seed, sizeof seed, "%llu", (unsigned long long)(s->analysis.seed % 2147483647ull));
   const char *argv[15] = {"sumo", "-c", s->traffic.sumocfg, "--seed", seed, "--no-step-log", "true", "--no-warnings", "true",
@@ -883,7 +815,7 @@ static int start_sumo(const wvbi_scenario *s, const wvbi_sumo_api *api, const ch
 static int start_libsumo(const wvbi_scenario *s, int all_routes, wvbi_error *err) {
   wvbi_scenario tmp = *s;
   tmp.traffic.sumo_port = 0;
-  return start_sumo(&tmp, &wvbi_traffic_shim_libsumo, NULL, all_routes, err);
+  return wvbi_traffic_sumo_start(&tmp, &wvbi_traffic_shim_libsumo, NULL, all_routes, err);
 }
 
 typedef struct type_list {
@@ -920,7 +852,7 @@ int wvbi_traffic_net_load(const wvbi_scenario *s, wvbi_traffic_net *net, char **
   const wvbi_sumo_api *api = &wvbi_traffic_shim_libsumo;
   int rc = start_libsumo(s, 0, err);
   if (rc) return rc;
-  rc = read_net(api, net, err);
+  rc = wvbi_traffic_net_read(api, net, err);
   if (!rc && types) {
     type_list l = {0};
     char msg[512] = "";
@@ -945,7 +877,7 @@ int wvbi_traffic_sumo_check(const wvbi_scenario *s, wvbi_error *err) {
   const wvbi_sumo_api *api = &wvbi_traffic_shim_libsumo;
   wvbi_error e2 = {0};
   if (start_libsumo(s, 1, &e2)) {
-    /* SUMO's own words, after start_sumo's "...: SUMO could not start CFG: " (its full text is on stderr) */
+    /* SUMO's own words, after wvbi_traffic_sumo_start's "...: SUMO could not start CFG: " (its full text is on stderr) */
     const char *why = strstr(e2.msg, "SUMO could not start ");
     why = why ? why + strlen("SUMO could not start ") + strlen(s->traffic.sumocfg) + 2 : e2.msg;
     return wvbi_scenario_error(s, err, WVBI_EINPUT, "traffic.sumocfg",
@@ -1008,7 +940,8 @@ static int hash_named_files(wvbi_hash *h, const wvbi_scenario *s, const wvbi_sum
  * routes are the demand built from them (the counts, the candidate routes,
  * the network, the seed and SUMO's tools are in the key): SUMO's route-files
  * are not. */
-static int key_of_session(const wvbi_scenario *s, double U, const wvbi_sumo_api *api, char hex[33], wvbi_error *err) {
+int wvbi_traffic_recording_key_of_session(const wvbi_scenario *s, double U, const wvbi_sumo_api *api, char hex[33],
+                                          wvbi_error *err) {
   wvbi_hash h;
   wvbi_core_hash_init(&h);
   wvbi_core_hash_str(&h, "wvbi recording");
@@ -1048,7 +981,7 @@ int wvbi_traffic_recording_key_make(const wvbi_scenario *s, double U, char hex[3
   const wvbi_sumo_api *api = &wvbi_traffic_shim_libsumo;
   int rc = start_libsumo(s, 0, err);
   if (!rc) {
-    rc = key_of_session(s, U, api, hex, err);
+    rc = wvbi_traffic_recording_key_of_session(s, U, api, hex, err);
     wvbi_traffic_session_close(api);
   }
   return rc;
@@ -1069,7 +1002,7 @@ static int sumo_create(const wvbi_scenario *s, double U, wvbi_csv_writer *rec, w
                         "`wvbi traffic record` on a build with SUMO and use traffic.kind: replay",
                         s->path);
 #else
-  sumo_src *c = src_new(s);
+  sumo_src *c = wvbi_traffic_sumo_src_new(s);
   if (!c) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
   c->api = s->traffic.sumo_port > 0 ? &wvbi_traffic_shim_libtraci : &wvbi_traffic_shim_libsumo;
   int rc = WVBI_OK;
@@ -1087,17 +1020,17 @@ static int sumo_create(const wvbi_scenario *s, double U, wvbi_csv_writer *rec, w
       rc = wvbi_traffic_demand_build(s, c->demand_dir, routes, 16384, c->demand_report, sizeof c->demand_report, err);
     }
   }
-  if (!rc) rc = start_sumo(s, c->api, routes, 0, err);
+  if (!rc) rc = wvbi_traffic_sumo_start(s, c->api, routes, 0, err);
   free(routes);
   if (rc) {
-    sumo_free(c);
+    wvbi_traffic_sumo_src_free(c);
     return rc;
   }
   c->started = 1;
   /* the network onto the bridge axis, once */
   wvbi_traffic_net net;
   const double t0 = wvbi_core_now();
-  rc = read_net(c->api, &net, err);
+  rc = wvbi_traffic_net_read(c->api, &net, err);
   if (!rc) {
     rc = wvbi_traffic_map_build(s, &net, &c->map, err);
     wvbi_traffic_net_free(&net);
@@ -1115,15 +1048,15 @@ static int sumo_create(const wvbi_scenario *s, double U, wvbi_csv_writer *rec, w
     c->closing = s->traffic.policy.n_closed > 0;
   }
   char key[33] = "";
-  if (!rc && rec) rc = key_of_session(s, U, c->api, key, err);
+  if (!rc && rec) rc = wvbi_traffic_recording_key_of_session(s, U, c->api, key, err);
   if (!rc && rec) {
     c->rec = rec;
     char line[sizeof KEY_PREFIX + 33];
     snprintf(line, sizeof line, KEY_PREFIX "%s", key);
     wvbi_io_csv_comment(rec, line);
-    for (int k = 0; k < N_COLS; k++) wvbi_io_csv_field_str(rec, record_cols[k]);
+    for (int k = 0; k < N_COLS; k++) wvbi_io_csv_field_str(rec, wvbi_traffic_record_cols[k]);
     wvbi_io_csv_end_row(rec);
-    c->build = replay_build_new(s, rec->path, NULL); /* none without memory: the replay reads the file */
+    c->build = wvbi_traffic_replay_build_new(s, rec->path, NULL); /* none without memory: the replay reads the file */
     c->build_line = 2; /* the key's line and the header */
     /* the road's lanes first (the wheel lines of a replay): no time, id "lane" */
     for (size_t i = 0; i < c->map->n_road_lanes; i++) {
@@ -1138,13 +1071,13 @@ static int sumo_create(const wvbi_scenario *s, double U, wvbi_csv_writer *rec, w
     }
   }
   if (!rc) rc = live_snapshot(c, &c->cur, err);
-  if (!rc) rc = index_snapshot(c, &c->cur, &c->prev, err);
+  if (!rc) rc = wvbi_traffic_snapshot_index(c, &c->cur, &c->prev, err);
   if (rc) {
-    sumo_free(c);
+    wvbi_traffic_sumo_src_free(c);
     return rc;
   }
   c->prev.t = c->cur.t;
-  out->ops = &sumo_ops;
+  out->ops = &wvbi_traffic_sumo_src_ops;
   out->state = c;
   return WVBI_OK;
 #endif
@@ -1200,7 +1133,7 @@ int wvbi_traffic_record(const wvbi_scenario *s, double U, const char *csv, char 
   free(w);
   /* its replays (a run's, a sweep's) then read no file */
   if (!rc) build_offer(s, csv, b);
-  replay_build_free(b);
+  wvbi_traffic_replay_build_free(b);
   wvbi_traffic_source_free(&src);
   return rc;
 }
@@ -1210,9 +1143,9 @@ int wvbi_traffic_record(const wvbi_scenario *s, double U, const char *csv, char 
 int wvbi_traffic_replay_create(const wvbi_scenario *s, const char *csv, wvbi_traffic_source *out, wvbi_error *err) {
   out->ops = NULL;
   out->state = NULL;
-  sumo_src *c = src_new(s);
+  sumo_src *c = wvbi_traffic_sumo_src_new(s);
   if (!c) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
-  int rc = replay_get(s, csv, &c->recording, err);
+  int rc = wvbi_traffic_replay_get(s, csv, &c->recording, err);
   if (rc) goto fail;
   const wvbi_recording *r = c->recording;
   /* the vehicles as the replay starts them, this analysis's to map and follow */
@@ -1224,15 +1157,15 @@ int wvbi_traffic_replay_create(const wvbi_scenario *s, const char *csv, wvbi_tra
   c->ids.n = c->ids.cap = r->n_ids;
   c->cur.t = r->all[0].t;
   for (size_t i = 0; i < r->all[0].n; i++)
-    if (snap_push(&c->cur, &r->all[0].v[i])) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto fail; }
+    if (wvbi_traffic_snapshot_push(&c->cur, &r->all[0].v[i])) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto fail; }
   c->next = 1;
-  if ((rc = index_snapshot(c, &c->cur, &c->prev, err))) goto fail;
+  if ((rc = wvbi_traffic_snapshot_index(c, &c->cur, &c->prev, err))) goto fail;
   c->prev.t = c->cur.t;
-  out->ops = &sumo_ops;
+  out->ops = &wvbi_traffic_sumo_src_ops;
   out->state = c;
   return WVBI_OK;
 fail:
-  sumo_free(c);
+  wvbi_traffic_sumo_src_free(c);
   return rc;
 }
 
@@ -1274,7 +1207,7 @@ int wvbi_traffic_lanes(const wvbi_scenario *s, double *e, size_t cap, size_t *n,
   }
   case WVBI_TRAFFIC_REPLAY: {
     const wvbi_recording *r = NULL;
-    if ((rc = replay_get(s, s->traffic.replay, &r, err))) return rc;
+    if ((rc = wvbi_traffic_replay_get(s, s->traffic.replay, &r, err))) return rc;
     double road[WVBI_MAX_ROAD_LANES];
     size_t n_road = r->n_road_lanes;
     memcpy(road, r->road_e, sizeof road);
