@@ -24,7 +24,7 @@ static uint64_t splitmix(uint64_t *s) {
 
 static double uniform(uint64_t *s) { return (double)(splitmix(s) >> 11) * 0x1p-53; }
 
-/* Rows as sumo.c records them: t_s, x_m, e_m, speed_ms, length_m, lat_m. */
+/* Rows as live.c records them: t_s, x_m, e_m, speed_ms, length_m, lat_m. */
 static void fill(double *v) {
   static const double lanes[6] = {-9.25, -5.75, -2.25, 2.25, 5.75, 9.25}, lengths[4] = {4.5, 5.0, 12.0, 16.5};
   uint64_t s = 2385;

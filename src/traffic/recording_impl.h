@@ -1,4 +1,4 @@
-/* Private to the traffic module: the snapshots of SUMO traffic (sumo.c) and
+/* Private to the traffic module: the snapshots of SUMO traffic (live.c) and
  * recordings parsed once per process, shared by every replay of the same
  * bytes (recording.c; docs/design.md, "Recordings parsed once per process"). */
 #ifndef WVBI_TRAFFIC_RECORDING_IMPL_H

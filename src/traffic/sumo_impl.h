@@ -1,7 +1,7 @@
-/* Private to the traffic module: the SUMO source (sumo_src), live or
- * replayed, with what its parts share (sumo.c): the vehicles by name, the
- * rows of a recording (docs/formats.md, "Recorded traffic") and SUMO started
- * on the scenario's configuration. */
+/* Private to the traffic module: the SUMO source (sumo_src), live (live.c)
+ * or replayed (replay.c), with what its files share: the vehicles by name
+ * (ids.c), the rows of a recording (docs/formats.md, "Recorded traffic") and
+ * SUMO started on the scenario's configuration (network.c). */
 #ifndef WVBI_TRAFFIC_SUMO_IMPL_H
 #define WVBI_TRAFFIC_SUMO_IMPL_H
 
@@ -32,7 +32,7 @@ known *wvbi_traffic_ids_lookup(id_table *t, const char *name, int create);
 #define KEY_PREFIX "wvbi traffic record, key "
 
 #define N_COLS 11
-/* the columns of a recording, in their order */
+/* the columns of a recording, in their order (replay.c) */
 extern const char *const wvbi_traffic_record_cols[N_COLS];
 
 /* One row of a recording: its fields in the order of wvbi_traffic_record_cols,
@@ -93,7 +93,7 @@ typedef struct sumo_src {
   size_t deck_max, n_snaps;
 } sumo_src;
 
-/* ---- recordings read ---- */
+/* ---- recordings read (replay.c) ---- */
 
 int wvbi_traffic_replay_key(const wvbi_scenario *s, const char *csv, const char *buf, size_t len,
                             wvbi_recording_key *key, wvbi_error *err);
@@ -103,7 +103,7 @@ int wvbi_traffic_replay_row_add(replay_build *b, const replay_row *row, wvbi_err
 wvbi_recording *wvbi_traffic_replay_build_finish(replay_build *b, wvbi_error *err);
 int wvbi_traffic_replay_get(const wvbi_scenario *s, const char *csv, const wvbi_recording **out, wvbi_error *err);
 
-/* ---- the source ---- */
+/* ---- the source (live.c) ---- */
 
 int wvbi_traffic_snapshot_push(snapshot *s, const snap_vehicle *v);
 int wvbi_traffic_snapshot_index(sumo_src *c, snapshot *cur, const snapshot *prev, wvbi_error *err);
@@ -111,7 +111,7 @@ sumo_src *wvbi_traffic_sumo_src_new(const wvbi_scenario *s);
 void wvbi_traffic_sumo_src_free(void *state);
 extern const wvbi_traffic_ops wvbi_traffic_sumo_src_ops;
 
-/* ---- SUMO started ---- */
+/* ---- SUMO started (network.c) ---- */
 
 #ifdef WVBI_SUMO
 int wvbi_traffic_net_read(const wvbi_sumo_api *api, wvbi_traffic_net *net, wvbi_error *err);
