@@ -53,7 +53,7 @@ typedef struct wvbi_traffic_source {
 WVBI_API int wvbi_traffic_convoy_create(const wvbi_scenario *s, double speed_kmh, wvbi_traffic_source *out, wvbi_error *err);
 WVBI_API void wvbi_traffic_source_free(wvbi_traffic_source *src);
 
-/* SUMO traffic over the bridge network (sumo-net/): live through libsumo (or
+/* SUMO traffic of traffic.sumocfg, mapped onto bridge.axis (src/traffic/map.c): live through libsumo (or
  * libtraci when traffic.sumo_port > 0), positions and speeds interpolated
  * linearly within a SUMO step. U is the mean wind speed (operator policy).
  * SUMO_HOME should point at SUMO's data (its XML schemas): the caller sets it. */

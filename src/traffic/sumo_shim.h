@@ -1,6 +1,7 @@
 /* The extern "C" face of the SUMO shim (sumo_shim.cpp), compiled twice: against
- * libsumo (functions wvbi_sumo_*) and against libtraci (wvbi_traci_*), which
- * attaches to a running sumo or sumo-gui over TraCI. Private to the traffic module. */
+ * libsumo (the table wvbi_traffic_shim_libsumo) and against libtraci
+ * (wvbi_traffic_shim_libtraci), which attaches to a running sumo or sumo-gui
+ * over TraCI; both are a wvbi_sumo_api. Private to the traffic module. */
 #ifndef WVBI_SUMO_SHIM_H
 #define WVBI_SUMO_SHIM_H
 

@@ -178,6 +178,8 @@ class Checker:
         if "/../" in path or path.endswith("/.."):
             return  # a string that holds a path, not a path
         first = path.split("/")[0]
+        if first in OUTSIDE and not path.startswith(("./", "../")):
+            return  # an install or output folder: what a build or a run makes, present or not
         if path.startswith(("./", "../")):
             full = os.path.normpath(os.path.join(os.path.dirname(doc), path))
         elif first in self.top:
