@@ -8,7 +8,7 @@ JOBS     ?= $(shell nproc 2>/dev/null || echo 2)
 # Under CI warnings are errors and the unit tests also run with ASan+UBSan.
 CMAKE_FLAGS ?= $(if $(CI),-DWVBI_WERROR=ON,)
 
-.PHONY: all deps build demo test validate fuzz bench install clean docs
+.PHONY: all deps build demo test validate fuzz bench install clean docs format
 
 all: build
 
@@ -55,6 +55,11 @@ bench: deps
 # module graph); `make test` fails when they differ (CTest layers).
 docs:
 	/usr/bin/python3 tests/structure/check_layers.py . --write-doc
+
+# make format: the C and C++ sources rewritten as .clang-format says (clang-format 14);
+# `make test` fails on a file that differs (CTest format).
+format:
+	bash tests/structure/check_format.sh . --apply
 
 # make install PREFIX=P: the program, libwvbi.so, headers, wvbi.pc, the CMake
 # package, the data and the Python layer (README, "Install").

@@ -19,17 +19,24 @@
 #include "wvbi/adapt.h"
 #include "wvbi/study.h"
 
-
 /* Time per step with n vehicles placed on the deck, all lanes. */
-static double per_step(wvbi_study *st, const wvbi_record *rec, size_t nveh, int steps, double *iters,
-                       double *settled) {
+static double per_step(wvbi_study *st, const wvbi_record *rec, size_t nveh, int steps, double *iters, double *settled) {
   const char *models[3] = {"car", "truck12", "bus"};
-  wvbi_engine_config cfg = {.modes = st->m, .aero = st->aero, .buffeting = rec->buffeting,
-                            .buffeting_steps = rec->wind->n_steps, .wind = rec->wind, .surface = rec->surface,
-                            .surface_spec = &st->surface_spec, .dt = 0.01, .max_vehicles = nveh + 1};
+  wvbi_engine_config cfg = {.modes = st->m,
+                            .aero = st->aero,
+                            .buffeting = rec->buffeting,
+                            .buffeting_steps = rec->wind->n_steps,
+                            .wind = rec->wind,
+                            .surface = rec->surface,
+                            .surface_spec = &st->surface_spec,
+                            .dt = 0.01,
+                            .max_vehicles = nveh + 1};
   wvbi_engine *e = NULL;
   wvbi_error err;
-  if (wvbi_engine_create(&cfg, &e, &err)) { fprintf(stderr, "%s\n", err.msg); exit(1); }
+  if (wvbi_engine_create(&cfg, &e, &err)) {
+    fprintf(stderr, "%s\n", err.msg);
+    exit(1);
+  }
   wvbi_engine_init(e, 0.0, NULL, NULL);
   const wvbi_deck_geometry *g = &st->s->deck;
   long slots[256];
@@ -37,19 +44,30 @@ static double per_step(wvbi_study *st, const wvbi_record *rec, size_t nveh, int 
   int dir[256];
   for (size_t i = 0; i < nveh; i++) {
     const wvbi_vehicle_model *m = wvbi_vehicle_registry_get(&st->reg, nveh <= 9 ? "truck12" : models[i % 3], &err);
-    if (!m) { fprintf(stderr, "%s\n", err.msg); exit(1); }
+    if (!m) {
+      fprintf(stderr, "%s\n", err.msg);
+      exit(1);
+    }
     const size_t lane = nveh <= 9 ? g->lanes_per_direction : i % g->n_lanes;
     dir[i] = g->lanes[lane].direction;
     x[i] = 100.0 + (double)(i / g->n_lanes) * 2400.0 / (double)(nveh / g->n_lanes + 1);
     if (nveh <= 9) x[i] = 1000.0 + 70.0 * (double)i;
     V[i] = (80.0 + 10.0 * (double)(i % 5)) / 3.6;
     slots[i] = wvbi_engine_add_vehicle(e, m, (long)i, g->lanes[lane].e, dir[i], x[i], V[i], &err);
-    if (slots[i] < 0) { fprintf(stderr, "%s\n", err.msg); exit(1); }
+    if (slots[i] < 0) {
+      fprintf(stderr, "%s\n", err.msg);
+      exit(1);
+    }
   }
   double it = 0, se = 0, t0 = bench_now();
   for (int s = 1; s <= steps; s++) {
-    for (size_t i = 0; i < nveh; i++) wvbi_engine_move_vehicle(e, slots[i], x[i] + dir[i] * V[i] * s * 0.01, V[i], g->lanes[0].e * 0 + wvbi_engine_vehicle_at(e, slots[i])->e);
-    if (wvbi_engine_step(e, &err)) { fprintf(stderr, "%s\n", err.msg); exit(1); }
+    for (size_t i = 0; i < nveh; i++)
+      wvbi_engine_move_vehicle(e, slots[i], x[i] + dir[i] * V[i] * s * 0.01, V[i],
+                               g->lanes[0].e * 0 + wvbi_engine_vehicle_at(e, slots[i])->e);
+    if (wvbi_engine_step(e, &err)) {
+      fprintf(stderr, "%s\n", err.msg);
+      exit(1);
+    }
     it += wvbi_engine_last_iterations(e);
     se += wvbi_engine_last_settled(e);
   }
@@ -69,8 +87,7 @@ int main(int argc, char **argv) {
   wvbi_scenario *s = NULL;
   wvbi_modes *m = NULL;
   wvbi_study *st = NULL;
-  if (wvbi_scenario_load(path, &s, &err) || wvbi_adapt_modes(s, &m, &err) ||
-      wvbi_study_create(s, m, 20.0, &st, &err)) {
+  if (wvbi_scenario_load(path, &s, &err) || wvbi_adapt_modes(s, &m, &err) || wvbi_study_create(s, m, 20.0, &st, &err)) {
     fprintf(stderr, "%s\n", err.msg);
     return 2;
   }
@@ -81,7 +98,10 @@ int main(int argc, char **argv) {
   wvbi_pavement_spec_free(&st->surface_spec);
   wvbi_adapt_surface_spec(s, s->pavement.road, s->pavement.correlation, r0, b, 3, &st->surface_spec, &err);
   wvbi_record rec;
-  if (wvbi_study_record_make(st, 1, &rec, &err)) { fprintf(stderr, "%s\n", err.msg); return 1; }
+  if (wvbi_study_record_make(st, 1, &rec, &err)) {
+    fprintf(stderr, "%s\n", err.msg);
+    return 1;
+  }
   const size_t nm = m->n_modes;
   const int reps = bench_reps(3);
   double t9[16], t200[16], it9 = 0, it200 = 0, se9 = 0, se200 = 0, trec[16];
@@ -90,7 +110,10 @@ int main(int argc, char **argv) {
     t200[k] = per_step(st, &rec, 198, 300, &it200, &se200);
     wvbi_analysis_result res;
     double t0 = bench_now();
-    if (wvbi_study_analyse(st, &rec, 100.0, NULL, &res, &err)) { fprintf(stderr, "%s\n", err.msg); return 1; }
+    if (wvbi_study_analyse(st, &rec, 100.0, NULL, &res, &err)) {
+      fprintf(stderr, "%s\n", err.msg);
+      return 1;
+    }
     trec[k] = bench_now() - t0;
     wvbi_study_result_free(&res);
   }
@@ -105,37 +128,38 @@ int main(int argc, char **argv) {
     const size_t n = nm + 12 * nv[k];
     double *A = malloc(n * n * sizeof *A), *x = malloc(n * sizeof *x);
     lapack_int *piv = malloc(n * sizeof *piv);
-    for (size_t i = 0; i < n * n; i++) A[i] = (i % (n + 1) == 0) ? 4.0 + (double)(i % 7) : 1e-3 * (double)((i * 7919) % 13);
+    for (size_t i = 0; i < n * n; i++)
+      A[i] = (i % (n + 1) == 0) ? 4.0 + (double)(i % 7) : 1e-3 * (double)((i * 7919) % 13);
     for (size_t i = 0; i < n; i++) x[i] = 1.0;
     double t0 = bench_now();
     LAPACKE_dgesv(LAPACK_COL_MAJOR, (lapack_int)n, 1, A, (lapack_int)n, piv, x, (lapack_int)n);
     tdense[k] = bench_now() - t0;
-    free(A); free(x); free(piv);
+    free(A);
+    free(x);
+    free(piv);
   }
   /* flop per step: the 9 trucks counted (bench_flops.h); the 198 mixed vehicles roughly, each coupling
    * iteration ~ (contacts x 2 x 2 n_m) + 12^2 per vehicle + 2 n_m^2 for the bridge */
   int lateral = 0;
-  for (size_t i = 0; i < m->n_nodes * nm; i++)
-    lateral |= m->phi[3 * i] != 0.0;
+  for (size_t i = 0; i < m->n_nodes * nm; i++) lateral |= m->phi[3 * i] != 0.0;
   const wvbi_vehicle_model *truck = wvbi_vehicle_registry_get(&st->reg, "truck12", &err);
   const bench_flops fl = bench_flops_step(truck, 9, nm, st->aero ? st->aero->n_poles : 0, lateral, 1, 1, it9, se9);
   const double f9 = fl.total;
   const double f200 = it200 * (198 * (8 * 2 * 2.0 * nm + 144) + 2.0 * nm * nm) + 6.0 * nm * nm;
   const double fd9 = 2.0 / 3.0 * pow((double)(nm + 108), 3), fd200 = 2.0 / 3.0 * pow((double)(nm + 12 * 198), 3);
   printf("coupled solve, default bridge (%zu modes), U = 20 m/s, road A, record 1, dt 0.01 s\n", nm);
-  printf(
-      "  9 trucks on the deck:   %7.1f us/step (median of %d), %.2f iterations/step (%.0f %% settled), %.1f kflop/step counted "
-      "(vehicles' rhs %.1f, bridge rhs %.1f, coupled solve %.1f, final pass %.1f), %.2f Gflop/s\n",
-      1e6 * t9[mid], reps, it9, 100 * se9, f9 / 1e3, fl.vehicles_rhs / 1e3, fl.bridge_rhs / 1e3, fl.couple / 1e3,
-      fl.finish / 1e3, f9 / t9[mid] / 1e9);
-  printf("  198 mixed on the deck:  %7.1f us/step, %.2f iterations/step, ~%.0f kflop/step\n", 1e6 * t200[mid],
-         it200, f200 / 1e3);
+  printf("  9 trucks on the deck:   %7.1f us/step (median of %d), %.2f iterations/step (%.0f %% settled), %.1f "
+         "kflop/step counted "
+         "(vehicles' rhs %.1f, bridge rhs %.1f, coupled solve %.1f, final pass %.1f), %.2f Gflop/s\n",
+         1e6 * t9[mid], reps, it9, 100 * se9, f9 / 1e3, fl.vehicles_rhs / 1e3, fl.bridge_rhs / 1e3, fl.couple / 1e3,
+         fl.finish / 1e3, f9 / t9[mid] / 1e9);
+  printf("  198 mixed on the deck:  %7.1f us/step, %.2f iterations/step, ~%.0f kflop/step\n", 1e6 * t200[mid], it200,
+         f200 / 1e3);
   printf("  dense LU of the full coupled matrix, one solve: 9 vehicles %.1f us (%.0f x), 198 vehicles %.1f "
          "ms (%.0f x); ~%.0f / %.0f Mflop\n",
-         1e6 * tdense[0], tdense[0] / t9[mid], 1e3 * tdense[1], tdense[1] / t200[mid], fd9 / 1e6,
-         fd200 / 1e6);
-  printf("  whole convoy record (9 trucks, 100 km/h, %.0f s of traffic): %.2f s (median of %d)\n",
-         3883.0 / (100 / 3.6), trec[mid], reps);
+         1e6 * tdense[0], tdense[0] / t9[mid], 1e3 * tdense[1], tdense[1] / t200[mid], fd9 / 1e6, fd200 / 1e6);
+  printf("  whole convoy record (9 trucks, 100 km/h, %.0f s of traffic): %.2f s (median of %d)\n", 3883.0 / (100 / 3.6),
+         trec[mid], reps);
   bench_emit("convoy_modes", (double)nm);
   bench_emit("convoy_poles", st->aero ? (double)st->aero->n_poles : 0);
   bench_emit("convoy_step_us_median", 1e6 * t9[mid]);

@@ -52,9 +52,8 @@ static inline double bench_flops_vehicle_solve(const wvbi_vehicle_model *m, int 
  * (0: still air, the diagonal bridge); lateral: some mode moves laterally;
  * wind: a wind record is sampled; surface: a road surface is looked up;
  * iters: mean coupling iterations per step. */
-static inline bench_flops bench_flops_step(const wvbi_vehicle_model *m, size_t n_veh, size_t nm_,
-                                           size_t n_poles, int lateral, int wind, int surface, double iters,
-                                           double settled) {
+static inline bench_flops bench_flops_step(const wvbi_vehicle_model *m, size_t n_veh, size_t nm_, size_t n_poles,
+                                           int lateral, int wind, int surface, double iters, double settled) {
   const double nm = (double)nm_, nv = (double)m->n_dof, nc = (double)m->n_contacts, V = (double)n_veh;
   const double np = (double)n_poles;
   const int diagonal = n_poles == 0;
@@ -79,15 +78,15 @@ static inline bench_flops bench_flops_step(const wvbi_vehicle_model *m, size_t n
    * iteration P^T qn, the vehicles on the deck, the stations' loads (3 per
    * contact) and P w, the bridge solve (a division per mode, or Khat^-1 f:
    * 2 nm^2) and the change of q (1 per mode). */
-  const double per_iter = proj + V * (bench_flops_vehicle_solve(m, lateral) + 3 * nc) + proj +
-                          (diagonal ? nm : 2 * nm * nm) + nm;
+  const double per_iter =
+      proj + V * (bench_flops_vehicle_solve(m, lateral) + 3 * nc) + proj + (diagonal ? nm : 2 * nm * nm) + nm;
   f.couple = proj + V * nc * 2 + iters * per_iter;
   /* Stage 4: P^T qn and the final vehicle pass in the steps that did not
    * settle (a share 1 - settled), the vehicles' Newmark updates (11 per DOF)
    * and observers (6), the bridge's (11 per mode) and the aeroelastic states
    * (4 per mode and pole). */
-  f.finish = (1.0 - settled) * (proj + V * bench_flops_vehicle_solve(m, lateral)) + V * (11 * nv + 6) + 11 * nm +
-             4 * nm * np;
+  f.finish =
+      (1.0 - settled) * (proj + V * bench_flops_vehicle_solve(m, lateral)) + V * (11 * nv + 6) + 11 * nm + 4 * nm * np;
   f.total = f.vehicles_rhs + f.bridge_rhs + f.couple + f.finish;
   return f;
 }

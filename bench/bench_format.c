@@ -44,8 +44,7 @@ static double run(const double *v, char *out, int ours, size_t *len) {
   const double t0 = bench_now();
   char *o = out;
   for (size_t i = 0; i < (size_t)ROWS * COLS; i++) {
-    o += ours ? wvbi_io_format_double(o, v[i], 17)
-              : (size_t)snprintf(o, WVBI_IO_NUMBER_LEN, "%.*g", 17, v[i]);
+    o += ours ? wvbi_io_format_double(o, v[i], 17) : (size_t)snprintf(o, WVBI_IO_NUMBER_LEN, "%.*g", 17, v[i]);
     *o++ = i % COLS == COLS - 1 ? '\n' : ',';
   }
   *len = (size_t)(o - out);
@@ -54,8 +53,7 @@ static double run(const double *v, char *out, int ours, size_t *len) {
 
 int main(void) {
   double *v = malloc(sizeof *v * ROWS * COLS);
-  char *a = malloc((size_t)ROWS * COLS * WVBI_IO_NUMBER_LEN),
-       *b = malloc((size_t)ROWS * COLS * WVBI_IO_NUMBER_LEN);
+  char *a = malloc((size_t)ROWS * COLS * WVBI_IO_NUMBER_LEN), *b = malloc((size_t)ROWS * COLS * WVBI_IO_NUMBER_LEN);
   if (!v || !a || !b) return 2;
   fill(v);
   const int reps = bench_reps(5);
@@ -74,8 +72,7 @@ int main(void) {
   const double ms = ts[reps / 2], mw = tw[reps / 2];
   printf("%d doubles (%zu bytes of CSV), median of %d:\n", ROWS * COLS, na, reps);
   printf("  snprintf %%.17g            %8.3f s  %6.1f ns/double\n", ms, 1e9 * ms / (ROWS * COLS));
-  printf("  wvbi_io_format_double %8.3f s  %6.1f ns/double  (%.1f x faster)\n", mw,
-         1e9 * mw / (ROWS * COLS), ms / mw);
+  printf("  wvbi_io_format_double %8.3f s  %6.1f ns/double  (%.1f x faster)\n", mw, 1e9 * mw / (ROWS * COLS), ms / mw);
   bench_emit("format_snprintf_s", ms);
   bench_emit("format_wvbi_s", mw);
   bench_emit("format_speedup", ms / mw);

@@ -13,13 +13,15 @@
 #include "wvbi/adapt.h"
 #include "wvbi/pavement.h"
 
-
 int main(int argc, char **argv) {
   const char *path = argc > 1 ? argv[1] : "scenarios/queensferry-convoy.yaml";
   wvbi_error err;
   wvbi_scenario *s = NULL;
   wvbi_modes *m = NULL;
-  if (wvbi_scenario_load(path, &s, &err) || wvbi_adapt_modes(s, &m, &err)) { fprintf(stderr, "%s\n", err.msg); return 2; }
+  if (wvbi_scenario_load(path, &s, &err) || wvbi_adapt_modes(s, &m, &err)) {
+    fprintf(stderr, "%s\n", err.msg);
+    return 2;
+  }
   const double b = 1.1, radius = argc > 2 ? atof(argv[2]) : 0.0;
   wvbi_surface_spec sp;
   if (wvbi_adapt_surface_spec(s, s->pavement.road, s->pavement.correlation, radius, &b, 1, &sp, &err)) {
@@ -31,7 +33,10 @@ int main(int argc, char **argv) {
   for (int i = 0; i < reps; i++) {
     wvbi_surface *surf = NULL;
     double t0 = bench_now();
-    if (wvbi_pavement_surface_generate(&sp, (uint64_t)(i + 1), &surf, &err)) { fprintf(stderr, "%s\n", err.msg); return 1; }
+    if (wvbi_pavement_surface_generate(&sp, (uint64_t)(i + 1), &surf, &err)) {
+      fprintf(stderr, "%s\n", err.msg);
+      return 1;
+    }
     t[i] = bench_now() - t0;
     wvbi_pavement_surface_free(surf);
   }
@@ -47,8 +52,8 @@ int main(int argc, char **argv) {
   const double tfft = (bench_now() - f0) / 10;
   printf("pavement record: %zu lines x %zu points (%.1f MB as float), R_W = %g m\n", sp.n_lines, np,
          wvbi_pavement_surface_bytes(&sp) / 1e6, radius);
-  printf("  median of %d: %.3f s (min %.3f, max %.3f); one FFT of that length: %.4f s; ratio %.0f FFTs\n",
-         reps, t[reps / 2], t[0], t[reps - 1], tfft, t[reps / 2] / tfft);
+  printf("  median of %d: %.3f s (min %.3f, max %.3f); one FFT of that length: %.4f s; ratio %.0f FFTs\n", reps,
+         t[reps / 2], t[0], t[reps - 1], tfft, t[reps / 2] / tfft);
   bench_emit("pavement_s_median", t[reps / 2]);
   bench_emit("pavement_s_min", t[0]);
   bench_emit("pavement_s_max", t[reps - 1]);

@@ -39,19 +39,28 @@ static double run(const wvbi_modes *m, const wvbi_vehicle_model *qc, int steps, 
   wvbi_engine_config cfg = {.modes = m, .dt = 0.01, .max_vehicles = 10};
   wvbi_engine *e = NULL;
   wvbi_error err;
-  if (wvbi_engine_create(&cfg, &e, &err)) { fprintf(stderr, "%s\n", err.msg); exit(1); }
+  if (wvbi_engine_create(&cfg, &e, &err)) {
+    fprintf(stderr, "%s\n", err.msg);
+    exit(1);
+  }
   wvbi_engine_init(e, 0.0, NULL, NULL);
   const double V = 100 / 3.6;
   long slot[9];
   for (int i = 0; i < 9; i++) {
     slot[i] = wvbi_engine_add_vehicle(e, qc, i + 1, -11.3, +1, 200.0 + 70.0 * i, V, &err);
-    if (slot[i] < 0) { fprintf(stderr, "%s\n", err.msg); exit(1); }
+    if (slot[i] < 0) {
+      fprintf(stderr, "%s\n", err.msg);
+      exit(1);
+    }
   }
   double it = 0, se = 0;
   const double t0 = bench_now();
   for (int s = 1; s <= steps; s++) {
     for (int i = 0; i < 9; i++) wvbi_engine_move_vehicle(e, slot[i], 200.0 + 70.0 * i + V * s * 0.01, V, -11.3);
-    if (wvbi_engine_step(e, &err)) { fprintf(stderr, "%s\n", err.msg); exit(1); }
+    if (wvbi_engine_step(e, &err)) {
+      fprintf(stderr, "%s\n", err.msg);
+      exit(1);
+    }
     it += wvbi_engine_last_iterations(e);
     se += wvbi_engine_last_settled(e);
   }
@@ -71,24 +80,25 @@ int main(int argc, char **argv) {
   wvbi_modes *m = beam();
   wvbi_vehicle_model qc;
   wvbi_error err;
-  if (wvbi_vehicle_model_load("quarter_car", &qc, &err)) { fprintf(stderr, "%s\n", err.msg); return 1; }
+  if (wvbi_vehicle_model_load("quarter_car", &qc, &err)) {
+    fprintf(stderr, "%s\n", err.msg);
+    return 1;
+  }
   double t[16], it = 0, se = 0;
-  for (int k = 0; k < reps; k++)
-    t[k] = run(m, &qc, steps, &it, &se);
+  for (int k = 0; k < reps; k++) t[k] = run(m, &qc, steps, &it, &se);
   qsort(t, (size_t)reps, sizeof *t, bench_cmp);
   /* the arithmetic of one step counted from the engine's code (bench_flops.h):
    * still air (no aeroelastic poles: the diagonal bridge), vertical modes only,
    * no wind record, no road surface; every car on the deck all along */
   const bench_flops f = bench_flops_step(&qc, 9, MODES, 0, 0, 0, 0, it, se);
   const double med = t[reps / 2];
-  printf("paper-scale vertical case (%d modes, %d nodes, 9 quarter cars, U = 0, perfect road, dt 0.01 s)\n", MODES, NODES);
+  printf("paper-scale vertical case (%d modes, %d nodes, 9 quarter cars, U = 0, perfect road, dt 0.01 s)\n", MODES,
+         NODES);
   printf("  %.2f us/step (median of %d x %d steps; min %.2f, max %.2f), %.2f iterations/step, %.0f %% settled\n",
          1e6 * med, reps, steps, 1e6 * t[0], 1e6 * t[reps - 1], it, 100 * se);
-  printf(
-      "  %.1f kflop/step counted (vehicles' rhs %.1f, bridge rhs %.1f, coupled solve %.1f, final pass %.1f): "
-      "%.2f Gflop/s\n",
-      f.total / 1e3, f.vehicles_rhs / 1e3, f.bridge_rhs / 1e3, f.couple / 1e3, f.finish / 1e3,
-      f.total / med / 1e9);
+  printf("  %.1f kflop/step counted (vehicles' rhs %.1f, bridge rhs %.1f, coupled solve %.1f, final pass %.1f): "
+         "%.2f Gflop/s\n",
+         f.total / 1e3, f.vehicles_rhs / 1e3, f.bridge_rhs / 1e3, f.couple / 1e3, f.finish / 1e3, f.total / med / 1e9);
   bench_emit("step_us_median", 1e6 * med);
   bench_emit("step_us_min", 1e6 * t[0]);
   bench_emit("step_us_max", 1e6 * t[reps - 1]);

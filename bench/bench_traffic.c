@@ -79,7 +79,10 @@ int main(int argc, char **argv) {
   wvbi_traffic_map *map = NULL;
   char msg[512] = "";
   t0 = bench_now();
-  if (api->lanes(add_lane, &net, msg, sizeof msg)) { fprintf(stderr, "%s\n", msg); return 1; }
+  if (api->lanes(add_lane, &net, msg, sizeof msg)) {
+    fprintf(stderr, "%s\n", msg);
+    return 1;
+  }
   if (wvbi_traffic_map_build(s, &net, &map, &err)) die(&err);
   const double t_map_build = bench_now() - t0;
   wvbi_sumo_state *st = malloc(s->traffic.max_vehicles * sizeof *st);
@@ -98,7 +101,8 @@ int main(int argc, char **argv) {
   for (int r = 0; r < reps; r++)
     for (size_t i = 0; i < n_ids; i++) api->pose(ids[i], xyz, &ang, msg, sizeof msg);
   const double t_pose = (bench_now() - t0) / reps;
-  const double per_vehicle_all = n_ids ? t_all / (double)n_ids : 0, per_vehicle_pose = n_ids ? t_pose / (double)n_ids : 0;
+  const double per_vehicle_all = n_ids ? t_all / (double)n_ids : 0,
+               per_vehicle_pose = n_ids ? t_pose / (double)n_ids : 0;
   wvbi_traffic_map_free(map);
   wvbi_traffic_net_free(&net);
   wvbi_traffic_source_free(&src);
@@ -127,15 +131,20 @@ int main(int argc, char **argv) {
   printf("%s, %.0f s, %zu steps of %.3g s: %.0f vehicles on the road on average\n", s->name, T, steps, dt,
          steps ? veh_steps / (double)steps : 0.0);
   printf("live source: %.2f s (SUMO stepping and queries %.2f s; outside SUMO in the snapshots %.3f s, with the\n"
-         "  network read and mapped once: %.2f ms)\n", t_live, in_sumo, mapping, 1e3 * t_map_build);
-  printf("per vehicle and SUMO step: all queries %.2f us, of which the mapping's getPosition3D + getAngle %.2f us (%.0f %%);\n"
-         "  over the record's %.0f vehicle-snapshots: %.3f s\n", 1e6 * per_vehicle_all, 1e6 * per_vehicle_pose,
+         "  network read and mapped once: %.2f ms)\n",
+         t_live, in_sumo, mapping, 1e3 * t_map_build);
+  printf("per vehicle and SUMO step: all queries %.2f us, of which the mapping's getPosition3D + getAngle %.2f us "
+         "(%.0f %%);\n"
+         "  over the record's %.0f vehicle-snapshots: %.3f s\n",
+         1e6 * per_vehicle_all, 1e6 * per_vehicle_pose,
          per_vehicle_all > 0 ? 100 * per_vehicle_pose / per_vehicle_all : 0.0, veh_snapshots, added_queries);
-  printf("one record replayed: %.2f s (wind and buffeting %.2f, pavement %.2f, dynamics %.2f, assessment %.2f; study %.2f s)\n",
+  printf("one record replayed: %.2f s (wind and buffeting %.2f, pavement %.2f, dynamics %.2f, assessment %.2f; study "
+         "%.2f s)\n",
          t_record, rec.seconds[0], rec.seconds[1], res.seconds[0], res.seconds[1], t_study);
-  printf("the mapping (outside SUMO + the queries it adds): %.3f s = %.2f %% of a live record (%.2f s), %.2f %% of the\n"
-         "  replayed record alone; a replay maps nothing (the recording holds the mapped state)\n",
-         map_total, 100 * map_total / (t_live + t_record), t_live + t_record, 100 * map_total / t_record);
+  printf(
+      "the mapping (outside SUMO + the queries it adds): %.3f s = %.2f %% of a live record (%.2f s), %.2f %% of the\n"
+      "  replayed record alone; a replay maps nothing (the recording holds the mapped state)\n",
+      map_total, 100 * map_total / (t_live + t_record), t_live + t_record, 100 * map_total / t_record);
   wvbi_study_record_free(&rec);
   wvbi_study_result_free(&res);
   wvbi_study_free(study);

@@ -35,10 +35,15 @@ static int time_path(const wvbi_wind_spec *sp, timing *t, wvbi_wind_record **kee
   for (int r = 0; r < 3; r++) {
     wvbi_wind_record *rec = NULL;
     t0 = bench_now();
-    if (wvbi_wind_record_generate(f, (uint64_t)(r + 1), &rec, err)) { wvbi_wind_factors_free(f); return 1; }
+    if (wvbi_wind_record_generate(f, (uint64_t)(r + 1), &rec, err)) {
+      wvbi_wind_factors_free(f);
+      return 1;
+    }
     t->record[r] = bench_now() - t0;
-    if (r == 0 && keep) *keep = rec;
-    else wvbi_wind_record_free(rec);
+    if (r == 0 && keep)
+      *keep = rec;
+    else
+      wvbi_wind_record_free(rec);
   }
   qsort(t->record, 3, sizeof t->record[0], bench_cmp);
   wvbi_wind_factors_free(f);
@@ -52,7 +57,10 @@ static double record_diff(const wvbi_wind_record *a, const wvbi_wind_record *b) 
   for (int c = 0; c < 3; c++) {
     const float *p = a->turb + (size_t)c * n, *q = b->turb + (size_t)c * n;
     double s2 = 0, dmax = 0;
-    for (size_t i = 0; i < n; i++) { s2 += (double)p[i] * p[i]; dmax = fmax(dmax, fabs((double)p[i] - q[i])); }
+    for (size_t i = 0; i < n; i++) {
+      s2 += (double)p[i] * p[i];
+      dmax = fmax(dmax, fabs((double)p[i] - q[i]));
+    }
     worst = fmax(worst, dmax / sqrt(s2 / (double)n));
   }
   return worst;
@@ -63,9 +71,12 @@ int main(int argc, char **argv) {
   double U = 20.0;
   int dense = 0, pos = 0;
   for (int i = 1; i < argc; i++) {
-    if (!strcmp(argv[i], "--dense")) dense = 1;
-    else if (pos++ == 0) path = argv[i];
-    else U = atof(argv[i]);
+    if (!strcmp(argv[i], "--dense"))
+      dense = 1;
+    else if (pos++ == 0)
+      path = argv[i];
+    else
+      U = atof(argv[i]);
   }
   wvbi_error err;
   wvbi_scenario *s = NULL;
@@ -75,15 +86,21 @@ int main(int argc, char **argv) {
     return 2;
   }
   wvbi_wind_spec sp;
-  if (wvbi_adapt_wind_spec(s, m, U, &sp, &err)) { fprintf(stderr, "%s\n", err.msg); return 2; }
+  if (wvbi_adapt_wind_spec(s, m, U, &sp, &err)) {
+    fprintf(stderr, "%s\n", err.msg);
+    return 2;
+  }
   const size_t K = (size_t)floor(sp.cutoff_hz * sp.duration + 1e-9);
   timing tc, td;
   wvbi_wind_record *rc = NULL, *rd = NULL;
-  if (time_path(&sp, &tc, dense ? &rc : NULL, &err)) { fprintf(stderr, "%s\n", err.msg); return 1; }
+  if (time_path(&sp, &tc, dense ? &rc : NULL, &err)) {
+    fprintf(stderr, "%s\n", err.msg);
+    return 1;
+  }
   struct rusage ru;
   getrusage(RUSAGE_SELF, &ru);
-  printf("wind, U = %g m/s: %zu points, %g s at %g s, cut-off %g Hz (%zu frequencies)\n", U, sp.n_points,
-         sp.duration, sp.dt, sp.cutoff_hz, K);
+  printf("wind, U = %g m/s: %zu points, %g s at %g s, cut-off %g Hz (%zu frequencies)\n", U, sp.n_points, sp.duration,
+         sp.dt, sp.cutoff_hz, K);
   printf("  closed form: factors %.3f s, %.1f MB, jitter %g\n", tc.factors, tc.bytes / 1e6, tc.jitter);
   printf("  record: median %.2f s (min %.2f, max %.2f), %.1f MB as float; factors / record %.3f\n", tc.record[1],
          tc.record[0], tc.record[2], wvbi_wind_record_bytes(&sp) / 1e6, tc.factors / tc.record[1]);
@@ -94,10 +111,14 @@ int main(int argc, char **argv) {
   bench_emit("wind_record_s_median", tc.record[1]);
   bench_emit("wind_record_s_min", tc.record[0]);
   bench_emit("wind_record_s_max", tc.record[2]);
-  printf("  peak resident memory: %.0f MB%s\n", ru.ru_maxrss / 1024.0, dense ? " (with record 1 kept for --dense)" : "");
+  printf("  peak resident memory: %.0f MB%s\n", ru.ru_maxrss / 1024.0,
+         dense ? " (with record 1 kept for --dense)" : "");
   if (dense) {
     sp.dense = 1;
-    if (time_path(&sp, &td, &rd, &err)) { fprintf(stderr, "%s\n", err.msg); return 1; }
+    if (time_path(&sp, &td, &rd, &err)) {
+      fprintf(stderr, "%s\n", err.msg);
+      return 1;
+    }
     printf("  dense LAPACK: factors %.2f s, %.1f MB, jitter %g; record median %.2f s\n", td.factors, td.bytes / 1e6,
            td.jitter, td.record[1]);
     printf("  dense / closed form: factors time %.0f, factors memory %.2f, record time %.2f\n", td.factors / tc.factors,

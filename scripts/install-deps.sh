@@ -26,6 +26,8 @@ PACKAGES=(
   # the fuzz harnesses (tests/fuzz): clang with libFuzzer and the sanitizers'
   # runtime, which is only a Recommends of clang
   clang libclang-rt-14-dev
+  # the format check and make format (tests/structure/check_format.sh)
+  clang-format-14
   # the tests' scripts and the Python layer (Debian's own python3 and numpy,
   # not whatever is first on PATH); pytest for its tests
   python3 python3-numpy python3-pytest mawk time

@@ -110,8 +110,10 @@ set_tests_properties(doc_links PROPERTIES LABELS structure)
 add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(install PROPERTIES LABELS install TIMEOUT 600)
 # docs/scenario.md's key tables against the schema, both ways; each command's --help against the README.
-add_test(NAME docs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/structure/test_docs.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(docs PROPERTIES LABELS structure)
+add_test(NAME format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/structure/test_format.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(format PROPERTIES LABELS structure)
+add_test(NAME doc_keys COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/structure/test_docs.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(doc_keys PROPERTIES LABELS structure)
 add_test(NAME cli_help COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_help.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_help PROPERTIES LABELS cli)
 # Every public header stands alone and includes twice.

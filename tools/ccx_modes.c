@@ -91,8 +91,7 @@ int main(int argc, char **argv) {
     wvbi_bridge_modes_free(m);
     return rc == WVBI_EINPUT ? 2 : 1;
   }
-  printf("%zu modes, %zu deck nodes (x %.6g .. %.6g m)\n", m->n_modes, m->n_nodes, m->x[0],
-         m->x[m->n_nodes - 1]);
+  printf("%zu modes, %zu deck nodes (x %.6g .. %.6g m)\n", m->n_modes, m->n_nodes, m->x[0], m->x[m->n_nodes - 1]);
   printf("mode  frequency_hz  kind       deck_share\n");
   for (size_t j = 0; j < m->n_modes; j++)
     printf("%4zu  %12.6f  %-9s  %10.3f\n", j + 1, m->freq_hz[j], wvbi_bridge_mode_kind_str(m->kind[j]),

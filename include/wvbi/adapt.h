@@ -35,14 +35,16 @@ WVBI_API wvbi_pavement_correlation wvbi_adapt_correlation(wvbi_correlation c);
  * platforms at wind.point_spacing_m; spectra, coherence and record length from
  * the scenario. Checks that the record resolves the lowest mode and that the
  * cut-off is below the Nyquist frequency of analysis.dt_s. */
-WVBI_API int wvbi_adapt_wind_spec(const wvbi_scenario *s, const wvbi_modes *m, double U, wvbi_wind_spec *spec, wvbi_error *err);
+WVBI_API int wvbi_adapt_wind_spec(const wvbi_scenario *s, const wvbi_modes *m, double U, wvbi_wind_spec *spec,
+                                  wvbi_error *err);
 
 /* The road surface of the scenario with another road, correlation and wheel
  * radius (the sweep axes): wheel lines of every lane for each half track in
  * half_tracks (the tracks e +- b), the deck and platform lengths, joints and
  * the seed. The modes must have been built (s->deck.length). */
-WVBI_API int wvbi_adapt_surface_spec(const wvbi_scenario *s, const char *road, wvbi_correlation corr, double wheel_radius,
-                            const double *half_tracks, size_t n_b, wvbi_surface_spec *out, wvbi_error *err);
+WVBI_API int wvbi_adapt_surface_spec(const wvbi_scenario *s, const char *road, wvbi_correlation corr,
+                                     double wheel_radius, const double *half_tracks, size_t n_b, wvbi_surface_spec *out,
+                                     wvbi_error *err);
 
 /* The same on the wheel lines of the given lane centres (lane_e, n_lanes)
  * instead of the scenario's deck lanes: the road surface of the lanes the
@@ -55,7 +57,7 @@ WVBI_API int wvbi_adapt_surface_spec_lanes(const wvbi_scenario *s, const char *r
 /* The deck section (bridge.aero) and its self-excited force model: the flat
  * plate, or a rational fit of the flutter derivatives of bridge.aero.flutter
  * (fit_residual: the fit's mean relative squared residual, 0 for the plate). */
-WVBI_API int wvbi_adapt_deck_aero(const wvbi_scenario *s, wvbi_deck_section *section, wvbi_deck_rfa *rfa, double *fit_residual,
-                         wvbi_error *err);
+WVBI_API int wvbi_adapt_deck_aero(const wvbi_scenario *s, wvbi_deck_section *section, wvbi_deck_rfa *rfa,
+                                  double *fit_residual, wvbi_error *err);
 
 #endif

@@ -18,9 +18,9 @@
  * their slopes per radian, at the reference angle (aerodynamic convention:
  * drag along the wind, lift up, angle and moment nose-up). */
 typedef struct wvbi_deck_section {
-  double B;                       /* deck width [m] */
+  double B; /* deck width [m] */
   double C_D, C_L, C_M;
-  double dC_D, dC_L, dC_M;        /* [1/rad] */
+  double dC_D, dC_L, dC_M; /* [1/rad] */
 } wvbi_deck_section;
 
 /* Rational (indicial-function) model of the self-excited forces: for force
@@ -55,34 +55,34 @@ WVBI_API int wvbi_aero_flutter_load(const char *csv, wvbi_flutter_table *t, wvbi
 /* Fits the lift and moment terms of the rational model to a table (two poles
  * shared by all pairs, least squares); drag and lateral-motion terms are the
  * quasi-steady ones of the section. residual: mean relative squared residual. */
-WVBI_API int wvbi_aero_rfa_fit(const wvbi_deck_section *s, const wvbi_flutter_table *t, wvbi_deck_rfa *rfa, double *residual,
-                      wvbi_error *err);
+WVBI_API int wvbi_aero_rfa_fit(const wvbi_deck_section *s, const wvbi_flutter_table *t, wvbi_deck_rfa *rfa,
+                               double *residual, wvbi_error *err);
 
 /* The deck's wind forces in modal coordinates for one mean speed U. */
 typedef struct wvbi_deck_aero {
   size_t n_modes;
   double U, rho;
-  double *K_ae;    /* n x n: self-excited force = K_ae q + C_ae q' + sum_i E_i z_i */
+  double *K_ae; /* n x n: self-excited force = K_ae q + C_ae q' + sum_i E_i z_i */
   double *C_ae;
   size_t n_poles;
-  double rate[WVBI_AERO_MAX_POLES];  /* d_i U / B [1/s] */
+  double rate[WVBI_AERO_MAX_POLES]; /* d_i U / B [1/s] */
   double *E[WVBI_AERO_MAX_POLES];
-  double *Q_mean;  /* n: mean modal forces (Eq. 9) */
-  double *q_static;/* n: static equilibrium under the mean forces */
+  double *Q_mean;                   /* n: mean modal forces (Eq. 9) */
+  double *q_static;                 /* n: static equilibrium under the mean forces */
   double alpha_s_mean, alpha_s_max; /* static torsion over the deck [rad] */
-  double *node_u;  /* n_nodes x n: buffeting weights of u and w (Eq. 10) */
+  double *node_u;                   /* n_nodes x n: buffeting weights of u and w (Eq. 10) */
   double *node_w;
   double *tributary; /* n_nodes: tributary lengths [m] */
 } wvbi_deck_aero;
 
 WVBI_API int wvbi_aero_deck_create(const wvbi_modes *m, const wvbi_deck_section *s, const wvbi_deck_rfa *rfa,
-                          double rho, double U, wvbi_deck_aero **out, wvbi_error *err);
+                                   double rho, double U, wvbi_deck_aero **out, wvbi_error *err);
 WVBI_API void wvbi_aero_deck_free(wvbi_deck_aero *a);
 
 /* Buffeting modal forces Q_b(t) = Phi^T f_b (Eq. 10) of a wind record:
  * out[k * n_steps + i] for mode k, step i (float). The wind points must
  * include every deck node. Computed once per (U, record). */
 WVBI_API int wvbi_aero_deck_buffeting(const wvbi_deck_aero *a, const wvbi_modes *m, const wvbi_wind_record *w,
-                             float **out, wvbi_error *err);
+                                      float **out, wvbi_error *err);
 
 #endif

@@ -36,8 +36,8 @@ WVBI_API double wvbi_assess_rms_apply(wvbi_assess_rms *w, const double *a, char 
  * aw[0], aw[1]: the values of wvbi_assess_rms_apply up to rounding, at the
  * cost of one record when the length goes through Bluestein's algorithm
  * (wvbi_core_dft_exec: one complex transform of a + i b). */
-WVBI_API void wvbi_assess_rms_apply_pair(wvbi_assess_rms *w, const double *a, char kind_a, const double *b,
-                                         char kind_b, double aw[2]);
+WVBI_API void wvbi_assess_rms_apply_pair(wvbi_assess_rms *w, const double *a, char kind_a, const double *b, char kind_b,
+                                         double aw[2]);
 WVBI_API size_t wvbi_assess_rms_length(const wvbi_assess_rms *w);
 WVBI_API double wvbi_assess_rms_dt(const wvbi_assess_rms *w);
 WVBI_API void wvbi_assess_rms_free(wvbi_assess_rms *w);
@@ -66,7 +66,7 @@ WVBI_API int wvbi_assess_ped_curves_load(const char *csv, wvbi_ped_curves *c, wv
  * (wvbi_study_analyse returns); a consumer that keeps them copies them. */
 typedef struct wvbi_vehicle_result {
   long id;
-  const char *name;   /* the traffic source's id (SUMO), or NULL */
+  const char *name; /* the traffic source's id (SUMO), or NULL */
   const char *model, *vclass;
   int lane, direction;
   double speed_kmh, t_enter, t_exit;
@@ -80,15 +80,15 @@ typedef struct wvbi_vehicle_result {
 } wvbi_vehicle_result;
 
 typedef struct wvbi_assess_config {
-  double friction;          /* mu_c */
-  double a_adm;             /* admissible weighted acceleration in vehicles [m/s^2] */
+  double friction; /* mu_c */
+  double a_adm;    /* admissible weighted acceleration in vehicles [m/s^2] */
   double dt;
-  size_t max_vehicles;      /* slots of the engine */
-  size_t max_steps;         /* steps of the record (deck storage) */
-  const wvbi_modes *modes;  /* NULL: no deck assessment */
+  size_t max_vehicles;     /* slots of the engine */
+  size_t max_steps;        /* steps of the record (deck storage) */
+  const wvbi_modes *modes; /* NULL: no deck assessment */
   const wvbi_ped_curves *curves;
-  double factor[2];         /* frequent, storm */
-  size_t n_lines;           /* deck lines: centre, edge1, edge2 ... */
+  double factor[2]; /* frequent, storm */
+  size_t n_lines;   /* deck lines: centre, edge1, edge2 ... */
   double line_e[8];
   /* called when a vehicle's trip is assessed */
   int (*on_vehicle)(void *ctx, const wvbi_vehicle_result *r);

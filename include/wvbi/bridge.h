@@ -19,14 +19,14 @@ typedef enum wvbi_mode_kind {
 WVBI_API const char *wvbi_bridge_mode_kind_str(wvbi_mode_kind kind);
 
 typedef struct wvbi_modes {
-  size_t n_nodes;        /* Deck nodes. */
-  double *x;             /* Node positions [m], strictly increasing. */
-  size_t n_modes;        /* Modes kept. */
-  double *freq_hz;       /* Natural frequencies [Hz], ascending. */
-  double *damping;       /* Modal damping ratios [-]. */
-  wvbi_mode_kind *kind;  /* Dominant motion of each mode. */
-  double *phi;           /* Shapes: phi[(j*n_nodes + i)*3 + c], c = 0 p, 1 h, 2 alpha
-                            [m/sqrt(kg), rad/sqrt(kg m^2)]: mass-normalised. */
+  size_t n_nodes;       /* Deck nodes. */
+  double *x;            /* Node positions [m], strictly increasing. */
+  size_t n_modes;       /* Modes kept. */
+  double *freq_hz;      /* Natural frequencies [Hz], ascending. */
+  double *damping;      /* Modal damping ratios [-]. */
+  wvbi_mode_kind *kind; /* Dominant motion of each mode. */
+  double *phi;          /* Shapes: phi[(j*n_nodes + i)*3 + c], c = 0 p, 1 h, 2 alpha
+                           [m/sqrt(kg), rad/sqrt(kg m^2)]: mass-normalised. */
 } wvbi_modes;
 
 WVBI_API wvbi_modes *wvbi_bridge_modes_alloc(size_t n_nodes, size_t n_modes);
@@ -34,8 +34,7 @@ WVBI_API void wvbi_bridge_modes_free(wvbi_modes *m);
 
 /* Mode shapes at x (deck only): out_p/out_h/out_a[j] for every mode j.
  * Returns 1 on the deck, 0 off it (then all zeros: approach platforms are rigid ground). */
-WVBI_API int wvbi_bridge_modes_shape_at(const wvbi_modes *m, double x, double *out_p, double *out_h,
-                        double *out_a);
+WVBI_API int wvbi_bridge_modes_shape_at(const wvbi_modes *m, double x, double *out_p, double *out_h, double *out_a);
 
 /* Keeps only the modes listed (1-based numbers, any order, no repeats). */
 WVBI_API int wvbi_bridge_modes_select(wvbi_modes *m, const size_t *numbers, size_t n, wvbi_error *err);
@@ -71,9 +70,9 @@ WVBI_API wvbi_mode_kind wvbi_bridge_modes_classify(double share_p, double share_
  * 1e-3 and less, a shape normalised to a unit maximum gives 1. */
 #define WVBI_BRIDGE_MAX_SHAPE 1.0
 WVBI_API int wvbi_bridge_modes_import(const char *freq_csv, const char *shapes_csv, double default_damping,
-                      wvbi_modes **out, wvbi_error *err);
+                                      wvbi_modes **out, wvbi_error *err);
 WVBI_API int wvbi_bridge_modes_export(const wvbi_modes *m, const char *freq_csv, const char *shapes_csv,
-                      wvbi_error *err);
+                                      wvbi_error *err);
 
 /* ---- Built-in finite-element deck generator ----------------------------- */
 
@@ -90,18 +89,18 @@ typedef struct wvbi_restraint {
 
 /* Restrained directions of a support, in wvbi_fe_dof order. */
 enum wvbi_fe_dof {
-  WVBI_DOF_P = 0,    /* lateral displacement */
-  WVBI_DOF_RZ,       /* lateral bending slope dp/dx */
-  WVBI_DOF_H,        /* vertical displacement */
-  WVBI_DOF_RY,       /* vertical bending slope dh/dx */
-  WVBI_DOF_ALPHA,    /* torsion */
+  WVBI_DOF_P = 0, /* lateral displacement */
+  WVBI_DOF_RZ,    /* lateral bending slope dp/dx */
+  WVBI_DOF_H,     /* vertical displacement */
+  WVBI_DOF_RY,    /* vertical bending slope dh/dx */
+  WVBI_DOF_ALPHA, /* torsion */
   WVBI_FE_NDOF
 };
 
 typedef struct wvbi_support {
   char name[16];
-  double x;                              /* Position from A1 [m]. */
-  wvbi_restraint dof[WVBI_FE_NDOF];      /* Per-direction restraint. Default free. */
+  double x;                         /* Position from A1 [m]. */
+  wvbi_restraint dof[WVBI_FE_NDOF]; /* Per-direction restraint. Default free. */
 } wvbi_support;
 
 /* A fan of stays in a central plane (no torsional stiffness), anchored every
@@ -121,13 +120,13 @@ typedef struct wvbi_cable_set {
 WVBI_API double wvbi_bridge_cable_stiffness(const wvbi_cable_set *cs, double x);
 
 typedef struct wvbi_fe_deck {
-  double length;          /* Deck length A1-A2 [m]. */
-  double element_length;  /* Target element length [m]. Default: 10. */
-  double mass;            /* Mass per length [kg/m]. */
-  double mass_moment;     /* Torsional mass moment of inertia per length [kg m^2/m]. */
-  double ei_vertical;     /* Vertical bending stiffness [N m^2]. */
-  double ei_lateral;      /* Lateral bending stiffness [N m^2]. */
-  double gj;              /* Torsional stiffness [N m^2]. */
+  double length;         /* Deck length A1-A2 [m]. */
+  double element_length; /* Target element length [m]. Default: 10. */
+  double mass;           /* Mass per length [kg/m]. */
+  double mass_moment;    /* Torsional mass moment of inertia per length [kg m^2/m]. */
+  double ei_vertical;    /* Vertical bending stiffness [N m^2]. */
+  double ei_lateral;     /* Lateral bending stiffness [N m^2]. */
+  double gj;             /* Torsional stiffness [N m^2]. */
   size_t n_supports;
   wvbi_support *supports;
   size_t n_cables;
@@ -138,8 +137,8 @@ typedef struct wvbi_fe_deck {
  * torsion elements, consistent mass), applies supports and stays, and solves
  * K phi = w^2 M phi (LAPACK dsygvx) for the modes with f <= fmax_hz.
  * Every mode gets the damping ratio `damping`. */
-WVBI_API int wvbi_bridge_fe_solve(const wvbi_fe_deck *deck, double fmax_hz, double damping,
-                       wvbi_modes **out, wvbi_error *err);
+WVBI_API int wvbi_bridge_fe_solve(const wvbi_fe_deck *deck, double fmax_hz, double damping, wvbi_modes **out,
+                                  wvbi_error *err);
 
 /* Parameters of the built-in `queensferry-like` deck (docs/model.md).
  * Returns static storage describing the supports and stays: do not free. */

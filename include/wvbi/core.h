@@ -19,12 +19,12 @@
 
 /* Status codes: 0 success, negative errors. WVBI_EINPUT is bad user input
  * (the CLI exits 2), every other error is a failure while running (exit 1). */
-#define WVBI_STATUS_LIST(X)                                   \
-  X(WVBI_OK, 0, "success")                                    \
-  X(WVBI_EINPUT, -1, "invalid input")                         \
-  X(WVBI_ENOMEM, -2, "out of memory")                         \
-  X(WVBI_EIO, -3, "input/output error")                       \
-  X(WVBI_ENUMERIC, -4, "numerical failure")                   \
+#define WVBI_STATUS_LIST(X)                                                                                            \
+  X(WVBI_OK, 0, "success")                                                                                             \
+  X(WVBI_EINPUT, -1, "invalid input")                                                                                  \
+  X(WVBI_ENOMEM, -2, "out of memory")                                                                                  \
+  X(WVBI_EIO, -3, "input/output error")                                                                                \
+  X(WVBI_ENUMERIC, -4, "numerical failure")                                                                            \
   X(WVBI_EINTERNAL, -5, "internal error")
 
 enum wvbi_status {
@@ -44,8 +44,7 @@ typedef struct wvbi_error {
 
 /* Sets err (if not NULL) and returns status. printf-style, written as
  * wvbi_core_format_message writes (the C locale, long words shortened). */
-WVBI_API int wvbi_error_set(wvbi_error *err, int status, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
+WVBI_API int wvbi_error_set(wvbi_error *err, int status, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 
 /* A message into buf of n bytes (n >= 16): printf in the C locale, every word
  * (a run without blanks: a path, a quoted value) of more than
@@ -79,8 +78,7 @@ WVBI_API int wvbi_core_parse_unsigned(const char *s, unsigned long long hi, unsi
 /* printf in the C locale ('.' before the decimals) whatever the calling
  * thread's or the process's locale: the thread's locale is the C one for the
  * call only (uselocale), the process's is never changed (no setlocale). */
-WVBI_API int wvbi_core_snprintf(char *buf, size_t n, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
+WVBI_API int wvbi_core_snprintf(char *buf, size_t n, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 WVBI_API int wvbi_core_vsnprintf(char *buf, size_t n, const char *fmt, va_list ap)
     __attribute__((format(printf, 3, 0)));
 WVBI_API int wvbi_core_fprintf(FILE *f, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
@@ -118,8 +116,7 @@ WVBI_API void wvbi_core_free_large(void *p, size_t bytes);
 WVBI_API void wvbi_core_large_release(void);
 /* The same for at most max bytes; a larger file is the input error
  * "PATH: larger than MAX bytes, the limit of WHAT". */
-WVBI_API char *wvbi_core_read_file_max(const char *path, size_t max, const char *what, size_t *len,
-                                       wvbi_error *err);
+WVBI_API char *wvbi_core_read_file_max(const char *path, size_t max, const char *what, size_t *len, wvbi_error *err);
 
 /* Joins dir and a relative path (absolute paths are returned copied). Caller frees. */
 WVBI_API char *wvbi_core_path_join(const char *dir, const char *path);

@@ -19,23 +19,23 @@
 #include "wvbi/wind.h"
 
 typedef struct wvbi_engine_config {
-  const wvbi_modes *modes;          /* NULL: rigid ground everywhere. */
-  const wvbi_deck_aero *aero;       /* Deck wind forces (NULL: none). */
-  const float *buffeting;           /* n_modes x buffeting_steps modal buffeting forces (NULL: none). */
+  const wvbi_modes *modes;    /* NULL: rigid ground everywhere. */
+  const wvbi_deck_aero *aero; /* Deck wind forces (NULL: none). */
+  const float *buffeting;     /* n_modes x buffeting_steps modal buffeting forces (NULL: none). */
   size_t buffeting_steps;
-  const wvbi_wind_record *wind;     /* Wind on the vehicles (NULL: still air; a moving vehicle still
-                                       feels the air of its own motion). */
-  const wvbi_surface *surface;      /* Road surface (NULL: flat). */
+  const wvbi_wind_record *wind;          /* Wind on the vehicles (NULL: still air; a moving vehicle still
+                                            feels the air of its own motion). */
+  const wvbi_surface *surface;           /* Road surface (NULL: flat). */
   const wvbi_surface_spec *surface_spec; /* Its lines (for the wheel lines of each vehicle). */
-  double dt;                        /* [s]. Default: 0.01. */
-  double beta, gamma;               /* Newmark. Default: 0.25, 0.5. */
-  double rho;                       /* Air density [kg/m^3]. Default: 1.25. */
-  size_t max_vehicles;              /* Slots. Default: 64. */
-  double tol;                       /* Coupling iteration tolerance: the a-posteriori estimate of the error
-                                       of the bridge's modal state, |q - q*|_inf / |q|_inf, at each step's end
-                                       (docs/model.md, "Coupled system (Eq. 5) and time integration"). Default: 1e-10. */
-  double lane_change_s;             /* A lane change moves the wheels across over this time [s]. Default: 3. */
-  int max_iter;                     /* Default: 20. */
+  double dt;                             /* [s]. Default: 0.01. */
+  double beta, gamma;                    /* Newmark. Default: 0.25, 0.5. */
+  double rho;                            /* Air density [kg/m^3]. Default: 1.25. */
+  size_t max_vehicles;                   /* Slots. Default: 64. */
+  double tol;                            /* Coupling iteration tolerance: the a-posteriori estimate of the error
+                                            of the bridge's modal state, |q - q*|_inf / |q|_inf, at each step's end
+                                            (docs/model.md, "Coupled system (Eq. 5) and time integration"). Default: 1e-10. */
+  double lane_change_s;                  /* A lane change moves the wheels across over this time [s]. Default: 3. */
+  int max_iter;                          /* Default: 20. */
 } wvbi_engine_config;
 
 #define WVBI_ENGINE_TOL 1e-10   /* default tol */
@@ -46,9 +46,9 @@ typedef struct wvbi_engine_vehicle {
   int active;
   long id;
   const wvbi_vehicle_model *model;
-  int dir;            /* +1 towards +x, -1 towards -x */
-  double e;           /* lane centre eccentricity [m] */
-  double x, V;        /* centroid position [m] and speed [m/s] at the current time */
+  int dir;     /* +1 towards +x, -1 towards -x */
+  double e;    /* lane centre eccentricity [m] */
+  double x, V; /* centroid position [m] and speed [m/s] at the current time */
   double q[WVBI_VEHICLE_MAX_DOF], qd[WVBI_VEHICLE_MAX_DOF], qdd[WVBI_VEHICLE_MAX_DOF]; /* from static equilibrium */
   double Fz[WVBI_VEHICLE_MAX_CONTACTS];   /* vertical contact force, compression > 0, never < 0 [N] */
   double Fy[WVBI_VEHICLE_MAX_CONTACTS];   /* lateral contact force on the wheel, +y [N] (0 when lifted) */
@@ -73,7 +73,7 @@ WVBI_API int wvbi_engine_init(wvbi_engine *e, double t0, const double *q0, const
  * in static equilibrium under its weight and the wind at (x, t). Returns its
  * slot (>= 0) or a negative status. */
 WVBI_API long wvbi_engine_add_vehicle(wvbi_engine *e, const wvbi_vehicle_model *m, long id, double lane_e, int dir,
-                             double x, double V, wvbi_error *err);
+                                      double x, double V, wvbi_error *err);
 WVBI_API void wvbi_engine_remove_vehicle(wvbi_engine *e, long slot);
 /* Moves a vehicle to where it is at the end of the next step (traffic sync). */
 WVBI_API void wvbi_engine_move_vehicle(wvbi_engine *e, long slot, double x, double V, double lane_e);
@@ -105,10 +105,9 @@ WVBI_API int wvbi_engine_last_settled(const wvbi_engine *e);
  * |q|_inf (INFINITY when the iteration did not contract). */
 WVBI_API long wvbi_engine_unconverged_steps(const wvbi_engine *e, double *worst);
 
-
 /* Deck displacement (p, h, alpha) and acceleration (lateral, vertical at
  * eccentricity ecc) at x from the modal state. */
-WVBI_API void wvbi_engine_deck_response(const wvbi_engine *e, double x, double ecc, double out_disp[3], double out_acc[2],
-                               double *work);
+WVBI_API void wvbi_engine_deck_response(const wvbi_engine *e, double x, double ecc, double out_disp[3],
+                                        double out_acc[2], double *work);
 
 #endif

@@ -11,12 +11,12 @@
 /* A CSV file read whole: a header row and data rows of text fields. */
 typedef struct wvbi_csv_table {
   char *path;
-  size_t n_cols;   /* Columns of the header. */
+  size_t n_cols; /* Columns of the header. */
   char **header;
-  size_t n_rows;   /* Data rows. */
-  char ***rows;    /* rows[r][c], every row has n_cols fields. */
-  size_t *line;    /* Line number of each data row in the file (1-based). */
-  void *pool;      /* The memory of the fields and rows (owned; freed with the table). */
+  size_t n_rows; /* Data rows. */
+  char ***rows;  /* rows[r][c], every row has n_cols fields. */
+  size_t *line;  /* Line number of each data row in the file (1-based). */
+  void *pool;    /* The memory of the fields and rows (owned; freed with the table). */
 } wvbi_csv_table;
 
 /* Reads a CSV file with a header. Rows with a different number of fields are
@@ -47,9 +47,9 @@ typedef struct wvbi_csv_writer {
   FILE *f;
   char *path;
   char *tmp_path;
-  size_t col;      /* Fields written in the current row. */
-  size_t row;      /* Rows written. */
-  int failed;      /* a non-finite number was given: the file is refused at close */
+  size_t col; /* Fields written in the current row. */
+  size_t row; /* Rows written. */
+  int failed; /* a non-finite number was given: the file is refused at close */
   size_t bad_row, bad_col;
 } wvbi_csv_writer;
 
@@ -93,8 +93,7 @@ typedef struct wvbi_io_yaml_keys wvbi_io_yaml_keys;
  * types, required keys, list lengths. The errors stay in the keys, for the
  * caller to add its own (wvbi_io_yaml_error) and report all at once. NULL
  * when out of memory; freed with wvbi_io_yaml_keys_free. */
-WVBI_API wvbi_io_yaml_keys *wvbi_io_yaml_index(const char *file, const char *text, size_t len,
-                                               const void *schema);
+WVBI_API wvbi_io_yaml_keys *wvbi_io_yaml_index(const char *file, const char *text, size_t len, const void *schema);
 /* The same as a status: WVBI_OK with the keys in *keys, or WVBI_EINPUT with
  * the errors in err, one a line (the last without its line break), *keys NULL. */
 WVBI_API int wvbi_io_yaml_check(const char *file, const char *text, size_t len, const void *schema,
@@ -110,14 +109,12 @@ WVBI_API const char *wvbi_io_yaml_messages(const wvbi_io_yaml_keys *keys);
 /* The position of a key path, or of its nearest parent written, else 1:1. */
 WVBI_API void wvbi_io_yaml_pos(const wvbi_io_yaml_keys *keys, const char *key, int *line, int *col);
 /* The position of key[0..key_len) itself (no parent): 1, or 0 when absent. */
-WVBI_API int wvbi_io_yaml_find(const wvbi_io_yaml_keys *keys, const char *key, size_t key_len, int *line,
-                               int *col);
+WVBI_API int wvbi_io_yaml_find(const wvbi_io_yaml_keys *keys, const char *key, size_t key_len, int *line, int *col);
 WVBI_API void wvbi_io_yaml_keys_free(wvbi_io_yaml_keys *keys);
 /* cyaml_load_data(text, len, config, schema, out) in the C locale: libcyaml
  * reads floats with strtod in the thread's locale, so a host in a
  * decimal-comma locale had "0.5" read as 0. Returns libcyaml's cyaml_err_t. */
-WVBI_API int wvbi_io_yaml_load(const char *text, size_t len, const void *config, const void *schema,
-                               void **out);
+WVBI_API int wvbi_io_yaml_load(const char *text, size_t len, const void *config, const void *schema, void **out);
 
 /* Writes a text file atomically (tmp + rename). */
 WVBI_API int wvbi_io_write_text(const char *path, const char *text, wvbi_error *err);

@@ -38,26 +38,26 @@ WVBI_API void wvbi_pavement_disk_filter(const float *r, size_t n, double dr, dou
 
 /* One wheel line of the surface. */
 typedef struct wvbi_surface_line {
-  double y;          /* Offset from the deck centreline [m], +y leeward. */
-  int windward;      /* 1: the windward line (e - b) of a wheel pair, 0: leeward (e + b). */
-  int partner;       /* Index of the other line of its pair (-1 if none). */
+  double y;     /* Offset from the deck centreline [m], +y leeward. */
+  int windward; /* 1: the windward line (e - b) of a wheel pair, 0: leeward (e + b). */
+  int partner;  /* Index of the other line of its pair (-1 if none). */
 } wvbi_surface_line;
 
 /* What a surface is made of: the road, the band, the lines, the length. */
 typedef struct wvbi_surface_spec {
-  char road[16];     /* class name (A..H, perfect, custom): part of the record's key */
-  double gd0;        /* G_d(n0) [m^3]; 0 = perfect (flat) */
+  char road[16]; /* class name (A..H, perfect, custom): part of the record's key */
+  double gd0;    /* G_d(n0) [m^3]; 0 = perfect (flat) */
   double waviness, n0, n1, nN, dr;
   wvbi_pavement_correlation correlation;
-  double x_start;    /* -platform_upstream [m] */
-  double deck_length;/* [m]; the downstream platform ends at x_end */
+  double x_start;     /* -platform_upstream [m] */
+  double deck_length; /* [m]; the downstream platform ends at x_end */
   double x_end;
   double joint_length;
   double misalignment; /* deck level above the platforms [m] */
   uint64_t seed;
   size_t n_lines;
   wvbi_surface_line *lines; /* owned */
-  size_t n_radii;    /* distinct wheel radii > 0 to filter for */
+  size_t n_radii;           /* distinct wheel radii > 0 to filter for */
   double radii[8];
 } wvbi_surface_spec;
 
@@ -66,8 +66,8 @@ typedef struct wvbi_surface_spec {
  * (lines shared by two lanes or tracks are kept once); a half track of 0 (a
  * single-track vehicle) gives the lane's centre line alone. Lines must lie
  * within half_width of the centreline. */
-WVBI_API int wvbi_pavement_spec_set_lines(wvbi_surface_spec *spec, const double *e, size_t n_lanes, const double *b, size_t n_b,
-                                 double half_width, wvbi_error *err);
+WVBI_API int wvbi_pavement_spec_set_lines(wvbi_surface_spec *spec, const double *e, size_t n_lanes, const double *b,
+                                          size_t n_b, double half_width, wvbi_error *err);
 WVBI_API void wvbi_pavement_spec_free(wvbi_surface_spec *spec);
 
 /* Index of the line at offset y (within 1 mm), or -1. */
@@ -78,7 +78,7 @@ typedef struct wvbi_surface {
   size_t n_lines;
   size_t n_points;
   double x0, dr;
-  float *r;          /* r[line * n_points + i] [m] */
+  float *r; /* r[line * n_points + i] [m] */
   size_t n_radii;
   double radii[8];
   float *r_filtered; /* r_filtered[(k * n_lines + line) * n_points + i] for radius k */
@@ -88,7 +88,7 @@ typedef struct wvbi_surface {
  * (seed, road, record): independent of every other record and of the order
  * records are made in. */
 WVBI_API int wvbi_pavement_surface_generate(const wvbi_surface_spec *spec, uint64_t record, wvbi_surface **out,
-                          wvbi_error *err);
+                                            wvbi_error *err);
 WVBI_API void wvbi_pavement_surface_free(wvbi_surface *s);
 
 /* Road elevation on a line at x (linear between points; constant beyond the

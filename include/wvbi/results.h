@@ -21,21 +21,21 @@
 /* The curves of a set: cases that differ only in U and V, i.e. one
  * (scenario, road, correlation, wheel radius). */
 typedef struct wvbi_results_group {
-  const char *scenario;   /* scenario name (not owned) */
-  int convoy;             /* 1: the driving speed is a case axis (convoy traffic) */
+  const char *scenario; /* scenario name (not owned) */
+  int convoy;           /* 1: the driving speed is a case axis (convoy traffic) */
   char road[16];
   wvbi_correlation corr;
-  double wheel_radius;    /* [m] */
+  double wheel_radius; /* [m] */
 } wvbi_results_group;
 
 /* One case: a group at one mean wind speed and driving speed. */
 typedef struct wvbi_results_case {
-  size_t group;           /* index in the set's groups */
-  size_t iu;              /* index of U in the set's wind speeds */
-  double V;               /* driving speed [km/h]; 0: the traffic's own */
-  uint64_t seed;          /* master seed of its scenario (bootstrap streams) */
-  unsigned auto_mask;     /* ratios records: auto waits for (bit per wvbi_ratio) */
-  double target_w95;      /* their W95 target */
+  size_t group;       /* index in the set's groups */
+  size_t iu;          /* index of U in the set's wind speeds */
+  double V;           /* driving speed [km/h]; 0: the traffic's own */
+  uint64_t seed;      /* master seed of its scenario (bootstrap streams) */
+  unsigned auto_mask; /* ratios records: auto waits for (bit per wvbi_ratio) */
+  double target_w95;  /* their W95 target */
 } wvbi_results_case;
 
 /* The peak ratios of every case on records 1..n_records. */
@@ -43,11 +43,11 @@ typedef struct wvbi_results_set {
   size_t n_groups;
   const wvbi_results_group *groups;
   size_t n_u;
-  const double *u;        /* wind speeds [m/s] */
+  const double *u; /* wind speeds [m/s] */
   size_t n_cases;
   const wvbi_results_case *cases;
   size_t n_records;
-  double *peak;           /* peak[(case * n_records + r - 1) * WVBI_N_RATIOS + k]; NAN: not analysed */
+  double *peak; /* peak[(case * n_records + r - 1) * WVBI_N_RATIOS + k]; NAN: not analysed */
 } wvbi_results_set;
 
 /* Allocates peak (all NAN) for the given cases and records. */
@@ -102,17 +102,17 @@ WVBI_API int wvbi_results_plots(const wvbi_results_set *rs, const char *dir, siz
 
 /* What ran, with what, and how long it took (manifest.yaml). */
 typedef struct wvbi_results_manifest {
-  const char *command;          /* run, sweep */
+  const char *command; /* run, sweep */
   size_t n_scenarios;
   const wvbi_scenario *const *scenarios;
-  const size_t *n_modes;        /* per scenario */
+  const size_t *n_modes;              /* per scenario */
   const char *const *traffic_reports; /* per scenario (NULL or "" : none) */
   size_t n_records;
-  const char *stopped;          /* why it stopped early, NULL: all records done */
-  size_t n_failed;              /* analyses that failed */
-  long steps_at_max_iter;       /* steps whose coupling iteration stopped at max_iter above tol */
-  size_t analyses_at_max_iter;  /* analyses with such steps */
-  double seconds[6];            /* total, wind factors, wind records, pavement, dynamics, assessment */
+  const char *stopped;         /* why it stopped early, NULL: all records done */
+  size_t n_failed;             /* analyses that failed */
+  long steps_at_max_iter;      /* steps whose coupling iteration stopped at max_iter above tol */
+  size_t analyses_at_max_iter; /* analyses with such steps */
+  double seconds[6];           /* total, wind factors, wind records, pavement, dynamics, assessment */
 } wvbi_results_manifest;
 
 /* Writes manifest.yaml (libyaml emitter: every string escaped, enums by name). */

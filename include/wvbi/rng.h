@@ -12,12 +12,7 @@
 #include "wvbi/core.h"
 
 /* Purposes: one independent family of streams each. */
-enum wvbi_rng_purpose {
-  WVBI_RNG_PAVEMENT = 1,
-  WVBI_RNG_WIND = 2,
-  WVBI_RNG_BOOTSTRAP = 3,
-  WVBI_RNG_TRAFFIC = 4
-};
+enum wvbi_rng_purpose { WVBI_RNG_PAVEMENT = 1, WVBI_RNG_WIND = 2, WVBI_RNG_BOOTSTRAP = 3, WVBI_RNG_TRAFFIC = 4 };
 
 typedef struct wvbi_rng_key {
   uint32_t k[2];

@@ -9,16 +9,16 @@
 #include "wvbi/core.h"
 
 typedef struct wvbi_stats {
-  size_t n;          /* records */
-  double mean, std;  /* of the sample (std with n - 1) */
+  size_t n;               /* records */
+  double mean, std;       /* of the sample (std with n - 1) */
   double ci_low, ci_high; /* bootstrap 95 % interval of the mean: 2.5th, 97.5th percentiles */
-  double w95;        /* normalised width (ci_high - ci_low) / mean of the replications (Eq. 20) */
+  double w95;             /* normalised width (ci_high - ci_low) / mean of the replications (Eq. 20) */
 } wvbi_stats;
 
 /* Bootstrap of the mean of `size` draws with replacement from x[0..n-1],
  * `reps` replications (paper: 1000), reproducible from (seed, stream). */
 WVBI_API int wvbi_stats_bootstrap(const double *x, size_t n, size_t size, size_t reps, uint64_t seed, uint64_t stream,
-                         wvbi_stats *out);
+                                  wvbi_stats *out);
 
 /* Percentile p in [0, 1] of the sorted values v[0..n-1], linear between
  * order statistics. */

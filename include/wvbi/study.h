@@ -19,8 +19,8 @@
 
 /* What every record of a scenario at one mean wind speed U shares. */
 typedef struct wvbi_study {
-  wvbi_scenario *s;          /* not owned */
-  const wvbi_modes *m;       /* not owned */
+  wvbi_scenario *s;    /* not owned */
+  const wvbi_modes *m; /* not owned */
   double U;
   wvbi_vehicle_registry reg;
   wvbi_deck_section section;
@@ -29,22 +29,21 @@ typedef struct wvbi_study {
   wvbi_wind_factors *wind_factors;
   wvbi_deck_aero *aero;
   wvbi_surface_spec surface_spec;
-  size_t n_lanes;            /* lane centres the traffic drives on: the surface's wheel lines follow them */
+  size_t n_lanes; /* lane centres the traffic drives on: the surface's wheel lines follow them */
   double lane_e[WVBI_MAX_ROAD_LANES];
   wvbi_ped_curves curves;
-  size_t n_lines;            /* pedestrian lines: centre, edge1, edge2, ... */
+  size_t n_lines; /* pedestrian lines: centre, edge1, edge2, ... */
   double line_e[8];
   char line_name[8][16];
-  double seconds[5];         /* time spent: factors, wind, pavement, dynamics, assessment (callers sum them) */
+  double seconds[5]; /* time spent: factors, wind, pavement, dynamics, assessment (callers sum them) */
 } wvbi_study;
 
 /* Surface specification for another road, correlation or wheel radius (sweep axes). */
 WVBI_API int wvbi_study_surface_spec(const wvbi_study *st, const char *road, wvbi_correlation corr, double wheel_radius,
-                            wvbi_surface_spec *out, wvbi_error *err);
+                                     wvbi_surface_spec *out, wvbi_error *err);
 
 /* The refusal of a scenario without traffic (check, run and sweep alike). */
-#define WVBI_STUDY_NO_TRAFFIC                                                                                \
-  "the analysis needs traffic (a traffic section with kind convoy, sumo or replay)"
+#define WVBI_STUDY_NO_TRAFFIC "the analysis needs traffic (a traffic section with kind convoy, sumo or replay)"
 
 /* Checks everything an analysis of the scenario will need before any runs:
  * traffic, the vehicle files of its traffic, a wheel line under every wheel, deck
@@ -65,8 +64,7 @@ WVBI_API size_t wvbi_study_check_speeds(const wvbi_scenario *s, double *v, size_
  * warnings (beyond the deck, crossing or merging, off the wheel lines of the
  * road surface a study makes, gaps, listed edges off the road), their number
  * in *n_warnings; with plot_dir, also plot_dir/network.png. */
-WVBI_API int wvbi_study_inspect(wvbi_scenario *s, FILE *out, const char *plot_dir, size_t *n_warnings,
-                                wvbi_error *err);
+WVBI_API int wvbi_study_inspect(wvbi_scenario *s, FILE *out, const char *plot_dir, size_t *n_warnings, wvbi_error *err);
 
 WVBI_API int wvbi_study_create(wvbi_scenario *s, const wvbi_modes *m, double U, wvbi_study **out, wvbi_error *err);
 /* The same with the lane centres the traffic drives on given (n_lanes of
@@ -85,7 +83,7 @@ typedef struct wvbi_record {
   float *buffeting;
   wvbi_surface *surface;
   const wvbi_surface_spec *surface_spec; /* its lines (NULL: the study's) */
-  double seconds[2];          /* wind and buffeting, pavement */
+  double seconds[2];                     /* wind and buffeting, pavement */
 } wvbi_record;
 
 WVBI_API int wvbi_study_record_make(wvbi_study *st, uint64_t r, wvbi_record *rec, wvbi_error *err);
@@ -95,12 +93,12 @@ WVBI_API void wvbi_study_record_free(wvbi_record *rec);
 typedef struct wvbi_analysis_result {
   double peak[WVBI_N_RATIOS]; /* over all vehicles; over the whole deck (storm) */
   size_t n_vehicles;
-  double *deck;               /* n_lines x n_nodes x 4 pedestrian ratios (owned) */
-  double duration;            /* [s] */
-  int lost_contact;           /* vehicles that lost contact */
-  char traffic_report[256];   /* what the traffic source reported (SUMO: vehicles served, travel time) */
-  double seconds[2];          /* dynamics, assessment */
-  long steps_at_max_iter;     /* steps whose coupling iteration stopped at max_iter above its tol */
+  double *deck;             /* n_lines x n_nodes x 4 pedestrian ratios (owned) */
+  double duration;          /* [s] */
+  int lost_contact;         /* vehicles that lost contact */
+  char traffic_report[256]; /* what the traffic source reported (SUMO: vehicles served, travel time) */
+  double seconds[2];        /* dynamics, assessment */
+  long steps_at_max_iter;   /* steps whose coupling iteration stopped at max_iter above its tol */
 } wvbi_analysis_result;
 
 typedef struct wvbi_analysis_hooks {
@@ -112,8 +110,8 @@ typedef struct wvbi_analysis_hooks {
 } wvbi_analysis_hooks;
 
 /* Runs the scenario's traffic at driving speed V on a record. */
-WVBI_API int wvbi_study_analyse(wvbi_study *st, const wvbi_record *rec, double speed_kmh, const wvbi_analysis_hooks *hooks,
-                       wvbi_analysis_result *out, wvbi_error *err);
+WVBI_API int wvbi_study_analyse(wvbi_study *st, const wvbi_record *rec, double speed_kmh,
+                                const wvbi_analysis_hooks *hooks, wvbi_analysis_result *out, wvbi_error *err);
 WVBI_API void wvbi_study_result_free(wvbi_analysis_result *r);
 
 #endif

@@ -20,48 +20,53 @@ typedef struct wvbi_sweep_comm {
   void *ctx;
   int rank, size;
   void (*barrier)(void *ctx);
-  void (*bcast_int)(void *ctx, int *v);                           /* rank 0's value to every rank */
-  unsigned long long (*sum)(void *ctx, unsigned long long v);     /* the total, at every rank */
+  void (*bcast_int)(void *ctx, int *v);                       /* rank 0's value to every rank */
+  unsigned long long (*sum)(void *ctx, unsigned long long v); /* the total, at every rank */
 } wvbi_sweep_comm;
 
 typedef struct wvbi_sweep_options {
   size_t n_scenarios;
   const char *scenarios[16];
-  size_t n_u;     double u[64];          /* wind speeds [m/s] (required) */
-  size_t n_v;     double v[64];          /* driving speeds of convoy scenarios [km/h]. 0: each scenario's
-                                            analysis.speeds_kmh, else its convoy speed */
-  size_t n_roads; char roads[8][16];     /* 0: each scenario's road */
-  size_t n_corr;  wvbi_correlation corr[3]; /* 0: each scenario's correlation */
-  size_t n_rw;    double rw[8];          /* wheel radii [m]. 0: each scenario's */
-  size_t records;                        /* N, or the most with records_auto */
-  int records_auto;                      /* add records until every case meets its W95 targets */
-  uint64_t seed;                         /* master seed for every scenario, when seed_given */
-  int seed_given;                        /* 0: each scenario's analysis.seed */
-  const char *out;                       /* output folder (required) */
-  int resume;                            /* keep the recorded SUMO traffic of an earlier sweep */
-  int fresh;                             /* recompute: remove earlier analyses of these cases first */
-  int threads;                           /* OpenMP threads (< 1: 1): workers, one analysis each */
-  int analysis_threads;                  /* 2: a worker's analysis takes a second thread (the comfort of its trips) when
-                                            the process has a core to spare for it (one process, cores >= 2 x
-                                            threads); else one. wvbi run: 2 */
-  int stop_on_failure;                   /* 1: a failed analysis stops the sweep with its error; 0: recorded, the sweep goes on */
-  int details;                           /* 1: also vehicles.csv, deck.csv, the deck profile and time histories (wvbi run) */
-  int quiet;                             /* 1: no progress on stderr */
-  double max_memory;                     /* refuse when the estimate exceeds it [bytes] (0: what the machine has) */
-  const char *command;                   /* for the manifest: "run" or "sweep" */
-  const wvbi_sweep_comm *comm;           /* NULL: one process */
-  volatile int *stop;                    /* set non-zero (signal) to stop after the running analyses */
-  int setup_only;                        /* 1: stop after the set-up (checks, modes, wind factors, SUMO's recordings,
-                                            the case folders), before the first analysis; no results written */
+  size_t n_u;
+  double u[64]; /* wind speeds [m/s] (required) */
+  size_t n_v;
+  double v[64]; /* driving speeds of convoy scenarios [km/h]. 0: each scenario's
+                   analysis.speeds_kmh, else its convoy speed */
+  size_t n_roads;
+  char roads[8][16]; /* 0: each scenario's road */
+  size_t n_corr;
+  wvbi_correlation corr[3]; /* 0: each scenario's correlation */
+  size_t n_rw;
+  double rw[8];                /* wheel radii [m]. 0: each scenario's */
+  size_t records;              /* N, or the most with records_auto */
+  int records_auto;            /* add records until every case meets its W95 targets */
+  uint64_t seed;               /* master seed for every scenario, when seed_given */
+  int seed_given;              /* 0: each scenario's analysis.seed */
+  const char *out;             /* output folder (required) */
+  int resume;                  /* keep the recorded SUMO traffic of an earlier sweep */
+  int fresh;                   /* recompute: remove earlier analyses of these cases first */
+  int threads;                 /* OpenMP threads (< 1: 1): workers, one analysis each */
+  int analysis_threads;        /* 2: a worker's analysis takes a second thread (the comfort of its trips) when
+                                  the process has a core to spare for it (one process, cores >= 2 x
+                                  threads); else one. wvbi run: 2 */
+  int stop_on_failure;         /* 1: a failed analysis stops the sweep with its error; 0: recorded, the sweep goes on */
+  int details;                 /* 1: also vehicles.csv, deck.csv, the deck profile and time histories (wvbi run) */
+  int quiet;                   /* 1: no progress on stderr */
+  double max_memory;           /* refuse when the estimate exceeds it [bytes] (0: what the machine has) */
+  const char *command;         /* for the manifest: "run" or "sweep" */
+  const wvbi_sweep_comm *comm; /* NULL: one process */
+  volatile int *stop;          /* set non-zero (signal) to stop after the running analyses */
+  int setup_only;              /* 1: stop after the set-up (checks, modes, wind factors, SUMO's recordings,
+                                  the case folders), before the first analysis; no results written */
 } wvbi_sweep_options;
 
 /* What a sweep did. (The Python layer mirrors the first four fields: keep them first.) */
 typedef struct wvbi_sweep_report {
-  size_t n_failed;             /* analyses that failed (recorded with their reason) */
-  size_t n_records;            /* records in the results (every case has records 1..n_records) */
-  char stopped[128];           /* why it stopped before the last record ("" when it did not) */
-  int interrupted;             /* stopped by *stop */
-  long steps_at_max_iter;      /* steps of the results' analyses whose coupling iteration stopped at max_iter above tol */
+  size_t n_failed;        /* analyses that failed (recorded with their reason) */
+  size_t n_records;       /* records in the results (every case has records 1..n_records) */
+  char stopped[128];      /* why it stopped before the last record ("" when it did not) */
+  int interrupted;        /* stopped by *stop */
+  long steps_at_max_iter; /* steps of the results' analyses whose coupling iteration stopped at max_iter above tol */
   size_t analyses_at_max_iter; /* analyses with such steps */
   wvbi_results_set results;    /* the peaks of the results (rank 0), freed by wvbi_sweep_report_free */
   wvbi_results_group *groups;

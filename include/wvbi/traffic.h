@@ -50,7 +50,8 @@ typedef struct wvbi_traffic_source {
 /* A convoy of N vehicles of one model at constant spacing and speed on one
  * lane: vehicle k (id k+1) enters the upstream platform end of its direction
  * at t = k spacing / V and leaves at the far end of the downstream platform. */
-WVBI_API int wvbi_traffic_convoy_create(const wvbi_scenario *s, double speed_kmh, wvbi_traffic_source *out, wvbi_error *err);
+WVBI_API int wvbi_traffic_convoy_create(const wvbi_scenario *s, double speed_kmh, wvbi_traffic_source *out,
+                                        wvbi_error *err);
 WVBI_API void wvbi_traffic_source_free(wvbi_traffic_source *src);
 
 /* SUMO traffic of traffic.sumocfg, mapped onto bridge.axis (src/traffic/map.c): live through libsumo (or
@@ -81,7 +82,8 @@ WVBI_API int wvbi_traffic_recording_key_read(const char *csv, char hex[33]);
 /* Replays a recorded file: the same vehicles and interpolation as live. The
  * file is parsed once per process: replays of the same bytes (in any thread)
  * share it, and so does the recording wvbi_traffic_record just wrote. */
-WVBI_API int wvbi_traffic_replay_create(const wvbi_scenario *s, const char *csv, wvbi_traffic_source *out, wvbi_error *err);
+WVBI_API int wvbi_traffic_replay_create(const wvbi_scenario *s, const char *csv, wvbi_traffic_source *out,
+                                        wvbi_error *err);
 /* Frees the parsed recordings no replay is using (they are otherwise kept
  * until the process ends): for a long-lived caller done with a scenario. */
 WVBI_API void wvbi_traffic_recording_cache_clear(void);
@@ -92,13 +94,13 @@ WVBI_API void wvbi_traffic_recording_cache_clear(void);
 
 /* A lane of the network with its shape, as SUMO gives it. */
 typedef struct wvbi_traffic_net_lane {
-  char *id;           /* (owned; any length) */
-  char *edge;         /* (owned) */
-  int index;          /* SUMO lane index on its edge (0 = kerb side) */
+  char *id;   /* (owned; any length) */
+  char *edge; /* (owned) */
+  int index;  /* SUMO lane index on its edge (0 = kerb side) */
   double width, length;
-  size_t n;           /* shape points */
-  double *xyz;        /* x, y, z of each point [m] (owned) */
-  char *next;         /* the edges its links lead to, separated by spaces (owned; "" for none) */
+  size_t n;    /* shape points */
+  double *xyz; /* x, y, z of each point [m] (owned) */
+  char *next;  /* the edges its links lead to, separated by spaces (owned; "" for none) */
 } wvbi_traffic_net_lane;
 
 typedef struct wvbi_traffic_net {
@@ -125,14 +127,14 @@ typedef struct wvbi_traffic_segment {
 
 /* The road: upstream platform, deck axis A1 -> A2, downstream platform. */
 typedef struct wvbi_traffic_road {
-  size_t n;           /* points */
-  double (*p)[2];     /* network x, y [m] */
-  double *x;          /* deck x of each point [m] */
+  size_t n;       /* points */
+  double (*p)[2]; /* network x, y [m] */
+  double *x;      /* deck x of each point [m] */
   wvbi_traffic_segment *seg;
-  size_t i_a1, i_a2;  /* the abutments' points */
+  size_t i_a1, i_a2;             /* the abutments' points */
   double x_start, x_end, length; /* -platform_upstream, L + platform_downstream, L */
-  double axis_length; /* A1 -> A2 along the axis in the network [m] */
-  double half_width;  /* half the deck width: farther is off the road [m] */
+  double axis_length;            /* A1 -> A2 along the axis in the network [m] */
+  double half_width;             /* half the deck width: farther is off the road [m] */
   int has_z;
   double z, z_tolerance;
 } wvbi_traffic_road;
@@ -144,26 +146,26 @@ WVBI_API void wvbi_traffic_road_project(const wvbi_traffic_road *r, double px, d
 
 /* A SUMO lane on the road. */
 typedef struct wvbi_traffic_lane {
-  char *id, *edge;    /* (owned by the map; any length) */
-  int index;          /* SUMO lane index */
-  int direction;      /* +1 towards A2, -1 towards A1, 0: no length along the road */
-  int internal;       /* a junction's internal lane */
-  int on_deck;        /* some of it on the deck */
-  int deck_member;    /* may carry vehicles on the deck (a listed edge or a junction's; any when none is listed) */
-  int parallel;       /* its offset varies by at most 0.5 m along the road */
-  int road_lane;      /* its road lane (wheel lines), -1 when not parallel */
-  double x0, x1;      /* x range on the road [m] */
+  char *id, *edge;        /* (owned by the map; any length) */
+  int index;              /* SUMO lane index */
+  int direction;          /* +1 towards A2, -1 towards A1, 0: no length along the road */
+  int internal;           /* a junction's internal lane */
+  int on_deck;            /* some of it on the deck */
+  int deck_member;        /* may carry vehicles on the deck (a listed edge or a junction's; any when none is listed) */
+  int parallel;           /* its offset varies by at most 0.5 m along the road */
+  int road_lane;          /* its road lane (wheel lines), -1 when not parallel */
+  double x0, x1;          /* x range on the road [m] */
   double e, e_min, e_max; /* mean, least and largest offset from the axis on the road [m] */
-  double width;       /* [m] */
-  double mapped_length; /* of it on the road [m] */
+  double width;           /* [m] */
+  double mapped_length;   /* of it on the road [m] */
 } wvbi_traffic_lane;
 
 typedef struct wvbi_traffic_map_edge {
-  const char *id;     /* its lanes' edge */
-  size_t first, n;    /* its lanes in wvbi_traffic_map.lanes */
+  const char *id;  /* its lanes' edge */
+  size_t first, n; /* its lanes in wvbi_traffic_map.lanes */
   int internal, on_deck;
-  int direction;      /* of its lanes */
-  double at;          /* where it starts in its direction: x (towards A2) or -x */
+  int direction; /* of its lanes */
+  double at;     /* where it starts in its direction: x (towards A2) or -x */
 } wvbi_traffic_map_edge;
 
 #define WVBI_MAX_ROAD_LANES 32
@@ -171,10 +173,10 @@ typedef struct wvbi_traffic_map_edge {
 typedef struct wvbi_traffic_map {
   wvbi_traffic_road road;
   size_t n_lanes;
-  wvbi_traffic_lane *lanes;   /* the lanes on the road, by edge and index */
+  wvbi_traffic_lane *lanes; /* the lanes on the road, by edge and index */
   size_t n_edges;
   wvbi_traffic_map_edge *edges;
-  size_t n_road_lanes;        /* road lanes: parallel lanes within 0.1 m share one */
+  size_t n_road_lanes;                /* road lanes: parallel lanes within 0.1 m share one */
   double road_e[WVBI_MAX_ROAD_LANES]; /* their eccentricities, ascending [m] */
 } wvbi_traffic_map;
 
@@ -190,11 +192,11 @@ WVBI_API int wvbi_traffic_map_road_lane(const wvbi_traffic_map *m, double e);
 
 /* A SUMO vehicle mapped onto the road. */
 typedef struct wvbi_traffic_mapped {
-  double x;           /* centroid [m] */
-  double front;       /* front bumper [m] */
+  double x;     /* centroid [m] */
+  double front; /* front bumper [m] */
   int direction, lane;
-  double e;           /* eccentricity of its road lane [m] */
-  double e_raw;       /* its centroid's offset from the axis [m] */
+  double e;     /* eccentricity of its road lane [m] */
+  double e_raw; /* its centroid's offset from the axis [m] */
 } wvbi_traffic_mapped;
 
 /* Maps a vehicle on lane `lane` of mapped edge `edge` from its front bumper
@@ -212,11 +214,11 @@ WVBI_API int wvbi_traffic_lanes(const wvbi_scenario *s, double *e, size_t cap, s
 /* ---- demand from counts (src/traffic/demand.c) ---- */
 
 typedef struct wvbi_traffic_count {
-  int hour;           /* 0..23 */
-  int direction;      /* +1 forward (towards A2), -1 backward */
-  char *cls;          /* a SUMO vehicle type id (owned; any length) */
-  long vehicles;      /* counted in that hour */
-  size_t line;        /* in the file */
+  int hour;      /* 0..23 */
+  int direction; /* +1 forward (towards A2), -1 backward */
+  char *cls;     /* a SUMO vehicle type id (owned; any length) */
+  long vehicles; /* counted in that hour */
+  size_t line;   /* in the file */
 } wvbi_traffic_count;
 
 typedef struct wvbi_traffic_counts {
@@ -255,6 +257,6 @@ typedef struct wvbi_traffic_observer {
  * syncing the vehicles with the source before every step; models are looked up
  * (and loaded) in reg by the names the source reports. */
 WVBI_API int wvbi_traffic_run(wvbi_engine *e, const wvbi_traffic_source *src, wvbi_vehicle_registry *reg, double t_end,
-                     const wvbi_traffic_observer *obs, size_t n_obs, wvbi_error *err);
+                              const wvbi_traffic_observer *obs, size_t n_obs, wvbi_error *err);
 
 #endif

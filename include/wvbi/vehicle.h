@@ -31,12 +31,12 @@ WVBI_API void wvbi_vehicle_aero_coefficients(const wvbi_vehicle_aero *a, double 
 
 /* A wheel contact: where it is on the vehicle and how it touches the road. */
 typedef struct wvbi_contact_def {
-  double xi;        /* Ahead of the centroid along the driving direction [m]. */
-  double eta;       /* Across, + towards leeward (+y) [m]. */
-  int leeward;      /* 1 on the leeward wheel line, 0 windward. */
-  int dof_z;        /* Wheel vertical DOF (-1: a force only). */
-  double k_z, c_z;  /* Tyre vertical stiffness [N/m] and damping [N s/m]. */
-  int dof_y;        /* Wheel lateral DOF (-1: no lateral contact). */
+  double xi;       /* Ahead of the centroid along the driving direction [m]. */
+  double eta;      /* Across, + towards leeward (+y) [m]. */
+  int leeward;     /* 1 on the leeward wheel line, 0 windward. */
+  int dof_z;       /* Wheel vertical DOF (-1: a force only). */
+  double k_z, c_z; /* Tyre vertical stiffness [N/m] and damping [N s/m]. */
+  int dof_y;       /* Wheel lateral DOF (-1: no lateral contact). */
   double k_y, c_y;
   double static_load; /* Vertical contact force at rest [N]. */
 } wvbi_contact_def;
@@ -49,42 +49,42 @@ typedef struct wvbi_contact_def {
  * type, another aerodynamic area (docs/vehicles.md, "Variants"). */
 typedef struct wvbi_vehicle_variant {
   char name[16];
-  double probability;        /* of a vehicle of this model being this variant */
-  double payload;            /* [kg] on the body. Default: 0. */
-  double payload_height;     /* its centroid above the body's centroid [m]. Default: 0. */
-  double payload_size[3];    /* length, width, depth of the load as a uniform block [m] (its own inertia). Default: 0. */
-  double area;               /* reference area A_v [m^2]; <= 0: the file's */
+  double probability;     /* of a vehicle of this model being this variant */
+  double payload;         /* [kg] on the body. Default: 0. */
+  double payload_height;  /* its centroid above the body's centroid [m]. Default: 0. */
+  double payload_size[3]; /* length, width, depth of the load as a uniform block [m] (its own inertia). Default: 0. */
+  double area;            /* reference area A_v [m^2]; <= 0: the file's */
 } wvbi_vehicle_variant;
 
 /* A built vehicle model: matrices of the vehicle with its tyres held on a
  * rigid, fixed road (K includes the tyre springs), and its contacts. */
 typedef struct wvbi_vehicle_model {
   char name[WVBI_VEHICLE_NAME_MAX + 1]; /* the file name without .yaml, and @variant */
-  char file[4096];           /* the vehicle file read */
-  char aero_file[4096];      /* its coefficient table ("" when none) */
-  char topology[16];         /* twelve-dof, quarter-car, moving-force */
+  char file[4096];                      /* the vehicle file read */
+  char aero_file[4096];                 /* its coefficient table ("" when none) */
+  char topology[16];                    /* twelve-dof, quarter-car, moving-force */
   size_t n_dof;
   double M[WVBI_VEHICLE_MAX_DOF * WVBI_VEHICLE_MAX_DOF]; /* column-major n x n */
   double C[WVBI_VEHICLE_MAX_DOF * WVBI_VEHICLE_MAX_DOF];
   double K[WVBI_VEHICLE_MAX_DOF * WVBI_VEHICLE_MAX_DOF];
   size_t n_contacts;
   wvbi_contact_def contact[WVBI_VEHICLE_MAX_CONTACTS];
-  double mass;               /* Total mass [kg]. */
-  double half_track;         /* b [m] (0: one wheel line). */
-  double wheel_radius;       /* [m] informative: the disk filter takes pavement.wheel_radius_m. */
-  double length;             /* Overall length [m]. */
+  double mass;         /* Total mass [kg]. */
+  double half_track;   /* b [m] (0: one wheel line). */
+  double wheel_radius; /* [m] informative: the disk filter takes pavement.wheel_radius_m. */
+  double length;       /* Overall length [m]. */
   /* Body DOFs for wind loads and observers (-1 when absent). */
   int dof_y, dof_z, dof_roll, dof_pitch;
-  double area;               /* Reference area A_v [m^2]. */
-  double ref_height;         /* Reference length of the moment coefficients [m]. */
-  double driver_ahead;       /* L_c [m]. */
-  double driver_across;      /* b_d [m], on the vehicle's right (left-hand traffic). */
+  double area;          /* Reference area A_v [m^2]. */
+  double ref_height;    /* Reference length of the moment coefficients [m]. */
+  double driver_ahead;  /* L_c [m]. */
+  double driver_across; /* b_d [m], on the vehicle's right (left-hand traffic). */
   int has_aero;
   wvbi_vehicle_aero aero;
-  size_t n_variants;         /* the file's variants (each vehicle is one of them, drawn) */
+  size_t n_variants; /* the file's variants (each vehicle is one of them, drawn) */
   wvbi_vehicle_variant variants[WVBI_VEHICLE_MAX_VARIANTS];
-  int variant;               /* the variant this model is built as (name "<file>@<variant>"), -1: none */
-  double cg_shift;           /* rise of the body's centroid by the payload [m] (the wind's roll moment is about it) */
+  int variant;     /* the variant this model is built as (name "<file>@<variant>"), -1: none */
+  double cg_shift; /* rise of the body's centroid by the payload [m] (the wind's roll moment is about it) */
 } wvbi_vehicle_model;
 
 /* Loads data/vehicles/<name>.yaml (or a path ending in .yaml) and builds it;
@@ -97,8 +97,8 @@ WVBI_API int wvbi_vehicle_frequencies(const wvbi_vehicle_model *m, double *f, wv
 /* Wind loads on the vehicle body (Eq. 6-8) as generalised forces (added to
  * out[n_dof]). u: wind along +y, v: along +x, at the vehicle; V: driving
  * speed [m/s]; dir: +1 or -1. Returns the side force [N]. */
-WVBI_API double wvbi_vehicle_wind_load(const wvbi_vehicle_model *m, double rho, double u, double v, double V,
-                              int dir, double *out);
+WVBI_API double wvbi_vehicle_wind_load(const wvbi_vehicle_model *m, double rho, double u, double v, double V, int dir,
+                                       double *out);
 /* The same, the coefficient table's segment looked for first at *seg (that of
  * the last call: the incidence moves little between steps), updated. */
 WVBI_API double wvbi_vehicle_wind_load_near(const wvbi_vehicle_model *m, double rho, double u, double v, double V,
@@ -121,7 +121,8 @@ typedef struct wvbi_vehicle_registry {
 } wvbi_vehicle_registry;
 
 /* The model called name, loaded with wvbi_vehicle_model_load on first use. */
-WVBI_API const wvbi_vehicle_model *wvbi_vehicle_registry_get(wvbi_vehicle_registry *r, const char *name, wvbi_error *err);
+WVBI_API const wvbi_vehicle_model *wvbi_vehicle_registry_get(wvbi_vehicle_registry *r, const char *name,
+                                                             wvbi_error *err);
 
 /* The half tracks b [m] the road surface's wheel lines are laid for (e -+ b
  * about each lane): each model's once, in the order they were loaded (0: a

@@ -29,12 +29,12 @@ typedef struct wvbi_wind_spec {
   double cutoff_hz;    /* Highest frequency synthesised [Hz]. */
   uint64_t seed;
   size_t n_points;
-  double *x;           /* Point positions along x [m], strictly increasing (owned). */
+  double *x; /* Point positions along x [m], strictly increasing (owned). */
   /* Optional offsets of the points from the line (owned, n_points values each): the coherence then uses
    * the Euclidean distance, and offsets that differ between points take the dense path. */
-  double *y;           /* Lateral offsets [m]. Default: NULL (on the line). */
-  double *z;           /* Vertical offsets [m]. Default: NULL (on the line). */
-  int dense;           /* Testing and validation only: nonzero forces the dense LAPACK path on one line. Default: 0. */
+  double *y; /* Lateral offsets [m]. Default: NULL (on the line). */
+  double *z; /* Vertical offsets [m]. Default: NULL (on the line). */
+  int dense; /* Testing and validation only: nonzero forces the dense LAPACK path on one line. Default: 0. */
 } wvbi_wind_spec;
 
 WVBI_API void wvbi_wind_spec_free(wvbi_wind_spec *spec);
@@ -65,7 +65,7 @@ typedef struct wvbi_wind_record {
 /* Record `record` (1, 2, ...) for the factors' spec: reproducible from
  * (seed, U, record), independent of other records and of generation order. */
 WVBI_API int wvbi_wind_record_generate(const wvbi_wind_factors *f, uint64_t record, wvbi_wind_record **out,
-                              wvbi_error *err);
+                                       wvbi_error *err);
 WVBI_API void wvbi_wind_record_free(wvbi_wind_record *r);
 WVBI_API size_t wvbi_wind_record_bytes(const wvbi_wind_spec *spec);
 

@@ -24,9 +24,15 @@ int wvbi_adapt_fe_deck(const wvbi_scenario *s, wvbi_fe_deck *out, wvbi_error *er
   if (s->bridge.model != WVBI_BRIDGE_FE)
     return wvbi_error_set(err, WVBI_EINPUT, "%s: bridge.model: imported modes have no beam-line deck", s->path);
   const wvbi_scenario_fe *f = &s->bridge.fe;
-  *out = (wvbi_fe_deck){.length = f->length, .element_length = f->element_length, .mass = f->mass,
-                        .mass_moment = f->mass_moment, .ei_vertical = f->ei_vertical, .ei_lateral = f->ei_lateral,
-                        .gj = f->gj, .n_supports = f->n_supports, .n_cables = f->n_cables};
+  *out = (wvbi_fe_deck){.length = f->length,
+                        .element_length = f->element_length,
+                        .mass = f->mass,
+                        .mass_moment = f->mass_moment,
+                        .ei_vertical = f->ei_vertical,
+                        .ei_lateral = f->ei_lateral,
+                        .gj = f->gj,
+                        .n_supports = f->n_supports,
+                        .n_cables = f->n_cables};
   out->supports = calloc(f->n_supports + 1, sizeof *out->supports);
   out->cables = calloc(f->n_cables + 1, sizeof *out->cables);
   if (!out->supports || !out->cables) {
@@ -38,7 +44,8 @@ int wvbi_adapt_fe_deck(const wvbi_scenario *s, wvbi_fe_deck *out, wvbi_error *er
     wvbi_support *d = &out->supports[i];
     snprintf(d->name, sizeof d->name, "%s", f->supports[i].name);
     d->x = f->supports[i].x;
-    for (int k = 0; k < WVBI_FE_NDOF; k++) d->dof[k] = (wvbi_restraint){type[f->supports[i].type[k]], f->supports[i].k[k]};
+    for (int k = 0; k < WVBI_FE_NDOF; k++)
+      d->dof[k] = (wvbi_restraint){type[f->supports[i].type[k]], f->supports[i].k[k]};
   }
   for (size_t i = 0; i < f->n_cables; i++) {
     const wvbi_scenario_cables *c = &f->cables[i];
@@ -57,9 +64,12 @@ void wvbi_adapt_fe_deck_free(wvbi_fe_deck *d) {
  * $WVBI_CACHE, else $XDG_CACHE_HOME/wvbi, else ~/.cache/wvbi. */
 static void cache_dir(char *out, size_t n) {
   const char *c = getenv("WVBI_CACHE"), *x = getenv("XDG_CACHE_HOME"), *h = getenv("HOME");
-  if (c && c[0]) snprintf(out, n, "%s", c);
-  else if (x && x[0]) snprintf(out, n, "%s/wvbi", x);
-  else snprintf(out, n, "%s/.cache/wvbi", h && h[0] ? h : "/tmp");
+  if (c && c[0])
+    snprintf(out, n, "%s", c);
+  else if (x && x[0])
+    snprintf(out, n, "%s/wvbi", x);
+  else
+    snprintf(out, n, "%s/.cache/wvbi", h && h[0] ? h : "/tmp");
 }
 
 /* The modes of a CalculiX model: its given output, or a run of it (cached). */
@@ -102,15 +112,17 @@ static int no_mechanism(const wvbi_scenario *s, const wvbi_modes *m, wvbi_error 
                                        s->bridge.fe.supports[i].name, s->bridge.fe.supports[i].x);
       if (w > 0) used += (size_t)w;
     }
-    return wvbi_scenario_error(s, err, WVBI_EINPUT, "bridge.fe.supports",
-                               "the deck is a mechanism: mode 1 (%s) at %.3g Hz is a rigid motion that the supports %s "
-                               "leave free; hold each plane (lateral, vertical) at two points, or at one with its rotation fixed, and "
-                               "torsion at one at least",
-                               kind, m->freq_hz[0], list[0] ? list : "(none)");
+    return wvbi_scenario_error(
+        s, err, WVBI_EINPUT, "bridge.fe.supports",
+        "the deck is a mechanism: mode 1 (%s) at %.3g Hz is a rigid motion that the supports %s "
+        "leave free; hold each plane (lateral, vertical) at two points, or at one with its rotation fixed, and "
+        "torsion at one at least",
+        kind, m->freq_hz[0], list[0] ? list : "(none)");
   }
-  return wvbi_scenario_error(s, err, WVBI_EINPUT, s->bridge.model == WVBI_BRIDGE_CCX ? "bridge.ccx.inp" : "bridge.import.frequencies",
-                             "mode 1 (%s) at %.3g Hz: below %g Hz, a rigid motion (a mechanism), not a mode of a bridge", kind,
-                             m->freq_hz[0], WVBI_MODES_MIN_HZ);
+  return wvbi_scenario_error(
+      s, err, WVBI_EINPUT, s->bridge.model == WVBI_BRIDGE_CCX ? "bridge.ccx.inp" : "bridge.import.frequencies",
+      "mode 1 (%s) at %.3g Hz: below %g Hz, a rigid motion (a mechanism), not a mode of a bridge", kind, m->freq_hz[0],
+      WVBI_MODES_MIN_HZ);
 }
 
 /* The shapes independent on the nodes (wvbi_bridge_modes_independent): the
@@ -123,11 +135,12 @@ static int independent(const wvbi_scenario *s, const wvbi_modes *m, wvbi_error *
   const char *key = s->bridge.model == WVBI_BRIDGE_IMPORT ? "bridge.import.shapes" : "bridge";
   if (rc) return wvbi_scenario_error(s, err, rc, key, "%s", e.msg);
   if (cond <= WVBI_MODES_MAX_CONDITION) return WVBI_OK;
-  return wvbi_scenario_error(s, err, WVBI_EINPUT, key,
-                             "the mode shapes on the deck's nodes are not independent (the condition number of their Gram "
-                             "matrix is %.3g, at most %.0e): modes %zu and %zu (%.4g and %.4g Hz) are the most alike, "
-                             "cosine %.9f; drop one (bridge.modes) or give the shapes at more nodes",
-                             cond, WVBI_MODES_MAX_CONDITION, j + 1, k + 1, m->freq_hz[j], m->freq_hz[k], cosine);
+  return wvbi_scenario_error(
+      s, err, WVBI_EINPUT, key,
+      "the mode shapes on the deck's nodes are not independent (the condition number of their Gram "
+      "matrix is %.3g, at most %.0e): modes %zu and %zu (%.4g and %.4g Hz) are the most alike, "
+      "cosine %.9f; drop one (bridge.modes) or give the shapes at more nodes",
+      cond, WVBI_MODES_MAX_CONDITION, j + 1, k + 1, m->freq_hz[j], m->freq_hz[k], cosine);
 }
 
 int wvbi_adapt_modes(wvbi_scenario *s, wvbi_modes **out, wvbi_error *err) {
@@ -140,8 +153,8 @@ int wvbi_adapt_modes(wvbi_scenario *s, wvbi_modes **out, wvbi_error *err) {
     rc = wvbi_bridge_modes_import(s->bridge.frequencies_csv, s->bridge.shapes_csv, s->bridge.damping, &m, err);
     if (rc) return rc;
     if (fabs(m->x[0]) > 1e-9) {
-      rc = wvbi_error_set(err, WVBI_EINPUT, "%s:2: x_m must start at 0 (abutment A1), found %g",
-                          s->bridge.shapes_csv, m->x[0]);
+      rc = wvbi_error_set(err, WVBI_EINPUT, "%s:2: x_m must start at 0 (abutment A1), found %g", s->bridge.shapes_csv,
+                          m->x[0]);
       wvbi_bridge_modes_free(m);
       return rc;
     }
@@ -159,15 +172,15 @@ int wvbi_adapt_modes(wvbi_scenario *s, wvbi_modes **out, wvbi_error *err) {
   if (s->bridge.n_select && (rc = wvbi_bridge_modes_select(m, s->bridge.select, s->bridge.n_select, err))) {
     char msg[sizeof err->msg];
     snprintf(msg, sizeof msg, "%s", err ? err->msg : "");
-    wvbi_error_set(err, rc, "%s: bridge.modes: %s (after the %g Hz cut-off)", s->path, msg,
-                   s->bridge.max_frequency_hz);
+    wvbi_error_set(err, rc, "%s: bridge.modes: %s (after the %g Hz cut-off)", s->path, msg, s->bridge.max_frequency_hz);
     wvbi_bridge_modes_free(m);
     return rc;
   }
   if (m->n_modes > WVBI_MAX_MODES) {
-    rc = wvbi_scenario_error(s, err, WVBI_EINPUT, "bridge.max_frequency_hz",
-                             "%zu modes up to %g Hz: at most %d are kept (lower the cut-off or select modes with bridge.modes)",
-                             m->n_modes, s->bridge.max_frequency_hz, WVBI_MAX_MODES);
+    rc = wvbi_scenario_error(
+        s, err, WVBI_EINPUT, "bridge.max_frequency_hz",
+        "%zu modes up to %g Hz: at most %d are kept (lower the cut-off or select modes with bridge.modes)", m->n_modes,
+        s->bridge.max_frequency_hz, WVBI_MAX_MODES);
     wvbi_bridge_modes_free(m);
     return rc;
   }
@@ -270,7 +283,7 @@ int wvbi_adapt_surface_spec_lanes(const wvbi_scenario *s, const char *road, wvbi
 
 int wvbi_adapt_deck_aero(const wvbi_scenario *s, wvbi_deck_section *sec, wvbi_deck_rfa *rfa, double *fit_residual,
                          wvbi_error *err) {
-  *sec = (wvbi_deck_section){s->deck.width,      s->bridge.aero[0], s->bridge.aero[1], s->bridge.aero[2],
+  *sec = (wvbi_deck_section){s->deck.width,     s->bridge.aero[0], s->bridge.aero[1], s->bridge.aero[2],
                              s->bridge.aero[3], s->bridge.aero[4], s->bridge.aero[5]};
   *fit_residual = 0.0;
   if (strcmp(s->bridge.flutter, "flat-plate") == 0) {

@@ -56,13 +56,17 @@ void wvbi_aero_rfa_flutter_derivatives(const wvbi_deck_rfa *r, double K, double 
    * with h = h0 e^{i w t}: L/(1/2 rho U^2 B) = K^2 (H4 + i H1) h/B + K^2 (H3 + i H2) a. */
   double re, im;
   rfa_eval(r, F_L, Q_H, K, &re, &im);
-  H[3] = re / (K * K); H[0] = im / (K * K);
+  H[3] = re / (K * K);
+  H[0] = im / (K * K);
   rfa_eval(r, F_L, Q_T, K, &re, &im);
-  H[2] = re / (K * K); H[1] = im / (K * K);
+  H[2] = re / (K * K);
+  H[1] = im / (K * K);
   rfa_eval(r, F_M, Q_H, K, &re, &im);
-  A[3] = re / (K * K); A[0] = im / (K * K);
+  A[3] = re / (K * K);
+  A[0] = im / (K * K);
   rfa_eval(r, F_M, Q_T, K, &re, &im);
-  A[2] = re / (K * K); A[1] = im / (K * K);
+  A[2] = re / (K * K);
+  A[1] = im / (K * K);
 }
 
 void wvbi_aero_deck_free(wvbi_deck_aero *a) {
@@ -103,7 +107,10 @@ int wvbi_aero_deck_create(const wvbi_modes *m, const wvbi_deck_section *s, const
     goto fail;
   }
   for (size_t i = 0; i < rfa->n_poles; i++)
-    if (!a->E[i]) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto fail; }
+    if (!a->E[i]) {
+      rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+      goto fail;
+    }
   for (size_t i = 0; i < nn; i++)
     a->tributary[i] = 0.5 * ((i + 1 < nn ? m->x[i + 1] : m->x[i]) - (i > 0 ? m->x[i - 1] : m->x[i]));
   const double B = s->B, qd = 0.5 * rho * U * U;
@@ -141,17 +148,27 @@ int wvbi_aero_deck_create(const wvbi_modes *m, const wvbi_deck_section *s, const
   if (U > 0) {
     double *Ks = malloc(n * n * sizeof *Ks);
     lapack_int *piv = malloc(n * sizeof *piv);
-    if (!Ks || !piv) { free(Ks); free(piv); rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto fail; }
+    if (!Ks || !piv) {
+      free(Ks);
+      free(piv);
+      rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+      goto fail;
+    }
     for (size_t e = 0; e < n * n; e++) Ks[e] = -a->K_ae[e];
     for (size_t j = 0; j < n; j++) {
       const double w = 2 * M_PI * m->freq_hz[j];
       Ks[j + j * n] += w * w;
       a->q_static[j] = a->Q_mean[j];
     }
-    lapack_int info = LAPACKE_dgesv(LAPACK_COL_MAJOR, (lapack_int)n, 1, Ks, (lapack_int)n, piv, a->q_static, (lapack_int)n);
+    lapack_int info =
+        LAPACKE_dgesv(LAPACK_COL_MAJOR, (lapack_int)n, 1, Ks, (lapack_int)n, piv, a->q_static, (lapack_int)n);
     free(Ks);
     free(piv);
-    if (info) { rc = wvbi_error_set(err, WVBI_ENUMERIC, "deck static equilibrium: singular (aerostatic divergence at U = %g m/s?)", U); goto fail; }
+    if (info) {
+      rc = wvbi_error_set(err, WVBI_ENUMERIC,
+                          "deck static equilibrium: singular (aerostatic divergence at U = %g m/s?)", U);
+      goto fail;
+    }
   }
   double sum = 0.0;
   for (size_t i = 0; i < nn; i++) {
@@ -169,7 +186,8 @@ int wvbi_aero_deck_create(const wvbi_modes *m, const wvbi_deck_section *s, const
     for (size_t j = 0; j < n; j++) {
       const double *ph = m->phi + (j * nn + i) * 3;
       a->node_u[i * n + j] = a->tributary[i] * qb * (2 * CD * ph[0] + 2 * CL * ph[1] - B * 2 * CM * ph[2]);
-      a->node_w[i * n + j] = a->tributary[i] * qb * ((s->dC_D - CL) * ph[0] + (s->dC_L + CD) * ph[1] - B * s->dC_M * ph[2]);
+      a->node_w[i * n + j] =
+          a->tributary[i] * qb * ((s->dC_D - CL) * ph[0] + (s->dC_L + CD) * ph[1] - B * s->dC_M * ph[2]);
     }
   free(G);
   *out = a;
@@ -194,14 +212,21 @@ int wvbi_aero_deck_buffeting(const wvbi_deck_aero *a, const wvbi_modes *m, const
   float *q = calloc(n * N, sizeof *q);
   float *wu = malloc(nn * n * sizeof *wu), *ww = malloc(nn * n * sizeof *ww);
   if (!q || !wu || !ww) {
-    free(q); free(wu); free(ww);
+    free(q);
+    free(wu);
+    free(ww);
     return wvbi_error_set(err, WVBI_ENOMEM, "out of memory for buffeting forces (%zu modes x %zu steps)", n, N);
   }
-  for (size_t e = 0; e < nn * n; e++) { wu[e] = (float)a->node_u[e]; ww[e] = (float)a->node_w[e]; }
+  for (size_t e = 0; e < nn * n; e++) {
+    wu[e] = (float)a->node_u[e];
+    ww[e] = (float)a->node_w[e];
+  }
   /* Q (n x N, row-major) = Wu^T (n x nn) U (nn x N) + Ww^T W, with U, W rows of the record. */
   const float *U = w->turb + (0 * w->n_points + first) * N, *W = w->turb + (2 * w->n_points + first) * N;
-  cblas_sgemm(CblasRowMajor, CblasTrans, CblasNoTrans, (int)n, (int)N, (int)nn, 1.0f, wu, (int)n, U, (int)N, 0.0f, q, (int)N);
-  cblas_sgemm(CblasRowMajor, CblasTrans, CblasNoTrans, (int)n, (int)N, (int)nn, 1.0f, ww, (int)n, W, (int)N, 1.0f, q, (int)N);
+  cblas_sgemm(CblasRowMajor, CblasTrans, CblasNoTrans, (int)n, (int)N, (int)nn, 1.0f, wu, (int)n, U, (int)N, 0.0f, q,
+              (int)N);
+  cblas_sgemm(CblasRowMajor, CblasTrans, CblasNoTrans, (int)n, (int)N, (int)nn, 1.0f, ww, (int)n, W, (int)N, 1.0f, q,
+              (int)N);
   free(wu);
   free(ww);
   *out = q;

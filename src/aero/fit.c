@@ -22,7 +22,8 @@ int wvbi_aero_flutter_load(const char *csv, wvbi_flutter_table *t, wvbi_error *e
   long ci[9];
   for (int k = 0; k < 9; k++)
     if ((ci[k] = wvbi_io_csv_column(&tab, cols[k])) < 0) {
-      rc = wvbi_error_set(err, WVBI_EINPUT, "%s:1: expected columns K,H1,H2,H3,H4,A1,A2,A3,A4, missing %s", csv, cols[k]);
+      rc = wvbi_error_set(err, WVBI_EINPUT, "%s:1: expected columns K,H1,H2,H3,H4,A1,A2,A3,A4, missing %s", csv,
+                          cols[k]);
       goto done;
     }
   if (tab.n_rows < 4 || tab.n_rows > 64) {
@@ -93,10 +94,14 @@ int wvbi_aero_rfa_fit(const wvbi_deck_section *s, const wvbi_flutter_table *t, w
   double re[4][64], im[4][64];
   for (size_t j = 0; j < n; j++) {
     const double k2 = t->K[j] * t->K[j];
-    re[0][j] = k2 * t->H[3][j]; im[0][j] = k2 * t->H[0][j]; /* L-h */
-    re[1][j] = k2 * t->H[2][j]; im[1][j] = k2 * t->H[1][j]; /* L-theta */
-    re[2][j] = k2 * t->A[3][j]; im[2][j] = k2 * t->A[0][j]; /* M-h */
-    re[3][j] = k2 * t->A[2][j]; im[3][j] = k2 * t->A[1][j]; /* M-theta */
+    re[0][j] = k2 * t->H[3][j];
+    im[0][j] = k2 * t->H[0][j]; /* L-h */
+    re[1][j] = k2 * t->H[2][j];
+    im[1][j] = k2 * t->H[1][j]; /* L-theta */
+    re[2][j] = k2 * t->A[3][j];
+    im[2][j] = k2 * t->A[0][j]; /* M-h */
+    re[3][j] = k2 * t->A[2][j];
+    im[3][j] = k2 * t->A[1][j]; /* M-theta */
   }
   double grid[16];
   for (int g = 0; g < 16; g++) grid[g] = 0.02 * pow(4.0 / 0.02, g / 15.0);

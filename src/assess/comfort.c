@@ -38,11 +38,11 @@ double wvbi_assess_band_centre(int n) { return pow(10.0, n / 10.0); }
 /* The bins of the one-third-octave bands 0.5 .. 80 Hz and |W(f_k)|^2 at each,
  * for both weightings, in the order of the sum of Eq. 14 (band by band). */
 struct wvbi_assess_rms {
-  size_t n, nb;      /* record length, bins in bands */
+  size_t n, nb; /* record length, bins in bands */
   double dt;
   size_t *bin;
-  double *w2[2];     /* 'd', 'k' */
-  double *in, *X;    /* two records less their means, their spectra */
+  double *w2[2];  /* 'd', 'k' */
+  double *in, *X; /* two records less their means, their spectra */
   wvbi_core_dft *dft;
 };
 
@@ -75,7 +75,8 @@ int wvbi_assess_rms_create(size_t n, double dt, wvbi_assess_rms **out, wvbi_erro
   w->w2[1] = malloc(nh * sizeof *w->w2[1]);
   w->in = malloc(2 * n * sizeof *w->in);
   w->X = malloc(4 * nh * sizeof *w->X);
-  int rc = w->bin && w->w2[0] && w->w2[1] && w->in && w->X ? WVBI_OK : wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+  int rc =
+      w->bin && w->w2[0] && w->w2[1] && w->in && w->X ? WVBI_OK : wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
   if (!rc) rc = wvbi_core_dft_create(n, &w->dft, err);
   if (rc) {
     wvbi_assess_rms_free(w);
@@ -120,7 +121,8 @@ static double band_rms(const wvbi_assess_rms *w, const double *X, char kind) {
   double sum = 0.0;
   for (size_t b = 0; b < w->nb; b++) {
     const size_t k = w->bin[b];
-    const double mag2 = (X[2 * k] * X[2 * k] + X[2 * k + 1] * X[2 * k + 1]) * ((k == n / 2 && n % 2 == 0) ? 1.0 : 2.0) / ((double)n * (double)n);
+    const double mag2 = (X[2 * k] * X[2 * k] + X[2 * k + 1] * X[2 * k + 1]) * ((k == n / 2 && n % 2 == 0) ? 1.0 : 2.0) /
+                        ((double)n * (double)n);
     sum += w2[b] * mag2;
   }
   return sqrt(sum);
@@ -134,8 +136,8 @@ double wvbi_assess_rms_apply(wvbi_assess_rms *w, const double *a, char kind) {
   return band_rms(w, w->X, kind);
 }
 
-void wvbi_assess_rms_apply_pair(wvbi_assess_rms *w, const double *a, char kind_a, const double *b,
-                                char kind_b, double aw[2]) {
+void wvbi_assess_rms_apply_pair(wvbi_assess_rms *w, const double *a, char kind_a, const double *b, char kind_b,
+                                double aw[2]) {
   const size_t n = w->n, ldX = 2 * (n / 2 + 1);
   aw[0] = aw[1] = 0.0;
   if (n < 4) return;
@@ -157,12 +159,15 @@ int wvbi_assess_weighted_rms(const double *a, size_t n, double dt, char kind, do
   return WVBI_OK;
 }
 
-int wvbi_assess_accident(const double *Fz, const double *Fy, const int *leeward, size_t n, double mu,
-                         double *eo, double *es) {
+int wvbi_assess_accident(const double *Fz, const double *Fy, const int *leeward, size_t n, double mu, double *eo,
+                         double *es) {
   double zl = 0, zw = 0, y = 0;
   for (size_t c = 0; c < n; c++) {
     if (!(Fz[c] > 0)) continue; /* off the road: no vertical or lateral force */
-    if (leeward[c]) zl += Fz[c]; else zw += Fz[c];
+    if (leeward[c])
+      zl += Fz[c];
+    else
+      zw += Fz[c];
     y += Fy[c];
   }
   if (!(zl + zw > 0)) { /* every wheel off the road: no capacity left */
@@ -187,15 +192,19 @@ int wvbi_assess_ped_curves_load(const char *csv, wvbi_ped_curves *c, wvbi_error 
   wvbi_csv_table t;
   int rc = wvbi_io_csv_read(csv, &t, err);
   if (rc) return rc;
-  long ci[3] = {wvbi_io_csv_column(&t, "fc_hz"), wvbi_io_csv_column(&t, "vertical_ms2"), wvbi_io_csv_column(&t, "lateral_ms2")};
-  if (ci[0] < 0 || ci[1] < 0 || ci[2] < 0) rc = wvbi_error_set(err, WVBI_EINPUT, "%s:1: expected columns fc_hz,vertical_ms2,lateral_ms2", csv);
-  else if (t.n_rows < 1 || t.n_rows > 64) rc = wvbi_error_set(err, WVBI_EINPUT, "%s: expected 1 to 64 rows", csv);
+  long ci[3] = {wvbi_io_csv_column(&t, "fc_hz"), wvbi_io_csv_column(&t, "vertical_ms2"),
+                wvbi_io_csv_column(&t, "lateral_ms2")};
+  if (ci[0] < 0 || ci[1] < 0 || ci[2] < 0)
+    rc = wvbi_error_set(err, WVBI_EINPUT, "%s:1: expected columns fc_hz,vertical_ms2,lateral_ms2", csv);
+  else if (t.n_rows < 1 || t.n_rows > 64)
+    rc = wvbi_error_set(err, WVBI_EINPUT, "%s: expected 1 to 64 rows", csv);
   for (size_t r = 0; !rc && r < t.n_rows; r++) {
     if ((rc = wvbi_io_csv_get_double(&t, r, (size_t)ci[0], &c->fc[r], err))) break;
     if ((rc = wvbi_io_csv_get_double(&t, r, (size_t)ci[1], &c->vertical[r], err))) break;
     if ((rc = wvbi_io_csv_get_double(&t, r, (size_t)ci[2], &c->lateral[r], err))) break;
     if (!(c->vertical[r] > 0) || !(c->lateral[r] > 0) || (r > 0 && !(c->fc[r] > c->fc[r - 1])))
-      rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: expected increasing fc_hz and admissible accelerations > 0", csv, t.line[r]);
+      rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: expected increasing fc_hz and admissible accelerations > 0", csv,
+                          t.line[r]);
   }
   c->n = rc ? 0 : t.n_rows;
   wvbi_io_csv_table_free(&t);

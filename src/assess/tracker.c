@@ -53,14 +53,14 @@ typedef struct workspace {
 struct wvbi_assess {
   wvbi_assess_config cfg;
   track *tracks;
-  double *qdd;   /* modal accelerations: qdd[k * max_steps + i] */
+  double *qdd; /* modal accelerations: qdd[k * max_steps + i] */
   size_t steps;
   workspace ws[N_WORKSPACES];
   int defer;
   trip *first, *last; /* the trips whose comfort is under way, in the order of their exits */
-  records *spare; /* records of passed-on trips, for the next vehicles */
+  records *spare;     /* records of passed-on trips, for the next vehicles */
   size_t n_spare, spare_cap;
-  int failed;    /* a task ran out of memory, or on_vehicle stopped the run */
+  int failed; /* a task ran out of memory, or on_vehicle stopped the run */
 };
 
 static void records_free(records *r) {
@@ -185,7 +185,8 @@ static int on_step(void *ctx, const wvbi_engine *e) {
 static wvbi_assess_rms *rms_for(workspace *ws, size_t n, double dt) {
   const size_t nc = sizeof ws->rms / sizeof ws->rms[0];
   size_t i = 0;
-  while (i < nc && ws->rms[i] && !(wvbi_assess_rms_length(ws->rms[i]) == n && wvbi_assess_rms_dt(ws->rms[i]) == dt)) i++;
+  while (i < nc && ws->rms[i] && !(wvbi_assess_rms_length(ws->rms[i]) == n && wvbi_assess_rms_dt(ws->rms[i]) == dt))
+    i++;
   if (i == nc || !ws->rms[i]) { /* not there: the least recently used goes */
     if (i == nc) wvbi_assess_rms_free(ws->rms[--i]);
     ws->rms[i] = NULL;
@@ -249,8 +250,10 @@ static int pass_on(wvbi_assess *a) {
     trip *j = a->first;
     if (!(a->first = j->next)) a->last = NULL;
     a->failed = deliver(a, &j->r, j->rc);
-    if (a->n_spare < a->spare_cap) a->spare[a->n_spare++] = j->rec;
-    else records_free(&j->rec);
+    if (a->n_spare < a->spare_cap)
+      a->spare[a->n_spare++] = j->rec;
+    else
+      records_free(&j->rec);
     free(j);
   }
   return a->failed;
@@ -274,8 +277,10 @@ static int defer_exit(wvbi_assess *a, track *t) {
   j->r = t->r;
   j->rec = t->rec;
   memset(&t->rec, 0, sizeof t->rec);
-  if (a->last) a->last->next = j;
-  else a->first = j;
+  if (a->last)
+    a->last->next = j;
+  else
+    a->first = j;
   a->last = j;
 #ifdef _OPENMP
 #pragma omp task firstprivate(j, a)
@@ -345,13 +350,13 @@ static void curve_at(const wvbi_ped_curves *c, double f, double *vert, double *l
  * halved (nv nm^2 / 2), as v S v^T = 2 t_v.v and v S u^T = t_v.u + t_u.v.
  * The first is faster while w < nm (measured with 263 nodes and 20 to 120
  * modes, and with 21 nodes and 59 modes). */
-static void band_forms(size_t nn, size_t nm, const double *V, const double *Xb, size_t ldX, size_t w,
-                       double c, double *S, double *T, double *q) {
+static void band_forms(size_t nn, size_t nm, const double *V, const double *Xb, size_t ldX, size_t w, double c,
+                       double *S, double *T, double *q) {
   const size_t nv = 3 * nn;
   memset(q, 0, 4 * nn * sizeof *q);
   if (w < nm) { /* Y in T (nv x nm) */
-    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasTrans, (int)nv, (int)w, (int)nm, 1.0, V, (int)nv, Xb,
-                (int)ldX, 0.0, T, (int)nv);
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasTrans, (int)nv, (int)w, (int)nm, 1.0, V, (int)nv, Xb, (int)ldX, 0.0,
+                T, (int)nv);
     for (size_t j = 0; j < w; j++) {
       const double *y = T + j * nv;
       for (size_t r = 0; r < nv; r++) q[r] += y[r] * y[r];
@@ -363,8 +368,8 @@ static void band_forms(size_t nn, size_t nm, const double *V, const double *Xb, 
   cblas_dsyrk(CblasColMajor, CblasLower, CblasTrans, (int)nm, (int)w, c, Xb, (int)ldX, 0.0, S, (int)nm);
   for (size_t k = 0; k < nm; k++) S[k + k * nm] *= 0.5;
   memcpy(T, V, nv * nm * sizeof *T);
-  cblas_dtrmm(CblasColMajor, CblasRight, CblasLower, CblasNoTrans, CblasNonUnit, (int)nv, (int)nm, 1.0, S,
-              (int)nm, T, (int)nv);
+  cblas_dtrmm(CblasColMajor, CblasRight, CblasLower, CblasNoTrans, CblasNonUnit, (int)nv, (int)nm, 1.0, S, (int)nm, T,
+              (int)nv);
   for (size_t j = 0; j < nm; j++) {
     const double *v = V + j * nv, *t = T + j * nv;
     for (size_t r = 0; r < nv; r++) q[r] += v[r] * t[r];
@@ -378,12 +383,15 @@ int wvbi_assess_deck(wvbi_assess *a, double *out, wvbi_error *err) {
   const size_t nm = m->n_modes, nn = m->n_nodes, N = a->steps, nl = a->cfg.n_lines;
   memset(out, 0, nl * nn * 4 * sizeof *out);
   if (N < 16) return WVBI_OK;
-  const size_t nh = N / 2 + 1, nv = 3 * nn; /* rows: p, h, alpha at each node */
+  const size_t nh = N / 2 + 1, nv = 3 * nn;    /* rows: p, h, alpha at each node */
   double *X = malloc(nm * 2 * nh * sizeof *X); /* the modes' spectra, re and im pairs */
   double *S = malloc(nm * nm * sizeof *S), *V = malloc(nv * nm * sizeof *V), *T = malloc(nv * nm * sizeof *T);
   double *q = malloc(4 * nn * sizeof *q);
   int rc = WVBI_OK;
-  if (!X || !S || !V || !T || !q) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto done; }
+  if (!X || !S || !V || !T || !q) {
+    rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+    goto done;
+  }
   if ((rc = wvbi_core_dft_r2c(N, nm, a->qdd, a->cfg.max_steps, X, 2 * nh, err))) goto done;
   /* The shape families, V[r + j nv]: the vertical shape of line l is h + e_l alpha,
    * so its mean square is hSh + 2 e_l hSa + e_l^2 aSa (Eq. 15) and the lines

@@ -50,8 +50,7 @@ static char *text_line(ccx_text *t) {
 }
 
 static int blank(const char *s) {
-  while (*s && isspace((unsigned char)*s))
-    s++;
+  while (*s && isspace((unsigned char)*s)) s++;
   return *s == '\0';
 }
 
@@ -61,10 +60,8 @@ static int blank(const char *s) {
 static int parse_number(const char *s, size_t n, double *out) {
   char tmp[64];
   if (n == 0) n = strcspn(s, " \t,");
-  while (n && isspace((unsigned char)*s))
-    s++, n--;
-  while (n && isspace((unsigned char)s[n - 1]))
-    n--;
+  while (n && isspace((unsigned char)*s)) s++, n--;
+  while (n && isspace((unsigned char)s[n - 1])) n--;
   if (n == 0 || n >= sizeof tmp) return 0;
   memcpy(tmp, s, n);
   tmp[n] = '\0';
@@ -87,13 +84,11 @@ static int parse_number(const char *s, size_t n, double *out) {
 static size_t split(char *s, char **tok, size_t max) {
   size_t n = 0;
   for (char *p = s; *p;) {
-    while (*p == ' ' || *p == '\t' || *p == ',')
-      p++;
+    while (*p == ' ' || *p == '\t' || *p == ',') p++;
     if (!*p) break;
     if (n == max) return max + 1;
     tok[n++] = p;
-    while (*p && *p != ' ' && *p != '\t' && *p != ',')
-      p++;
+    while (*p && *p != ' ' && *p != '\t' && *p != ',') p++;
     if (*p) *p++ = '\0';
   }
   return n;
@@ -108,8 +103,7 @@ static int parse_long(const char *s, long *out) {
 
 /* The integer at the start of s after blanks (a ccx I5 field, a count after a label), as sscanf's %ld. */
 static int leading_long(const char *s, long *out) {
-  while (*s == ' ' || *s == '\t')
-    s++;
+  while (*s == ' ' || *s == '\t') s++;
   const char *d = s + (*s == '-');
   char digits[24];
   size_t n = (size_t)(d - s) + strspn(d, "0123456789");
@@ -120,8 +114,7 @@ static int leading_long(const char *s, long *out) {
 }
 
 static void upcase(char *s) {
-  for (; *s; s++)
-    *s = (char)toupper((unsigned char)*s);
+  for (; *s; s++) *s = (char)toupper((unsigned char)*s);
 }
 
 /* ---- The model (.inp): node coordinates and node sets ------------------- */
@@ -143,8 +136,7 @@ typedef struct ccx_model {
 static void model_free(ccx_model *m) {
   free(m->id);
   free(m->xyz);
-  for (size_t s = 0; s < m->n_sets; s++)
-    free(m->sets[s].ids);
+  for (size_t s = 0; s < m->n_sets; s++) free(m->sets[s].ids);
   free(m->sets);
   memset(m, 0, sizeof *m);
 }
@@ -152,8 +144,7 @@ static void model_free(ccx_model *m) {
 static int grow(void **p, size_t *cap, size_t need, size_t size) {
   if (need <= *cap) return 1;
   size_t c = *cap ? *cap : 64;
-  while (c < need)
-    c *= 2;
+  while (c < need) c *= 2;
   void *q = realloc(*p, c * size);
   if (!q) return 0;
   *p = q;
@@ -189,8 +180,7 @@ static void keyword_name(const char *line, char *name, size_t n) {
   size_t k = 0;
   for (const char *p = line + 1; *p && *p != ',' && k + 1 < n; p++)
     if (!(k == 0 && isspace((unsigned char)*p))) name[k++] = (char)toupper((unsigned char)*p);
-  while (k && isspace((unsigned char)name[k - 1]))
-    k--;
+  while (k && isspace((unsigned char)name[k - 1])) k--;
   name[k] = '\0';
 }
 
@@ -198,25 +188,21 @@ static int keyword_param(const char *line, const char *key, char *val, size_t n,
   const char *p = strchr(line, ',');
   while (p) {
     p++;
-    while (isspace((unsigned char)*p))
-      p++;
+    while (isspace((unsigned char)*p)) p++;
     size_t kl = strlen(key);
     if (strncasecmp(p, key, kl) == 0) {
       const char *q = p + kl;
-      while (isspace((unsigned char)*q))
-        q++;
+      while (isspace((unsigned char)*q)) q++;
       if (*q == '=' || *q == ',' || *q == '\0') {
         size_t k = 0;
         if (*q == '=') {
           q++;
-          while (isspace((unsigned char)*q))
-            q++;
+          while (isspace((unsigned char)*q)) q++;
           while (*q && *q != ',' && k + 1 < n) {
             val[k++] = keep_case ? *q : (char)toupper((unsigned char)*q);
             q++;
           }
-          while (k && isspace((unsigned char)val[k - 1]))
-            k--;
+          while (k && isspace((unsigned char)val[k - 1])) k--;
         }
         val[k] = '\0';
         return 1;
@@ -236,11 +222,10 @@ static int inp_node_line(ccx_model *m, ccx_text *t, char *line, ccx_set *also, w
   long id;
   double c[3] = {0, 0, 0};
   int ok = n >= 2 && n <= 4 && parse_long(tok[0], &id) && id > 0;
-  for (size_t k = 1; ok && k < n; k++)
-    ok = parse_number(tok[k], 0, &c[k - 1]);
+  for (size_t k = 1; ok && k < n; k++) ok = parse_number(tok[k], 0, &c[k - 1]);
   if (!ok)
-    return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: *NODE: expected 'node, x, y, z', found '%s'", t->path,
-                          t->line, copy);
+    return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: *NODE: expected 'node, x, y, z', found '%s'", t->path, t->line,
+                          copy);
   if (!grow((void **)&m->id, &m->cap, m->n + 1, sizeof *m->id) ||
       !grow((void **)&m->xyz, &m->cap_xyz, 3 * (m->n + 1), sizeof *m->xyz) || (also && !set_push(also, id)))
     return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
@@ -256,15 +241,14 @@ static int inp_nset_line(ccx_model *m, ccx_text *t, char *line, ccx_set *s, int 
   snprintf(copy, sizeof copy, "%s", line);
   size_t n = split(line, tok, 64);
   if (n > 64)
-    return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: *NSET %s: more than 64 entries on a line (ccx reads 16)",
-                          t->path, t->line, s->name);
+    return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: *NSET %s: more than 64 entries on a line (ccx reads 16)", t->path,
+                          t->line, s->name);
   if (generate) {
     long a, b, step = 1;
     if (n < 2 || n > 3 || !parse_long(tok[0], &a) || !parse_long(tok[1], &b) ||
         (n == 3 && !parse_long(tok[2], &step)) || step <= 0 || b < a)
-      return wvbi_error_set(err, WVBI_EINPUT,
-                            "%s:%zu: *NSET, GENERATE: expected 'first, last[, step]', found '%s'", t->path,
-                            t->line, copy);
+      return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: *NSET, GENERATE: expected 'first, last[, step]', found '%s'",
+                            t->path, t->line, copy);
     for (long id = a; id <= b; id += step)
       if (!set_push(s, id)) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
     return WVBI_OK;
@@ -279,8 +263,8 @@ static int inp_nset_line(ccx_model *m, ccx_text *t, char *line, ccx_set *s, int 
     const ccx_set *other = model_set(m, tok[k]);
     if (!other || other == s)
       return wvbi_error_set(err, WVBI_EINPUT,
-                            "%s:%zu: *NSET %s: '%s' is neither a node number nor a node set defined above",
-                            t->path, t->line, s->name, tok[k]);
+                            "%s:%zu: *NSET %s: '%s' is neither a node number nor a node set defined above", t->path,
+                            t->line, s->name, tok[k]);
     for (size_t i = 0; i < other->n; i++)
       if (!set_push(s, other->ids[i])) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
   }
@@ -322,8 +306,7 @@ static int inp_read(ccx_model *m, const char *path, int depth, wvbi_error *err) 
       mode = NSET;
     } else if (strcmp(name, "INCLUDE") == 0) {
       if (!keyword_param(line, "INPUT", val, sizeof val, 1) || !val[0] || depth >= 8) {
-        rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: *INCLUDE: expected INPUT=file (at most 8 levels)",
-                            path, t.line);
+        rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: *INCLUDE: expected INPUT=file (at most 8 levels)", path, t.line);
         continue;
       }
       char *dir = wvbi_core_dirname(path), *full = dir ? wvbi_core_path_join(dir, val) : NULL;
@@ -403,19 +386,16 @@ static int axes_parse(const char *text, ccx_axes *ax, wvbi_error *err) {
   if (n != 3)
     return wvbi_error_set(
         err, WVBI_EINPUT,
-        "ccx axes '%s': expected three distinct signed ccx axes for wvbi x,y,z, e.g. 'x,y,z' or 'z,-x,y'",
-        text);
+        "ccx axes '%s': expected three distinct signed ccx axes for wvbi x,y,z, e.g. 'x,y,z' or 'z,-x,y'", text);
   /* the mapping must keep the handedness, or alpha (about +x) changes sign */
   int parity = (ax->axis[0] + 1) % 3 == ax->axis[1] ? 1 : -1;
   if (parity * ax->sign[0] * ax->sign[1] * ax->sign[2] < 0)
-    return wvbi_error_set(err, WVBI_EINPUT,
-                          "ccx axes '%s' is a left-handed mapping: torsion would change sign", text);
+    return wvbi_error_set(err, WVBI_EINPUT, "ccx axes '%s' is a left-handed mapping: torsion would change sign", text);
   return WVBI_OK;
 }
 
 static void axes_map(const ccx_axes *ax, const double in[3], double out[3]) {
-  for (int k = 0; k < 3; k++)
-    out[k] = ax->sign[k] * in[ax->axis[k]];
+  for (int k = 0; k < 3; k++) out[k] = ax->sign[k] * in[ax->axis[k]];
 }
 
 /* ---- Deck stations --------------------------------------------------------- */
@@ -447,19 +427,17 @@ static int cmp_point(const void *a, const void *b) {
 
 /* Groups the set's nodes by x (tolerance 1e-6 of the deck length) into
  * stations of three: right (lowest y), spine, left (highest y). */
-static int deck_stations(const deck_point *pt, size_t n, double tol, const wvbi_bridge_ccx_spec *sp,
-                         ccx_deck *d, wvbi_error *err) {
+static int deck_stations(const deck_point *pt, size_t n, double tol, const wvbi_bridge_ccx_spec *sp, ccx_deck *d,
+                         wvbi_error *err) {
   size_t k = 0;
   while (k < n) {
     size_t e = k;
-    while (e < n && pt[e].p[0] - pt[k].p[0] <= tol)
-      e++;
+    while (e < n && pt[e].p[0] - pt[k].p[0] <= tol) e++;
     if (e - k != 3)
-      return wvbi_error_set(
-          err, WVBI_EINPUT,
-          "%s: deck set %s: the station at x = %.6g m (node %ld) has %zu node%s; expected 3: the "
-          "spine node and the two rigid-link end nodes at +y and -y",
-          sp->inp, sp->deck_set, pt[k].p[0], pt[k].id, e - k, e - k == 1 ? "" : "s");
+      return wvbi_error_set(err, WVBI_EINPUT,
+                            "%s: deck set %s: the station at x = %.6g m (node %ld) has %zu node%s; expected 3: the "
+                            "spine node and the two rigid-link end nodes at +y and -y",
+                            sp->inp, sp->deck_set, pt[k].p[0], pt[k].id, e - k, e - k == 1 ? "" : "s");
     const deck_point *q[3] = {&pt[k], &pt[k + 1], &pt[k + 2]};
     for (int a = 0; a < 2; a++) /* by y: right, spine, left */
       for (int b = 0; b < 2 - a; b++)
@@ -469,19 +447,16 @@ static int deck_stations(const deck_point *pt, size_t n, double tol, const wvbi_
         }
     const deck_point *r = q[0], *s = q[1], *l = q[2];
     if (!(l->p[1] - s->p[1] > tol && s->p[1] - r->p[1] > tol))
-      return wvbi_error_set(
-          err, WVBI_EINPUT,
-          "%s: deck set %s: the station at x = %.6g m has nodes %ld, %ld, %ld at y = %g, %g, %g; "
-          "expected one on each side of the spine",
-          sp->inp, sp->deck_set, s->p[0], r->id, s->id, l->id, r->p[1], s->p[1], l->p[1]);
+      return wvbi_error_set(err, WVBI_EINPUT,
+                            "%s: deck set %s: the station at x = %.6g m has nodes %ld, %ld, %ld at y = %g, %g, %g; "
+                            "expected one on each side of the spine",
+                            sp->inp, sp->deck_set, s->p[0], r->id, s->id, l->id, r->p[1], s->p[1], l->p[1]);
     size_t i = d->n++;
     d->x[i] = s->p[0];
     const deck_point *order[3] = {s, l, r};
-    for (int c = 0; c < 3; c++)
-      d->node[3 * i + c] = order[c]->id, d->y[3 * i + c] = order[c]->p[1];
+    for (int c = 0; c < 3; c++) d->node[3 * i + c] = order[c]->id, d->y[3 * i + c] = order[c]->p[1];
     if (i > 0 && d->x[i] - d->x[i - 1] <= 10 * tol)
-      return wvbi_error_set(err, WVBI_EINPUT,
-                            "%s: deck set %s: stations at x = %.9g and %.9g m are too close", sp->inp,
+      return wvbi_error_set(err, WVBI_EINPUT, "%s: deck set %s: stations at x = %.9g and %.9g m are too close", sp->inp,
                             sp->deck_set, d->x[i - 1], d->x[i]);
     k = e;
   }
@@ -495,8 +470,8 @@ static int deck_build(const ccx_model *m, const ccx_axes *ax, const wvbi_bridge_
   upcase(name);
   const ccx_set *s = model_set(m, name);
   if (!s || s->n == 0)
-    return wvbi_error_set(err, WVBI_EINPUT, "%s: no node set %s (*NSET, NSET=%s or *NODE, NSET=%s)", sp->inp,
-                          name, name, name);
+    return wvbi_error_set(err, WVBI_EINPUT, "%s: no node set %s (*NSET, NSET=%s or *NODE, NSET=%s)", sp->inp, name,
+                          name, name);
   d->set = malloc(s->n * sizeof *d->set);
   deck_point *pt = malloc(s->n * sizeof *pt);
   d->x = malloc(s->n * sizeof *d->x);
@@ -517,8 +492,8 @@ static int deck_build(const ccx_model *m, const ccx_axes *ax, const wvbi_bridge_
     long k = find_id(m->id, m->n, d->set[i]);
     if (k < 0) {
       free(pt);
-      return wvbi_error_set(err, WVBI_EINPUT, "%s: node %ld of set %s has no coordinates (*NODE)", sp->inp,
-                            d->set[i], name);
+      return wvbi_error_set(err, WVBI_EINPUT, "%s: node %ld of set %s has no coordinates (*NODE)", sp->inp, d->set[i],
+                            name);
     }
     pt[i].id = d->set[i];
     axes_map(ax, m->xyz + 3 * k, pt[i].p);
@@ -530,11 +505,10 @@ static int deck_build(const ccx_model *m, const ccx_axes *ax, const wvbi_bridge_
   double tol = 1e-6 * fmax(hi - lo, 1.0);
   int rc = deck_stations(pt, n, tol, sp, d, err);
   if (!rc && d->n < 2)
-    rc = wvbi_error_set(err, WVBI_EINPUT, "%s: deck set %s: %zu station; expected at least 2", sp->inp, name,
-                        d->n);
+    rc = wvbi_error_set(err, WVBI_EINPUT, "%s: deck set %s: %zu station; expected at least 2", sp->inp, name, d->n);
   if (!rc && d->x[0] < -tol)
-    rc = wvbi_error_set(err, WVBI_EINPUT, "%s: deck set %s starts at x = %g m, before A1 (x_a1 = %g m)",
-                        sp->inp, name, d->x[0], sp->x_a1);
+    rc = wvbi_error_set(err, WVBI_EINPUT, "%s: deck set %s starts at x = %g m, before A1 (x_a1 = %g m)", sp->inp, name,
+                        d->x[0], sp->x_a1);
   if (!rc && d->x[0] < 0) d->x[0] = 0.0;
   free(pt);
   return rc;
@@ -562,9 +536,7 @@ static int dat_table(ccx_text *t, ccx_results *r, wvbi_error *err) {
     if (strstr(line, "E I G E N V A L U E   O U T P U T")) {
       size_t hdr = t->line;
       /* the column headers, then the rows */
-      while ((line = text_line(t)) && t->line <= hdr + 10 &&
-             !isdigit((unsigned char)line[strspn(line, " ")])) {
-      }
+      while ((line = text_line(t)) && t->line <= hdr + 10 && !isdigit((unsigned char)line[strspn(line, " ")])) {}
       for (; line && !blank(line); line = text_line(t)) {
         char copy[256], *tok[8];
         snprintf(copy, sizeof copy, "%s", line);
@@ -572,26 +544,23 @@ static int dat_table(ccx_text *t, ccx_results *r, wvbi_error *err) {
         long mode;
         double v[4];
         int ok = n == 5 && parse_long(tok[0], &mode) && mode == (long)r->n_modes + 1;
-        for (int k = 0; ok && k < 4; k++)
-          ok = parse_number(tok[k + 1], 0, &v[k]);
+        for (int k = 0; ok && k < 4; k++) ok = parse_number(tok[k + 1], 0, &v[k]);
         if (!ok)
           return wvbi_error_set(err, WVBI_EINPUT,
                                 "%s:%zu: eigenvalue table: expected 'mode %zu, eigenvalue, omega, frequency, "
                                 "imaginary part' (5 numbers), found '%s'",
                                 t->path, t->line, r->n_modes + 1, copy);
         if (!(v[0] > 0))
-          return wvbi_error_set(
-              err, WVBI_EINPUT,
-              "%s:%zu: mode %ld has eigenvalue %g <= 0: a rigid-body or unstable mode (is the model "
-              "restrained?)",
-              t->path, t->line, mode, v[0]);
+          return wvbi_error_set(err, WVBI_EINPUT,
+                                "%s:%zu: mode %ld has eigenvalue %g <= 0: a rigid-body or unstable mode (is the model "
+                                "restrained?)",
+                                t->path, t->line, mode, v[0]);
         if (!grow((void **)&r->eig, &cap, r->n_modes + 1, sizeof *r->eig))
           return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
         r->eig[r->n_modes++] = v[0];
       }
       if (!line)
-        return wvbi_error_set(err, WVBI_EINPUT,
-                              "%s:%zu: the eigenvalue table runs to the end of the file (truncated?)",
+        return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: the eigenvalue table runs to the end of the file (truncated?)",
                               t->path, t->line);
       if (r->n_modes == 0)
         return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: the eigenvalue table has no rows", t->path, hdr);
@@ -600,8 +569,7 @@ static int dat_table(ccx_text *t, ccx_results *r, wvbi_error *err) {
   }
   return wvbi_error_set(
       err, WVBI_EINPUT,
-      "%s: no eigenvalue table ('E I G E N V A L U E   O U T P U T'): not the .dat of a *FREQUENCY step",
-      t->path);
+      "%s: no eigenvalue table ('E I G E N V A L U E   O U T P U T'): not the .dat of a *FREQUENCY step", t->path);
 }
 
 static int results_alloc(ccx_results *r, size_t n_set, wvbi_error *err) {
@@ -623,17 +591,15 @@ static int results_check(const ccx_results *r, const ccx_deck *d, const char *pa
                          const char *hint, wvbi_error *err) {
   for (size_t j = 0; j < r->n_modes; j++) {
     if (!block_line[j])
-      return wvbi_error_set(
-          err, WVBI_EINPUT,
-          "%s: the eigenvalue table lists %zu modes but mode %zu has no displacements of the deck "
-          "set (truncated file? %s)",
-          path, r->n_modes, j + 1, hint);
+      return wvbi_error_set(err, WVBI_EINPUT,
+                            "%s: the eigenvalue table lists %zu modes but mode %zu has no displacements of the deck "
+                            "set (truncated file? %s)",
+                            path, r->n_modes, j + 1, hint);
     for (size_t k = 0; k < d->n_set; k++)
       if (!r->seen[j * r->n_set + k])
-        return wvbi_error_set(
-            err, WVBI_EINPUT,
-            "%s:%zu: mode %zu: node %ld of the deck set has no displacement (truncated file? %s)", path,
-            block_line[j], j + 1, d->set[k], hint);
+        return wvbi_error_set(err, WVBI_EINPUT,
+                              "%s:%zu: mode %zu: node %ld of the deck set has no displacement (truncated file? %s)",
+                              path, block_line[j], j + 1, d->set[k], hint);
   }
   return WVBI_OK;
 }
@@ -667,8 +633,7 @@ static int dat_shapes(ccx_text *t, const ccx_deck *d, const char *set, ccx_resul
       continue;
     }
     block[mode - 1] = t->line;
-    while ((line = text_line(t)) && blank(line)) {
-    }
+    while ((line = text_line(t)) && blank(line)) {}
     for (; line && !blank(line) && !rc; line = text_line(t)) {
       char copy[256], *tok[6];
       snprintf(copy, sizeof copy, "%s", line);
@@ -676,11 +641,10 @@ static int dat_shapes(ccx_text *t, const ccx_deck *d, const char *set, ccx_resul
       double u[3];
       size_t n = split(line, tok, 6);
       int ok = n == 4 && parse_long(tok[0], &node);
-      for (int c = 0; ok && c < 3; c++)
-        ok = parse_number(tok[c + 1], 0, &u[c]);
+      for (int c = 0; ok && c < 3; c++) ok = parse_number(tok[c + 1], 0, &u[c]);
       if (!ok)
-        rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: mode %ld: expected 'node, vx, vy, vz', found '%s'",
-                            t->path, t->line, mode, copy);
+        rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: mode %ld: expected 'node, vx, vy, vz', found '%s'", t->path,
+                            t->line, mode, copy);
       else
         results_store(r, d, (size_t)mode - 1, node, u);
     }
@@ -713,23 +677,20 @@ static int frd_shapes(ccx_text *t, const ccx_deck *d, ccx_results *r, wvbi_error
       long f = 0; /* atoi's 0 when the field is not a number */
       format = strlen(line) < 75 ? 1 : leading_long(line + 73, &f) ? (int)f : 0;
       if (format == 2)
-        rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: binary .frd results: write the .frd in ASCII", t->path,
-                            t->line);
+        rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: binary .frd results: write the .frd in ASCII", t->path, t->line);
     } else if (strncmp(line, " -4  DISP", 9) == 0) {
       if (mode < 1 || (size_t)mode > r->n_modes) {
-        rc = wvbi_error_set(
-            err, WVBI_EINPUT,
-            "%s:%zu: displacements of mode %ld, but the .dat's eigenvalue table has modes 1..%zu: "
-            "the .frd and the .dat are not from the same run",
-            t->path, t->line, mode, r->n_modes);
+        rc = wvbi_error_set(err, WVBI_EINPUT,
+                            "%s:%zu: displacements of mode %ld, but the .dat's eigenvalue table has modes 1..%zu: "
+                            "the .frd and the .dat are not from the same run",
+                            t->path, t->line, mode, r->n_modes);
         break;
       }
       double e = r->eig[mode - 1];
       if (!(fabs(gk - e) <= 1e-5 * fabs(e) + 1e-12)) {
-        rc = wvbi_error_set(
-            err, WVBI_EINPUT,
-            "%s:%zu: mode %ld has eigenvalue %.7g in the .frd and %.7g in the .dat: not the same run",
-            t->path, t->line, mode, gk, e);
+        rc = wvbi_error_set(err, WVBI_EINPUT,
+                            "%s:%zu: mode %ld has eigenvalue %.7g in the .frd and %.7g in the .dat: not the same run",
+                            t->path, t->line, mode, gk, e);
         break;
       }
       block[mode - 1] = t->line;
@@ -744,21 +705,19 @@ static int frd_shapes(ccx_text *t, const ccx_deck *d, ccx_results *r, wvbi_error
           snprintf(idbuf, sizeof idbuf, "%.*s", (int)w, line + 3);
           ok = parse_long(idbuf + strspn(idbuf, " "), &node);
         }
-        for (int c = 0; ok && c < 3; c++)
-          ok = parse_number(line + 3 + w + 12 * (size_t)c, 12, &u[c]);
+        for (int c = 0; ok && c < 3; c++) ok = parse_number(line + 3 + w + 12 * (size_t)c, 12, &u[c]);
         if (!ok)
-          rc = wvbi_error_set(
-              err, WVBI_EINPUT,
-              "%s:%zu: mode %ld: expected a node row ' -1' node D1 D2 D3 (E12.5 each), found '%s'", t->path,
-              t->line, mode, line);
+          rc = wvbi_error_set(err, WVBI_EINPUT,
+                              "%s:%zu: mode %ld: expected a node row ' -1' node D1 D2 D3 (E12.5 each), found '%s'",
+                              t->path, t->line, mode, line);
         else
           results_store(r, d, (size_t)mode - 1, node, u);
       }
     }
   }
   if (!rc)
-    rc = results_check(r, d, t->path, block,
-                       "is *NODE FILE, NSET=<deck set>, OUTPUT=2D, U in the *FREQUENCY step?", err);
+    rc = results_check(r, d, t->path, block, "is *NODE FILE, NSET=<deck set>, OUTPUT=2D, U in the *FREQUENCY step?",
+                       err);
   free(block);
   return rc;
 }
@@ -820,13 +779,11 @@ static void mode_classify(wvbi_modes *m, size_t j, double mass, double moment) {
   m->kind[j] = t > 0 ? wvbi_bridge_modes_classify(s[0] / t, s[1] / t, s[2] / t) : WVBI_MODE_COUPLED;
 }
 
-static int modes_make(const ccx_results *r, const ccx_deck *d, const ccx_axes *ax,
-                      const wvbi_bridge_ccx_spec *sp, const char *shapes_path, wvbi_modes **out,
-                      wvbi_error *err) {
+static int modes_make(const ccx_results *r, const ccx_deck *d, const ccx_axes *ax, const wvbi_bridge_ccx_spec *sp,
+                      const char *shapes_path, wvbi_modes **out, wvbi_error *err) {
   wvbi_modes *m = wvbi_bridge_modes_alloc(d->n, r->n_modes);
   if (!m) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
-  for (size_t i = 0; i < d->n; i++)
-    m->x[i] = d->x[i];
+  for (size_t i = 0; i < d->n; i++) m->x[i] = d->x[i];
   size_t kept = 0;
   int rc = WVBI_OK;
   for (size_t j = 0; j < r->n_modes && !rc; j++) {
@@ -841,15 +798,14 @@ static int modes_make(const ccx_results *r, const ccx_deck *d, const ccx_axes *a
     m->freq_hz[kept] = f;
     m->damping[kept] = sp->damping;
     m->n_modes = kept + 1;
-    if (wvbi_bridge_ccx_deck_share(m, kept, sp->deck_mass, sp->deck_mass_moment) < sp->min_deck_share)
-      continue;
+    if (wvbi_bridge_ccx_deck_share(m, kept, sp->deck_mass, sp->deck_mass_moment) < sp->min_deck_share) continue;
     mode_classify(m, kept, sp->deck_mass, sp->deck_mass_moment);
     kept++;
   }
   m->n_modes = kept;
   if (!rc && kept == 0)
-    rc = wvbi_error_set(err, WVBI_EINPUT, "%s: no mode left (fmax_hz %g, min_deck_share %g)", sp->dat,
-                        sp->fmax_hz, sp->min_deck_share);
+    rc = wvbi_error_set(err, WVBI_EINPUT, "%s: no mode left (fmax_hz %g, min_deck_share %g)", sp->dat, sp->fmax_hz,
+                        sp->min_deck_share);
   if (rc) {
     wvbi_bridge_modes_free(m);
     return rc;
@@ -868,19 +824,16 @@ void wvbi_bridge_ccx_spec_init(wvbi_bridge_ccx_spec *spec) {
 }
 
 static int spec_check(const wvbi_bridge_ccx_spec *sp, wvbi_error *err) {
-  if (!sp->inp || !sp->dat)
-    return wvbi_error_set(err, WVBI_EINPUT, "ccx import: the .inp and the .dat are required");
+  if (!sp->inp || !sp->dat) return wvbi_error_set(err, WVBI_EINPUT, "ccx import: the .inp and the .dat are required");
   if (!(sp->deck_mass > 0) || !(sp->deck_mass_moment > 0))
-    return wvbi_error_set(
-        err, WVBI_EINPUT,
-        "ccx import: deck_mass (%g kg/m) and deck_mass_moment (%g kg m^2/m) must be > 0 (they weigh "
-        "the kinetic-energy shares of each mode)",
-        sp->deck_mass, sp->deck_mass_moment);
+    return wvbi_error_set(err, WVBI_EINPUT,
+                          "ccx import: deck_mass (%g kg/m) and deck_mass_moment (%g kg m^2/m) must be > 0 (they weigh "
+                          "the kinetic-energy shares of each mode)",
+                          sp->deck_mass, sp->deck_mass_moment);
   if (!(sp->damping >= 0 && sp->damping < 1))
     return wvbi_error_set(err, WVBI_EINPUT, "ccx import: damping %g is not in [0, 1)", sp->damping);
   if (!(sp->min_deck_share >= 0 && sp->min_deck_share < 1) || !(sp->fmax_hz >= 0) || !isfinite(sp->x_a1))
-    return wvbi_error_set(err, WVBI_EINPUT,
-                          "ccx import: min_deck_share must be in [0, 1), fmax_hz >= 0, x_a1 finite");
+    return wvbi_error_set(err, WVBI_EINPUT, "ccx import: min_deck_share must be in [0, 1), fmax_hz >= 0, x_a1 finite");
   return WVBI_OK;
 }
 

@@ -46,14 +46,16 @@ static int run_ccx(const char *dir, const char *inp, int *failed, wvbi_error *er
   long child = 0;
   const int e = wvbi_core_spawn(argv, dir, "ccx.log", &child);
   if (e == ENOENT && access(dir, X_OK) == 0)
-    return wvbi_error_set(err, WVBI_EINPUT, "ccx not found: install the Debian package calculix-ccx (scripts/install-deps.sh)");
+    return wvbi_error_set(err, WVBI_EINPUT,
+                          "ccx not found: install the Debian package calculix-ccx (scripts/install-deps.sh)");
   if (e) return wvbi_error_set(err, WVBI_EIO, "ccx: cannot start in %s: %s", dir, strerror(e));
   int st = 0;
   const int w = wvbi_core_spawn_wait(child, &st);
   if (w == EINTR) return wvbi_error_set(err, WVBI_EIO, "ccx interrupted: the solve of %s was stopped", inp);
   if (w) return wvbi_error_set(err, WVBI_EIO, "ccx: %s", strerror(w));
   if (WIFEXITED(st) && WEXITSTATUS(st) == 127)
-    return wvbi_error_set(err, WVBI_EINPUT, "ccx not found: install the Debian package calculix-ccx (scripts/install-deps.sh)");
+    return wvbi_error_set(err, WVBI_EINPUT,
+                          "ccx not found: install the Debian package calculix-ccx (scripts/install-deps.sh)");
   *failed = !WIFEXITED(st) || WEXITSTATUS(st) != 0;
   if (*failed) return wvbi_error_set(err, WVBI_EIO, "ccx failed on %s/model.inp (see %s/ccx.log)", dir, dir);
   return WVBI_OK;
@@ -146,8 +148,10 @@ static int solve(const char *inp, const char *text, size_t len, const char *dir,
     rc = wvbi_error_set(err, WVBI_EIO, "%s: cannot write: %s", path, strerror(errno));
   if (!rc) {
     if (access(dir, F_OK) == 0)
-      fprintf(stderr, "wvbi: %s: the cached CalculiX run is incomplete (its model.dat does not match its record, or it "
-                      "has none): solving it again\n", dir);
+      fprintf(stderr,
+              "wvbi: %s: the cached CalculiX run is incomplete (its model.dat does not match its record, or it "
+              "has none): solving it again\n",
+              dir);
     fprintf(stderr, "wvbi: solving the CalculiX model %s (once; cached in %s)...\n", inp, dir);
     rc = run_ccx(part, inp, &failed, err);
   }
@@ -170,12 +174,14 @@ int wvbi_bridge_ccx_run(const char *inp, const char *cache, char **dat, wvbi_err
     if (!strncasecmp(p, "*INCLUDE", 8)) {
       rc = wvbi_error_set(err, WVBI_EINPUT,
                           "%s: *INCLUDE: wvbi runs ccx on a self-contained .inp only; run ccx yourself and give its "
-                          "output (bridge.ccx.dat)", inp);
+                          "output (bridge.ccx.dat)",
+                          inp);
       break;
     }
   char ccx[PATH_MAX] = "";
   if (!rc && find_ccx(ccx, sizeof ccx))
-    rc = wvbi_error_set(err, WVBI_EINPUT, "ccx not found on PATH: install the Debian package calculix-ccx (scripts/install-deps.sh)");
+    rc = wvbi_error_set(err, WVBI_EINPUT,
+                        "ccx not found on PATH: install the Debian package calculix-ccx (scripts/install-deps.sh)");
   if (rc) {
     free(text);
     return rc;

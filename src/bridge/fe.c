@@ -12,8 +12,8 @@
 #include "bridge/fe_impl.h"
 
 typedef struct fe_mesh {
-  size_t nn;  /* nodes */
-  double *x;  /* node positions */
+  size_t nn; /* nodes */
+  double *x; /* node positions */
 } fe_mesh;
 
 static int cmp_double(const void *a, const void *b) {
@@ -62,8 +62,8 @@ static size_t nearest_node(const fe_mesh *mesh, double x) {
 /* Adds the n x n element matrices kf k, mf m (row-major) at dofs (dof[a], dof[b])
  * into the free nf x nf matrices of sys, skipping fixed dofs, and widens the
  * columns' skyline. */
-static void add_element(wvbi_fe_system *sys, int n, const size_t *dof, const double *k, double kf,
-                        const double *m, double mf) {
+static void add_element(wvbi_fe_system *sys, int n, const size_t *dof, const double *k, double kf, const double *m,
+                        double mf) {
   const size_t nf = sys->nf;
   for (int a = 0; a < n; a++)
     for (int b = 0; b < n; b++) {
@@ -104,8 +104,8 @@ static int check_deck(const wvbi_fe_deck *d, wvbi_error *err) {
     return wvbi_error_set(err, WVBI_EINPUT, "deck stiffnesses must be > 0");
   for (size_t s = 0; s < d->n_supports; s++)
     if (d->supports[s].x < 0 || d->supports[s].x > d->length)
-      return wvbi_error_set(err, WVBI_EINPUT, "support %s at x = %g m is off the deck [0, %g]",
-                            d->supports[s].name, d->supports[s].x, d->length);
+      return wvbi_error_set(err, WVBI_EINPUT, "support %s at x = %g m is off the deck [0, %g]", d->supports[s].name,
+                            d->supports[s].x, d->length);
   return WVBI_OK;
 }
 
@@ -143,7 +143,10 @@ int wvbi_bridge_fe_system_build(const wvbi_fe_deck *d, wvbi_fe_system *sys, wvbi
   sys->x = mesh.x;
   sys->map = calloc(nd, sizeof *sys->map);
   long *map = sys->map;
-  if (!map) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto fail; }
+  if (!map) {
+    rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+    goto fail;
+  }
   for (size_t s = 0; s < d->n_supports; s++) {
     size_t node = nearest_node(&mesh, d->supports[s].x);
     for (int c = 0; c < WVBI_FE_NDOF; c++)
@@ -151,12 +154,18 @@ int wvbi_bridge_fe_system_build(const wvbi_fe_deck *d, wvbi_fe_system *sys, wvbi
   }
   size_t nf = 0;
   for (size_t i = 0; i < nd; i++) map[i] = (map[i] < 0) ? -1 : (long)nf++;
-  if (nf == 0) { rc = wvbi_error_set(err, WVBI_EINPUT, "every degree of freedom is fixed"); goto fail; }
+  if (nf == 0) {
+    rc = wvbi_error_set(err, WVBI_EINPUT, "every degree of freedom is fixed");
+    goto fail;
+  }
   sys->nf = nf;
   double *K = sys->K = calloc(nf * nf, sizeof *sys->K);
   sys->M = calloc(nf * nf, sizeof *sys->M);
   sys->top = malloc(nf * sizeof *sys->top);
-  if (!K || !sys->M || !sys->top) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto fail; }
+  if (!K || !sys->M || !sys->top) {
+    rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+    goto fail;
+  }
   for (size_t j = 0; j < nf; j++) sys->top[j] = j;
 
   for (size_t e = 0; e + 1 < nn; e++) {
@@ -225,16 +234,15 @@ static int fe_dsygvx(size_t n, fe_work *ws, double fmax_hz, size_t *found, wvbi_
   const double wmax = 2.0 * M_PI * fmax_hz;
   const lapack_int ln = (lapack_int)n;
   lapack_int m = 0;
-  lapack_int info = LAPACKE_dsygvx(LAPACK_COL_MAJOR, 1, 'V', 'V', 'U', ln, ws->K, ln, ws->M, ln, -1.0,
-                                   wmax * wmax, 0, 0, 2.0 * LAPACKE_dlamch('S'), &m, ws->w, ws->z, ln, ws->ifail);
-  if (info != 0)
-    return wvbi_error_set(err, WVBI_ENUMERIC, "eigen-solution failed (LAPACK dsygvx info %d)", (int)info);
+  lapack_int info = LAPACKE_dsygvx(LAPACK_COL_MAJOR, 1, 'V', 'V', 'U', ln, ws->K, ln, ws->M, ln, -1.0, wmax * wmax, 0,
+                                   0, 2.0 * LAPACKE_dlamch('S'), &m, ws->w, ws->z, ln, ws->ifail);
+  if (info != 0) return wvbi_error_set(err, WVBI_ENUMERIC, "eigen-solution failed (LAPACK dsygvx info %d)", (int)info);
   *found = (size_t)m;
   return WVBI_OK;
 }
 
-int wvbi_bridge_fe_system_eigen_dense(const wvbi_fe_system *sys, double fmax_hz, double **w2, double **Z,
-                                      size_t *count, wvbi_error *err) {
+int wvbi_bridge_fe_system_eigen_dense(const wvbi_fe_system *sys, double fmax_hz, double **w2, double **Z, size_t *count,
+                                      wvbi_error *err) {
   const size_t nf = sys->nf;
   *w2 = NULL;
   *Z = NULL;
@@ -270,8 +278,10 @@ static size_t fe_components(const wvbi_fe_system *sys, size_t *comp, size_t *par
       size_t ri = i, rj = j;
       while (parent[ri] != ri) ri = parent[ri] = parent[parent[ri]];
       while (parent[rj] != rj) rj = parent[rj] = parent[parent[rj]];
-      if (ri < rj) parent[rj] = ri;
-      else parent[ri] = rj;
+      if (ri < rj)
+        parent[rj] = ri;
+      else
+        parent[ri] = rj;
     }
   }
   /* Every parent is lower than its child: one ascending pass reaches the roots. */
@@ -342,8 +352,8 @@ static int fe_solve_components(const wvbi_fe_system *sys, double fmax_hz, size_t
 /* The motions that K and M do not couple (for the beam line: lateral, vertical,
  * torsional) are solved one component at a time: the same eigenpairs as one
  * dense solve (to round-off), at a fraction of its O(nf^3) cost. */
-int wvbi_bridge_fe_system_eigen(const wvbi_fe_system *sys, double fmax_hz, double **w2, double **Z,
-                                size_t *count, wvbi_error *err) {
+int wvbi_bridge_fe_system_eigen(const wvbi_fe_system *sys, double fmax_hz, double **w2, double **Z, size_t *count,
+                                wvbi_error *err) {
   const size_t nf = sys->nf;
   *w2 = NULL;
   *Z = NULL;
@@ -396,8 +406,7 @@ done:
   return rc;
 }
 
-int wvbi_bridge_fe_solve(const wvbi_fe_deck *d, double fmax_hz, double damping, wvbi_modes **out,
-                       wvbi_error *err) {
+int wvbi_bridge_fe_solve(const wvbi_fe_deck *d, double fmax_hz, double damping, wvbi_modes **out, wvbi_error *err) {
   *out = NULL;
   wvbi_fe_system sys;
   int rc = wvbi_bridge_fe_system_build(d, &sys, err);
@@ -407,12 +416,18 @@ int wvbi_bridge_fe_solve(const wvbi_fe_deck *d, double fmax_hz, double damping, 
   size_t found = 0;
   double *y = malloc(nf * sizeof *y);
   unsigned char *dof_of = calloc(nf, 1);
-  if (!y || !dof_of) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto done; }
+  if (!y || !dof_of) {
+    rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+    goto done;
+  }
   for (size_t g = 0; g < sys.nd; g++)
     if (sys.map[g] >= 0) dof_of[sys.map[g]] = (unsigned char)(g % WVBI_FE_NDOF);
   if ((rc = wvbi_bridge_fe_system_eigen(&sys, fmax_hz, &w2, &Z, &found, err))) goto done;
   wvbi_modes *m = wvbi_bridge_modes_alloc(nn, found);
-  if (!m) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto done; }
+  if (!m) {
+    rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+    goto done;
+  }
   memcpy(m->x, sys.x, nn * sizeof *m->x);
   for (size_t j = 0; j < found; j++) {
     const double *z = Z + j * nf;

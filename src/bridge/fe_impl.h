@@ -24,11 +24,11 @@ void wvbi_bridge_fe_system_free(wvbi_fe_system *sys);
  * ties by component (numbered by its lowest dof), then by rank within it; each
  * column of Z is zero outside its component. One component: exactly
  * wvbi_bridge_fe_system_eigen_dense. */
-int wvbi_bridge_fe_system_eigen(const wvbi_fe_system *sys, double fmax_hz, double **w2, double **Z,
-                                size_t *count, wvbi_error *err);
+int wvbi_bridge_fe_system_eigen(const wvbi_fe_system *sys, double fmax_hz, double **w2, double **Z, size_t *count,
+                                wvbi_error *err);
 
 /* The same from one dsygvx on the whole nf x nf system (the reference for the tests). */
-int wvbi_bridge_fe_system_eigen_dense(const wvbi_fe_system *sys, double fmax_hz, double **w2, double **Z,
-                                      size_t *count, wvbi_error *err);
+int wvbi_bridge_fe_system_eigen_dense(const wvbi_fe_system *sys, double fmax_hz, double **w2, double **Z, size_t *count,
+                                      wvbi_error *err);
 
 #endif

@@ -42,8 +42,7 @@ void wvbi_bridge_modes_free(wvbi_modes *m) {
   free(m);
 }
 
-int wvbi_bridge_modes_shape_at(const wvbi_modes *m, double x, double *out_p, double *out_h,
-                        double *out_a) {
+int wvbi_bridge_modes_shape_at(const wvbi_modes *m, double x, double *out_p, double *out_h, double *out_a) {
   const size_t nn = m->n_nodes;
   if (nn < 2 || x < m->x[0] || x > m->x[nn - 1]) {
     for (size_t j = 0; j < m->n_modes; j++) {
@@ -80,8 +79,7 @@ int wvbi_bridge_modes_select(wvbi_modes *m, const size_t *numbers, size_t n, wvb
   for (size_t k = 0; k < n; k++) {
     if (numbers[k] < 1 || numbers[k] > m->n_modes) {
       free(keep);
-      return wvbi_error_set(err, WVBI_EINPUT,
-                            "mode %zu does not exist: the model has modes 1..%zu", numbers[k],
+      return wvbi_error_set(err, WVBI_EINPUT, "mode %zu does not exist: the model has modes 1..%zu", numbers[k],
                             m->n_modes);
     }
     if (keep[numbers[k] - 1]) {
@@ -150,8 +148,11 @@ int wvbi_bridge_modes_independent(const wvbi_modes *m, double *condition, size_t
     }
   if (!rc) {
     const lapack_int info = LAPACKE_dsyev(LAPACK_COL_MAJOR, 'N', 'U', (lapack_int)n, G, (lapack_int)n, w);
-    if (info) rc = wvbi_error_set(err, WVBI_ENUMERIC, "modes: eigenvalues of the shapes' Gram matrix (LAPACK dsyev info %d)", (int)info);
-    else *condition = w[0] > 0.0 ? w[n - 1] / w[0] : INFINITY;
+    if (info)
+      rc = wvbi_error_set(err, WVBI_ENUMERIC, "modes: eigenvalues of the shapes' Gram matrix (LAPACK dsyev info %d)",
+                          (int)info);
+    else
+      *condition = w[0] > 0.0 ? w[n - 1] / w[0] : INFINITY;
   }
   free(u);
   free(G);

@@ -10,31 +10,40 @@
 static int parse_kind(const char *s, wvbi_mode_kind *k) {
   static const char *names[] = {"vertical", "lateral", "torsional", "coupled"};
   for (int i = 0; i < 4; i++)
-    if (strcmp(s, names[i]) == 0) { *k = (wvbi_mode_kind)i; return 1; }
+    if (strcmp(s, names[i]) == 0) {
+      *k = (wvbi_mode_kind)i;
+      return 1;
+    }
   return 0;
 }
 
-static int import_frequencies(const char *path, wvbi_csv_table *t,
-                              long cols[4], wvbi_error *err) {
+static int import_frequencies(const char *path, wvbi_csv_table *t, long cols[4], wvbi_error *err) {
   int rc = wvbi_io_csv_read(path, t, err);
   if (rc) return rc;
   static const char *names[4] = {"mode", "frequency_hz", "damping_ratio", "kind"};
   for (int i = 0; i < 4; i++) cols[i] = wvbi_io_csv_column(t, names[i]);
   if (cols[0] < 0 || cols[1] < 0)
-    return wvbi_error_set(err, WVBI_EINPUT, "%s:1: expected columns mode,frequency_hz[,damping_ratio[,kind]], found '%s%s'",
-                          path, t->header[0], t->n_cols > 1 ? ",..." : "");
+    return wvbi_error_set(err, WVBI_EINPUT,
+                          "%s:1: expected columns mode,frequency_hz[,damping_ratio[,kind]], found '%s%s'", path,
+                          t->header[0], t->n_cols > 1 ? ",..." : "");
   if (t->n_rows == 0) return wvbi_error_set(err, WVBI_EINPUT, "%s: no modes", path);
   return WVBI_OK;
 }
 
-int wvbi_bridge_modes_import(const char *freq_csv, const char *shapes_csv, double default_damping,
-                      wvbi_modes **out, wvbi_error *err) {
+int wvbi_bridge_modes_import(const char *freq_csv, const char *shapes_csv, double default_damping, wvbi_modes **out,
+                             wvbi_error *err) {
   *out = NULL;
   wvbi_csv_table ft, st;
   long fc[4];
   int rc = import_frequencies(freq_csv, &ft, fc, err);
-  if (rc) { wvbi_io_csv_table_free(&ft); return rc; }
-  if ((rc = wvbi_io_csv_read(shapes_csv, &st, err))) { wvbi_io_csv_table_free(&ft); return rc; }
+  if (rc) {
+    wvbi_io_csv_table_free(&ft);
+    return rc;
+  }
+  if ((rc = wvbi_io_csv_read(shapes_csv, &st, err))) {
+    wvbi_io_csv_table_free(&ft);
+    return rc;
+  }
   const size_t nm = ft.n_rows, nn = st.n_rows;
   wvbi_modes *m = NULL;
   if (strcmp(st.header[0], "x_m") != 0) {
@@ -52,7 +61,10 @@ int wvbi_bridge_modes_import(const char *freq_csv, const char *shapes_csv, doubl
     goto done;
   }
   m = wvbi_bridge_modes_alloc(nn, nm);
-  if (!m) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto done; }
+  if (!m) {
+    rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+    goto done;
+  }
   for (size_t j = 0; j < nm; j++) {
     double num, f, xi = default_damping;
     if ((rc = wvbi_io_csv_get_double(&ft, j, (size_t)fc[0], &num, err))) goto done;
@@ -63,14 +75,14 @@ int wvbi_bridge_modes_import(const char *freq_csv, const char *shapes_csv, doubl
     }
     if ((rc = wvbi_io_csv_get_double(&ft, j, (size_t)fc[1], &f, err))) goto done;
     if (!(f > 0) || (j > 0 && f < m->freq_hz[j - 1])) {
-      rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: frequency_hz must be > 0 and not decreasing, found %s",
-                          freq_csv, ft.line[j], ft.rows[j][fc[1]]);
+      rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: frequency_hz must be > 0 and not decreasing, found %s", freq_csv,
+                          ft.line[j], ft.rows[j][fc[1]]);
       goto done;
     }
     if (fc[2] >= 0 && (rc = wvbi_io_csv_get_double(&ft, j, (size_t)fc[2], &xi, err))) goto done;
     if (!(xi >= 0 && xi < 1)) {
-      rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: damping_ratio must be in [0, 1), found %g",
-                          freq_csv, fc[2] >= 0 ? ft.line[j] : 0, xi);
+      rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: damping_ratio must be in [0, 1), found %g", freq_csv,
+                          fc[2] >= 0 ? ft.line[j] : 0, xi);
       goto done;
     }
     m->freq_hz[j] = f;
@@ -97,8 +109,8 @@ int wvbi_bridge_modes_import(const char *freq_csv, const char *shapes_csv, doubl
   for (size_t i = 0; i < nn; i++) {
     if ((rc = wvbi_io_csv_get_double(&st, i, 0, &m->x[i], err))) goto done;
     if (i > 0 && !(m->x[i] > m->x[i - 1])) {
-      rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: x_m must be strictly increasing, found %s after %s",
-                          shapes_csv, st.line[i], st.rows[i][0], st.rows[i - 1][0]);
+      rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: x_m must be strictly increasing, found %s after %s", shapes_csv,
+                          st.line[i], st.rows[i][0], st.rows[i - 1][0]);
       goto done;
     }
     for (size_t j = 0; j < nm; j++)
@@ -106,12 +118,11 @@ int wvbi_bridge_modes_import(const char *freq_csv, const char *shapes_csv, doubl
         double *v = &m->phi[(j * nn + i) * 3 + c];
         if ((rc = wvbi_io_csv_get_double(&st, i, 1 + 3 * j + c, v, err))) goto done;
         if (!(fabs(*v) < WVBI_BRIDGE_MAX_SHAPE)) {
-          rc = wvbi_error_set(
-              err, WVBI_EINPUT,
-              "%s:%zu: column '%s': %g is not a mass-normalised shape value (expected |value| < %g %s: "
-              "PhiT M Phi = I; normalised to a unit maximum, or to another unit?)",
-              shapes_csv, st.line[i], st.header[1 + 3 * j + c], *v, WVBI_BRIDGE_MAX_SHAPE,
-              c == 2 ? "rad/sqrt(kg m2)" : "m/sqrt(kg)");
+          rc = wvbi_error_set(err, WVBI_EINPUT,
+                              "%s:%zu: column '%s': %g is not a mass-normalised shape value (expected |value| < %g %s: "
+                              "PhiT M Phi = I; normalised to a unit maximum, or to another unit?)",
+                              shapes_csv, st.line[i], st.header[1 + 3 * j + c], *v, WVBI_BRIDGE_MAX_SHAPE,
+                              c == 2 ? "rad/sqrt(kg m2)" : "m/sqrt(kg)");
           goto done;
         }
       }
@@ -119,11 +130,10 @@ int wvbi_bridge_modes_import(const char *freq_csv, const char *shapes_csv, doubl
   /* A mode with no motion on the deck is neither excited nor felt: a column mix-up. */
   for (size_t j = 0; j < nm; j++) {
     size_t k = 0;
-    while (k < 3 * nn && m->phi[j * 3 * nn + k] == 0.0)
-      k++;
+    while (k < 3 * nn && m->phi[j * 3 * nn + k] == 0.0) k++;
     if (k == 3 * nn) {
-      rc = wvbi_error_set(err, WVBI_EINPUT, "%s: mode %zu (p_%zu, h_%zu, alpha_%zu) is zero at every node",
-                          shapes_csv, j + 1, j + 1, j + 1, j + 1);
+      rc = wvbi_error_set(err, WVBI_EINPUT, "%s: mode %zu (p_%zu, h_%zu, alpha_%zu) is zero at every node", shapes_csv,
+                          j + 1, j + 1, j + 1, j + 1);
       goto done;
     }
   }
@@ -136,8 +146,7 @@ done:
   return rc;
 }
 
-int wvbi_bridge_modes_export(const wvbi_modes *m, const char *freq_csv, const char *shapes_csv,
-                      wvbi_error *err) {
+int wvbi_bridge_modes_export(const wvbi_modes *m, const char *freq_csv, const char *shapes_csv, wvbi_error *err) {
   wvbi_csv_writer w;
   int rc = wvbi_io_csv_open(&w, freq_csv, err);
   if (rc) return rc;

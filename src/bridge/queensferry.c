@@ -9,25 +9,19 @@
 
 #include "wvbi/bridge.h"
 
-#define F {WVBI_RESTRAINT_FREE, 0.0}
-#define X {WVBI_RESTRAINT_FIXED, 0.0}
+#define F                                                                                                              \
+  { WVBI_RESTRAINT_FREE, 0.0 }
+#define X                                                                                                              \
+  { WVBI_RESTRAINT_FIXED, 0.0 }
 
 /* dof order: p, dp/dx, h, dh/dx, alpha */
 static wvbi_support qf_supports[] = {
-    {"A1", 0.0, {X, F, X, F, X}},
-    {"P1", 112.6, {X, F, X, F, X}},
-    {"P2", 225.2, {X, F, X, F, X}},
-    {"P3", 337.8, {X, F, X, F, X}},
-    {"P4", 450.4, {X, F, X, F, X}},
-    {"P5", 563.0, {X, F, X, F, X}},
-    {"P6", 675.6, {X, F, X, F, X}},
-    {"P7", 788.2, {X, F, X, F, X}},
-    {"P8", 898.7, {X, F, X, F, X}},
+    {"A1", 0.0, {X, F, X, F, X}},    {"P1", 112.6, {X, F, X, F, X}},  {"P2", 225.2, {X, F, X, F, X}},
+    {"P3", 337.8, {X, F, X, F, X}},  {"P4", 450.4, {X, F, X, F, X}},  {"P5", 563.0, {X, F, X, F, X}},
+    {"P6", 675.6, {X, F, X, F, X}},  {"P7", 788.2, {X, F, X, F, X}},  {"P8", 898.7, {X, F, X, F, X}},
     {"T1", 1009.2, {X, F, F, F, X}}, /* vertical carried by the stays */
     {"T2", 1659.2, {X, F, X, F, X}}, /* deck fixed to the central tower */
-    {"T3", 2309.2, {X, F, F, F, X}},
-    {"P9", 2419.7, {X, F, X, F, X}},
-    {"P10", 2530.2, {X, F, X, F, X}},
+    {"T3", 2309.2, {X, F, F, F, X}}, {"P9", 2419.7, {X, F, X, F, X}}, {"P10", 2530.2, {X, F, X, F, X}},
     {"A2", 2643.0, {X, F, X, F, X}},
 };
 
@@ -51,8 +45,8 @@ static wvbi_cable_set qf_cables[] = {
 static const wvbi_fe_deck qf_deck = {
     .length = 2643.0,
     .element_length = 10.0,
-    .mass = 28000.0,          /* kg/m: steel box + 39.8 m concrete slab (assumption) */
-    .mass_moment = 3.8e6,     /* kg m^2/m ~ m (B^2 + D^2)/12 (assumption) */
+    .mass = 28000.0,      /* kg/m: steel box + 39.8 m concrete slab (assumption) */
+    .mass_moment = 3.8e6, /* kg m^2/m ~ m (B^2 + D^2)/12 (assumption) */
     .ei_vertical = 3.0e12,
     .ei_lateral = 3.16e13,
     .gj = 1.0e12,

@@ -4,8 +4,8 @@
 
 #include <stdint.h>
 
-#include "wvbi/core.h"
 #include "wvbi/adapt.h"
+#include "wvbi/core.h"
 #include "wvbi/scenario.h"
 
 /* Exit codes: 0 success, 1 failure while running, 2 bad usage or bad input. */

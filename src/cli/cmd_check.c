@@ -6,13 +6,12 @@
 #include "wvbi/study.h"
 #include "wvbi/vehicle.h"
 
-static const char *check_help =
-    "usage: wvbi check SCENARIO.yaml\n"
-    "\n"
-    "Validates the scenario (keys, types, values, files) and builds the bridge\n"
-    "modes, then prints what would run: bridge, modes, lengths, traffic (for a\n"
-    "convoy, the natural frequencies of its vehicle on a rigid road), records.\n"
-    "Errors are printed as file:line:column: key: message; exit code 2.\n";
+static const char *check_help = "usage: wvbi check SCENARIO.yaml\n"
+                                "\n"
+                                "Validates the scenario (keys, types, values, files) and builds the bridge\n"
+                                "modes, then prints what would run: bridge, modes, lengths, traffic (for a\n"
+                                "convoy, the natural frequencies of its vehicle on a rigid road), records.\n"
+                                "Errors are printed as file:line:column: key: message; exit code 2.\n";
 
 static const char *model_name(wvbi_bridge_model m) {
   switch (m) {
@@ -42,24 +41,22 @@ static void describe(const wvbi_scenario *s, const wvbi_modes *m) {
   const wvbi_deck_geometry *g = &s->deck;
   printf("scenario   %s (%s)\n", s->name, s->path);
   printf("bridge     %s\n", model_name(s->bridge.model));
-  printf("  deck     %.1f m long, %.1f m wide, %zu nodes; platforms %.0f m + %.0f m; joints %.2f m\n",
-         g->length, g->width, m->n_nodes, g->platform_upstream, g->platform_downstream, g->joint_length);
-  printf("  modes    %zu up to %.2f Hz (%.3f .. %.3f Hz)\n", m->n_modes, s->bridge.max_frequency_hz,
-         m->freq_hz[0], m->freq_hz[m->n_modes - 1]);
+  printf("  deck     %.1f m long, %.1f m wide, %zu nodes; platforms %.0f m + %.0f m; joints %.2f m\n", g->length,
+         g->width, m->n_nodes, g->platform_upstream, g->platform_downstream, g->joint_length);
+  printf("  modes    %zu up to %.2f Hz (%.3f .. %.3f Hz)\n", m->n_modes, s->bridge.max_frequency_hz, m->freq_hz[0],
+         m->freq_hz[m->n_modes - 1]);
   size_t count[4] = {0};
   for (size_t j = 0; j < m->n_modes; j++) count[m->kind[j]]++;
-  printf("           %zu vertical, %zu lateral, %zu torsional, %zu coupled\n", count[0], count[1],
-         count[2], count[3]);
+  printf("           %zu vertical, %zu lateral, %zu torsional, %zu coupled\n", count[0], count[1], count[2], count[3]);
   printf("  lanes    %zu per direction, %.2f m wide, %s-hand traffic; centres at", g->lanes_per_direction,
          g->lane_width, g->left_hand ? "left" : "right");
   for (size_t l = 0; l < g->n_lanes; l++) printf(" %+.2f", g->lanes[l].e);
   printf(" m\n  sidewalks");
   for (size_t k = 0; k < g->n_sidewalks; k++) printf(" %+.2f", g->sidewalk_e[k]);
   printf(" m\n");
-  printf("wind       U = %.1f m/s, I = %.0f/%.0f/%.0f %%, L = %.0f/%.0f/%.0f m, %.0f s\n",
-         s->wind.mean_speed, 100 * s->wind.intensity[0], 100 * s->wind.intensity[1],
-         100 * s->wind.intensity[2], s->wind.length[0], s->wind.length[1], s->wind.length[2],
-         s->wind.duration);
+  printf("wind       U = %.1f m/s, I = %.0f/%.0f/%.0f %%, L = %.0f/%.0f/%.0f m, %.0f s\n", s->wind.mean_speed,
+         100 * s->wind.intensity[0], 100 * s->wind.intensity[1], 100 * s->wind.intensity[2], s->wind.length[0],
+         s->wind.length[1], s->wind.length[2], s->wind.duration);
   printf("pavement   road %s (G_d(n0) = %.3g m^3), %s correlation, n in [%g, %g] cycles/m, dr = %g m\n",
          s->pavement.road, wvbi_adapt_road_gd0(s->pavement.road, s->pavement.gd0),
          s->pavement.correlation == WVBI_CORR_NONE ? "no" : wvbi_scenario_correlation_name(s->pavement.correlation),
@@ -69,15 +66,18 @@ static void describe(const wvbi_scenario *s, const wvbi_modes *m) {
     printf(": %zu x %s at %.0f m, %.0f km/h, %s lane %zu (e = %+.2f m)", s->traffic.convoy.count,
            s->traffic.convoy.model, s->traffic.convoy.spacing, s->traffic.convoy.speed_kmh,
            s->traffic.convoy.direction == WVBI_FORWARD ? "forward" : "backward", s->traffic.convoy.lane,
-           g->lanes[(s->traffic.convoy.direction == WVBI_FORWARD ? 0 : g->lanes_per_direction) + s->traffic.convoy.lane].e);
+           g->lanes[(s->traffic.convoy.direction == WVBI_FORWARD ? 0 : g->lanes_per_direction) + s->traffic.convoy.lane]
+               .e);
   else if (s->traffic.kind == WVBI_TRAFFIC_SUMO)
     printf(": %s", s->traffic.sumocfg);
   if (s->traffic.kind == WVBI_TRAFFIC_CONVOY) print_vehicle_frequencies(s->traffic.convoy.model);
   printf("\nanalysis   dt = %g s, ", s->analysis.dt);
-  if (s->analysis.records_auto) printf("records auto (target W95 %.2f, at most %zu)", s->assessment.target_w95, s->analysis.max_records);
-  else printf("%zu records", s->analysis.records);
-  printf(", seed %llu, Newmark beta %.3g gamma %.3g\n", (unsigned long long)s->analysis.seed,
-         s->analysis.newmark_beta, s->analysis.newmark_gamma);
+  if (s->analysis.records_auto)
+    printf("records auto (target W95 %.2f, at most %zu)", s->assessment.target_w95, s->analysis.max_records);
+  else
+    printf("%zu records", s->analysis.records);
+  printf(", seed %llu, Newmark beta %.3g gamma %.3g\n", (unsigned long long)s->analysis.seed, s->analysis.newmark_beta,
+         s->analysis.newmark_gamma);
   printf("output     %s\n", s->output.dir);
 }
 

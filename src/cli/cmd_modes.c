@@ -6,15 +6,14 @@
 #include "cli/cli.h"
 #include "wvbi/io.h"
 
-static const char *modes_help =
-    "usage: wvbi modes SCENARIO.yaml [--out DIR] [--no-plot]\n"
-    "\n"
-    "Builds the bridge modes of the scenario and writes in DIR (default: the\n"
-    "scenario's output folder + /modes):\n"
-    "  frequencies.csv  mode,frequency_hz,damping_ratio,kind\n"
-    "  shapes.csv       x_m then p_<mode>,h_<mode>,alpha_<mode> (mass-normalised)\n"
-    "  modes.gp         gnuplot script of the first six modes, and modes.png\n"
-    "Both CSV files can be re-imported with bridge.model: import.\n";
+static const char *modes_help = "usage: wvbi modes SCENARIO.yaml [--out DIR] [--no-plot]\n"
+                                "\n"
+                                "Builds the bridge modes of the scenario and writes in DIR (default: the\n"
+                                "scenario's output folder + /modes):\n"
+                                "  frequencies.csv  mode,frequency_hz,damping_ratio,kind\n"
+                                "  shapes.csv       x_m then p_<mode>,h_<mode>,alpha_<mode> (mass-normalised)\n"
+                                "  modes.gp         gnuplot script of the first six modes, and modes.png\n"
+                                "Both CSV files can be re-imported with bridge.model: import.\n";
 
 static char *plot_script(const wvbi_scenario *s, const wvbi_modes *m) {
   size_t cap = 16384, n = 0;
@@ -78,8 +77,10 @@ int cli_modes(int argc, char **argv) {
   char *gp_path = wvbi_core_path_join(dir, "modes.gp");
   if (gp && gp_path && !(rc = wvbi_io_write_text(gp_path, gp, &err)) && plot) {
     wvbi_error perr = {0};
-    if (wvbi_io_run_gnuplot(dir, "modes.gp", &perr)) cli_report("modes", &perr);
-    else printf("wrote %s/modes.png\n", dir);
+    if (wvbi_io_run_gnuplot(dir, "modes.gp", &perr))
+      cli_report("modes", &perr);
+    else
+      printf("wrote %s/modes.png\n", dir);
   }
   free(gp_path);
 done:

@@ -30,31 +30,30 @@ static char *plot_script(const char *csv, int filtered, int all) {
   base = base ? base + 1 : csv;
   char png[512];
   snprintf(png, sizeof png, "%.*s.png", (int)(strlen(base) > 4 ? strlen(base) - 4 : strlen(base)), base);
-  int n = snprintf(buf, 4096,
-                   "# Road surface record: edit and rerun with `gnuplot %.*s.gp`.\n"
-                   "set terminal pngcairo size 1400,800 font ',10'\nset output '%s'\n"
-                   "set datafile separator ','\nset key top right\nset grid\n"
-                   "set xlabel 'x from A1 [m]'\nset ylabel 'r [mm]'\n"
-                   "set multiplot layout 2,1\n"
-                   "set title 'Whole length: upstream platform, deck, downstream platform'\n"
-                   "plot '%s' every 20::1 using 1:($2*1000) with lines lw 1 title '%s'%s\n"
-                   "set title 'Joint A1 (flat segment at x = 0)'\nset xrange [-6:6]\n"
-                   "plot '%s' every ::1 using 1:($2*1000) with lines lw 2 title '%s'%s%s\n"
-                   "unset multiplot\n",
-                   (int)(strlen(base) > 4 ? strlen(base) - 4 : strlen(base)), base, png, base,
-                   all ? "first line" : "leeward",
-                   all ? "" : ", '' every 20::1 using 1:($3*1000) with lines lw 1 title 'windward'",
-                   base, all ? "first line" : "leeward",
-                   all ? "" : ", '' every ::1 using 1:($3*1000) with lines lw 2 title 'windward'",
-                   filtered ? ", '' every ::1 using 1:($4*1000) with lines lw 2 dt 2 title 'leeward, disk filter', "
-                              "'' every ::1 using 1:($5*1000) with lines lw 2 dt 2 title 'windward, disk filter'"
-                            : "");
+  int n = snprintf(
+      buf, 4096,
+      "# Road surface record: edit and rerun with `gnuplot %.*s.gp`.\n"
+      "set terminal pngcairo size 1400,800 font ',10'\nset output '%s'\n"
+      "set datafile separator ','\nset key top right\nset grid\n"
+      "set xlabel 'x from A1 [m]'\nset ylabel 'r [mm]'\n"
+      "set multiplot layout 2,1\n"
+      "set title 'Whole length: upstream platform, deck, downstream platform'\n"
+      "plot '%s' every 20::1 using 1:($2*1000) with lines lw 1 title '%s'%s\n"
+      "set title 'Joint A1 (flat segment at x = 0)'\nset xrange [-6:6]\n"
+      "plot '%s' every ::1 using 1:($2*1000) with lines lw 2 title '%s'%s%s\n"
+      "unset multiplot\n",
+      (int)(strlen(base) > 4 ? strlen(base) - 4 : strlen(base)), base, png, base, all ? "first line" : "leeward",
+      all ? "" : ", '' every 20::1 using 1:($3*1000) with lines lw 1 title 'windward'", base,
+      all ? "first line" : "leeward", all ? "" : ", '' every ::1 using 1:($3*1000) with lines lw 2 title 'windward'",
+      filtered ? ", '' every ::1 using 1:($4*1000) with lines lw 2 dt 2 title 'leeward, disk filter', "
+                 "'' every ::1 using 1:($5*1000) with lines lw 2 dt 2 title 'windward, disk filter'"
+               : "");
   (void)n;
   return buf;
 }
 
-static int write_csv(const char *path, const wvbi_surface *s, const wvbi_surface_spec *sp, long lee,
-                     long win, int all, wvbi_error *err) {
+static int write_csv(const char *path, const wvbi_surface *s, const wvbi_surface_spec *sp, long lee, long win, int all,
+                     wvbi_error *err) {
   wvbi_csv_writer w;
   int rc = wvbi_io_csv_open(&w, path, err);
   if (rc) return rc;
@@ -93,7 +92,8 @@ static int write_csv(const char *path, const wvbi_surface *s, const wvbi_surface
 
 int cli_pavement(int argc, char **argv) {
   enum { O_RECORD, O_LANE, O_DIRECTION, O_CORR, O_LINES, O_OUT, N_OPT };
-  static const cli_option opts[N_OPT] = {{"record", 1}, {"lane", 1}, {"direction", 1}, {"correlation", 1}, {"lines", 1}, {"out", 1}};
+  static const cli_option opts[N_OPT] = {{"record", 1},      {"lane", 1},  {"direction", 1},
+                                         {"correlation", 1}, {"lines", 1}, {"out", 1}};
   const char *val[N_OPT], *scenario = NULL;
   size_t n_pos = 0;
   int prc = cli_parse(argc, argv, "pavement", opts, N_OPT, pavement_help, val, &scenario, 1, &n_pos);
@@ -107,7 +107,8 @@ int cli_pavement(int argc, char **argv) {
   }
   const int all = val[O_LINES] != NULL;
   if (!scenario || record < 1) {
-    fprintf(stderr, "wvbi pavement: %s\n\n%s", !scenario ? "a scenario is required" : "--record R (>= 1) is required", pavement_help);
+    fprintf(stderr, "wvbi pavement: %s\n\n%s", !scenario ? "a scenario is required" : "--record R (>= 1) is required",
+            pavement_help);
     return CLI_USAGE;
   }
   wvbi_error err = {0};
@@ -120,21 +121,33 @@ int cli_pavement(int argc, char **argv) {
   if (!rc) rc = wvbi_adapt_modes(s, &m, &err); /* deck length of imported models */
   if (rc) goto done;
   if (corr) {
-    if (strcmp(corr, "isotropic") == 0) s->pavement.correlation = WVBI_CORR_ISOTROPIC;
-    else if (strcmp(corr, "full") == 0) s->pavement.correlation = WVBI_CORR_FULL;
-    else if (strcmp(corr, "none") == 0) s->pavement.correlation = WVBI_CORR_NONE;
-    else { rc = wvbi_error_set(&err, WVBI_EINPUT, "--correlation: expected isotropic, full or none, found '%s'", corr); goto done; }
+    if (strcmp(corr, "isotropic") == 0)
+      s->pavement.correlation = WVBI_CORR_ISOTROPIC;
+    else if (strcmp(corr, "full") == 0)
+      s->pavement.correlation = WVBI_CORR_FULL;
+    else if (strcmp(corr, "none") == 0)
+      s->pavement.correlation = WVBI_CORR_NONE;
+    else {
+      rc = wvbi_error_set(&err, WVBI_EINPUT, "--correlation: expected isotropic, full or none, found '%s'", corr);
+      goto done;
+    }
   }
   wvbi_direction dir_v = s->traffic.convoy.direction;
   if (dir_arg) {
-    if (strcmp(dir_arg, "forward") == 0) dir_v = WVBI_FORWARD;
-    else if (strcmp(dir_arg, "backward") == 0) dir_v = WVBI_BACKWARD;
-    else { rc = wvbi_error_set(&err, WVBI_EINPUT, "--direction: expected forward or backward, found '%s'", dir_arg); goto done; }
+    if (strcmp(dir_arg, "forward") == 0)
+      dir_v = WVBI_FORWARD;
+    else if (strcmp(dir_arg, "backward") == 0)
+      dir_v = WVBI_BACKWARD;
+    else {
+      rc = wvbi_error_set(&err, WVBI_EINPUT, "--direction: expected forward or backward, found '%s'", dir_arg);
+      goto done;
+    }
   }
   if (lane < 0) lane = (long)s->traffic.convoy.lane;
   if ((size_t)lane >= s->deck.lanes_per_direction) {
-    rc = wvbi_error_set(&err, WVBI_EINPUT, "--lane: lane %ld does not exist: the deck has lanes 0..%zu in each direction",
-                        lane, s->deck.lanes_per_direction - 1);
+    rc = wvbi_error_set(&err, WVBI_EINPUT,
+                        "--lane: lane %ld does not exist: the deck has lanes 0..%zu in each direction", lane,
+                        s->deck.lanes_per_direction - 1);
     goto done;
   }
   const double b = REFERENCE_HALF_TRACK, radius = s->pavement.wheel_radius;
@@ -154,11 +167,15 @@ int cli_pavement(int argc, char **argv) {
   if ((rc = wvbi_core_mkdir_p(dir, &err))) goto done;
   if ((rc = write_csv(path, surf, &sp, lee, win, all, &err))) goto done;
   printf("wrote %s: record %ld, road %s, %s correlation, %zu points from x = %g to %g m%s\n", path, record,
-         s->pavement.road, corr ? corr : (s->pavement.correlation == WVBI_CORR_ISOTROPIC ? "isotropic" : s->pavement.correlation == WVBI_CORR_FULL ? "full" : "no"),
+         s->pavement.road,
+         corr ? corr
+              : (s->pavement.correlation == WVBI_CORR_ISOTROPIC ? "isotropic"
+                 : s->pavement.correlation == WVBI_CORR_FULL    ? "full"
+                                                                : "no"),
          surf->n_points, sp.x_start, sp.x_end, all ? "" : "");
   if (!all)
-    printf("  lane %s %ld: leeward line y = %+.3f m, windward y = %+.3f m\n", dir_v == WVBI_FORWARD ? "forward" : "backward",
-           lane, ln->e + b, ln->e - b);
+    printf("  lane %s %ld: leeward line y = %+.3f m, windward y = %+.3f m\n",
+           dir_v == WVBI_FORWARD ? "forward" : "backward", lane, ln->e + b, ln->e - b);
   char *gp = plot_script(path, surf->n_radii > 0 && !all, all);
   char gp_path[4096];
   snprintf(gp_path, sizeof gp_path, "%.*s.gp", (int)(strlen(path) > 4 ? strlen(path) - 4 : strlen(path)), path);

@@ -37,11 +37,12 @@ static const char *run_help =
     "Formats: docs/formats.md.\n";
 
 enum { O_OUT, O_RECORDS, O_WIND_SPEED, O_SPEED, O_SEED, O_MEM, O_SETUP, N_OPT };
-static const cli_option run_opts[N_OPT] = {{"out", 1},  {"records", 1}, {"wind-speed", 1}, {"speed-kmh", 1},
+static const cli_option run_opts[N_OPT] = {{"out", 1},  {"records", 1},    {"wind-speed", 1}, {"speed-kmh", 1},
                                            {"seed", 1}, {"max-memory", 1}, {"setup-only", 0}};
 
 static void print_summary(const wvbi_results_set *rs) {
-  printf("mean peak ratios over %zu record(s) at U = %g m/s (>= 1: unsafe or uncomfortable):\n", rs->n_records, rs->u[0]);
+  printf("mean peak ratios over %zu record(s) at U = %g m/s (>= 1: unsafe or uncomfortable):\n", rs->n_records,
+         rs->u[0]);
   printf("  %8s %9s %9s %9s %9s %9s %9s %9s\n", "V [km/h]", "accident", "overturn", "sideslip", "comf_cen", "comf_drv",
          "ped_lat", "ped_vert");
   for (size_t i = 0; i < rs->n_cases; i++) {
@@ -68,8 +69,8 @@ int cli_run(int argc, char **argv) {
   if (!q) return CLI_FAIL;
   int rc = wvbi_sweep_request_set(q, "mode", "run", &err);
   if (!rc) rc = wvbi_sweep_request_set(q, "scenario", scenario, &err);
-  static const char *const keys[N_OPT] = {"--out", "--records", "--wind-speed", "--speed-kmh", "--seed", "--max-memory",
-                                          "--setup-only"};
+  static const char *const keys[N_OPT] = {"--out",  "--records",    "--wind-speed", "--speed-kmh",
+                                          "--seed", "--max-memory", "--setup-only"};
   for (int k = 0; k < N_OPT && !rc; k++)
     if (val[k]) rc = wvbi_sweep_request_set(q, keys[k], val[k], &err);
   wvbi_sweep_options *o = wvbi_sweep_request_options(q);

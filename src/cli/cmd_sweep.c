@@ -42,9 +42,9 @@ static const char *sweep_help =
     "analyses are reused only where their content key matches) or another --out.\n";
 
 enum { O_U, O_V, O_RW, O_ROADS, O_CORR, O_RECORDS, O_OUT, O_THREADS, O_RESUME, O_MEM, N_OPT };
-static const cli_option sweep_opts[N_OPT] = {{"wind-speeds", 1}, {"speeds-kmh", 1}, {"wheel-radius", 1}, {"roads", 1},
-                                             {"correlations", 1}, {"records", 1}, {"out", 1}, {"threads", 1},
-                                             {"resume", 0}, {"max-memory", 1}};
+static const cli_option sweep_opts[N_OPT] = {
+    {"wind-speeds", 1}, {"speeds-kmh", 1}, {"wheel-radius", 1}, {"roads", 1},  {"correlations", 1},
+    {"records", 1},     {"out", 1},        {"threads", 1},      {"resume", 0}, {"max-memory", 1}};
 
 static int sweep_main(wvbi_sweep_request *q, int *argc, char ***argv) {
   wvbi_sweep_options *o = wvbi_sweep_request_options(q);
@@ -69,12 +69,14 @@ static int sweep_main(wvbi_sweep_request *q, int *argc, char ***argv) {
   int rc = wvbi_sweep_request_run(q, &err);
   const wvbi_sweep_report *rep = wvbi_sweep_request_report(q);
   if (rank == 0) {
-    if (rc) cli_report("sweep", &err);
+    if (rc)
+      cli_report("sweep", &err);
     else if (rep->interrupted)
-      fprintf(stderr, "wvbi sweep: interrupted: the finished analyses are kept (results of %zu complete record(s) written); "
-                      "rerun with --resume\n", rep->n_records);
-    else
-    {
+      fprintf(stderr,
+              "wvbi sweep: interrupted: the finished analyses are kept (results of %zu complete record(s) written); "
+              "rerun with --resume\n",
+              rep->n_records);
+    else {
       printf("wrote %s: cases.csv, summary.csv, cwc.csv%s%s\n", o->out, rep->n_failed ? "; failed analyses: " : "",
              rep->n_failed ? "see cases/*/r*.failed" : "");
       cli_warn_coupling("sweep", rep);
@@ -94,8 +96,10 @@ int cli_sweep(int argc, char **argv) {
   int prc = cli_parse(argc, argv, "sweep", sweep_opts, N_OPT, sweep_help, val, pos, 16, &n_pos);
   if (prc) return prc < 0 ? CLI_OK : prc;
   if (!n_pos || !val[O_RECORDS] || !val[O_OUT]) {
-    fprintf(stderr, "wvbi sweep: scenarios, --records and --out are required (and --wind-speeds, unless each scenario has "
-            "sweep.wind_speeds_ms)\n\n%s", sweep_help);
+    fprintf(stderr,
+            "wvbi sweep: scenarios, --records and --out are required (and --wind-speeds, unless each scenario has "
+            "sweep.wind_speeds_ms)\n\n%s",
+            sweep_help);
     return CLI_USAGE;
   }
   wvbi_error err = {0};
@@ -103,8 +107,9 @@ int cli_sweep(int argc, char **argv) {
   if (!q) return CLI_FAIL;
   int rc = WVBI_OK;
   for (size_t i = 0; i < n_pos && !rc; i++) rc = wvbi_sweep_request_set(q, "scenario", pos[i], &err);
-  static const char *const keys[N_OPT] = {"--wind-speeds", "--speeds-kmh", "--wheel-radius", "--roads", "--correlations",
-                                          "--records", "--out", "--threads", "--resume", "--max-memory"};
+  static const char *const keys[N_OPT] = {"--wind-speeds",  "--speeds-kmh", "--wheel-radius", "--roads",
+                                          "--correlations", "--records",    "--out",          "--threads",
+                                          "--resume",       "--max-memory"};
   for (int k = 0; k < N_OPT && !rc; k++)
     if (val[k]) rc = wvbi_sweep_request_set(q, keys[k], val[k], &err);
   wvbi_sweep_request_options(q)->stop = &cli_stop;

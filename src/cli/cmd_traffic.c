@@ -46,7 +46,10 @@ static int cli_traffic_inspect(int argc, char **argv);
 static int cli_traffic_demand(int argc, char **argv);
 
 int cli_traffic(int argc, char **argv) {
-  if (argc >= 2 && cli_is_help(argv[1])) { fputs(traffic_help, stdout); return CLI_OK; }
+  if (argc >= 2 && cli_is_help(argv[1])) {
+    fputs(traffic_help, stdout);
+    return CLI_OK;
+  }
   if (argc >= 2 && strcmp(argv[1], "inspect") == 0) return cli_traffic_inspect(argc - 1, argv + 1);
   if (argc >= 2 && strcmp(argv[1], "demand") == 0) return cli_traffic_demand(argc - 1, argv + 1);
   if (argc < 2 || strcmp(argv[1], "record") != 0) {
@@ -62,7 +65,10 @@ int cli_traffic(int argc, char **argv) {
   double U = val[1] ? cli_parse_wind_speed(val[1], "--wind-speed") : -1;
   const int seed_given = val[2] != NULL;
   const uint64_t seed = seed_given ? cli_parse_seed(val[2], "--seed") : 0;
-  if (!scenario || !out) { fputs(traffic_help, stderr); return CLI_USAGE; }
+  if (!scenario || !out) {
+    fputs(traffic_help, stderr);
+    return CLI_USAGE;
+  }
   wvbi_error err = {0};
   wvbi_scenario *s = NULL;
   wvbi_modes *m = NULL;
@@ -77,8 +83,8 @@ int cli_traffic(int argc, char **argv) {
   if (U < 0) U = s->wind.mean_speed;
   char report[256] = "";
   if ((rc = wvbi_traffic_record(s, U, out, report, sizeof report, &err))) goto done;
-  printf("wrote %s: %.0f s of SUMO traffic; %s\n", out, s->analysis.duration > 0 ? s->analysis.duration : s->wind.duration,
-         report);
+  printf("wrote %s: %.0f s of SUMO traffic; %s\n", out,
+         s->analysis.duration > 0 ? s->analysis.duration : s->wind.duration, report);
 done:
   if (rc) cli_report("traffic", &err);
   wvbi_bridge_modes_free(m);
@@ -94,7 +100,10 @@ static int cli_traffic_inspect(int argc, char **argv) {
   size_t n_pos = 0;
   int prc = cli_parse(argc, argv, "traffic inspect", opts, 1, traffic_help, val, &scenario, 1, &n_pos);
   if (prc) return prc < 0 ? CLI_OK : prc;
-  if (!scenario) { fputs(traffic_help, stderr); return CLI_USAGE; }
+  if (!scenario) {
+    fputs(traffic_help, stderr);
+    return CLI_USAGE;
+  }
   wvbi_error err = {0};
   wvbi_scenario *s = NULL;
   int rc = wvbi_scenario_load(scenario, &s, &err);
@@ -112,16 +121,22 @@ static int cli_traffic_demand(int argc, char **argv) {
   size_t n_pos = 0;
   int prc = cli_parse(argc, argv, "traffic demand", opts, 1, traffic_help, val, &scenario, 1, &n_pos);
   if (prc) return prc < 0 ? CLI_OK : prc;
-  if (!scenario || !val[0]) { fputs(traffic_help, stderr); return CLI_USAGE; }
+  if (!scenario || !val[0]) {
+    fputs(traffic_help, stderr);
+    return CLI_USAGE;
+  }
   wvbi_error err = {0};
   wvbi_scenario *s = NULL;
   char routes[16384], report[512];
   int rc = wvbi_scenario_load(scenario, &s, &err);
-  if (!rc && !s->counts.file) rc = wvbi_error_set(&err, WVBI_EINPUT, "%s: traffic.counts: the scenario gives no counts", s->path);
+  if (!rc && !s->counts.file)
+    rc = wvbi_error_set(&err, WVBI_EINPUT, "%s: traffic.counts: the scenario gives no counts", s->path);
   if (!rc) rc = wvbi_core_mkdir_p(val[0], &err);
   if (!rc) rc = wvbi_traffic_demand_build(s, val[0], routes, sizeof routes, report, sizeof report, &err);
-  if (!rc) printf("%s\nroute files: %s\n", report, routes);
-  else cli_report("traffic demand", &err);
+  if (!rc)
+    printf("%s\nroute files: %s\n", report, routes);
+  else
+    cli_report("traffic demand", &err);
   wvbi_scenario_free(s);
   return cli_exit_code(rc);
 }

@@ -68,7 +68,8 @@ int cli_wind(int argc, char **argv) {
   const int have_u = val[O_U] != NULL;
   double U = have_u ? cli_parse_wind_speed(val[O_U], "--wind-speed") : -1;
   if (!scenario || record < 1) {
-    fprintf(stderr, "wvbi wind: %s\n\n%s", !scenario ? "a scenario is required" : "--record R (>= 1) is required", wind_help);
+    fprintf(stderr, "wvbi wind: %s\n\n%s", !scenario ? "a scenario is required" : "--record R (>= 1) is required",
+            wind_help);
     return CLI_USAGE;
   }
   wvbi_error err = {0};
@@ -130,7 +131,8 @@ int cli_wind(int argc, char **argv) {
       wvbi_io_csv_end_row(&w);
     }
   if ((rc = wvbi_io_csv_close(&w, &err))) goto done;
-  printf("wrote %s: record %ld, U = %g m/s, %zu points x %zu steps of %g s\n", path, record, U, np, rec->n_steps, rec->dt);
+  printf("wrote %s: record %ld, U = %g m/s, %zu points x %zu steps of %g s\n", path, record, U, np, rec->n_steps,
+         rec->dt);
   const char *base = strrchr(path, '/');
   base = base ? base + 1 : path;
   char png[600], gpn[600];

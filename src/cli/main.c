@@ -32,22 +32,20 @@ static const cli_command commands[] = {
 };
 
 static void usage(FILE *f) {
-  fprintf(f,
-          "usage: wvbi <command> [options]\n"
-          "\n"
-          "Wind-vehicle-bridge interaction with random road surfaces and real traffic.\n"
-          "\n"
-          "commands:\n");
+  fprintf(f, "usage: wvbi <command> [options]\n"
+             "\n"
+             "Wind-vehicle-bridge interaction with random road surfaces and real traffic.\n"
+             "\n"
+             "commands:\n");
   for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
     fprintf(f, "  %-13s %s\n", commands[i].name, commands[i].summary);
-  fprintf(f,
-          "\n"
-          "options:\n"
-          "  -h, --help     this help; 'wvbi <command> --help' for a command\n"
-          "  --version      print the version\n"
-          "\n"
-          "exit codes: 0 success, 1 failure while running, 2 bad usage or bad input\n"
-          "docs: README.md, docs/scenario.md, docs/model.md\n");
+  fprintf(f, "\n"
+             "options:\n"
+             "  -h, --help     this help; 'wvbi <command> --help' for a command\n"
+             "  --version      print the version\n"
+             "\n"
+             "exit codes: 0 success, 1 failure while running, 2 bad usage or bad input\n"
+             "docs: README.md, docs/scenario.md, docs/model.md\n");
 }
 
 int cli_is_help(const char *arg) { return strcmp(arg, "-h") == 0 || strcmp(arg, "--help") == 0; }
@@ -64,7 +62,8 @@ long cli_parse_long(const char *text, const char *option) {
 uint64_t cli_parse_seed(const char *text, const char *option) {
   unsigned long long v = 0;
   if (wvbi_core_parse_unsigned(text, UINT64_MAX, &v)) {
-    fprintf(stderr, "wvbi: %s: expected an integer in [0, %llu], found '%s'\n", option, (unsigned long long)UINT64_MAX, text);
+    fprintf(stderr, "wvbi: %s: expected an integer in [0, %llu], found '%s'\n", option, (unsigned long long)UINT64_MAX,
+            text);
     exit(CLI_USAGE);
   }
   return (uint64_t)v;
@@ -83,8 +82,8 @@ double cli_parse_double(const char *text, const char *option) {
 double cli_parse_wind_speed(const char *text, const char *option) {
   const double v = cli_parse_double(text, option);
   if (!(v >= 0 && v <= 100)) {
-    fprintf(stderr, "wvbi: %s: expected a wind speed in [0, 100] m/s (as wind.mean_speed_ms), found '%s'\n",
-            option, text);
+    fprintf(stderr, "wvbi: %s: expected a wind speed in [0, 100] m/s (as wind.mean_speed_ms), found '%s'\n", option,
+            text);
     exit(CLI_USAGE);
   }
   return v;
@@ -111,8 +110,10 @@ int cli_parse(int argc, char **argv, const char *cmd, const cli_option *opts, si
     }
     if (c == '?' || c == ':') {
       const char *a = argv[optind - 1];
-      if (c == ':') fprintf(stderr, "wvbi %s: option '%s' needs a value\n\n%s", cmd, a, help);
-      else fprintf(stderr, "wvbi %s: unknown or ambiguous option '%s'\n\n%s", cmd, a, help);
+      if (c == ':')
+        fprintf(stderr, "wvbi %s: option '%s' needs a value\n\n%s", cmd, a, help);
+      else
+        fprintf(stderr, "wvbi %s: unknown or ambiguous option '%s'\n\n%s", cmd, a, help);
       return CLI_USAGE;
     }
     values[c - 256] = opts[c - 256].has_value ? optarg : "";
@@ -162,7 +163,8 @@ void cli_stop_on_signal(void) { watched = 1; }
 static void on_signal(int sig) {
   const int n = wvbi_core_children_stop(sig);
   cli_stop = 1;
-  if (n) caught = 1;
+  if (n)
+    caught = 1;
   else if (!watched) { /* nothing to stop: the signal's default action */
     signal(sig, SIG_DFL);
     raise(sig);

@@ -26,7 +26,10 @@
 static size_t largest_prime_factor(size_t n) {
   size_t p = 1;
   for (size_t d = 2; d * d <= n; d++)
-    while (n % d == 0) { p = d; n /= d; }
+    while (n % d == 0) {
+      p = d;
+      n /= d;
+    }
   return n > 1 ? n : p;
 }
 
@@ -43,9 +46,9 @@ static size_t smooth_at_least(size_t n) {
 struct wvbi_core_dft {
   size_t n, M; /* M = 0: FFTW directly */
   fftw_plan p, fwd, bwd;
-  double *in;          /* direct: the plan's buffers */
+  double *in; /* direct: the plan's buffers */
   fftw_complex *out;
-  double complex *w;   /* Bluestein: chirp w_k, conj(w)'s spectrum over M, work */
+  double complex *w; /* Bluestein: chirp w_k, conj(w)'s spectrum over M, work */
   fftw_complex *B, *a;
 };
 
@@ -105,7 +108,8 @@ size_t wvbi_core_dft_length(const wvbi_core_dft *d) { return d->n; }
 
 int wvbi_core_dft_create(size_t n, wvbi_core_dft **out, wvbi_error *err) {
   *out = NULL;
-  if (!n || n > (size_t)INT_MAX / 2) return wvbi_error_set(err, WVBI_EINPUT, "DFT: expected a length of 1 to %d, found %zu", INT_MAX / 2, n);
+  if (!n || n > (size_t)INT_MAX / 2)
+    return wvbi_error_set(err, WVBI_EINPUT, "DFT: expected a length of 1 to %d, found %zu", INT_MAX / 2, n);
   wvbi_core_dft *d = pool_take(n);
   if (d) {
     *out = d;

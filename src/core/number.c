@@ -37,17 +37,14 @@ static int is_digit(char c) { return c >= '0' && c <= '9'; }
 static size_t decimal_span(const char *s) {
   size_t i = s[0] == '+' || s[0] == '-';
   size_t digits = 0;
-  for (; is_digit(s[i]); i++)
-    digits++;
+  for (; is_digit(s[i]); i++) digits++;
   if (s[i] == '.')
-    for (i++; is_digit(s[i]); i++)
-      digits++;
+    for (i++; is_digit(s[i]); i++) digits++;
   if (!digits) return 0;
   if (s[i] == 'e' || s[i] == 'E') {
     size_t j = i + 1 + (s[i + 1] == '+' || s[i + 1] == '-');
     if (is_digit(s[j])) {
-      while (is_digit(s[j]))
-        j++;
+      while (is_digit(s[j])) j++;
       i = j;
     }
   }

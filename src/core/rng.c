@@ -115,7 +115,8 @@ __attribute__((target("avx2"))) static void uniform_run_avx2(wvbi_rng_key key, u
     for (int v = 0; v < 2; v++) {
       /* bits = (c0 << 32 | c1) >> 11 = c0 << 21 | c1 >> 11: hi = its top 21 bits (c0 >> 11), lo its low 32 */
       const __m256i hi = _mm256_srli_epi64(c0[v], 11);
-      const __m256i lo = _mm256_and_si256(_mm256_or_si256(_mm256_slli_epi64(c0[v], 21), _mm256_srli_epi64(c1[v], 11)), lo32);
+      const __m256i lo =
+          _mm256_and_si256(_mm256_or_si256(_mm256_slli_epi64(c0[v], 21), _mm256_srli_epi64(c1[v], 11)), lo32);
       const __m256d dh = _mm256_sub_pd(_mm256_castsi256_pd(_mm256_or_si256(hi, magic)), two52);
       const __m256d dl = _mm256_sub_pd(_mm256_castsi256_pd(_mm256_or_si256(lo, magic)), two52);
       _mm256_storeu_pd(u + j + 4 * (size_t)v, _mm256_mul_pd(_mm256_add_pd(_mm256_mul_pd(dh, two32), dl), scale));

@@ -93,7 +93,7 @@ int wvbi_core_spawn(char *const argv[], const char *dir, const char *log, long *
   /* clang-tidy's vfork checks: the parent waiting for the exec is the point,
    * and the child makes only async-signal-safe calls (as glibc's own
    * posix_spawn child does) */
-  const pid_t p = vfork(); /* NOLINT(clang-analyzer-security.insecureAPI.vfork) */
+  const pid_t p = vfork();                                /* NOLINT(clang-analyzer-security.insecureAPI.vfork) */
   if (p == 0) child(argv, dir, log, parent, &mask, &err); /* NOLINT(clang-analyzer-unix.Vfork) */
   const int e = p < 0 ? errno : err;
   pthread_sigmask(SIG_SETMASK, &mask, NULL);

@@ -8,13 +8,11 @@
 
 const char *wvbi_status_str(int status) {
   switch (status) {
-#define WVBI_X_CASE(name, code, text) \
-  case code:                          \
-    return text;
+#define WVBI_X_CASE(name, code, text)                                                                                  \
+  case code: return text;
     WVBI_STATUS_LIST(WVBI_X_CASE)
 #undef WVBI_X_CASE
-  default:
-    return "unknown status";
+  default: return "unknown status";
   }
 }
 
@@ -31,17 +29,14 @@ static size_t shorten_words(char *s, size_t len) {
     if (is_blank(s[i]))
       j++;
     else
-      while (j < len && !is_blank(s[j]))
-        j++;
+      while (j < len && !is_blank(s[j])) j++;
     if (j - i <= WVBI_CORE_WORD_MAX) {
       memmove(s + o, s + i, j - i);
       o += j - i;
     } else {
       size_t head = WVBI_CORE_WORD_KEPT, tail = j - WVBI_CORE_WORD_KEPT;
-      while (head > 0 && is_continuation(s[i + head]))
-        head--;
-      while (tail < j && is_continuation(s[tail]))
-        tail++;
+      while (head > 0 && is_continuation(s[i + head])) head--;
+      while (tail < j && is_continuation(s[tail])) tail++;
       memmove(s + o, s + i, head);
       memcpy(s + o + head, "...", 3);
       memmove(s + o + head + 3, s + tail, j - tail);
@@ -66,10 +61,8 @@ static size_t fit(char *buf, size_t n, const char *s, size_t len) {
   }
   const size_t room = n - 1 - 5;
   size_t head = room / 2, tail = len - (room - head);
-  while (head > 0 && is_continuation(s[head]))
-    head--;
-  while (tail < len && is_continuation(s[tail]))
-    tail++;
+  while (head > 0 && is_continuation(s[head])) head--;
+  while (tail < len && is_continuation(s[tail])) tail++;
   memcpy(buf, s, head);
   memcpy(buf + head, " ... ", 5);
   memcpy(buf + head + 5, s + tail, len - tail + 1);

@@ -27,7 +27,10 @@ size_t wvbi_core_find_segment(const double *x, size_t n, double xq) {
   size_t lo = 0, hi = n - 1; /* invariant x[lo] <= xq < x[hi] */
   while (hi - lo > 1) {
     size_t mid = lo + (hi - lo) / 2;
-    if (x[mid] <= xq) lo = mid; else hi = mid;
+    if (x[mid] <= xq)
+      lo = mid;
+    else
+      hi = mid;
   }
   return lo;
 }
@@ -80,7 +83,11 @@ char *wvbi_core_read_file_max(const char *path, size_t max, const char *what, si
     n += got;
     if (n < cap - 1) break;
     char *nb = realloc(buf, cap * 2);
-    if (!nb) { free(buf); buf = NULL; break; }
+    if (!nb) {
+      free(buf);
+      buf = NULL;
+      break;
+    }
     buf = nb;
     cap *= 2;
   }
@@ -110,7 +117,7 @@ char *wvbi_core_read_file(const char *path, size_t *len, wvbi_error *err) {
 int wvbi_core_digest_file(const char *path, uint64_t out[2], size_t *len, wvbi_error *err) {
   FILE *f = open_input(path, err);
   if (!f) return WVBI_EINPUT; /* cannot open, or a folder */
-  enum { PIECE = 1 << 20 }; /* read in pieces: a recording is never whole in memory */
+  enum { PIECE = 1 << 20 };   /* read in pieces: a recording is never whole in memory */
   unsigned char *buf = malloc(PIECE);
   if (!buf) {
     fclose(f);
@@ -202,7 +209,8 @@ static void find_data(void) {
   exe[n > 0 ? n : 0] = '\0';
   Dl_info info;
   const char *lib = dladdr((const void *)data_dir, &info) && info.dli_fname ? info.dli_fname : NULL;
-  const char *from[4][2] = {{lib, WVBI_DATA_FROM_LIB}, {exe, WVBI_DATA_FROM_BIN}, {exe, "share/wvbi"}, {exe, "../share/wvbi"}};
+  const char *from[4][2] = {
+      {lib, WVBI_DATA_FROM_LIB}, {exe, WVBI_DATA_FROM_BIN}, {exe, "share/wvbi"}, {exe, "../share/wvbi"}};
   for (int k = 0; k < 4; k++)
     if (data_at(from[k][0], from[k][1], data_dir, sizeof data_dir)) return;
   data_dir[0] = '\0';
@@ -212,7 +220,8 @@ const char *wvbi_core_data_dir(void) {
   const char *env = getenv("WVBI_DATA");
   if (env && env[0]) return env;
   pthread_once(&data_once, find_data);
-  return data_dir[0] ? data_dir : "/nonexistent/wvbi-data (set WVBI_DATA to the folder of vehicles/, comfort/, gnuplot/)";
+  return data_dir[0] ? data_dir
+                     : "/nonexistent/wvbi-data (set WVBI_DATA to the folder of vehicles/, comfort/, gnuplot/)";
 }
 
 const char *wvbi_version(void) { return WVBI_VERSION; }
@@ -261,9 +270,12 @@ int wvbi_core_parse_list(const char *t, double *v, size_t *n, size_t max) {
     if (wvbi_core_parse_number_prefix(p, &x[0], &end) || x[0] < 0) return -1;
     if (*n == max) return -2;
     v[(*n)++] = x[0];
-    if (*end == ',' && end[1]) p = end + 1;
-    else if (*end == '\0') break;
-    else return -1;
+    if (*end == ',' && end[1])
+      p = end + 1;
+    else if (*end == '\0')
+      break;
+    else
+      return -1;
   }
   return *n ? 0 : -1;
 }
@@ -338,7 +350,10 @@ void wvbi_core_hash_hex(const wvbi_hash *h, char out[33]) {
  * allocation of another size releases every kept block first, so no more
  * memory is held than without them while blocks are in use. */
 #define KEPT_MAX 8
-static struct kept_block { void *p; size_t bytes; } kept[KEPT_MAX];
+static struct kept_block {
+  void *p;
+  size_t bytes;
+} kept[KEPT_MAX];
 static size_t n_kept;
 static pthread_mutex_t kept_lock = PTHREAD_MUTEX_INITIALIZER;
 

@@ -57,19 +57,19 @@
  * engine's own per-vehicle state. */
 typedef struct vslot {
   wvbi_engine_vehicle pub;
-  int cache;              /* index in the model cache */
+  int cache;                            /* index in the model cache */
   long line[WVBI_VEHICLE_MAX_CONTACTS]; /* road line of each contact (-1: flat) */
-  int radius_index;       /* filtered profile of the surface (-1: unfiltered) */
-  long col[WVBI_VEHICLE_MAX_CONTACTS];    /* each station's first column in the engine's P this step (-1: off the deck) */
-  size_t seg[WVBI_VEHICLE_MAX_CONTACTS];  /* deck segment of each station at the last step */
-  int on_deck[WVBI_VEHICLE_MAX_CONTACTS]; /* of each contact */
-  double ecc[WVBI_VEHICLE_MAX_CONTACTS];  /* eccentricity of each contact this step */
-  int touches_deck;       /* some contact is on the deck this step */
-  size_t wind_seg;        /* the wind record's segment at the last sample */
-  size_t aero_seg;        /* the aerodynamic table's segment at the last incidence */
-  double e_from;          /* lane change: from this eccentricity ... */
+  int radius_index;                     /* filtered profile of the surface (-1: unfiltered) */
+  long col[WVBI_VEHICLE_MAX_CONTACTS];  /* each station's first column in the engine's P this step (-1: off the deck) */
+  size_t seg[WVBI_VEHICLE_MAX_CONTACTS];     /* deck segment of each station at the last step */
+  int on_deck[WVBI_VEHICLE_MAX_CONTACTS];    /* of each contact */
+  double ecc[WVBI_VEHICLE_MAX_CONTACTS];     /* eccentricity of each contact this step */
+  int touches_deck;                          /* some contact is on the deck this step */
+  size_t wind_seg;                           /* the wind record's segment at the last sample */
+  size_t aero_seg;                           /* the aerodynamic table's segment at the last incidence */
+  double e_from;                             /* lane change: from this eccentricity ... */
   long line_from[WVBI_VEHICLE_MAX_CONTACTS]; /* ... and these road lines */
-  double lc_time;         /* time since the lane change started [s]; < 0: none */
+  double lc_time;                            /* time since the lane change started [s]; < 0: none */
   double rhs[WVBI_VEHICLE_MAX_DOF];          /* every tyre on the road, without the contact inputs */
   double off_z[WVBI_VEHICLE_MAX_CONTACTS];   /* what a lifted tyre takes off rhs: c_z u_c + W ... */
   double off_y[WVBI_VEHICLE_MAX_CONTACTS];   /* ... and c_y u_c laterally (u_c: Newmark velocity terms) */
@@ -77,9 +77,9 @@ typedef struct vslot {
   double uc_v[WVBI_VEHICLE_MAX_CONTACTS], uc_l[WVBI_VEHICLE_MAX_CONTACTS]; /* (h + e alpha) . u_c, p . u_c this step */
   double uy[WVBI_VEHICLE_MAX_CONTACTS];      /* lateral contact inputs of the last solve */
   double y_patch[WVBI_VEHICLE_MAX_CONTACTS]; /* lateral offset of each tyre's patch from the road point */
-  unsigned cand;          /* contact state solved for this step (bit c: wheel c off the road) */
-  unsigned frozen;        /* wheels that lifted during this step: they do not land before it ends */
-  double qn[WVBI_VEHICLE_MAX_DOF]; /* the new displacements of its last solve this step */
+  unsigned cand;                             /* contact state solved for this step (bit c: wheel c off the road) */
+  unsigned frozen;                           /* wheels that lifted during this step: they do not land before it ends */
+  double qn[WVBI_VEHICLE_MAX_DOF];           /* the new displacements of its last solve this step */
 } vslot;
 
 #define N_STATES (1u << WVBI_VEHICLE_MAX_CONTACTS)
@@ -100,26 +100,26 @@ typedef struct model_cache {
 
 struct wvbi_engine {
   wvbi_engine_config cfg;
-  size_t nm;           /* modes */
-  size_t ld;           /* rows of P, Kinv and G and length of the vectors they multiply: nm rounded up to a
-                          multiple of 4, zeros below nm (the products run in whole vectors) */
-  double L;            /* deck length */
+  size_t nm; /* modes */
+  size_t ld; /* rows of P, Kinv and G and length of the vectors they multiply: nm rounded up to a
+                multiple of 4, zeros below nm (the products run in whole vectors) */
+  double L;  /* deck length */
   double a0, a1, a2, a3, a4, a5;
   double t;
   long step;
   int last_iter;
   double *q, *qd, *qdd, *qn, *qprev_iter, *rhs, *force, *uc;
-  double *Khat;        /* LU of the bridge effective matrix */
-  int diagonal;        /* no deck wind forces: Khat and Ctot are diagonal (the modes decouple) */
+  double *Khat;          /* LU of the bridge effective matrix */
+  int diagonal;          /* no deck wind forces: Khat and Ctot are diagonal (the modes decouple) */
   double *kdiag, *cdiag; /* their diagonals then */
   double *sh, *sa, *sp;  /* the shapes node by node, modes contiguous: s?[i * n + j] (h, alpha, p) */
-  double *amp;         /* each mode's largest |p|, |h| and |alpha| at the nodes: amp[3 j + c] (check_deck) */
-  int lateral;         /* some mode moves laterally (else the lateral projections are zero) */
+  double *amp;           /* each mode's largest |p|, |h| and |alpha| at the nodes: amp[3 j + c] (check_deck) */
+  int lateral;           /* some mode moves laterally (else the lateral projections are zero) */
   lapack_int *piv;
-  double *Ctot;        /* C_b - C_ae */
-  double *G, *gw;      /* [Ctot | E_1 .. E_p] (n x (1 + p) n) and its vector [u_c; zb_i z_i - zg_i q]: the bridge's
-                          right-hand side's coupled terms as one product */
-  double *Kinv;        /* Khat^-1: the coupled solve's bridge step as one product */
+  double *Ctot;   /* C_b - C_ae */
+  double *G, *gw; /* [Ctot | E_1 .. E_p] (n x (1 + p) n) and its vector [u_c; zb_i z_i - zg_i q]: the bridge's
+                     right-hand side's coupled terms as one product */
+  double *Kinv;   /* Khat^-1: the coupled solve's bridge step as one product */
   double *z[WVBI_AERO_MAX_POLES];
   double zb[WVBI_AERO_MAX_POLES], zg[WVBI_AERO_MAX_POLES]; /* trapezoid: z+ = zb z + zg (q+ - q) */
   vslot *veh;
@@ -133,9 +133,9 @@ struct wvbi_engine {
   double *P;
   size_t ncol, rows_per;
   double *y, *yc, *w; /* P^T qn, P^T u_c, the stations' loads (sum F_z, sum F_z e, sum F_y) */
-  double rho;          /* measured contraction factor of the coupling iteration (0.5: unknown) */
+  double rho;         /* measured contraction factor of the coupling iteration (0.5: unknown) */
   double rho_floor;
-  int settled;         /* the last iteration changed q by at most tol |q|: the vehicles solved in it stand */
+  int settled;              /* the last iteration changed q by at most tol |q|: the vehicles solved in it stand */
   long n_unconverged;       /* steps whose iteration stopped at max_iter above tol */
   double worst_unconverged; /* their largest error estimate relative to |q|_inf */
 };
@@ -171,13 +171,32 @@ long wvbi_engine_unconverged_steps(const wvbi_engine *e, double *worst) {
 
 void wvbi_engine_free(wvbi_engine *e) {
   if (!e) return;
-  free(e->q); free(e->qd); free(e->qdd); free(e->qn); free(e->qprev_iter);
-  free(e->rhs); free(e->force); free(e->uc);
-  free(e->Khat); free(e->piv); free(e->Ctot); free(e->G); free(e->gw); free(e->Kinv);
-  free(e->kdiag); free(e->cdiag); free(e->sh); free(e->sa); free(e->sp); free(e->amp);
+  free(e->q);
+  free(e->qd);
+  free(e->qdd);
+  free(e->qn);
+  free(e->qprev_iter);
+  free(e->rhs);
+  free(e->force);
+  free(e->uc);
+  free(e->Khat);
+  free(e->piv);
+  free(e->Ctot);
+  free(e->G);
+  free(e->gw);
+  free(e->Kinv);
+  free(e->kdiag);
+  free(e->cdiag);
+  free(e->sh);
+  free(e->sa);
+  free(e->sp);
+  free(e->amp);
   for (int i = 0; i < WVBI_AERO_MAX_POLES; i++) free(e->z[i]);
   free(e->veh);
-  free(e->P); free(e->y); free(e->yc); free(e->w);
+  free(e->P);
+  free(e->y);
+  free(e->yc);
+  free(e->w);
   free(e);
 }
 
@@ -262,10 +281,16 @@ int wvbi_engine_create(const wvbi_engine_config *cfg, wvbi_engine **out, wvbi_er
   e->rho_floor = 1e-12;
   e->cap = c->max_vehicles;
   const size_t nn = n ? n : 1, nl = n ? e->ld : 1; /* the products' vectors have ld values */
-  e->q = calloc(nn, sizeof(double)); e->qd = calloc(nn, sizeof(double)); e->qdd = calloc(nn, sizeof(double));
-  e->qn = calloc(nl, sizeof(double)); e->qprev_iter = calloc(nn, sizeof(double));
-  e->rhs = calloc(nl, sizeof(double)); e->force = calloc(nl, sizeof(double)); e->uc = calloc(nl, sizeof(double));
-  e->Khat = calloc(nn * nn, sizeof(double)); e->Ctot = calloc(nn * nn, sizeof(double));
+  e->q = calloc(nn, sizeof(double));
+  e->qd = calloc(nn, sizeof(double));
+  e->qdd = calloc(nn, sizeof(double));
+  e->qn = calloc(nl, sizeof(double));
+  e->qprev_iter = calloc(nn, sizeof(double));
+  e->rhs = calloc(nl, sizeof(double));
+  e->force = calloc(nl, sizeof(double));
+  e->uc = calloc(nl, sizeof(double));
+  e->Khat = calloc(nn * nn, sizeof(double));
+  e->Ctot = calloc(nn * nn, sizeof(double));
   e->piv = calloc(nn, sizeof(lapack_int));
   e->veh = calloc(e->cap, sizeof *e->veh);
   if (!e->q || !e->qd || !e->qdd || !e->qn || !e->qprev_iter || !e->rhs || !e->force || !e->uc || !e->Khat ||
@@ -286,7 +311,10 @@ int wvbi_engine_create(const wvbi_engine_config *cfg, wvbi_engine **out, wvbi_er
         e->zg[i] = 1.0 / (1.0 + h);
         e->zb[i] = (1.0 - h) * e->zg[i];
         e->z[i] = calloc(n, sizeof(double));
-        if (!e->z[i]) { wvbi_engine_free(e); return wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); }
+        if (!e->z[i]) {
+          wvbi_engine_free(e);
+          return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+        }
       }
       for (size_t k = 0; k < n * n; k++) {
         e->Ctot[k] -= a->C_ae[k];
@@ -300,7 +328,10 @@ int wvbi_engine_create(const wvbi_engine_config *cfg, wvbi_engine **out, wvbi_er
     e->diagonal = a == NULL;
     e->kdiag = malloc(n * sizeof *e->kdiag);
     e->cdiag = malloc(n * sizeof *e->cdiag);
-    if (!e->kdiag || !e->cdiag) { wvbi_engine_free(e); return wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); }
+    if (!e->kdiag || !e->cdiag) {
+      wvbi_engine_free(e);
+      return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+    }
     for (size_t j = 0; j < n; j++) {
       e->kdiag[j] = e->Khat[j + j * n];
       e->cdiag[j] = e->Ctot[j + j * n];
@@ -367,7 +398,8 @@ int wvbi_engine_init(wvbi_engine *e, double t0, const double *q0, const double *
 static int model_cache_get(wvbi_engine *e, const wvbi_vehicle_model *m, wvbi_error *err) {
   for (size_t i = 0; i < e->n_models; i++)
     if (e->models[i].model == m) return (int)i;
-  if (e->n_models == MAX_MODELS) return wvbi_error_set(err, WVBI_EINPUT, "engine: more than %d vehicle models", MAX_MODELS);
+  if (e->n_models == MAX_MODELS)
+    return wvbi_error_set(err, WVBI_EINPUT, "engine: more than %d vehicle models", MAX_MODELS);
   model_cache *c = &e->models[e->n_models];
   const size_t n = m->n_dof;
   c->model = m;
@@ -393,8 +425,8 @@ static int model_cache_get(wvbi_engine *e, const wvbi_vehicle_model *m, wvbi_err
     lapack_int info = LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'L', (lapack_int)n, Ki, (lapack_int)n);
     if (!info) info = LAPACKE_dpotri(LAPACK_COL_MAJOR, 'L', (lapack_int)n, Ki, (lapack_int)n);
     if (info)
-      return wvbi_error_set(err, WVBI_ENUMERIC, "vehicle %s: effective matrix not positive (wheels off %#x)",
-                            m->name, st);
+      return wvbi_error_set(err, WVBI_ENUMERIC, "vehicle %s: effective matrix not positive (wheels off %#x)", m->name,
+                            st);
     for (size_t j = 0; j < n; j++)
       for (size_t i = 0; i < j; i++) Ki[i + j * n] = Ki[j + i * n];
   }
@@ -432,7 +464,8 @@ long wvbi_engine_add_vehicle(wvbi_engine *e, const wvbi_vehicle_model *m, long i
     if (e->cfg.surface && e->cfg.surface_spec) {
       v->line[c] = wvbi_pavement_spec_find_line(e->cfg.surface_spec, lane_e + m->contact[c].eta);
       if (v->line[c] < 0)
-        return wvbi_error_set(err, WVBI_EINPUT, "engine: the road surface has no wheel line at y = %+.3f m (vehicle %s)",
+        return wvbi_error_set(err, WVBI_EINPUT,
+                              "engine: the road surface has no wheel line at y = %+.3f m (vehicle %s)",
                               lane_e + m->contact[c].eta, m->name);
     }
     v->pub.Fz[c] = m->contact[c].static_load;
@@ -650,7 +683,7 @@ static WVBI_INLINE void contacts_prepare(wvbi_engine *e, vslot *v) {
 /* The vehicle's new displacements qn in contact state st given the contact
  * inputs: the effective system of that state (its inverse from the cache). */
 static WVBI_INLINE void vehicle_state_solve(const wvbi_engine *e, const vslot *v, unsigned st, const double *uz,
-                                const double *uzd, const double *uy, const double *uyd, double *qn) {
+                                            const double *uzd, const double *uy, const double *uyd, double *qn) {
   const wvbi_vehicle_model *m = v->pub.model;
   const size_t n = m->n_dof;
   double r[WVBI_VEHICLE_MAX_DOF];
@@ -659,8 +692,7 @@ static WVBI_INLINE void vehicle_state_solve(const wvbi_engine *e, const vslot *v
     const wvbi_contact_def *cd = &m->contact[c];
     const int off = st >> c & 1u;
     if (cd->dof_z >= 0) r[cd->dof_z] += off ? -v->off_z[c] : cd->k_z * uz[c] + cd->c_z * uzd[c];
-    if (cd->dof_y >= 0)
-      r[cd->dof_y] += off ? -v->off_y[c] : cd->k_y * (uy[c] + v->y_patch[c]) + cd->c_y * uyd[c];
+    if (cd->dof_y >= 0) r[cd->dof_y] += off ? -v->off_y[c] : cd->k_y * (uy[c] + v->y_patch[c]) + cd->c_y * uyd[c];
   }
   /* qn = Ki r by columns (each qn_i still summed over k in order) */
   const double *Ki = e->models[v->cache].Kinv[st];
@@ -680,8 +712,8 @@ static WVBI_INLINE double new_velocity(const wvbi_engine *e, const vslot *v, int
  * *land, wheels off the road (not lifted during this step) whose free path
  * meets the road with a compressive spring-damper force. */
 static WVBI_INLINE void contact_forces(const wvbi_engine *e, vslot *v, const double *uz, const double *uzd,
-                           const double *uy, const double *uyd, const double *qn, unsigned *lift,
-                           unsigned *land) {
+                                       const double *uy, const double *uyd, const double *qn, unsigned *lift,
+                                       unsigned *land) {
   const wvbi_vehicle_model *m = v->pub.model;
   *lift = *land = 0;
   for (size_t c = 0; c < m->n_contacts; c++) {
@@ -718,7 +750,8 @@ static void stations_project(const wvbi_engine *e, const double *x, double *out)
 
 /* A contact's vertical and lateral motion from its station's projections:
  * (h + e alpha) . x and p . x. */
-static WVBI_INLINE void contact_projection(const wvbi_engine *e, const vslot *v, size_t c, const double *y, double d[2]) {
+static WVBI_INLINE void contact_projection(const wvbi_engine *e, const vslot *v, size_t c, const double *y,
+                                           double d[2]) {
   const double *ys = y + v->col[e->models[v->cache].st_of[c]];
   d[0] = ys[0] + v->ecc[c] * ys[1];
   d[1] = e->lateral ? ys[2] : 0.0;
@@ -908,8 +941,7 @@ static int couple(wvbi_engine *e, double t1, wvbi_error *err) {
     int switched = 0;
     stations_project(e, e->qn, e->y);
     for (size_t s = 0; s < e->cap; s++)
-      if (e->veh[s].pub.active && e->veh[s].touches_deck)
-        switched |= vehicle_solve(e, &e->veh[s], e->y, e->veh[s].qn);
+      if (e->veh[s].pub.active && e->veh[s].touches_deck) switched |= vehicle_solve(e, &e->veh[s], e->y, e->veh[s].qn);
     memcpy(e->force, e->rhs, e->ld * sizeof *e->force);
     stations_load(e, e->force);
     memcpy(e->qprev_iter, e->qn, n * sizeof *e->qn);
@@ -987,12 +1019,12 @@ WVBI_HOT static void finish(wvbi_engine *e, double t1) {
      * tyre spring starts unstretched at the landing step's start, so a landing
      * stores no lateral spring energy the wheel did not bring. */
     for (size_t c = 0; c < m->n_contacts; c++)
-      if ((v->cand >> c & 1u) && m->contact[c].dof_y >= 0)
-        v->y_patch[c] = qv_new[m->contact[c].dof_y] - v->uy[c];
+      if ((v->cand >> c & 1u) && m->contact[c].dof_y >= 0) v->y_patch[c] = qv_new[m->contact[c].dof_y] - v->uy[c];
     if (v->lc_time >= 0) v->lc_time += e->cfg.dt;
     /* observers: centroid and driver's seat (L_c ahead, b_d on the vehicle's right) */
     const double ay = m->dof_y >= 0 ? v->pub.qdd[m->dof_y] : 0.0, az = m->dof_z >= 0 ? v->pub.qdd[m->dof_z] : 0.0;
-    const double ar = m->dof_roll >= 0 ? v->pub.qdd[m->dof_roll] : 0.0, ap = m->dof_pitch >= 0 ? v->pub.qdd[m->dof_pitch] : 0.0;
+    const double ar = m->dof_roll >= 0 ? v->pub.qdd[m->dof_roll] : 0.0,
+                 ap = m->dof_pitch >= 0 ? v->pub.qdd[m->dof_pitch] : 0.0;
     v->pub.a_centroid[0] = ay;
     v->pub.a_centroid[1] = az;
     v->pub.a_driver[0] = ay;
@@ -1030,22 +1062,25 @@ WVBI_HOT static int check_finite(const wvbi_engine *e, double t1, wvbi_error *er
     for (size_t c = 0; c < v->model->n_contacts; c++) sum += fabs(v->Fz[c]) + fabs(v->Fy[c]);
     if (isfinite(sum) && amax <= 1e4) continue;
     int ok = isfinite(v->x) && isfinite(v->V);
-    for (size_t i = 0; ok && i < v->model->n_dof; i++) ok = isfinite(v->q[i]) && isfinite(v->qd[i]) && isfinite(v->qdd[i]);
+    for (size_t i = 0; ok && i < v->model->n_dof; i++)
+      ok = isfinite(v->q[i]) && isfinite(v->qd[i]) && isfinite(v->qdd[i]);
     for (size_t c = 0; ok && c < v->model->n_contacts; c++) ok = isfinite(v->Fz[c]) && isfinite(v->Fy[c]);
     /* beyond 1000 g (m/s^2, or rad/s^2 for rotations) no vehicle is physical,
      * and the comfort assessment's squares would overflow */
     for (size_t i = 0; ok && i < v->model->n_dof; i++)
       if (!(fabs(v->qdd[i]) <= 1e4))
-        return wvbi_error_set(err, WVBI_ENUMERIC,
-                              "engine: vehicle %ld (model %s) accelerates at %.3g m/s^2 (DOF %zu) at t = %.3f s, x = %.1f m, "
-                              "beyond 1000 g: the bridge's modes (shapes, frequencies) or the vehicle's parameters are likely "
-                              "out of range",
-                              v->id, v->model->name, v->qdd[i], i, t1, v->x);
+        return wvbi_error_set(
+            err, WVBI_ENUMERIC,
+            "engine: vehicle %ld (model %s) accelerates at %.3g m/s^2 (DOF %zu) at t = %.3f s, x = %.1f m, "
+            "beyond 1000 g: the bridge's modes (shapes, frequencies) or the vehicle's parameters are likely "
+            "out of range",
+            v->id, v->model->name, v->qdd[i], i, t1, v->x);
     if (!ok)
-      return wvbi_error_set(err, WVBI_ENUMERIC,
-                            "engine: vehicle %ld (model %s) has a non-finite state at t = %.3f s, x = %.1f m: a parameter "
-                            "of its vehicle file is likely out of range (masses, inertias, stiffnesses, dampings)",
-                            v->id, v->model->name, t1, v->x);
+      return wvbi_error_set(
+          err, WVBI_ENUMERIC,
+          "engine: vehicle %ld (model %s) has a non-finite state at t = %.3f s, x = %.1f m: a parameter "
+          "of its vehicle file is likely out of range (masses, inertias, stiffnesses, dampings)",
+          v->id, v->model->name, t1, v->x);
   }
   return WVBI_OK;
 }

@@ -56,14 +56,14 @@ typedef struct csv_scan_state {
   char *buf;
   size_t n_buf, cap_buf;
   size_t *off;
-  char **fields;    /* off[] as pointers, for the callback */
+  char **fields; /* off[] as pointers, for the callback */
   size_t n_cur, cap_cur;
-  size_t n_cols;    /* Fields of the header. */
+  size_t n_cols; /* Fields of the header. */
   int have_header;
-  size_t row_line;  /* Line where the current row started. */
-  size_t line;      /* Current line (counted from newlines seen). */
-  size_t n_rows;    /* Rows passed to the callback, the header included. */
-  int bad;          /* 1 wrong count, 2 out of memory */
+  size_t row_line; /* Line where the current row started. */
+  size_t line;     /* Current line (counted from newlines seen). */
+  size_t n_rows;   /* Rows passed to the callback, the header included. */
+  int bad;         /* 1 wrong count, 2 out of memory */
   size_t bad_line, bad_count;
   wvbi_csv_row_fn row;
   void *ctx;
@@ -78,14 +78,20 @@ static void on_field(void *s, size_t len, void *data) {
     if (no) st->off = no;
     char **nf = realloc(st->fields, cap * sizeof *nf);
     if (nf) st->fields = nf;
-    if (!no || !nf) { st->bad = 2; return; }
+    if (!no || !nf) {
+      st->bad = 2;
+      return;
+    }
     st->cap_cur = cap;
   }
   if (st->cap_buf - st->n_buf < len + 1) {
     size_t cap = st->cap_buf ? st->cap_buf : 256;
     while (cap - st->n_buf < len + 1) cap *= 2;
     char *nb = realloc(st->buf, cap);
-    if (!nb) { st->bad = 2; return; }
+    if (!nb) {
+      st->bad = 2;
+      return;
+    }
     st->buf = nb;
     st->cap_buf = cap;
   }
@@ -117,8 +123,7 @@ static void on_row(int c, void *data) {
   if (st->row(st->ctx, st->row_line, st->fields, n)) st->bad = 2;
 }
 
-int wvbi_io_csv_scan(const char *path, const char *buf, size_t len, wvbi_csv_row_fn row, void *ctx,
-                     wvbi_error *err) {
+int wvbi_io_csv_scan(const char *path, const char *buf, size_t len, wvbi_csv_row_fn row, void *ctx, wvbi_error *err) {
   /* A UTF-8 byte-order mark (spreadsheet exports) is not part of the first name. */
   size_t pos = len >= 3 && memcmp(buf, "\xef\xbb\xbf", 3) == 0 ? 3 : 0;
   /* Fields are C strings: a NUL would cut one short ("0.15\0garbage" read as 0.15). */
@@ -257,8 +262,8 @@ int wvbi_io_csv_parse_double(const char *s, double *out) {
 int wvbi_io_csv_get_double(const wvbi_csv_table *t, size_t r, size_t c, double *out, wvbi_error *err) {
   const char *s = t->rows[r][c];
   if (wvbi_io_csv_parse_double(s, out))
-    return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: column '%s': expected a decimal number, found '%s'",
-                          t->path, t->line[r], t->header[c], s);
+    return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: column '%s': expected a decimal number, found '%s'", t->path,
+                          t->line[r], t->header[c], s);
   return WVBI_OK;
 }
 
@@ -295,8 +300,10 @@ static void sep(wvbi_csv_writer *w) {
 
 void wvbi_io_csv_field_str(wvbi_csv_writer *w, const char *s) {
   sep(w);
-  if (strpbrk(s, ",\"\n\r")) csv_fwrite(w->f, s, strlen(s));
-  else put(w, s, strlen(s));
+  if (strpbrk(s, ",\"\n\r"))
+    csv_fwrite(w->f, s, strlen(s));
+  else
+    put(w, s, strlen(s));
 }
 
 void wvbi_io_csv_field_double(wvbi_csv_writer *w, double v) { wvbi_io_csv_field_double_prec(w, v, 17); }
@@ -336,8 +343,8 @@ void wvbi_io_csv_end_row(wvbi_csv_writer *w) {
 
 int wvbi_io_csv_close(wvbi_csv_writer *w, wvbi_error *err) {
   if (w->failed) {
-    int rc = wvbi_error_set(err, WVBI_ENUMERIC, "%s: a non-finite number in data row %zu, column %zu: not written", w->path,
-                            w->bad_row > 0 ? w->bad_row - 1 : 0, w->bad_col);
+    int rc = wvbi_error_set(err, WVBI_ENUMERIC, "%s: a non-finite number in data row %zu, column %zu: not written",
+                            w->path, w->bad_row > 0 ? w->bad_row - 1 : 0, w->bad_col);
     wvbi_io_csv_abort(w);
     return rc;
   }

@@ -34,11 +34,9 @@ static const uint64_t pow10_u64[20] = {
  * as %g does: style e when X < -4 or X >= P, else f; no trailing zeros. */
 static size_t layout_g(char *buf, int neg, uint64_t q, int X, int P) {
   char dig[17];
-  for (int i = P - 1; i >= 0; i--, q /= 10)
-    dig[i] = (char)('0' + q % 10);
+  for (int i = P - 1; i >= 0; i--, q /= 10) dig[i] = (char)('0' + q % 10);
   int nz = P; /* digits up to the last non-zero one */
-  while (nz > 1 && dig[nz - 1] == '0')
-    nz--;
+  while (nz > 1 && dig[nz - 1] == '0') nz--;
   char *o = buf;
   if (neg) *o++ = '-';
   if (X < -4 || X >= P) {
@@ -64,8 +62,7 @@ static size_t layout_g(char *buf, int neg, uint64_t q, int X, int P) {
   } else {
     *o++ = '0';
     *o++ = '.';
-    for (int i = 0; i < -X - 1; i++)
-      *o++ = '0';
+    for (int i = 0; i < -X - 1; i++) *o++ = '0';
     memcpy(o, dig, (size_t)nz);
     o += nz;
   }
@@ -126,8 +123,7 @@ size_t wvbi_io_format_double(char *buf, double v, int digits) {
     if (E >= FAST_E_MIN && E <= FAST_E_MAX) return format_fast(buf, neg, frac | UINT64_C(1) << 52, E, digits);
   }
 #endif
-  const int n =
-      wvbi_core_snprintf(buf, WVBI_IO_NUMBER_LEN, "%.*g", digits, v); /* '.' in any host locale */
+  const int n = wvbi_core_snprintf(buf, WVBI_IO_NUMBER_LEN, "%.*g", digits, v); /* '.' in any host locale */
   if (n < 0) {
     buf[0] = '\0';
     return 0;
@@ -146,8 +142,7 @@ size_t wvbi_io_format_long(char *buf, long v) {
   } while (u);
   char *o = buf;
   if (v < 0) *o++ = '-';
-  while (n)
-    *o++ = tmp[--n];
+  while (n) *o++ = tmp[--n];
   *o = '\0';
   return (size_t)(o - buf);
 }

@@ -30,7 +30,8 @@ int wvbi_io_start_gnuplot(const char *dir, const char *script, long *pid, wvbi_e
   char *argv[] = {"gnuplot", (char *)script, NULL};
   const int e = wvbi_core_spawn(argv, dir, NULL, pid);
   if (e == ENOENT && access(dir, X_OK) == 0)
-    return wvbi_error_set(err, WVBI_EIO, "gnuplot not found (Debian package gnuplot-nox): %s/%s not drawn", dir, script);
+    return wvbi_error_set(err, WVBI_EIO, "gnuplot not found (Debian package gnuplot-nox): %s/%s not drawn", dir,
+                          script);
   if (e) return wvbi_error_set(err, WVBI_EIO, "gnuplot: cannot start in %s: %s", dir, strerror(e));
   return WVBI_OK;
 }
@@ -41,7 +42,8 @@ int wvbi_io_wait_gnuplot(long pid, const char *dir, const char *script, wvbi_err
   if (e == EINTR) return wvbi_error_set(err, WVBI_EIO, "gnuplot interrupted: %s/%s not drawn", dir, script);
   if (e) return wvbi_error_set(err, WVBI_EIO, "gnuplot: %s", strerror(e));
   if (WIFEXITED(st) && WEXITSTATUS(st) == 127)
-    return wvbi_error_set(err, WVBI_EIO, "gnuplot not found (Debian package gnuplot-nox): %s/%s not drawn", dir, script);
+    return wvbi_error_set(err, WVBI_EIO, "gnuplot not found (Debian package gnuplot-nox): %s/%s not drawn", dir,
+                          script);
   if (!WIFEXITED(st) || WEXITSTATUS(st) != 0)
     return wvbi_error_set(err, WVBI_EIO, "gnuplot failed on %s/%s", dir, script);
   return WVBI_OK;

@@ -25,9 +25,8 @@ static int check_depth(const char *path, const char *text, size_t len, const cha
     const yaml_event_type_t type = ev.type;
     if (type == YAML_SEQUENCE_START_EVENT || type == YAML_MAPPING_START_EVENT) {
       if (++depth > WVBI_YAML_MAX_DEPTH) {
-        rc =
-            wvbi_error_set(err, WVBI_EINPUT, "%s:%zu:%zu: nested deeper than %d levels, the limit of %s",
-                           path, ev.start_mark.line + 1, ev.start_mark.column + 1, WVBI_YAML_MAX_DEPTH, what);
+        rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu:%zu: nested deeper than %d levels, the limit of %s", path,
+                            ev.start_mark.line + 1, ev.start_mark.column + 1, WVBI_YAML_MAX_DEPTH, what);
         yaml_event_delete(&ev);
         break;
       }

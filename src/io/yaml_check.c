@@ -26,8 +26,8 @@ typedef struct key_pos {
 } key_pos;
 
 struct wvbi_io_yaml_keys {
-  char *file;   /* named in the messages (owned) */
-  key_pos *e;   /* every key path written, in the order read */
+  char *file; /* named in the messages (owned) */
+  key_pos *e; /* every key path written, in the order read */
   size_t n, cap;
   char *errors; /* accumulated messages, one per line */
   size_t n_errors;
@@ -56,8 +56,8 @@ static void append_error(wvbi_io_yaml_keys *idx, int line, int col, const char *
   if (idx->n_errors == MAX_REPORTED)
     n = wvbi_core_format_message(buf, sizeof buf, "%s: more errors not shown\n", idx->file);
   else
-    n = wvbi_core_format_message(buf, sizeof buf, "%s:%d:%d: %s%s%s\n", idx->file, line, col, path,
-                                 path[0] ? ": " : "", msg);
+    n = wvbi_core_format_message(buf, sizeof buf, "%s:%d:%d: %s%s%s\n", idx->file, line, col, path, path[0] ? ": " : "",
+                                 msg);
   /* One line per error: control characters of a key or value (a quoted "\n") shown escaped. */
   char out[4 * sizeof buf];
   size_t k = 0;
@@ -117,10 +117,9 @@ void wvbi_io_yaml_error(wvbi_io_yaml_keys *idx, const char *path, const char *fm
   append_error(idx, line, col, path, msg);
 }
 
-static void node_error(wvbi_io_yaml_keys *idx, const yaml_node_t *node, const char *path,
-                       const char *fmt, ...) __attribute__((format(printf, 4, 5)));
-static void node_error(wvbi_io_yaml_keys *idx, const yaml_node_t *node, const char *path,
-                       const char *fmt, ...) {
+static void node_error(wvbi_io_yaml_keys *idx, const yaml_node_t *node, const char *path, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
+static void node_error(wvbi_io_yaml_keys *idx, const yaml_node_t *node, const char *path, const char *fmt, ...) {
   char msg[900];
   va_list ap;
   va_start(ap, fmt);
@@ -131,11 +130,15 @@ static void node_error(wvbi_io_yaml_keys *idx, const yaml_node_t *node, const ch
 
 /* "'text'", "a mapping", "a list" or "nothing" for messages. */
 static void describe(const yaml_node_t *n, char *buf, size_t size) {
-  if (n->type == YAML_MAPPING_NODE) snprintf(buf, size, "a mapping");
-  else if (n->type == YAML_SEQUENCE_NODE) snprintf(buf, size, "a list");
-  else if (n->data.scalar.length == 0) snprintf(buf, size, "nothing");
-  else snprintf(buf, size, "'%.*s'", (int)(n->data.scalar.length > 60 ? 60 : n->data.scalar.length),
-                (const char *)n->data.scalar.value);
+  if (n->type == YAML_MAPPING_NODE)
+    snprintf(buf, size, "a mapping");
+  else if (n->type == YAML_SEQUENCE_NODE)
+    snprintf(buf, size, "a list");
+  else if (n->data.scalar.length == 0)
+    snprintf(buf, size, "nothing");
+  else
+    snprintf(buf, size, "'%.*s'", (int)(n->data.scalar.length > 60 ? 60 : n->data.scalar.length),
+             (const char *)n->data.scalar.value);
 }
 
 /* An integer of a field of `size` bytes, as libcyaml will read it: libcyaml
@@ -145,13 +148,12 @@ static void check_int(wvbi_io_yaml_keys *idx, const yaml_node_t *node, const cha
                       const char *found, int is_signed, size_t size) {
   const char *d = s + (*s == '+' || (is_signed && *s == '-'));
   if (!isdigit((unsigned char)*d) || d[strspn(d, "0123456789")] != '\0') {
-    node_error(idx, node, where, "expected %s, found %s", is_signed ? "an integer" : "a non-negative integer",
-               found);
+    node_error(idx, node, where, "expected %s, found %s", is_signed ? "an integer" : "a non-negative integer", found);
     return;
   }
   if (d[0] == '0' && d[1] != '\0') {
-    node_error(idx, node, where,
-               "expected a decimal integer, found %s (with a leading zero YAML reads it as octal)", found);
+    node_error(idx, node, where, "expected a decimal integer, found %s (with a leading zero YAML reads it as octal)",
+               found);
     return;
   }
   const unsigned bits = size >= 8 ? 64 : (unsigned)(8 * size);
@@ -182,8 +184,8 @@ static int scalar_is_bool(const char *s) {
   return 0;
 }
 
-static void walk(wvbi_io_yaml_keys *idx, yaml_document_t *doc, yaml_node_t *node,
-                 const cyaml_schema_value_t *schema, const char *path);
+static void walk(wvbi_io_yaml_keys *idx, yaml_document_t *doc, yaml_node_t *node, const cyaml_schema_value_t *schema,
+                 const char *path);
 
 static void walk_mapping(wvbi_io_yaml_keys *idx, yaml_document_t *doc, yaml_node_t *node,
                          const cyaml_schema_value_t *schema, const char *path) {
@@ -202,8 +204,7 @@ static void walk_mapping(wvbi_io_yaml_keys *idx, yaml_document_t *doc, yaml_node
     }
     const char *key = (const char *)k->data.scalar.value;
     if (memchr(key, '\0', k->data.scalar.length)) {
-      node_error(idx, k, path[0] ? path : "(top level)",
-                 "expected a key name without NUL characters, found '%s'", key);
+      node_error(idx, k, path[0] ? path : "(top level)", "expected a key name without NUL characters, found '%s'", key);
       continue;
     }
     char sub[512];
@@ -236,8 +237,8 @@ static void walk_mapping(wvbi_io_yaml_keys *idx, yaml_document_t *doc, yaml_node
   free(seen);
 }
 
-static void walk(wvbi_io_yaml_keys *idx, yaml_document_t *doc, yaml_node_t *node,
-                 const cyaml_schema_value_t *schema, const char *path) {
+static void walk(wvbi_io_yaml_keys *idx, yaml_document_t *doc, yaml_node_t *node, const cyaml_schema_value_t *schema,
+                 const char *path) {
   char found[96];
   describe(node, found, sizeof found);
   const char *where = path[0] ? path : "(top level)";
@@ -258,11 +259,10 @@ static void walk(wvbi_io_yaml_keys *idx, yaml_document_t *doc, yaml_node_t *node
     size_t n = (size_t)(node->data.sequence.items.top - node->data.sequence.items.start);
     if (n < schema->sequence.min || n > schema->sequence.max) {
       if (schema->sequence.max == CYAML_UNLIMITED)
-        node_error(idx, node, where, "expected a list of at least %u entries, found %zu",
-                   schema->sequence.min, n);
+        node_error(idx, node, where, "expected a list of at least %u entries, found %zu", schema->sequence.min, n);
       else
-        node_error(idx, node, where, "expected a list of %u to %u entries, found %zu",
-                   schema->sequence.min, schema->sequence.max, n);
+        node_error(idx, node, where, "expected a list of %u to %u entries, found %zu", schema->sequence.min,
+                   schema->sequence.max, n);
     }
     size_t i = 0;
     for (yaml_node_item_t *it = node->data.sequence.items.start; it < node->data.sequence.items.top; it++, i++) {
@@ -275,8 +275,7 @@ static void walk(wvbi_io_yaml_keys *idx, yaml_document_t *doc, yaml_node_t *node
     }
     return;
   }
-  default:
-    break;
+  default: break;
   }
   if (node->type != YAML_SCALAR_NODE) {
     node_error(idx, node, where, "expected a single value, found %s", found);
@@ -314,8 +313,7 @@ static void walk(wvbi_io_yaml_keys *idx, yaml_document_t *doc, yaml_node_t *node
     else if (node->data.scalar.length > schema->string.max)
       node_error(idx, node, where, "expected a text of at most %u characters, found %s", schema->string.max, found);
     break;
-  default:
-    break;
+  default: break;
   }
 }
 
@@ -341,8 +339,10 @@ static void check(wvbi_io_yaml_keys *idx, const char *text, size_t len, const cy
     return;
   }
   yaml_node_t *root = yaml_document_get_root_node(&doc);
-  if (!root) append_error(idx, 1, 1, "", "empty scenario file, expected a mapping with a 'bridge' section");
-  else walk(idx, &doc, root, schema, "");
+  if (!root)
+    append_error(idx, 1, 1, "", "empty scenario file, expected a mapping with a 'bridge' section");
+  else
+    walk(idx, &doc, root, schema, "");
   yaml_document_delete(&doc);
   /* One document: what follows it (after a '...' or '---') is an error here,
    * at its place; libcyaml would report it without one. */
@@ -359,8 +359,7 @@ static void check(wvbi_io_yaml_keys *idx, const char *text, size_t len, const cy
   yaml_parser_delete(&parser);
 }
 
-wvbi_io_yaml_keys *wvbi_io_yaml_index(const char *file, const char *text, size_t len,
-                                      const void *schema) {
+wvbi_io_yaml_keys *wvbi_io_yaml_index(const char *file, const char *text, size_t len, const void *schema) {
   wvbi_io_yaml_keys *keys = calloc(1, sizeof *keys);
   if (keys) keys->file = strdup(file);
   if (!keys || !keys->file) {
@@ -371,8 +370,8 @@ wvbi_io_yaml_keys *wvbi_io_yaml_index(const char *file, const char *text, size_t
   return keys;
 }
 
-int wvbi_io_yaml_check(const char *file, const char *text, size_t len, const void *schema,
-                       wvbi_io_yaml_keys **keys, wvbi_error *err) {
+int wvbi_io_yaml_check(const char *file, const char *text, size_t len, const void *schema, wvbi_io_yaml_keys **keys,
+                       wvbi_error *err) {
   *keys = wvbi_io_yaml_index(file, text, len, schema);
   if (!*keys) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
   if ((*keys)->n_errors == 0) return WVBI_OK;
@@ -418,8 +417,7 @@ typedef struct cyaml_call {
 
 static int cyaml_call_load(void *ctx) {
   const cyaml_call *c = ctx;
-  return (int)cyaml_load_data((const uint8_t *)c->text, c->len, c->cfg, c->schema, (cyaml_data_t **)c->out,
-                              NULL);
+  return (int)cyaml_load_data((const uint8_t *)c->text, c->len, c->cfg, c->schema, (cyaml_data_t **)c->out, NULL);
 }
 
 int wvbi_io_yaml_load(const char *text, size_t len, const void *config, const void *schema, void **out) {

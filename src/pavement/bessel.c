@@ -12,16 +12,18 @@ static double x_k1(double x) {
   if (x <= 0.0) return 1.0;
   if (x <= 2.0) {
     const double t = x / 3.75, t2 = t * t;
-    const double i1_over_x = 0.5 + t2 * (0.87890594 + t2 * (0.51498869 + t2 * (0.15084934 +
-                             t2 * (0.02658733 + t2 * (0.00301532 + t2 * 0.00032411)))));
+    const double i1_over_x =
+        0.5 + t2 * (0.87890594 +
+                    t2 * (0.51498869 + t2 * (0.15084934 + t2 * (0.02658733 + t2 * (0.00301532 + t2 * 0.00032411)))));
     const double u = (x / 2) * (x / 2);
     return x * log(x / 2) * (x * i1_over_x) + 1.0 +
-           u * (0.15443144 + u * (-0.67278579 + u * (-0.18156897 + u * (-0.01919402 +
-           u * (-0.00110404 + u * -0.00004686)))));
+           u * (0.15443144 +
+                u * (-0.67278579 + u * (-0.18156897 + u * (-0.01919402 + u * (-0.00110404 + u * -0.00004686)))));
   }
   const double v = 2.0 / x;
-  const double p = 1.25331414 + v * (0.23498619 + v * (-0.03655620 + v * (0.01504268 +
-                   v * (-0.00780353 + v * (0.00325614 + v * -0.00068245)))));
+  const double p =
+      1.25331414 +
+      v * (0.23498619 + v * (-0.03655620 + v * (0.01504268 + v * (-0.00780353 + v * (0.00325614 + v * -0.00068245)))));
   return sqrt(x) * exp(-x) * p;
 }
 
@@ -50,6 +52,4 @@ double wvbi_pavement_gamma(double x, double waviness) {
 
 double wvbi_pavement_class_gd0(char cls) { return pow(4.0, (double)(cls - 'A' + 2)) * 1e-6; }
 
-double wvbi_pavement_psd(double gd0, double n0, double waviness, double n) {
-  return gd0 * pow(n / n0, -waviness);
-}
+double wvbi_pavement_psd(double gd0, double n0, double waviness, double n) { return gd0 * pow(n / n0, -waviness); }

@@ -85,14 +85,15 @@ static void apply_joints(const wvbi_surface_spec *sp, float *r, size_t np) {
     const double x = sp->x_start + (double)i * sp->dr;
     const int on_deck = x >= 0.0 && x <= L;
     const int in_joint = fabs(x) <= half || fabs(x - L) <= half;
-    if (in_joint) r[i] = on_deck ? (float)m : 0.0f;
-    else if (on_deck) r[i] += (float)m;
+    if (in_joint)
+      r[i] = on_deck ? (float)m : 0.0f;
+    else if (on_deck)
+      r[i] += (float)m;
   }
 }
 
 /* Spectra of every line for one record: Y[line][k], k = 0..N/2. */
-static int synthesise(const wvbi_surface_spec *sp, uint64_t record, size_t nfft, fftw_complex *Y,
-                      wvbi_error *err) {
+static int synthesise(const wvbi_surface_spec *sp, uint64_t record, size_t nfft, fftw_complex *Y, wvbi_error *err) {
   const size_t nl = sp->n_lines, nh = nfft / 2 + 1;
   const double dn = 1.0 / ((double)nfft * sp->dr);
   size_t *order = malloc(nl * sizeof *order);
@@ -112,7 +113,8 @@ static int synthesise(const wvbi_surface_spec *sp, uint64_t record, size_t nfft,
     if (!sp->lines[i].windward) order[nf++] = i;
   for (size_t i = 0; i < nl; i++)
     if (sp->lines[i].windward) order[nf++] = i;
-  const wvbi_rng_key key = wvbi_core_rng_key_make(sp->seed, WVBI_RNG_PAVEMENT, record, wvbi_core_rng_hash_str(sp->road));
+  const wvbi_rng_key key =
+      wvbi_core_rng_key_make(sp->seed, WVBI_RNG_PAVEMENT, record, wvbi_core_rng_hash_str(sp->road));
   memset(Y, 0, nl * nh * sizeof *Y);
   size_t k1 = (size_t)ceil(sp->n1 / dn - 1e-9), kN = (size_t)floor(sp->nN / dn + 1e-9);
   if (k1 < 1) k1 = 1;
@@ -126,7 +128,8 @@ static int synthesise(const wvbi_surface_spec *sp, uint64_t record, size_t nfft,
     int coupled = 0;
     for (size_t b = 0; b < nf; b++)
       for (size_t a = b; a < nf; a++) {
-        double g = a == b ? 1.0 : gamma_lookup(&gt, 2.0 * M_PI * n * fabs(sp->lines[order[a]].y - sp->lines[order[b]].y));
+        double g =
+            a == b ? 1.0 : gamma_lookup(&gt, 2.0 * M_PI * n * fabs(sp->lines[order[a]].y - sp->lines[order[b]].y));
         G[a + b * nf] = g;
         if (a != b && g != 0.0) coupled = 1;
       }
@@ -176,8 +179,7 @@ done:
   return rc;
 }
 
-int wvbi_pavement_surface_generate(const wvbi_surface_spec *sp, uint64_t record, wvbi_surface **out,
-                          wvbi_error *err) {
+int wvbi_pavement_surface_generate(const wvbi_surface_spec *sp, uint64_t record, wvbi_surface **out, wvbi_error *err) {
   *out = NULL;
   const size_t np = (size_t)floor((sp->x_end - sp->x_start) / sp->dr + 0.5) + 1;
   const size_t nl = sp->n_lines;
@@ -206,7 +208,8 @@ int wvbi_pavement_surface_generate(const wvbi_surface_spec *sp, uint64_t record,
     double *buf = fftw_malloc(nfft * sizeof *buf);
     fftw_complex *tmp = fftw_malloc(nh * sizeof *tmp);
     fftw_plan plan = NULL;
-    if (!Y || !buf || !tmp) rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+    if (!Y || !buf || !tmp)
+      rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
     else {
       wvbi_core_fftw_lock();
       plan = fftw_plan_dft_c2r_1d((int)nfft, tmp, buf, FFTW_ESTIMATE);
@@ -282,7 +285,10 @@ void wvbi_pavement_disk_filter(const float *r, size_t n, double dr, double radiu
   const long wc = (long)floor(radius / dr + 1e-9);
   /* Drop of the disk rim below its lowest point at offset j: sqrt(R^2 - d^2) - R <= 0. */
   double *c = malloc((size_t)(wc + 1) * sizeof *c);
-  if (!c) { memcpy(out, r, n * sizeof *r); return; }
+  if (!c) {
+    memcpy(out, r, n * sizeof *r);
+    return;
+  }
   for (long j = 0; j <= wc; j++) {
     const double d = (double)j * dr;
     c[j] = sqrt(fmax(radius * radius - d * d, 0.0)) - radius;

@@ -50,7 +50,8 @@ static void num(emit *e, double v) {
 
 static void map_begin(emit *e, int flow) {
   yaml_event_t x;
-  ev(e, &x, yaml_mapping_start_event_initialize(&x, NULL, NULL, 1, flow ? YAML_FLOW_MAPPING_STYLE : YAML_BLOCK_MAPPING_STYLE));
+  ev(e, &x,
+     yaml_mapping_start_event_initialize(&x, NULL, NULL, 1, flow ? YAML_FLOW_MAPPING_STYLE : YAML_BLOCK_MAPPING_STYLE));
 }
 
 static void map_end(emit *e) {
@@ -60,7 +61,9 @@ static void map_end(emit *e) {
 
 static void seq_begin(emit *e, int flow) {
   yaml_event_t x;
-  ev(e, &x, yaml_sequence_start_event_initialize(&x, NULL, NULL, 1, flow ? YAML_FLOW_SEQUENCE_STYLE : YAML_BLOCK_SEQUENCE_STYLE));
+  ev(e, &x,
+     yaml_sequence_start_event_initialize(&x, NULL, NULL, 1,
+                                          flow ? YAML_FLOW_SEQUENCE_STYLE : YAML_BLOCK_SEQUENCE_STYLE));
 }
 
 static void seq_end(emit *e) {
@@ -68,8 +71,14 @@ static void seq_end(emit *e) {
   ev(e, &x, yaml_sequence_end_event_initialize(&x));
 }
 
-static void kv_str(emit *e, const char *k, const char *v) { str(e, k); str(e, v); }
-static void kv_num(emit *e, const char *k, double v) { str(e, k); num(e, v); }
+static void kv_str(emit *e, const char *k, const char *v) {
+  str(e, k);
+  str(e, v);
+}
+static void kv_num(emit *e, const char *k, double v) {
+  str(e, k);
+  num(e, v);
+}
 
 static void kv_nums(emit *e, const char *k, const double *v, size_t n) {
   str(e, k);
@@ -248,7 +257,8 @@ int wvbi_results_write_manifest(const wvbi_results_set *rs, const wvbi_results_m
     char *text = malloc(strlen(head) + e.len + 1);
     char path[4400];
     snprintf(path, sizeof path, "%s/manifest.yaml", dir);
-    if (!text) rc = wvbi_error_set(err, WVBI_ENOMEM, "manifest: out of memory");
+    if (!text)
+      rc = wvbi_error_set(err, WVBI_ENOMEM, "manifest: out of memory");
     else {
       strcpy(text, head);
       strcat(text, e.buf);

@@ -142,11 +142,9 @@ static void axis_range(double lo, double hi, double narrow, double half, int exa
 /* The wind speeds' and the driving speeds' smallest and largest values. */
 static void extents(const wvbi_results_set *rs, double u[2], double v[2]) {
   u[0] = u[1] = rs->n_u ? rs->u[0] : 0;
-  for (size_t i = 1; i < rs->n_u; i++)
-    u[0] = fmin(u[0], rs->u[i]), u[1] = fmax(u[1], rs->u[i]);
+  for (size_t i = 1; i < rs->n_u; i++) u[0] = fmin(u[0], rs->u[i]), u[1] = fmax(u[1], rs->u[i]);
   v[0] = v[1] = rs->n_cases ? rs->cases[0].V : 0;
-  for (size_t i = 1; i < rs->n_cases; i++)
-    v[0] = fmin(v[0], rs->cases[i].V), v[1] = fmax(v[1], rs->cases[i].V);
+  for (size_t i = 1; i < rs->n_cases; i++) v[0] = fmin(v[0], rs->cases[i].V), v[1] = fmax(v[1], rs->cases[i].V);
 }
 
 /* For each panel of the critical wind curves, the indices among the convoy
@@ -180,7 +178,8 @@ static void titles(const wvbi_results_set *rs, int convoy_only, char *buf, size_
   }
 }
 
-int wvbi_results_plots(const wvbi_results_set *rs, const char *dir, size_t deck_lines, int comparison, wvbi_error *err) {
+int wvbi_results_plots(const wvbi_results_set *rs, const char *dir, size_t deck_lines, int comparison,
+                       wvbi_error *err) {
   plot_log log = {.dir = dir, .failed = ""};
   char nbuf[32], tbuf[8192];
   size_t count = 0;

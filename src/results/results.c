@@ -70,7 +70,10 @@ static double mean_of(const wvbi_results_set *rs, size_t i, int k, size_t n) {
   double s = 0;
   size_t m = 0;
   for (size_t r = 1; r <= n && r <= rs->n_records; r++)
-    if (analysed(rs, i, r)) { s += wvbi_results_peak(rs, i, r)[k]; m++; }
+    if (analysed(rs, i, r)) {
+      s += wvbi_results_peak(rs, i, r)[k];
+      m++;
+    }
   return m ? s / (double)m : NAN;
 }
 
@@ -82,7 +85,11 @@ double wvbi_results_critical_speed(const wvbi_results_set *rs, size_t g, size_t 
     if (c->group != g || c->iu != iu || !wvbi_results_count(rs, i, n)) continue;
     /* insertion by V: the speeds of a curve ascending */
     size_t at = m;
-    while (at > 0 && V[at - 1] > c->V) { V[at] = V[at - 1]; eta[at] = eta[at - 1]; at--; }
+    while (at > 0 && V[at - 1] > c->V) {
+      V[at] = V[at - 1];
+      eta[at] = eta[at - 1];
+      at--;
+    }
     V[at] = c->V;
     eta[at] = mean_of(rs, i, k, n);
     m++;
@@ -94,8 +101,10 @@ double wvbi_results_critical_speed(const wvbi_results_set *rs, size_t g, size_t 
 void wvbi_results_case_label(const wvbi_results_set *rs, size_t i, char *buf, size_t n) {
   const wvbi_results_case *c = &rs->cases[i];
   const wvbi_results_group *g = &rs->groups[c->group];
-  if (g->convoy) wvbi_core_snprintf(buf, n, "U%g_V%g", rs->u[c->iu], c->V);
-  else wvbi_core_snprintf(buf, n, "U%g_%s", rs->u[c->iu], g->scenario);
+  if (g->convoy)
+    wvbi_core_snprintf(buf, n, "U%g_V%g", rs->u[c->iu], c->V);
+  else
+    wvbi_core_snprintf(buf, n, "U%g_%s", rs->u[c->iu], g->scenario);
 }
 
 /* ---- tables ---------------------------------------------------------------- */
@@ -117,7 +126,6 @@ static void header(wvbi_csv_writer *w, const char *const *cols, size_t n, int ra
   wvbi_io_csv_end_row(w);
 }
 
-
 static int open_in(wvbi_csv_writer *w, const char *dir, const char *name, wvbi_error *err) {
   char path[4400];
   snprintf(path, sizeof path, "%s/%s", dir, name);
@@ -129,7 +137,8 @@ static int write_cases(const wvbi_results_set *rs, size_t n, const char *dir, wv
   wvbi_csv_writer w;
   int rc = open_in(&w, dir, "cases.csv", err);
   if (rc) return rc;
-  static const char *cols[] = {"scenario", "wind_speed_ms", "road", "correlation", "wheel_radius_m", "speed_kmh", "record"};
+  static const char *cols[] = {"scenario",       "wind_speed_ms", "road",  "correlation",
+                               "wheel_radius_m", "speed_kmh",     "record"};
   header(&w, cols, 7, 1);
   for (size_t i = 0; i < rs->n_cases; i++)
     for (size_t r = 1; r <= n; r++) {
@@ -147,8 +156,9 @@ static int write_summary(const wvbi_results_set *rs, size_t n, const char *dir, 
   wvbi_csv_writer w;
   int rc = open_in(&w, dir, "summary.csv", err);
   if (rc) return rc;
-  static const char *cols[] = {"scenario", "wind_speed_ms", "road", "correlation", "wheel_radius_m", "speed_kmh", "ratio",
-                               "n_records", "mean", "std", "ci95_low", "ci95_high", "w95_normalised"};
+  static const char *cols[] = {"scenario",  "wind_speed_ms", "road",          "correlation", "wheel_radius_m",
+                               "speed_kmh", "ratio",         "n_records",     "mean",        "std",
+                               "ci95_low",  "ci95_high",     "w95_normalised"};
   header(&w, cols, 13, 0);
   for (size_t i = 0; i < rs->n_cases && !rc; i++) {
     const size_t m = wvbi_results_count(rs, i, n);
@@ -208,8 +218,10 @@ static int write_w95(const wvbi_results_set *rs, size_t n, const char *dir, wvbi
         w95[i * per + (size_t)k * (n + 1) + q] = r ? 0.0 : st.w95;
       }
   }
-  if (!rc) rc = open_in(&w, dir, "w95.csv", err);
-  else rc = wvbi_error_set(err, rc, "w95: out of memory");
+  if (!rc)
+    rc = open_in(&w, dir, "w95.csv", err);
+  else
+    rc = wvbi_error_set(err, rc, "w95: out of memory");
   if (rc) {
     free(wmax);
     free(w95);
@@ -217,8 +229,8 @@ static int write_w95(const wvbi_results_set *rs, size_t n, const char *dir, wvbi
     free(seen);
     return rc;
   }
-  static const char *cols[] = {"scenario", "wind_speed_ms", "road", "correlation", "wheel_radius_m", "speed_kmh", "ratio",
-                               "n_records", "w95_normalised"};
+  static const char *cols[] = {"scenario",  "wind_speed_ms", "road",      "correlation",   "wheel_radius_m",
+                               "speed_kmh", "ratio",         "n_records", "w95_normalised"};
   header(&w, cols, 9, 0);
   for (size_t i = 0; i < rs->n_cases; i++) {
     const size_t m = wvbi_results_count(rs, i, n);
@@ -269,7 +281,8 @@ static int write_cwc(const wvbi_results_set *rs, size_t n, const char *dir, wvbi
   wvbi_csv_writer w;
   int rc = open_in(&w, dir, "cwc.csv", err);
   if (rc) return rc;
-  static const char *cols[] = {"scenario", "road", "correlation", "ratio", "wind_speed_ms", "v_critical_kmh", "wheel_radius_m"};
+  static const char *cols[] = {"scenario",      "road",           "correlation",   "ratio",
+                               "wind_speed_ms", "v_critical_kmh", "wheel_radius_m"};
   header(&w, cols, 7, 0);
   for (size_t g = 0; g < rs->n_groups; g++) {
     const wvbi_results_group *gr = &rs->groups[g];
@@ -284,8 +297,10 @@ static int write_cwc(const wvbi_results_set *rs, size_t n, const char *dir, wvbi
         wvbi_io_csv_field_str(&w, wvbi_scenario_correlation_name(gr->corr));
         wvbi_io_csv_field_str(&w, wvbi_scenario_ratio_name((wvbi_ratio)cwc_ratios[q]));
         wvbi_io_csv_field_double_prec(&w, rs->u[iu], 10);
-        if (isnan(vc)) wvbi_io_csv_field_str(&w, "");
-        else wvbi_io_csv_field_double_prec(&w, vc, 10);
+        if (isnan(vc))
+          wvbi_io_csv_field_str(&w, "");
+        else
+          wvbi_io_csv_field_double_prec(&w, vc, 10);
         wvbi_io_csv_field_double_prec(&w, gr->wheel_radius, 10);
         wvbi_io_csv_end_row(&w);
       }
@@ -309,12 +324,21 @@ static void tprintf(text *t, const char *fmt, ...) {
     va_start(ap, fmt);
     const int m = wvbi_core_vsnprintf(t->s ? t->s + t->n : NULL, t->s ? t->cap - t->n : 0, fmt, ap);
     va_end(ap);
-    if (m < 0) { t->bad = 1; return; }
-    if (t->s && t->n + (size_t)m < t->cap) { t->n += (size_t)m; return; }
+    if (m < 0) {
+      t->bad = 1;
+      return;
+    }
+    if (t->s && t->n + (size_t)m < t->cap) {
+      t->n += (size_t)m;
+      return;
+    }
     size_t cap = t->cap ? t->cap : 4096;
     while (cap <= t->n + (size_t)m) cap *= 2;
     char *s = realloc(t->s, cap);
-    if (!s) { t->bad = 1; return; }
+    if (!s) {
+      t->bad = 1;
+      return;
+    }
     t->s = s;
     t->cap = cap;
   }
@@ -360,7 +384,10 @@ static int write_curve_data(const wvbi_results_set *rs, size_t n, const char *di
       if (!points) tprintf(&t, "# no case with finished records (? is gnuplot's missing value)\n? ? ?\n");
       tprintf(&t, "\n\n");
     }
-  if (rc) { free(t.s); return wvbi_error_set(err, rc, "plot data: out of memory"); }
+  if (rc) {
+    free(t.s);
+    return wvbi_error_set(err, rc, "plot data: out of memory");
+  }
   if ((rc = text_write(&t, dir, "plot_options.dat", err))) return rc;
   for (int q = 0; q < 3; q++)
     for (size_t g = 0; g < rs->n_groups; g++) {
@@ -419,7 +446,8 @@ int wvbi_results_write_deck_profile(const char *dir, const double *x, size_t n_n
   wvbi_io_csv_end_row(&w);
   for (size_t i = 0; i < n_nodes; i++) {
     wvbi_io_csv_field_double_prec(&w, x[i], 10);
-    for (size_t l = 0; l < n_lines; l++) wvbi_io_csv_field_double_prec(&w, deck ? deck[(l * n_nodes + i) * 4 + 1] : 0.0, 8);
+    for (size_t l = 0; l < n_lines; l++)
+      wvbi_io_csv_field_double_prec(&w, deck ? deck[(l * n_nodes + i) * 4 + 1] : 0.0, 8);
     wvbi_io_csv_end_row(&w);
   }
   return wvbi_io_csv_close(&w, err);
@@ -433,7 +461,8 @@ int wvbi_results_write_tables(const wvbi_results_set *rs, size_t n, const char *
   for (size_t g = 0; g < rs->n_groups; g++) convoy |= rs->groups[g].convoy;
   if (!rc && convoy) rc = write_cwc(rs, n, dir, err);
   /* one curve (wvbi run): the ratios against V; several: the curves' data */
-  if (!rc) rc = rs->n_groups == 1 && rs->n_u == 1 ? write_speed_data(rs, n, dir, err) : write_curve_data(rs, n, dir, err);
+  if (!rc)
+    rc = rs->n_groups == 1 && rs->n_u == 1 ? write_speed_data(rs, n, dir, err) : write_curve_data(rs, n, dir, err);
   return rc;
 }
 
@@ -447,8 +476,8 @@ static int cmpd(const void *a, const void *b) {
 int wvbi_results_comparison_open(wvbi_csv_writer *w, const char *dir, wvbi_error *err) {
   int rc = open_in(w, dir, "comparison.csv", err);
   if (rc) return rc;
-  static const char *cols[] = {"scenario", "wind_speed_ms", "vclass", "ratio", "n_vehicles", "mean", "p50", "p95", "max",
-                               "fraction_above_1"};
+  static const char *cols[] = {"scenario", "wind_speed_ms", "vclass", "ratio", "n_vehicles",
+                               "mean",     "p50",           "p95",    "max",   "fraction_above_1"};
   header(w, cols, 10, 0);
   return WVBI_OK;
 }

@@ -23,8 +23,7 @@ typedef struct resolve_ctx {
 } resolve_ctx;
 
 /* Records an error at `path` unless ok. Returns ok. */
-static int need(resolve_ctx *c, int ok, const char *path, const char *fmt, ...)
-    __attribute__((format(printf, 4, 5)));
+static int need(resolve_ctx *c, int ok, const char *path, const char *fmt, ...) __attribute__((format(printf, 4, 5)));
 static int need(resolve_ctx *c, int ok, const char *path, const char *fmt, ...) {
   if (ok) return 1;
   char msg[800];
@@ -75,13 +74,11 @@ static void distinct_words(resolve_ctx *c, const char *key, char *const *w, size
 static void check_name(resolve_ctx *c, const char *name) {
   size_t n = 0;
   int ok = name[0] != '.';
-  for (; name[n] && ok; n++)
-    ok = isalnum((unsigned char)name[n]) || name[n] == '.' || name[n] == '_' || name[n] == '-';
+  for (; name[n] && ok; n++) ok = isalnum((unsigned char)name[n]) || name[n] == '.' || name[n] == '_' || name[n] == '-';
   if (ok && n >= 1 && n <= 63) return;
   char shown[80];
   size_t k = 0;
-  for (const char *q = name; *q && k < 70; q++)
-    shown[k++] = isprint((unsigned char)*q) ? *q : '?';
+  for (const char *q = name; *q && k < 70; q++) shown[k++] = isprint((unsigned char)*q) ? *q : '?';
   shown[k] = '\0';
   need(c, 0, "name",
        "expected 1 to 63 characters of A-Z, a-z, 0-9, '.', '_' and '-', not starting with '.' (it names the "
@@ -96,9 +93,7 @@ static char *own(resolve_ctx *c, const char *s) {
   return d;
 }
 
-static char *resolve_path(resolve_ctx *c, const char *p) {
-  return wvbi_core_path_join(c->s->dir, p);
-}
+static char *resolve_path(resolve_ctx *c, const char *p) { return wvbi_core_path_join(c->s->dir, p); }
 
 /* A vehicle model reference: a built-in name as it is, a file (.yaml)
  * resolved against the scenario's folder. */
@@ -124,7 +119,10 @@ static void resolve_restraint(resolve_ctx *c, const char *text, const char *path
   *type = WVBI_SCENARIO_FREE;
   *k_out = 0.0;
   if (!text) return;
-  if (strcmp(text, "fixed") == 0) { *type = WVBI_SCENARIO_FIXED; return; }
+  if (strcmp(text, "fixed") == 0) {
+    *type = WVBI_SCENARIO_FIXED;
+    return;
+  }
   if (strcmp(text, "free") == 0) return;
   double k = 0;
   if (need(c, wvbi_core_parse_number(text, &k) == 0 && k > 0, path,
@@ -146,7 +144,7 @@ static void resolve_fe(resolve_ctx *c, const raw_fe *f) {
   in(c, d->length, "bridge.fe.length_m", 10, 0, 20000, "m");
   if (in(c, d->element_length, "bridge.fe.element_length_m", 0.1, 0, 100, "m"))
     need(c, d->element_length <= fmax(d->length, 0), "bridge.fe.element_length_m",
-       "expected a length in (0, deck length], found %g", d->element_length);
+         "expected a length in (0, deck length], found %g", d->element_length);
   in(c, d->mass, "bridge.fe.mass_kg_m", 1, 0, 1e6, "kg/m");
   in(c, d->mass_moment, "bridge.fe.mass_moment_kgm2_m", 1, 0, 1e10, "kg m^2/m");
   in(c, d->ei_vertical, "bridge.fe.ei_vertical_nm2", 1e3, 0, 1e17, "N m^2");
@@ -161,7 +159,8 @@ static void resolve_fe(resolve_ctx *c, const raw_fe *f) {
     snprintf(sp->name, sizeof sp->name, "%s", rs->name);
     sp->x = rs->x_m;
     snprintf(p, sizeof p, "bridge.fe.supports[%u].x_m", i);
-    need(c, sp->x >= 0 && sp->x <= d->length, p, "expected a position on the deck [0, %g] m, found %g", d->length, sp->x);
+    need(c, sp->x >= 0 && sp->x <= d->length, p, "expected a position on the deck [0, %g] m, found %g", d->length,
+         sp->x);
     const char *texts[5] = {rs->lateral, rs->rotation_lateral, rs->vertical, rs->rotation_vertical, rs->torsion};
     const char *keys[5] = {"lateral", "rotation_lateral", "vertical", "rotation_vertical", "torsion"};
     for (int k = 0; k < 5; k++) {
@@ -246,21 +245,21 @@ static void resolve_deck(resolve_ctx *c, const raw_deck *r) {
   in(c, g->platform_upstream, "bridge.deck.platform_upstream_m", 0, 0, 10000, "m");
   in(c, g->platform_downstream, "bridge.deck.platform_downstream_m", 0, 0, 10000, "m");
   if (in(c, g->joint_length, "bridge.deck.joint_length_m", 0, 0, 20, "m"))
-    need(c, g->joint_length <= g->platform_upstream && g->joint_length <= g->platform_downstream, "bridge.deck.joint_length_m",
-         "expected a joint no longer than either platform (%g m, %g m), found %g", g->platform_upstream,
-         g->platform_downstream, g->joint_length);
+    need(c, g->joint_length <= g->platform_upstream && g->joint_length <= g->platform_downstream,
+         "bridge.deck.joint_length_m", "expected a joint no longer than either platform (%g m, %g m), found %g",
+         g->platform_upstream, g->platform_downstream, g->joint_length);
   in(c, g->lane_width, "bridge.deck.lane_width_m", 2, 0, 6, "m");
   in(c, median, "bridge.deck.median_width_m", 0, 0, 50, "m");
   if (!need(c, g->lanes_per_direction >= 1 && 2 * g->lanes_per_direction <= WVBI_MAX_LANES,
-            "bridge.deck.lanes_per_direction", "expected 1 to %d lanes per direction, found %zu",
-            WVBI_MAX_LANES / 2, g->lanes_per_direction))
+            "bridge.deck.lanes_per_direction", "expected 1 to %d lanes per direction, found %zu", WVBI_MAX_LANES / 2,
+            g->lanes_per_direction))
     return;
   const size_t n = g->lanes_per_direction;
   g->n_lanes = 2 * n;
   if (r->lane_eccentricities_m &&
       !need(c, r->lane_eccentricities_m_count == 2 * n, "bridge.deck.lane_eccentricities_m",
-            "expected %zu values (forward lanes 0..%zu then backward lanes 0..%zu), found %u", 2 * n,
-            n - 1, n - 1, r->lane_eccentricities_m_count))
+            "expected %zu values (forward lanes 0..%zu then backward lanes 0..%zu), found %u", 2 * n, n - 1, n - 1,
+            r->lane_eccentricities_m_count))
     return;
   /* Kerb lane 0 is the outermost; forward traffic (+x) keeps to +y when driving on the left. */
   const double side = g->left_hand ? 1.0 : -1.0;
@@ -272,10 +271,11 @@ static void resolve_deck(resolve_ctx *c, const raw_deck *r) {
       double e = median / 2 + ((double)(n - i) - 0.5) * g->lane_width;
       l->e = r->lane_eccentricities_m ? r->lane_eccentricities_m[d * n + i] : (d == 0 ? side : -side) * e;
       char p[96];
-      snprintf(p, sizeof p, r->lane_eccentricities_m ? "bridge.deck.lane_eccentricities_m[%zu]" : "bridge.deck", d * n + i);
+      snprintf(p, sizeof p, r->lane_eccentricities_m ? "bridge.deck.lane_eccentricities_m[%zu]" : "bridge.deck",
+               d * n + i);
       need(c, fabs(l->e) + g->lane_width / 2 <= g->width / 2 + 1e-9, p,
-           "lane %s %zu (centre at %g m, width %g m) does not fit on a deck %g m wide",
-           d == 0 ? "forward" : "backward", i, l->e, g->lane_width, g->width);
+           "lane %s %zu (centre at %g m, width %g m) does not fit on a deck %g m wide", d == 0 ? "forward" : "backward",
+           i, l->e, g->lane_width, g->width);
     }
   if (r->sidewalk_eccentricities_m) {
     g->n_sidewalks = r->sidewalk_eccentricities_m_count;
@@ -291,7 +291,8 @@ static void resolve_deck(resolve_ctx *c, const raw_deck *r) {
     g->sidewalk_e[0] = 18.5;
     g->sidewalk_e[1] = -18.5;
     need(c, 18.5 <= g->width / 2, "bridge.deck.width_m",
-         "the default sidewalk lines at +-18.5 m do not fit on a deck %g m wide: set sidewalk_eccentricities_m", g->width);
+         "the default sidewalk lines at +-18.5 m do not fit on a deck %g m wide: set sidewalk_eccentricities_m",
+         g->width);
   }
 }
 
@@ -300,12 +301,12 @@ static size_t resolve_polyline(resolve_ctx *c, double (*in)[2], unsigned n, cons
   char p[96];
   for (unsigned i = 0; i < n; i++) {
     snprintf(p, sizeof p, "bridge.axis.%s[%u]", key, i);
-    if (!need(c, isfinite(in[i][0]) && isfinite(in[i][1]), p, "expected finite network coordinates [x, y], found [%g, %g]",
-              in[i][0], in[i][1]))
+    if (!need(c, isfinite(in[i][0]) && isfinite(in[i][1]), p,
+              "expected finite network coordinates [x, y], found [%g, %g]", in[i][0], in[i][1]))
       return 0;
-    if (i > 0 && !need(c, hypot(in[i][0] - in[i - 1][0], in[i][1] - in[i - 1][1]) > 1e-3, p,
-                       "expected a point apart from the one before (%g, %g), found the same point", in[i - 1][0],
-                       in[i - 1][1]))
+    if (i > 0 &&
+        !need(c, hypot(in[i][0] - in[i - 1][0], in[i][1] - in[i - 1][1]) > 1e-3, p,
+              "expected a point apart from the one before (%g, %g), found the same point", in[i - 1][0], in[i - 1][1]))
       return 0;
     out[i][0] = in[i][0];
     out[i][1] = in[i][1];
@@ -327,8 +328,8 @@ static void resolve_axis(resolve_ctx *c, const raw_axis *r) {
   if (a->n_points && a->n_upstream) {
     const double *e = a->upstream[a->n_upstream - 1], *a1 = a->points[0];
     need(c, hypot(e[0] - a1[0], e[1] - a1[1]) <= 0.01, "bridge.axis.upstream_m",
-         "expected the upstream platform to end at A1 (%g, %g), the first point of points_m; it ends at (%g, %g)", a1[0],
-         a1[1], e[0], e[1]);
+         "expected the upstream platform to end at A1 (%g, %g), the first point of points_m; it ends at (%g, %g)",
+         a1[0], a1[1], e[0], e[1]);
   }
   if (a->n_points && a->n_downstream) {
     const double *b = a->downstream[0], *a2 = a->points[a->n_points - 1];
@@ -346,8 +347,8 @@ static void resolve_axis(resolve_ctx *c, const raw_axis *r) {
   a->z = GET(r->z_m, 0.0);
   a->z_tolerance = GET(r->z_tolerance_m, 2.5);
   need(c, isfinite(a->z), "bridge.axis.z_m", "expected a finite level, found %g", a->z);
-  need(c, a->z_tolerance > 0 && isfinite(a->z_tolerance), "bridge.axis.z_tolerance_m", "expected a tolerance > 0 m, found %g",
-       a->z_tolerance);
+  need(c, a->z_tolerance > 0 && isfinite(a->z_tolerance), "bridge.axis.z_tolerance_m",
+       "expected a tolerance > 0 m, found %g", a->z_tolerance);
 }
 
 static void resolve_bridge(resolve_ctx *c, const raw_bridge *b) {
@@ -403,7 +404,7 @@ static void resolve_bridge(resolve_ctx *c, const raw_bridge *b) {
   const double def[6] = {0.12, 0.0, 0.0, 0.0, 2.0 * M_PI, M_PI / 2.0};
   double *const src[6] = {ae->drag, ae->lift, ae->moment, ae->drag_slope, ae->lift_slope, ae->moment_slope};
   for (int k = 0; k < 6; k++) s->bridge.aero[k] = src[k] ? *src[k] : def[k];
-  static const char *aero_keys[6] = {"bridge.aero.drag_coefficient", "bridge.aero.lift_coefficient",
+  static const char *aero_keys[6] = {"bridge.aero.drag_coefficient",   "bridge.aero.lift_coefficient",
                                      "bridge.aero.moment_coefficient", "bridge.aero.drag_slope_per_rad",
                                      "bridge.aero.lift_slope_per_rad", "bridge.aero.moment_slope_per_rad"};
   in(c, s->bridge.aero[0], aero_keys[0], 0, 0, 10, "");
@@ -419,7 +420,10 @@ static void resolve_bridge(resolve_ctx *c, const raw_bridge *b) {
 }
 
 const char *wvbi_scenario_model_name(wvbi_bridge_model m) {
-  return m == WVBI_BRIDGE_QUEENSFERRY ? "queensferry-like" : m == WVBI_BRIDGE_FE ? "fe" : m == WVBI_BRIDGE_CCX ? "ccx" : "import";
+  return m == WVBI_BRIDGE_QUEENSFERRY ? "queensferry-like"
+         : m == WVBI_BRIDGE_FE        ? "fe"
+         : m == WVBI_BRIDGE_CCX       ? "ccx"
+                                      : "import";
 }
 
 const char *wvbi_scenario_traffic_name(wvbi_traffic_kind k) {
@@ -436,7 +440,7 @@ const char *wvbi_scenario_correlation_name(wvbi_correlation c) {
 }
 
 const char *wvbi_scenario_ratio_name(wvbi_ratio r) {
-  static const char *names[WVBI_N_RATIOS] = {"accident", "overturning", "sideslip", "comfort_centroid",
+  static const char *names[WVBI_N_RATIOS] = {"accident",       "overturning", "sideslip",    "comfort_centroid",
                                              "comfort_driver", "ped_lateral", "ped_vertical"};
   return (r >= 0 && r < WVBI_N_RATIOS) ? names[r] : "?";
 }
@@ -474,7 +478,6 @@ static void resolve_wind(resolve_ctx *c, const raw_wind *w) {
   in(c, s->wind.cutoff_hz, "wind.cutoff_hz", 0, 1, 50, "Hz");
 }
 
-
 static void resolve_pavement(resolve_ctx *c, const raw_pavement *r) {
   static const raw_pavement none = {0};
   if (!r) r = &none;
@@ -482,14 +485,16 @@ static void resolve_pavement(resolve_ctx *c, const raw_pavement *r) {
   const char *road = r->road ? r->road : (r->gd0_m3 ? "custom" : "A");
   snprintf(s->pavement.road, sizeof s->pavement.road, "%s", road);
   int is_class = strlen(road) == 1 && road[0] >= 'A' && road[0] <= 'H';
-  int ok = need(c, is_class || strcmp(road, "perfect") == 0 || strcmp(road, "custom") == 0,
-                "pavement.road", "expected an ISO 8608 class A..H, perfect or custom, found '%s'", road);
+  int ok = need(c, is_class || strcmp(road, "perfect") == 0 || strcmp(road, "custom") == 0, "pavement.road",
+                "expected an ISO 8608 class A..H, perfect or custom, found '%s'", road);
   if (ok && is_class) {
     need(c, !r->gd0_m3, "pavement.gd0_m3", "gd0_m3 is for road: custom (class %s sets it)", road);
   } else if (ok && strcmp(road, "custom") == 0) {
     s->pavement.gd0 = GET(r->gd0_m3, 0.0);
-    if (!r->gd0_m3) need(c, 0, "pavement.road", "road: custom needs gd0_m3");
-    else in(c, s->pavement.gd0, "pavement.gd0_m3", 0, 1, 1, "m^3");
+    if (!r->gd0_m3)
+      need(c, 0, "pavement.road", "road: custom needs gd0_m3");
+    else
+      in(c, s->pavement.gd0, "pavement.gd0_m3", 0, 1, 1, "m^3");
   }
   s->pavement.waviness = GET(r->waviness, 2.0);
   s->pavement.n0 = GET(r->n0_cycles_m, 0.1);
@@ -508,8 +513,8 @@ static void resolve_pavement(resolve_ctx *c, const raw_pavement *r) {
        "expected 0 < n1 < nN (%g), found %g", s->pavement.nN, s->pavement.n1);
   if (in(c, s->pavement.dr, "pavement.dr_m", 1e-4, 0, 1, "m"))
     need(c, s->pavement.dr <= 1.0 / (2.0 * s->pavement.nN) + 1e-12, "pavement.dr_m",
-         "expected a spacing <= 1/(2 nN) = %g m to resolve nN = %g cycles/m, found %g",
-         1.0 / (2.0 * s->pavement.nN), s->pavement.nN, s->pavement.dr);
+         "expected a spacing <= 1/(2 nN) = %g m to resolve nN = %g cycles/m, found %g", 1.0 / (2.0 * s->pavement.nN),
+         s->pavement.nN, s->pavement.dr);
   need(c, isfinite(s->pavement.misalignment) && fabs(s->pavement.misalignment) < 0.5, "pavement.misalignment_m",
        "expected a joint step below 0.5 m, found %g", s->pavement.misalignment);
 }
@@ -531,7 +536,8 @@ static void resolve_traffic(resolve_ctx *c, const raw_traffic *t) {
   need(c, s->traffic.max_vehicles >= 1 && s->traffic.max_vehicles <= 100000, "traffic.max_vehicles",
        "expected 1 to 100000, found %zu", s->traffic.max_vehicles);
   if (t->sumo_port) s->traffic.sumo_port = (int)*t->sumo_port;
-  need(c, s->traffic.sumo_port >= 0 && s->traffic.sumo_port < 65536, "traffic.sumo_port", "expected a port 1..65535, found %d", s->traffic.sumo_port);
+  need(c, s->traffic.sumo_port >= 0 && s->traffic.sumo_port < 65536, "traffic.sumo_port",
+       "expected a port 1..65535, found %d", s->traffic.sumo_port);
   if (t->policy) {
     s->traffic.policy.active = 1;
     s->traffic.policy.wind_threshold = GET(t->policy->wind_threshold_ms, 0.0);
@@ -569,7 +575,8 @@ static void resolve_counts(resolve_ctx *c, const raw_traffic *t) {
   wvbi_scenario_counts *k = &c->s->counts;
   k->hour = 8;
   if (!t || !t->counts) return;
-  need(c, t->kind == WVBI_TRAFFIC_SUMO, "traffic.counts", "expected traffic.kind: sumo with counts (SUMO drives the demand)");
+  need(c, t->kind == WVBI_TRAFFIC_SUMO, "traffic.counts",
+       "expected traffic.kind: sumo with counts (SUMO drives the demand)");
   k->file = resolve_path(c, t->counts->file);
   need_file(c, k->file, "traffic.counts.file");
   if (t->counts->hour) k->hour = (int)*t->counts->hour;
@@ -601,9 +608,8 @@ static void resolve_analysis(resolve_ctx *c, const raw_analysis *a) {
       s->analysis.records = 0;
     } else {
       unsigned long long v = 0;
-      if (need(c, wvbi_core_parse_unsigned(a->records, WVBI_MAX_RECORDS, &v) == 0 && v >= 1,
-               "analysis.records", "expected a number of records in [1, %d] or auto, found '%s'",
-               WVBI_MAX_RECORDS, a->records))
+      if (need(c, wvbi_core_parse_unsigned(a->records, WVBI_MAX_RECORDS, &v) == 0 && v >= 1, "analysis.records",
+               "expected a number of records in [1, %d] or auto, found '%s'", WVBI_MAX_RECORDS, a->records))
         s->analysis.records = (size_t)v;
     }
   }
@@ -614,7 +620,8 @@ static void resolve_analysis(resolve_ctx *c, const raw_analysis *a) {
     char p[64];
     snprintf(p, sizeof p, "analysis.speeds_kmh[%u]", i);
     s->analysis.speeds_kmh[i] = a->speeds_kmh[i];
-    need(c, a->speeds_kmh[i] > 0 && a->speeds_kmh[i] <= 300, p, "expected a speed in (0, 300] km/h, found %g", a->speeds_kmh[i]);
+    need(c, a->speeds_kmh[i] > 0 && a->speeds_kmh[i] <= 300, p, "expected a speed in (0, 300] km/h, found %g",
+         a->speeds_kmh[i]);
   }
   distinct(c, "analysis.speeds_kmh", a->speeds_kmh, a->speeds_kmh_count, "km/h");
   in(c, (double)s->analysis.max_records, "analysis.max_records", 1, 0, WVBI_MAX_RECORDS, "records");
@@ -622,8 +629,9 @@ static void resolve_analysis(resolve_ctx *c, const raw_analysis *a) {
   in(c, (double)s->analysis.coupling_max_iter, "analysis.coupling_max_iter", 1, 0, 1000, "iterations");
   need(c, s->analysis.newmark_gamma >= 0.5 && s->analysis.newmark_gamma <= 1, "analysis.newmark_gamma",
        "expected gamma in [0.5, 1] (unconditional stability needs gamma >= 0.5), found %g", s->analysis.newmark_gamma);
-  need(c, s->analysis.newmark_beta >= 0.25 * s->analysis.newmark_gamma && s->analysis.newmark_beta <= 0.5, "analysis.newmark_beta",
-       "expected beta in [gamma/4, 0.5] (unconditionally stable Newmark), found %g", s->analysis.newmark_beta);
+  need(c, s->analysis.newmark_beta >= 0.25 * s->analysis.newmark_gamma && s->analysis.newmark_beta <= 0.5,
+       "analysis.newmark_beta", "expected beta in [gamma/4, 0.5] (unconditionally stable Newmark), found %g",
+       s->analysis.newmark_beta);
 }
 
 static void resolve_rest(resolve_ctx *c, const raw_scenario *r) {
@@ -662,7 +670,10 @@ static void resolve_rest(resolve_ctx *c, const raw_scenario *r) {
         if (strcmp(as->auto_ratios[i], wvbi_scenario_ratio_name((wvbi_ratio)r)) == 0) found = r;
       char p[64];
       snprintf(p, sizeof p, "assessment.auto_ratios[%u]", i);
-      if (need(c, found >= 0, p, "expected one of accident, overturning, sideslip, comfort_centroid, comfort_driver, ped_lateral, ped_vertical, found '%s'", as->auto_ratios[i]))
+      if (need(c, found >= 0, p,
+               "expected one of accident, overturning, sideslip, comfort_centroid, comfort_driver, ped_lateral, "
+               "ped_vertical, found '%s'",
+               as->auto_ratios[i]))
         s->assessment.auto_mask |= 1u << found;
     }
   }
@@ -680,7 +691,8 @@ static void resolve_rest(resolve_ctx *c, const raw_scenario *r) {
     for (unsigned i = 0; i < w->speeds_kmh_count; i++) {
       char p[64];
       snprintf(p, sizeof p, "sweep.speeds_kmh[%u]", i);
-      need(c, w->speeds_kmh[i] > 0 && w->speeds_kmh[i] <= 300, p, "expected a speed in (0, 300] km/h, found %g", w->speeds_kmh[i]);
+      need(c, w->speeds_kmh[i] > 0 && w->speeds_kmh[i] <= 300, p, "expected a speed in (0, 300] km/h, found %g",
+           w->speeds_kmh[i]);
       s->sweep.v[i] = w->speeds_kmh[i];
     }
     distinct(c, "sweep.speeds_kmh", w->speeds_kmh, w->speeds_kmh_count, "km/h");
@@ -688,7 +700,8 @@ static void resolve_rest(resolve_ctx *c, const raw_scenario *r) {
     for (unsigned i = 0; i < w->wheel_radius_m_count; i++) {
       char p[64];
       snprintf(p, sizeof p, "sweep.wheel_radius_m[%u]", i);
-      need(c, w->wheel_radius_m[i] >= 0 && w->wheel_radius_m[i] < 1.5, p, "expected a radius in [0, 1.5) m, found %g", w->wheel_radius_m[i]);
+      need(c, w->wheel_radius_m[i] >= 0 && w->wheel_radius_m[i] < 1.5, p, "expected a radius in [0, 1.5) m, found %g",
+           w->wheel_radius_m[i]);
       s->sweep.rw[i] = w->wheel_radius_m[i];
     }
     distinct(c, "sweep.wheel_radius_m", w->wheel_radius_m, w->wheel_radius_m_count, "m");
@@ -709,16 +722,20 @@ static void resolve_rest(resolve_ctx *c, const raw_scenario *r) {
       const char *t = w->correlations[i];
       int ok = !strcmp(t, "isotropic") || !strcmp(t, "full") || !strcmp(t, "none");
       need(c, ok, p, "expected isotropic, full or none, found '%s'", t);
-      s->sweep.corr[i] = !strcmp(t, "full") ? WVBI_CORR_FULL : !strcmp(t, "none") ? WVBI_CORR_NONE : WVBI_CORR_ISOTROPIC;
+      s->sweep.corr[i] = !strcmp(t, "full")   ? WVBI_CORR_FULL
+                         : !strcmp(t, "none") ? WVBI_CORR_NONE
+                                              : WVBI_CORR_ISOTROPIC;
     }
     distinct_words(c, "sweep.correlations", w->correlations, w->correlations_count);
   }
   s->output.history_every = 1;
   if (r->output) {
     s->output.n_vehicle_history = r->output->vehicle_history_count;
-    for (unsigned i = 0; i < r->output->vehicle_history_count; i++) s->output.vehicle_history[i] = r->output->vehicle_history[i];
+    for (unsigned i = 0; i < r->output->vehicle_history_count; i++)
+      s->output.vehicle_history[i] = r->output->vehicle_history[i];
     s->output.n_deck_history = r->output->deck_history_m_count;
-    for (unsigned i = 0; i < r->output->deck_history_m_count; i++) s->output.deck_history[i] = r->output->deck_history_m[i];
+    for (unsigned i = 0; i < r->output->deck_history_m_count; i++)
+      s->output.deck_history[i] = r->output->deck_history_m[i];
     if (r->output->history_every) s->output.history_every = *r->output->history_every;
     in(c, (double)s->output.history_every, "output.history_every", 1, 0, 1e6, "steps");
   }
@@ -737,7 +754,8 @@ static void cross_checks(resolve_ctx *c) {
   const wvbi_scenario *s = c->s;
   if (!isfinite(s->analysis.dt) || !(s->analysis.dt > 0)) return;
   need(c, s->wind.cutoff_hz <= 0.5 / s->analysis.dt + 1e-12, "wind.cutoff_hz",
-       "expected at most the Nyquist frequency 1/(2 analysis.dt_s) = %g Hz, found %g", 0.5 / s->analysis.dt, s->wind.cutoff_hz);
+       "expected at most the Nyquist frequency 1/(2 analysis.dt_s) = %g Hz, found %g", 0.5 / s->analysis.dt,
+       s->wind.cutoff_hz);
   need(c, s->wind.duration >= 100 * s->analysis.dt, "wind.duration_s",
        "expected a record of at least 100 time steps (%g s at analysis.dt_s = %g s), found %g", 100 * s->analysis.dt,
        s->analysis.dt, s->wind.duration);
@@ -789,8 +807,8 @@ int wvbi_scenario_load(const char *path, wvbi_scenario **out, wvbi_error *err) {
     return ix ? report(ix, err) : wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
   }
   raw_scenario *raw = NULL;
-  const cyaml_err_t ce = (cyaml_err_t)wvbi_io_yaml_load(text, len, &wvbi_scenario_cyaml_config,
-                                                        &wvbi_scenario_schema, (void **)&raw);
+  const cyaml_err_t ce =
+      (cyaml_err_t)wvbi_io_yaml_load(text, len, &wvbi_scenario_cyaml_config, &wvbi_scenario_schema, (void **)&raw);
   free(text);
   if (ce != CYAML_OK) {
     wvbi_io_yaml_keys_free(ix);

@@ -31,8 +31,7 @@ static const cyaml_schema_field_t cable_fields[] = {
     CYAML_FIELD_FLOAT_PTR("tower_x_m", OPTP, raw_cable, tower_x_m),
     CYAML_FIELD_FLOAT_PTR("tower_height_m", OPTP, raw_cable, tower_height_m),
     CYAML_FIELD_END};
-static const cyaml_schema_value_t cable_entry = {
-    CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, raw_cable, cable_fields)};
+static const cyaml_schema_value_t cable_entry = {CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, raw_cable, cable_fields)};
 
 static const cyaml_schema_field_t fe_fields[] = {
     CYAML_FIELD_FLOAT("length_m", REQ, raw_fe, length_m),
@@ -48,8 +47,7 @@ static const cyaml_schema_field_t fe_fields[] = {
 
 static const cyaml_schema_field_t import_fields[] = {
     CYAML_FIELD_STRING_PTR("frequencies", REQ, raw_import, frequencies, 1, 4096),
-    CYAML_FIELD_STRING_PTR("shapes", REQ, raw_import, shapes, 1, 4096),
-    CYAML_FIELD_END};
+    CYAML_FIELD_STRING_PTR("shapes", REQ, raw_import, shapes, 1, 4096), CYAML_FIELD_END};
 
 static const cyaml_strval_t side_strings[] = {{"left", 0}, {"right", 1}};
 
@@ -62,7 +60,8 @@ static const cyaml_schema_field_t deck_fields[] = {
     CYAML_FIELD_UINT_PTR("lanes_per_direction", OPTP, raw_deck, lanes_per_direction),
     CYAML_FIELD_FLOAT_PTR("lane_width_m", OPTP, raw_deck, lane_width_m),
     CYAML_FIELD_FLOAT_PTR("median_width_m", OPTP, raw_deck, median_width_m),
-    CYAML_FIELD_SEQUENCE("lane_eccentricities_m", OPTP, raw_deck, lane_eccentricities_m, &float_entry, 2, WVBI_MAX_LANES),
+    CYAML_FIELD_SEQUENCE("lane_eccentricities_m", OPTP, raw_deck, lane_eccentricities_m, &float_entry, 2,
+                         WVBI_MAX_LANES),
     CYAML_FIELD_SEQUENCE("sidewalk_eccentricities_m", OPTP, raw_deck, sidewalk_eccentricities_m, &float_entry, 0,
                          WVBI_MAX_SIDEWALKS - 1), /* the deck's centre is the eighth pedestrian line */
     CYAML_FIELD_END};
@@ -90,7 +89,8 @@ static const cyaml_schema_field_t ccx_fields[] = {
     CYAML_FIELD_END};
 
 /* bridge.axis: points are [x, y] pairs in the SUMO network's coordinates. */
-static const cyaml_schema_value_t point_entry = {CYAML_VALUE_SEQUENCE_FIXED(CYAML_FLAG_DEFAULT, double, &float_entry, 2)};
+static const cyaml_schema_value_t point_entry = {
+    CYAML_VALUE_SEQUENCE_FIXED(CYAML_FLAG_DEFAULT, double, &float_entry, 2)};
 static const cyaml_schema_value_t edge_entry = {CYAML_VALUE_STRING(CYAML_FLAG_POINTER, char, 1, CYAML_UNLIMITED)};
 
 static const cyaml_schema_field_t axis_fields[] = {
@@ -170,18 +170,17 @@ static const cyaml_schema_value_t class_entry = {CYAML_VALUE_STRING(CYAML_FLAG_P
 static const cyaml_schema_field_t policy_fields[] = {
     CYAML_FIELD_FLOAT_PTR("wind_threshold_ms", OPTP, raw_policy, wind_threshold_ms),
     CYAML_FIELD_FLOAT_PTR("deck_speed_limit_kmh", OPTP, raw_policy, deck_speed_limit_kmh),
-    CYAML_FIELD_SEQUENCE("close_to", OPTP, raw_policy, close_to, &class_entry, 1, 8),
-    CYAML_FIELD_END};
+    CYAML_FIELD_SEQUENCE("close_to", OPTP, raw_policy, close_to, &class_entry, 1, 8), CYAML_FIELD_END};
 
-static const cyaml_schema_field_t counts_fields[] = {
-    CYAML_FIELD_STRING_PTR("file", REQ, raw_counts, file, 1, 4096),
-    CYAML_FIELD_UINT_PTR("hour", OPTP, raw_counts, hour),
-    CYAML_FIELD_STRING_PTR("routes", OPT, raw_counts, routes, 1, 4096),
-    CYAML_FIELD_END};
+static const cyaml_schema_field_t counts_fields[] = {CYAML_FIELD_STRING_PTR("file", REQ, raw_counts, file, 1, 4096),
+                                                     CYAML_FIELD_UINT_PTR("hour", OPTP, raw_counts, hour),
+                                                     CYAML_FIELD_STRING_PTR("routes", OPT, raw_counts, routes, 1, 4096),
+                                                     CYAML_FIELD_END};
 
-static const cyaml_strval_t kind_strings[] = {
-    {"convoy", WVBI_TRAFFIC_CONVOY}, {"sumo", WVBI_TRAFFIC_SUMO},
-    {"replay", WVBI_TRAFFIC_REPLAY}, {"none", WVBI_TRAFFIC_NONE}};
+static const cyaml_strval_t kind_strings[] = {{"convoy", WVBI_TRAFFIC_CONVOY},
+                                              {"sumo", WVBI_TRAFFIC_SUMO},
+                                              {"replay", WVBI_TRAFFIC_REPLAY},
+                                              {"none", WVBI_TRAFFIC_NONE}};
 
 static const cyaml_schema_field_t traffic_fields[] = {
     CYAML_FIELD_ENUM("kind", REQ, raw_traffic, kind, kind_strings, 4),
@@ -196,16 +195,14 @@ static const cyaml_schema_field_t traffic_fields[] = {
 
 static const cyaml_schema_field_t vehicle_map_fields[] = {
     CYAML_FIELD_STRING_PTR("match", REQ, raw_vehicle_map, match, 1, CYAML_UNLIMITED),
-    CYAML_FIELD_STRING_PTR("model", REQ, raw_vehicle_map, model, 1, 4095),
-    CYAML_FIELD_END};
+    CYAML_FIELD_STRING_PTR("model", REQ, raw_vehicle_map, model, 1, 4095), CYAML_FIELD_END};
 static const cyaml_schema_value_t vehicle_map_entry = {
     CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, raw_vehicle_map, vehicle_map_fields)};
 
 static const cyaml_schema_field_t analysis_fields[] = {
     CYAML_FIELD_FLOAT_PTR("dt_s", OPTP, raw_analysis, dt_s),
     CYAML_FIELD_FLOAT_PTR("duration_s", OPTP, raw_analysis, duration_s),
-    CYAML_FIELD_STRING_PTR("records", OPT, raw_analysis, records, 0,
-                           4096), /* a number or auto: checked at resolve */
+    CYAML_FIELD_STRING_PTR("records", OPT, raw_analysis, records, 0, 4096), /* a number or auto: checked at resolve */
     CYAML_FIELD_UINT_PTR("max_records", OPTP, raw_analysis, max_records),
     CYAML_FIELD_UINT_PTR("seed", OPTP, raw_analysis, seed),
     CYAML_FIELD_FLOAT_PTR("newmark_beta", OPTP, raw_analysis, newmark_beta),
@@ -231,8 +228,7 @@ static const cyaml_schema_field_t output_fields[] = {
     CYAML_FIELD_STRING_PTR("dir", OPT, raw_output, dir, 1, 4096),
     CYAML_FIELD_SEQUENCE("vehicle_history", OPTP, raw_output, vehicle_history, &long_entry, 0, 64),
     CYAML_FIELD_SEQUENCE("deck_history_m", OPTP, raw_output, deck_history_m, &float_entry, 0, 64),
-    CYAML_FIELD_UINT_PTR("history_every", OPTP, raw_output, history_every),
-    CYAML_FIELD_END};
+    CYAML_FIELD_UINT_PTR("history_every", OPTP, raw_output, history_every), CYAML_FIELD_END};
 
 static const cyaml_schema_value_t name_entry = {CYAML_VALUE_STRING(CYAML_FLAG_POINTER, char, 1, 15)};
 
@@ -257,8 +253,7 @@ static const cyaml_schema_field_t top_fields[] = {
     CYAML_FIELD_MAPPING_PTR("sweep", OPTP, raw_scenario, sweep, sweep_fields),
     CYAML_FIELD_END};
 
-const cyaml_schema_value_t wvbi_scenario_schema = {
-    CYAML_VALUE_MAPPING(CYAML_FLAG_POINTER, raw_scenario, top_fields)};
+const cyaml_schema_value_t wvbi_scenario_schema = {CYAML_VALUE_MAPPING(CYAML_FLAG_POINTER, raw_scenario, top_fields)};
 
 const cyaml_config_t wvbi_scenario_cyaml_config = {
     .log_fn = NULL, /* the schema check has already reported everything */

@@ -64,7 +64,6 @@ double wvbi_stats_critical_speed(const double *V, const double *eta, size_t n) {
   if (n == 0) return NAN;
   if (eta[0] > 1.0) return 0.0;
   for (size_t i = 0; i + 1 < n; i++)
-    if (eta[i] < 1.0 && eta[i + 1] >= 1.0)
-      return V[i] + (1.0 - eta[i]) * (V[i + 1] - V[i]) / (eta[i + 1] - eta[i]);
+    if (eta[i] < 1.0 && eta[i + 1] >= 1.0) return V[i] + (1.0 - eta[i]) * (V[i + 1] - V[i]) / (eta[i + 1] - eta[i]);
   return NAN;
 }

@@ -23,11 +23,10 @@ static int check_vehicles(const wvbi_scenario *s, wvbi_vehicle_registry *reg, wv
       return wvbi_scenario_error(s, err, WVBI_EINPUT, "traffic.convoy.model", "%s", e.msg);
     /* the spacing is from one vehicle's centroid to the next: shorter than a vehicle, they overlap */
     if (s->traffic.convoy.count > 1 && s->traffic.convoy.spacing < m->length)
-      return wvbi_scenario_error(
-          s, err, WVBI_EINPUT, "traffic.convoy.spacing_m",
-          "expected at least the length of the convoy's vehicle, %s, %g m long (vehicles would "
-          "overlap), found %g",
-          m->name, m->length, s->traffic.convoy.spacing);
+      return wvbi_scenario_error(s, err, WVBI_EINPUT, "traffic.convoy.spacing_m",
+                                 "expected at least the length of the convoy's vehicle, %s, %g m long (vehicles would "
+                                 "overlap), found %g",
+                                 m->name, m->length, s->traffic.convoy.spacing);
     return WVBI_OK;
   }
   for (size_t i = 0; i < s->n_vehicle_map; i++) {
@@ -107,8 +106,8 @@ static int check_history(const wvbi_scenario *s, long n, wvbi_error *err) {
     snprintf(key, sizeof key, "output.vehicle_history[%zu]", i);
     if (n == LONG_MAX)
       return wvbi_scenario_error(s, err, WVBI_EINPUT, key, "expected a vehicle's number, 1 or more, found %ld", id);
-    return wvbi_scenario_error(s, err, WVBI_EINPUT, key, "expected a vehicle's number, 1 to %ld (the %s's), found %ld", n,
-                               s->traffic.kind == WVBI_TRAFFIC_CONVOY ? "convoy" : "recording", id);
+    return wvbi_scenario_error(s, err, WVBI_EINPUT, key, "expected a vehicle's number, 1 to %ld (the %s's), found %ld",
+                               n, s->traffic.kind == WVBI_TRAFFIC_CONVOY ? "convoy" : "recording", id);
   }
   return WVBI_OK;
 }
@@ -167,9 +166,9 @@ int wvbi_study_check(const wvbi_scenario *s, const wvbi_modes *m, const double *
                ? wvbi_scenario_error(s, err, WVBI_EINPUT, "traffic.kind", WVBI_STUDY_NO_TRAFFIC)
                : check_vehicles(s, &st->reg, err);
   /* the traffic's source: a replay read through, SUMO's configuration and its start, the counts */
-  long n_vehicles = s->traffic.kind == WVBI_TRAFFIC_CONVOY ? (long)s->traffic.convoy.count
+  long n_vehicles = s->traffic.kind == WVBI_TRAFFIC_CONVOY   ? (long)s->traffic.convoy.count
                     : s->traffic.kind == WVBI_TRAFFIC_REPLAY ? 0
-                                                              : LONG_MAX;
+                                                             : LONG_MAX;
   if (!rc && s->traffic.kind == WVBI_TRAFFIC_CONVOY) rc = check_convoy(s, speeds_kmh, n_speeds, err);
   if (!rc && s->traffic.kind == WVBI_TRAFFIC_REPLAY) rc = check_replay(s, &n_vehicles, err);
   if (!rc) rc = check_history(s, n_vehicles, err);
@@ -187,14 +186,15 @@ int wvbi_study_check(const wvbi_scenario *s, const wvbi_modes *m, const double *
   }
   /* the road has a wheel line under every wheel of every model */
   wvbi_surface_spec sp;
-  if (!rc && !(rc = wvbi_study_surface_spec(st, s->pavement.road, s->pavement.correlation, s->pavement.wheel_radius, &sp, err)))
+  if (!rc && !(rc = wvbi_study_surface_spec(st, s->pavement.road, s->pavement.correlation, s->pavement.wheel_radius,
+                                            &sp, err)))
     wvbi_pavement_spec_free(&sp);
   for (size_t i = 0; !rc && i < s->output.n_deck_history; i++)
     if (!(s->output.deck_history[i] >= 0 && s->output.deck_history[i] <= s->deck.length)) {
       char key[64];
       snprintf(key, sizeof key, "output.deck_history_m[%zu]", i);
-      rc = wvbi_scenario_error(s, err, WVBI_EINPUT, key, "expected a point on the deck [0, %g] m, found %g", s->deck.length,
-                               s->output.deck_history[i]);
+      rc = wvbi_scenario_error(s, err, WVBI_EINPUT, key, "expected a point on the deck [0, %g] m, found %g",
+                               s->deck.length, s->output.deck_history[i]);
     }
   wvbi_wind_spec ws;
   if (!rc && !(rc = wvbi_adapt_wind_spec(s, m, s->wind.mean_speed, &ws, err))) wvbi_wind_spec_free(&ws);
@@ -202,8 +202,10 @@ int wvbi_study_check(const wvbi_scenario *s, const wvbi_modes *m, const double *
   if (!rc) rc = wvbi_adapt_deck_aero(s, &st->section, &st->rfa, &fit, err);
   if (!rc) {
     char curves[4096];
-    if (s->assessment.pedestrian_curves[0]) snprintf(curves, sizeof curves, "%s", s->assessment.pedestrian_curves);
-    else snprintf(curves, sizeof curves, "%s/comfort/pedestrian.csv", wvbi_core_data_dir());
+    if (s->assessment.pedestrian_curves[0])
+      snprintf(curves, sizeof curves, "%s", s->assessment.pedestrian_curves);
+    else
+      snprintf(curves, sizeof curves, "%s/comfort/pedestrian.csv", wvbi_core_data_dir());
     rc = wvbi_assess_ped_curves_load(curves, &st->curves, err);
   }
   free(st);

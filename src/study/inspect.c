@@ -68,7 +68,11 @@ static int gaps(const wvbi_traffic_map *m, int dir, report *r, wvbi_error *err) 
   if (!iv) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
   size_t k = 0;
   for (size_t i = 0; i < m->n_lanes; i++)
-    if (m->lanes[i].direction == dir) { iv[2 * k] = m->lanes[i].x0; iv[2 * k + 1] = m->lanes[i].x1; k++; }
+    if (m->lanes[i].direction == dir) {
+      iv[2 * k] = m->lanes[i].x0;
+      iv[2 * k + 1] = m->lanes[i].x1;
+      k++;
+    }
   qsort(iv, k, 2 * sizeof *iv, cmp_iv);
   double reach = m->road.x_start;
   const char *name = dir > 0 ? "towards A2" : "towards A1";
@@ -102,7 +106,8 @@ static int plot_network(const char *dir, const wvbi_scenario *s, const wvbi_traf
       const wvbi_traffic_net_lane *l = &net->lanes[i];
       int g = 0;
       for (size_t k = 0; k < m->n_lanes; k++)
-        if (strcmp(m->lanes[k].id, l->id) == 0 && m->lanes[k].x1 - m->lanes[k].x0 >= 1e-6) g = m->lanes[k].on_deck ? 2 : 1;
+        if (strcmp(m->lanes[k].id, l->id) == 0 && m->lanes[k].x1 - m->lanes[k].x0 >= 1e-6)
+          g = m->lanes[k].on_deck ? 2 : 1;
       if (g == group) write_shape(f, l);
     }
     fputs("\n\n", f);
@@ -120,9 +125,14 @@ static int plot_network(const char *dir, const wvbi_scenario *s, const wvbi_traf
   snprintf(title, sizeof title, "%s: %s", s->name, s->traffic.sumocfg);
   const char *at = strstr(tpl, "@TITLE@");
   char *out = malloc(len + strlen(title) + 1);
-  if (!out) { free(tpl); return wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); }
-  if (at) snprintf(out, len + strlen(title) + 1, "%.*s%s%s", (int)(at - tpl), tpl, title, at + 7);
-  else snprintf(out, len + 1, "%s", tpl);
+  if (!out) {
+    free(tpl);
+    return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+  }
+  if (at)
+    snprintf(out, len + strlen(title) + 1, "%.*s%s%s", (int)(at - tpl), tpl, title, at + 7);
+  else
+    snprintf(out, len + 1, "%s", tpl);
   free(tpl);
   snprintf(path, sizeof path, "%s/network.gp", dir);
   rc = wvbi_io_write_text(path, out, err);
@@ -136,11 +146,13 @@ static void print_road(report *rp, const wvbi_scenario *s, const wvbi_traffic_ne
   FILE *out = rp->out;
   const wvbi_traffic_road *r = &map->road;
   fprintf(out, "%s: %s, %zu lanes in the network\n", s->path, s->traffic.sumocfg, net->n_lanes);
-  wvbi_core_fprintf(out, "axis: A1 (%.3f, %.3f) to A2 (%.3f, %.3f), %.3f m along the axis for a deck of %.3f m (x scale %.6f)\n",
-                    r->p[r->i_a1][0], r->p[r->i_a1][1], r->p[r->i_a2][0], r->p[r->i_a2][1], r->axis_length, r->length,
-                    r->length / r->axis_length);
-  wvbi_core_fprintf(out, "road: x = %.2f to %.2f m (platforms %.2f and %.2f m), %.2f m either side of the axis%s\n", r->x_start,
-                    r->x_end, -r->x_start, r->x_end - r->length, r->half_width, r->has_z ? "" : ", any level");
+  wvbi_core_fprintf(
+      out, "axis: A1 (%.3f, %.3f) to A2 (%.3f, %.3f), %.3f m along the axis for a deck of %.3f m (x scale %.6f)\n",
+      r->p[r->i_a1][0], r->p[r->i_a1][1], r->p[r->i_a2][0], r->p[r->i_a2][1], r->axis_length, r->length,
+      r->length / r->axis_length);
+  wvbi_core_fprintf(out, "road: x = %.2f to %.2f m (platforms %.2f and %.2f m), %.2f m either side of the axis%s\n",
+                    r->x_start, r->x_end, -r->x_start, r->x_end - r->length, r->half_width,
+                    r->has_z ? "" : ", any level");
   if (r->has_z) wvbi_core_fprintf(out, "level: z = %.2f +- %.2f m\n", r->z, r->z_tolerance);
   if (fabs(r->axis_length / r->length - 1) > 0.01)
     warn(rp, "bridge.axis is %.1f m long in the network, the deck %.1f m: x along the deck is scaled by %.4f",
@@ -149,24 +161,33 @@ static void print_road(report *rp, const wvbi_scenario *s, const wvbi_traffic_ne
   for (size_t i = 0; i < map->n_road_lanes; i++) {
     char name[32];
     const double d = nearest_deck_lane(s, map->road_e[i], name, sizeof name);
-    if (fabs(d) < 1e-3) wvbi_core_fprintf(out, "%4zu %+8.3f   %s\n", i, map->road_e[i], name);
-    else wvbi_core_fprintf(out, "%4zu %+8.3f   %s %+.3f m\n", i, map->road_e[i], name, d);
+    if (fabs(d) < 1e-3)
+      wvbi_core_fprintf(out, "%4zu %+8.3f   %s\n", i, map->road_e[i], name);
+    else
+      wvbi_core_fprintf(out, "%4zu %+8.3f   %s %+.3f m\n", i, map->road_e[i], name, d);
   }
-  fprintf(out, "\nlanes on the road:\n%-24s %-5s %-4s %10s %10s %9s %16s %6s %5s  %s\n", "lane", "dir", "part", "x0 [m]",
-          "x1 [m]", "e [m]", "e range [m]", "width", "road", "deck cross-section");
+  fprintf(out, "\nlanes on the road:\n%-24s %-5s %-4s %10s %10s %9s %16s %6s %5s  %s\n", "lane", "dir", "part",
+          "x0 [m]", "x1 [m]", "e [m]", "e range [m]", "width", "road", "deck cross-section");
   size_t touching = 0;
   for (size_t i = 0; i < map->n_lanes; i++) {
     const wvbi_traffic_lane *l = &map->lanes[i];
-    if (l->x1 - l->x0 < 1e-6 && !l->internal) { touching++; continue; } /* meets the road at one point */
+    if (l->x1 - l->x0 < 1e-6 && !l->internal) {
+      touching++;
+      continue;
+    } /* meets the road at one point */
     char name[32];
     const double d = nearest_deck_lane(s, l->e, name, sizeof name);
     const char *part = l->on_deck ? (l->x0 < -5e-3 || l->x1 > r->length + 5e-3 ? "both" : "deck") : "plat";
     char road[16];
-    if (l->road_lane >= 0) snprintf(road, sizeof road, "%d", l->road_lane);
-    else snprintf(road, sizeof road, "-");
+    if (l->road_lane >= 0)
+      snprintf(road, sizeof road, "%d", l->road_lane);
+    else
+      snprintf(road, sizeof road, "-");
     wvbi_core_fprintf(out, "%-24s %-5s %-4s %10.2f %10.2f %+9.3f %7.3f..%-7.3f %6.2f %5s  %s (%+.3f)\n", l->id,
-                      l->direction > 0 ? "->A2" : l->direction < 0 ? "->A1" : "-", part, tidy(l->x0), tidy(l->x1), l->e,
-                      l->e_min, l->e_max, l->width, road, name, d);
+                      l->direction > 0   ? "->A2"
+                      : l->direction < 0 ? "->A1"
+                                         : "-",
+                      part, tidy(l->x0), tidy(l->x1), l->e, l->e_min, l->e_max, l->width, road, name, d);
   }
   if (touching) fprintf(out, "(and %zu lanes that meet the road's ends at one point)\n", touching);
   fprintf(out, "\n");
@@ -183,20 +204,22 @@ static void lane_warnings(report *rp, const wvbi_traffic_map *map, const wvbi_su
       warn(rp, "lane %s (edge %s) reaches %.2f m from the axis, beyond the deck's width (%.2f m either side)", l->id,
            l->edge, outer, r->half_width);
     if (!l->parallel) {
-      warn(rp,
-           "lane %s (edge %s) crosses or merges (offset %.2f to %.2f m at x = %.1f to %.1f m): its vehicles ride on the "
-           "nearest road lane's wheel lines",
-           l->id, l->edge, l->e_min, l->e_max, l->x0, l->x1);
+      warn(
+          rp,
+          "lane %s (edge %s) crosses or merges (offset %.2f to %.2f m at x = %.1f to %.1f m): its vehicles ride on the "
+          "nearest road lane's wheel lines",
+          l->id, l->edge, l->e_min, l->e_max, l->x0, l->x1);
       continue;
     }
     /* within 1 cm of a wheel line is on it (the surface does not vary at that scale) */
     for (size_t q = 0; q < nb; q++)
       if (fabs(l->e - map->road_e[l->road_lane]) > 0.01 &&
           (wvbi_pavement_spec_find_line(sp, l->e - b[q]) < 0 || wvbi_pavement_spec_find_line(sp, l->e + b[q]) < 0)) {
-        warn(rp,
-             "lane %s (edge %s) at e = %+.3f m matches no wheel line of the road surface (track +-%.3f m): its vehicles "
-             "ride on road lane %d at %+.3f m",
-             l->id, l->edge, l->e, b[q], l->road_lane, map->road_e[l->road_lane]);
+        warn(
+            rp,
+            "lane %s (edge %s) at e = %+.3f m matches no wheel line of the road surface (track +-%.3f m): its vehicles "
+            "ride on road lane %d at %+.3f m",
+            l->id, l->edge, l->e, b[q], l->road_lane, map->road_e[l->road_lane]);
         break;
       }
   }

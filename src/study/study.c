@@ -14,7 +14,6 @@
 #include "wvbi/study.h"
 #include "wvbi/traffic.h"
 
-
 int study_variants_load(wvbi_vehicle_registry *reg, size_t i, wvbi_error *err) {
   for (size_t k = 0; k < reg->models[i].n_variants; k++) {
     /* by the reference the model was asked by (a file's path), as the traffic asks for it */
@@ -50,10 +49,16 @@ int wvbi_study_create_on_lanes(wvbi_scenario *s, const wvbi_modes *m, double U, 
   double t0 = wvbi_core_now();
   /* Vehicle models of the traffic and their wheel lines. */
   if (s->traffic.kind == WVBI_TRAFFIC_CONVOY) {
-    if (!wvbi_vehicle_registry_get(&st->reg, s->traffic.convoy.model, err)) { rc = WVBI_EINPUT; goto fail; }
+    if (!wvbi_vehicle_registry_get(&st->reg, s->traffic.convoy.model, err)) {
+      rc = WVBI_EINPUT;
+      goto fail;
+    }
   } else {
     for (size_t i = 0; i < s->n_vehicle_map; i++)
-      if (!wvbi_vehicle_registry_get(&st->reg, s->vehicle_map[i].model, err)) { rc = WVBI_EINPUT; goto fail; }
+      if (!wvbi_vehicle_registry_get(&st->reg, s->vehicle_map[i].model, err)) {
+        rc = WVBI_EINPUT;
+        goto fail;
+      }
   }
   for (size_t i = 0, n = st->reg.n; i < n; i++)
     if ((rc = study_variants_load(&st->reg, i, err))) goto fail;
@@ -70,15 +75,15 @@ int wvbi_study_create_on_lanes(wvbi_scenario *s, const wvbi_modes *m, double U, 
     goto fail;
   }
   if ((rc = wvbi_study_surface_spec(st, s->pavement.road, s->pavement.correlation, s->pavement.wheel_radius,
-                                     &st->surface_spec, err)))
+                                    &st->surface_spec, err)))
     goto fail;
   /* Deck section and its wind forces at U. */
   double fit_res = 0;
   if ((rc = wvbi_adapt_deck_aero(s, &st->section, &st->rfa, &fit_res, err))) goto fail;
   if (fit_res > 0.05)
-    wvbi_core_fprintf(
-        stderr, "wvbi: warning: %s: the rational fit of the flutter derivatives leaves %.0f %% residual\n",
-        s->bridge.flutter, 100 * sqrt(fit_res));
+    wvbi_core_fprintf(stderr,
+                      "wvbi: warning: %s: the rational fit of the flutter derivatives leaves %.0f %% residual\n",
+                      s->bridge.flutter, 100 * sqrt(fit_res));
   if ((rc = wvbi_adapt_wind_spec(s, m, U, &st->wind_spec, err))) goto fail;
   /* Still air (U = 0): no deck wind forces (all are proportional to U^2) and no
    * wind record; the vehicles still feel the air of their own motion. */
@@ -87,8 +92,10 @@ int wvbi_study_create_on_lanes(wvbi_scenario *s, const wvbi_modes *m, double U, 
     if ((rc = wvbi_wind_factors_create(&st->wind_spec, &st->wind_factors, err))) goto fail;
   }
   char curves[4096];
-  if (s->assessment.pedestrian_curves[0]) snprintf(curves, sizeof curves, "%s", s->assessment.pedestrian_curves);
-  else snprintf(curves, sizeof curves, "%s/comfort/pedestrian.csv", wvbi_core_data_dir());
+  if (s->assessment.pedestrian_curves[0])
+    snprintf(curves, sizeof curves, "%s", s->assessment.pedestrian_curves);
+  else
+    snprintf(curves, sizeof curves, "%s/comfort/pedestrian.csv", wvbi_core_data_dir());
   if ((rc = wvbi_assess_ped_curves_load(curves, &st->curves, err))) goto fail;
   st->n_lines = 1;
   st->line_e[0] = 0.0;
@@ -199,7 +206,8 @@ static int history_step(void *ctx, const wvbi_engine *e) {
 static int history_open(history *h, const wvbi_scenario *s, const char *prefix, size_t n_modes, wvbi_error *err) {
   memset(h, 0, sizeof *h);
   h->s = s;
-  if (3 * n_modes > sizeof h->work / sizeof h->work[0]) return wvbi_error_set(err, WVBI_EINPUT, "time histories: too many modes");
+  if (3 * n_modes > sizeof h->work / sizeof h->work[0])
+    return wvbi_error_set(err, WVBI_EINPUT, "time histories: too many modes");
   char path[4200];
   if (s->output.n_vehicle_history) {
     snprintf(path, sizeof path, "%svehicle_history.csv", prefix);
@@ -211,8 +219,8 @@ static int history_open(history *h, const wvbi_scenario *s, const char *prefix, 
     wvbi_io_csv_field_str(&h->veh, "vehicle_id");
     wvbi_io_csv_field_str(&h->veh, "x_m");
     for (int i = 0; i < 12; i++) wvbi_io_csv_field_str(&h->veh, dof[i]);
-    const char *rest[] = {"Fz_1", "Fz_2", "Fz_3", "Fz_4", "Fy_1", "Fy_2", "Fy_3", "Fy_4", "ay_driver", "az_driver",
-                          "side_force_n", "r_1", "r_2", "r_3", "r_4"};
+    const char *rest[] = {"Fz_1",      "Fz_2",      "Fz_3",         "Fz_4", "Fy_1", "Fy_2", "Fy_3", "Fy_4",
+                          "ay_driver", "az_driver", "side_force_n", "r_1",  "r_2",  "r_3",  "r_4"};
     for (size_t i = 0; i < sizeof rest / sizeof rest[0]; i++) wvbi_io_csv_field_str(&h->veh, rest[i]);
     wvbi_io_csv_end_row(&h->veh);
   }
@@ -234,15 +242,20 @@ static int history_close(history *h, int ok, wvbi_error *err) {
   int rc = WVBI_OK;
   for (size_t i = 0; ok && h->veh_open && i < h->s->output.n_vehicle_history; i++)
     if (!h->seen[i])
-      fprintf(stderr, "wvbi: warning: %s: output.vehicle_history[%zu]: vehicle %ld was never on the road: no rows in %s\n",
+      fprintf(stderr,
+              "wvbi: warning: %s: output.vehicle_history[%zu]: vehicle %ld was never on the road: no rows in %s\n",
               h->s->path, i, h->s->output.vehicle_history[i], h->veh.path);
   if (h->veh_open) {
-    if (ok) rc = wvbi_io_csv_close(&h->veh, err);
-    else wvbi_io_csv_abort(&h->veh);
+    if (ok)
+      rc = wvbi_io_csv_close(&h->veh, err);
+    else
+      wvbi_io_csv_abort(&h->veh);
   }
   if (h->deck_open) {
-    if (ok && !rc) rc = wvbi_io_csv_close(&h->deck, err);
-    else wvbi_io_csv_abort(&h->deck);
+    if (ok && !rc)
+      rc = wvbi_io_csv_close(&h->deck, err);
+    else
+      wvbi_io_csv_abort(&h->deck);
   }
   return rc;
 }
@@ -311,21 +324,34 @@ int wvbi_study_analyse(wvbi_study *st, const wvbi_record *rec, double speed_kmh,
     goto done;
   }
   const size_t steps = (size_t)ceil(t_end / s->analysis.dt) + 2;
-  wvbi_engine_config cfg = {.modes = st->m, .aero = st->aero, .buffeting = rec->buffeting,
-                            .buffeting_steps = rec->wind ? rec->wind->n_steps : 0, .wind = rec->wind, .surface = rec->surface,
+  wvbi_engine_config cfg = {.modes = st->m,
+                            .aero = st->aero,
+                            .buffeting = rec->buffeting,
+                            .buffeting_steps = rec->wind ? rec->wind->n_steps : 0,
+                            .wind = rec->wind,
+                            .surface = rec->surface,
                             .surface_spec = rec->surface_spec ? rec->surface_spec : &st->surface_spec,
-                            .dt = s->analysis.dt, .beta = s->analysis.newmark_beta,
-                            .gamma = s->analysis.newmark_gamma, .rho = s->wind.air_density,
-                            .tol = s->analysis.coupling_tol, .max_iter = s->analysis.coupling_max_iter,
+                            .dt = s->analysis.dt,
+                            .beta = s->analysis.newmark_beta,
+                            .gamma = s->analysis.newmark_gamma,
+                            .rho = s->wind.air_density,
+                            .tol = s->analysis.coupling_tol,
+                            .max_iter = s->analysis.coupling_max_iter,
                             .max_vehicles = src.ops->max_vehicles(src.state) + 1};
   if ((rc = wvbi_engine_create(&cfg, &e, err))) goto done;
   wvbi_engine_init(e, 0.0, NULL, NULL);
   collect col = {out, hooks};
-  wvbi_assess_config acfg = {.friction = s->assessment.friction, .a_adm = s->assessment.a_adm_vehicle,
-                             .dt = s->analysis.dt, .max_vehicles = cfg.max_vehicles, .max_steps = steps,
-                             .modes = st->m, .curves = &st->curves,
+  wvbi_assess_config acfg = {.friction = s->assessment.friction,
+                             .a_adm = s->assessment.a_adm_vehicle,
+                             .dt = s->analysis.dt,
+                             .max_vehicles = cfg.max_vehicles,
+                             .max_steps = steps,
+                             .modes = st->m,
+                             .curves = &st->curves,
                              .factor = {s->assessment.ped_factor[0], s->assessment.ped_factor[1]},
-                             .n_lines = st->n_lines, .on_vehicle = collect_vehicle, .ctx = &col};
+                             .n_lines = st->n_lines,
+                             .on_vehicle = collect_vehicle,
+                             .ctx = &col};
   memcpy(acfg.line_e, st->line_e, sizeof acfg.line_e);
   if ((rc = wvbi_assess_create(&acfg, &as, err))) goto done;
   wvbi_traffic_observer obs[3];

@@ -29,15 +29,17 @@ static int read_peaks(const sweep_plan *p, size_t i, size_t r, double *pk, long 
   const long c = rc ? -1 : wvbi_io_csv_column(&t, "steps_at_max_iter");
   double v = 0;
   if (c >= 0 && !(rc = wvbi_io_csv_get_double(&t, 0, (size_t)c, &v, err))) {
-    if (!(v >= 0 && v < 1e15 && v == floor(v))) rc = wvbi_error_set(err, WVBI_EIO, "%s:2: steps_at_max_iter: expected a count", path);
-    else *at_max_iter = (long)v;
+    if (!(v >= 0 && v < 1e15 && v == floor(v)))
+      rc = wvbi_error_set(err, WVBI_EIO, "%s:2: steps_at_max_iter: expected a count", path);
+    else
+      *at_max_iter = (long)v;
   }
   if (t.header) wvbi_io_csv_table_free(&t);
   return rc;
 }
 
-int sweep_load_peaks(const sweep_plan *p, size_t n, wvbi_results_set *rs, long *at_max_iter, size_t *analyses_at_max_iter,
-                     wvbi_error *err) {
+int sweep_load_peaks(const sweep_plan *p, size_t n, wvbi_results_set *rs, long *at_max_iter,
+                     size_t *analyses_at_max_iter, wvbi_error *err) {
   int rc = wvbi_results_set_alloc(rs, n, err);
   long steps = 0;
   size_t analyses = 0;
@@ -46,7 +48,8 @@ int sweep_load_peaks(const sweep_plan *p, size_t n, wvbi_results_set *rs, long *
       double pk[WVBI_N_RATIOS];
       long m = 0;
       const int got = read_peaks(p, i, r, pk, &m, err);
-      if (got < 0) rc = got;
+      if (got < 0)
+        rc = got;
       else if (got == 0) {
         memcpy(wvbi_results_peak(rs, i, r), pk, sizeof pk);
         steps += m;
@@ -118,7 +121,8 @@ static int class_values(const sweep_plan *p, size_t k, size_t iu, size_t n, vcla
         }
         double a, d;
         if (!(rc = wvbi_io_csv_get_double(&t, q, (size_t)ca, &a, err)) &&
-            !(rc = wvbi_io_csv_get_double(&t, q, (size_t)cd, &d, err)) && (vals_push(&cl[j].acc, a) || vals_push(&cl[j].comf, d)))
+            !(rc = wvbi_io_csv_get_double(&t, q, (size_t)cd, &d, err)) &&
+            (vals_push(&cl[j].acc, a) || vals_push(&cl[j].comf, d)))
           rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
       }
       wvbi_io_csv_table_free(&t);
@@ -145,7 +149,8 @@ static int write_comparison(const sweep_plan *p, size_t n, int *written, wvbi_er
       memset(cl, 0, sizeof cl);
       rc = class_values(p, k, iu, n, cl, &ncl, err);
       for (size_t j = 0; j < ncl && !rc; j++) {
-        wvbi_results_comparison_row(&w, p->scns[k].s->name, p->o->u[iu], cl[j].name, "accident", cl[j].acc.v, cl[j].acc.n);
+        wvbi_results_comparison_row(&w, p->scns[k].s->name, p->o->u[iu], cl[j].name, "accident", cl[j].acc.v,
+                                    cl[j].acc.n);
         wvbi_results_comparison_row(&w, p->scns[k].s->name, p->o->u[iu], cl[j].name, "comfort_driver", cl[j].comf.v,
                                     cl[j].comf.n);
       }
@@ -176,8 +181,10 @@ static int merge_one(wvbi_csv_writer *w, const char *path, const char *label, si
     wvbi_io_csv_field_double_prec(w, U, 10);
     for (size_t c = 0; c < t.n_cols && !rc; c++) {
       double x;
-      if (!precision[c]) wvbi_io_csv_field_str(w, t.rows[q][c]);
-      else if (!(rc = wvbi_io_csv_get_double(&t, q, c, &x, err))) wvbi_io_csv_field_double_prec(w, x, precision[c]);
+      if (!precision[c])
+        wvbi_io_csv_field_str(w, t.rows[q][c]);
+      else if (!(rc = wvbi_io_csv_get_double(&t, q, c, &x, err)))
+        wvbi_io_csv_field_double_prec(w, x, precision[c]);
     }
     wvbi_io_csv_end_row(w);
   }
@@ -237,11 +244,14 @@ static int deck_profile(const sweep_plan *p, const wvbi_results_set *rs, size_t 
   if (rc) return rc;
   double *deck = calloc(st->n_lines * m->n_nodes * 4 + 1, sizeof *deck);
   if (!deck) rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
-  if (!rc && t.n_rows != st->n_lines * m->n_nodes) rc = wvbi_error_set(err, WVBI_EIO, "%s: expected a row per deck node and line", path);
+  if (!rc && t.n_rows != st->n_lines * m->n_nodes)
+    rc = wvbi_error_set(err, WVBI_EIO, "%s: expected a row per deck node and line", path);
   for (size_t q = 0; q < t.n_rows && !rc; q++)
     for (size_t k = 0; k < 4 && !rc; k++) rc = wvbi_io_csv_get_double(&t, q, 2 + k, &deck[q * 4 + k], err);
   wvbi_io_csv_table_free(&t);
-  if (!rc) rc = wvbi_results_write_deck_profile(p->o->out, m->x, m->n_nodes, st->n_lines, (char(*)[16])st->line_name, deck, err);
+  if (!rc)
+    rc = wvbi_results_write_deck_profile(p->o->out, m->x, m->n_nodes, st->n_lines, (char(*)[16])st->line_name, deck,
+                                         err);
   if (!rc) *n_lines = st->n_lines;
   free(deck);
   return rc;
@@ -263,7 +273,8 @@ static int keep_results(const sweep_plan *p, wvbi_results_set *rs, wvbi_sweep_re
   rep->cases = malloc((p->n_cases + 1) * sizeof *rep->cases);
   rep->u = malloc((p->o->n_u + 1) * sizeof *rep->u);
   rep->scenario_names = calloc(p->n_groups + 1, sizeof *rep->scenario_names);
-  if (!rep->groups || !rep->cases || !rep->u || !rep->scenario_names) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+  if (!rep->groups || !rep->cases || !rep->u || !rep->scenario_names)
+    return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
   memcpy(rep->cases, p->rcases, p->n_cases * sizeof *rep->cases);
   memcpy(rep->u, p->o->u, p->o->n_u * sizeof *rep->u);
   for (size_t g = 0; g < p->n_groups; g++) {
@@ -283,13 +294,32 @@ static int keep_results(const sweep_plan *p, wvbi_results_set *rs, wvbi_sweep_re
  * anew: an aggregation that fails leaves none of an earlier one standing as
  * if it were this one's (the analyses stay for --resume). */
 static void remove_results(const char *dir) {
-  static const char *const names[] = {
-      "cases.csv",       "summary.csv",         "w95.csv",          "w95_max.csv",         "cwc.csv",
-      "comparison.csv",  "vehicles.csv",        "deck.csv",         "deck_profile.csv",    "records_by_speed.csv",
-      "summary_by_speed.csv", "manifest.yaml",  "plot_cwc.dat",     "plot_options.dat",    "cwc.gp",
-      "cwc.png",         "w95.gp",              "w95.png",          "comparison.gp",       "comparison.png",
-      "ratios_options.gp", "ratios_options.png", "ratios_vs_speed.gp", "ratios_vs_speed.png", "deck_profile.gp",
-      "deck_profile.png"};
+  static const char *const names[] = {"cases.csv",
+                                      "summary.csv",
+                                      "w95.csv",
+                                      "w95_max.csv",
+                                      "cwc.csv",
+                                      "comparison.csv",
+                                      "vehicles.csv",
+                                      "deck.csv",
+                                      "deck_profile.csv",
+                                      "records_by_speed.csv",
+                                      "summary_by_speed.csv",
+                                      "manifest.yaml",
+                                      "plot_cwc.dat",
+                                      "plot_options.dat",
+                                      "cwc.gp",
+                                      "cwc.png",
+                                      "w95.gp",
+                                      "w95.png",
+                                      "comparison.gp",
+                                      "comparison.png",
+                                      "ratios_options.gp",
+                                      "ratios_options.png",
+                                      "ratios_vs_speed.gp",
+                                      "ratios_vs_speed.png",
+                                      "deck_profile.gp",
+                                      "deck_profile.png"};
   char path[SWEEP_PATH + 64];
   for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
     snprintf(path, sizeof path, "%s/%s", dir, names[i]);
@@ -302,8 +332,12 @@ int sweep_write_results(sweep_plan *p, wvbi_sweep_report *rep, wvbi_error *err) 
   if (n == 0) return wvbi_error_set(err, WVBI_EIO, "stopped before the first record finished: nothing written");
   remove_results(p->o->out);
   rep->n_records = n;
-  wvbi_results_set rs = {.n_groups = p->n_groups, .groups = p->groups, .n_u = p->o->n_u, .u = p->o->u,
-                         .n_cases = p->n_cases, .cases = p->rcases};
+  wvbi_results_set rs = {.n_groups = p->n_groups,
+                         .groups = p->groups,
+                         .n_u = p->o->n_u,
+                         .u = p->o->u,
+                         .n_cases = p->n_cases,
+                         .cases = p->rcases};
   size_t n_lines = 0;
   int comparison = 0;
   int rc = sweep_load_peaks(p, n, &rs, &rep->steps_at_max_iter, &rep->analyses_at_max_iter, err);
@@ -320,9 +354,14 @@ int sweep_write_results(sweep_plan *p, wvbi_sweep_report *rep, wvbi_error *err) 
       reports[k] = p->scns[k].report;
     }
     p->seconds[0] = wvbi_core_now() - p->t_start;
-    wvbi_results_manifest m = {.command = p->o->command ? p->o->command : "sweep", .n_scenarios = p->n_scn,
-                               .scenarios = scns, .n_modes = modes, .traffic_reports = reports, .n_records = n,
-                               .stopped = rep->stopped[0] ? rep->stopped : NULL, .n_failed = rep->n_failed,
+    wvbi_results_manifest m = {.command = p->o->command ? p->o->command : "sweep",
+                               .n_scenarios = p->n_scn,
+                               .scenarios = scns,
+                               .n_modes = modes,
+                               .traffic_reports = reports,
+                               .n_records = n,
+                               .stopped = rep->stopped[0] ? rep->stopped : NULL,
+                               .n_failed = rep->n_failed,
                                .steps_at_max_iter = rep->steps_at_max_iter,
                                .analyses_at_max_iter = rep->analyses_at_max_iter};
     memcpy(m.seconds, p->seconds, sizeof m.seconds);

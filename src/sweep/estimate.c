@@ -53,9 +53,12 @@ static void human(double b, char *buf, size_t n) {
 }
 
 static void duration(double s, char *buf, size_t n) {
-  if (s < 90) wvbi_core_snprintf(buf, n, "%.0f s", s);
-  else if (s < 5400) wvbi_core_snprintf(buf, n, "%.0f min", s / 60);
-  else wvbi_core_snprintf(buf, n, "%.1f h", s / 3600);
+  if (s < 90)
+    wvbi_core_snprintf(buf, n, "%.0f s", s);
+  else if (s < 5400)
+    wvbi_core_snprintf(buf, n, "%.0f min", s / 60);
+  else
+    wvbi_core_snprintf(buf, n, "%.1f h", s / 3600);
 }
 
 int sweep_estimate(const sweep_plan *p, wvbi_error *err) {
@@ -72,9 +75,10 @@ int sweep_estimate(const sweep_plan *p, wvbi_error *err) {
     wvbi_wind_spec_free(&ws);
     const double steps = (s->analysis.duration > 0 ? s->analysis.duration : s->wind.duration) / s->analysis.dt;
     const double road_m = s->deck.platform_upstream + s->deck.length + s->deck.platform_downstream;
-    const double road = road_m / s->pavement.dr; /* profile points of a line */
+    const double road = road_m / s->pavement.dr;        /* profile points of a line */
     const double lines = 4.0 * (double)s->deck.n_lanes; /* a few half tracks per lane */
-    const double vehicles = s->traffic.kind == WVBI_TRAFFIC_CONVOY ? (double)s->traffic.convoy.count : (double)s->traffic.max_vehicles;
+    const double vehicles =
+        s->traffic.kind == WVBI_TRAFFIC_CONVOY ? (double)s->traffic.convoy.count : (double)s->traffic.max_vehicles;
     const double cap = s->traffic.kind == WVBI_TRAFFIC_CONVOY ? vehicles + 1 : (double)s->traffic.max_vehicles + 1;
     /* one worker's unit: wind record + buffeting + surfaces + one analysis */
     const double unit = 3 * M * N * 4 + nm * N * 4 + (double)sc->n_opt * lines * road * 4 * 2 + 2 * nm * steps * 8 +
@@ -96,8 +100,8 @@ int sweep_estimate(const sweep_plan *p, wvbi_error *err) {
     /* per step with the assessment: 13.7 us for the default convoy's 59 modes and 9 trucks, against the
      * 12.7 us it took when this was fitted (issue 15; today's step: docs/performance.md) */
     const double per_step = 0.55e-9 * (nm * nm + 40.0 * fmin(vehicles, 100.0) * nm) + 1e-7;
-    seconds += records * ((double)o->n_u * (double)sc->n_opt * case_steps * per_step +
-                          (double)o->n_u * 1.1e-8 * 3 * M * N);
+    seconds +=
+        records * ((double)o->n_u * (double)sc->n_opt * case_steps * per_step + (double)o->n_u * 1.1e-8 * 3 * M * N);
     /* SUMO's recording, once and before the analyses: ~3 s for the 600 s peak hour (74 vehicles on the deck) */
     if (s->traffic.kind == WVBI_TRAFFIC_SUMO) serial += 5e-7 * fmin(vehicles, 100.0) * steps;
   }

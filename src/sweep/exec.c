@@ -39,14 +39,14 @@ unsigned long long sweep_sum(const sweep_plan *p, unsigned long long v) {
 /* What the workers share. */
 typedef struct exec_ctx {
   sweep_plan *p;
-  size_t done, total;     /* analyses, for the progress line */
+  size_t done, total; /* analyses, for the progress line */
   double t0;
   int tty;
   size_t failed;
-  int abort;              /* stop_on_failure: the first failure stops every worker */
-  wvbi_error first;       /* ... and is reported */
+  int abort;               /* stop_on_failure: the first failure stops every worker */
+  wvbi_error first;        /* ... and is reported */
   struct unit_inputs *pre; /* the first unit's inputs, made while SUMO records */
-  int analysis_threads;   /* threads of one analysis (wvbi_analysis_hooks) */
+  int analysis_threads;    /* threads of one analysis (wvbi_analysis_hooks) */
 } exec_ctx;
 
 static void progress(exec_ctx *c) {
@@ -56,8 +56,8 @@ static void progress(exec_ctx *c) {
   const double eta = rate > 0 ? (double)(c->total - c->done) / rate : 0;
   if (c->tty)
     wvbi_core_fprintf(stderr, "\r  [%-30.*s] %zu/%zu analyses, %.2f/s, ETA %.0f s   ",
-                      (int)(30 * c->done / (c->total ? c->total : 1)), "##############################",
-                      c->done, c->total, rate, eta);
+                      (int)(30 * c->done / (c->total ? c->total : 1)), "##############################", c->done,
+                      c->total, rate, eta);
   else if (c->done % 10 == 0 || c->done == c->total)
     wvbi_core_fprintf(stderr, "  %zu/%zu analyses, %.2f/s, ETA %.0f s\n", c->done, c->total, rate, eta);
 }
@@ -69,12 +69,32 @@ static void add_seconds(sweep_plan *p, int k, double s) {
 
 /* ---- one analysis ----------------------------------------------------------- */
 
-const char *const sweep_vehicle_cols[SWEEP_VEHICLE_COLS] = {
-    "vehicle_id", "vehicle_model", "vclass", "lane", "direction", "speed_kmh", "t_enter_s", "t_exit_s", "eta_overturning",
-    "eta_sideslip", "eta_accident", "eta_comfort_centroid", "eta_comfort_driver", "t_peak_accident_s",
-    "x_peak_accident_m", "lost_contact", "t_wheel_off_s", "side_off", "removed", "mass_kg"};
-const char *const sweep_deck_cols[6] = {"x_m", "line", "eta_ped_lateral_storm", "eta_ped_vertical_storm",
-                                        "eta_ped_lateral_frequent", "eta_ped_vertical_frequent"};
+const char *const sweep_vehicle_cols[SWEEP_VEHICLE_COLS] = {"vehicle_id",
+                                                            "vehicle_model",
+                                                            "vclass",
+                                                            "lane",
+                                                            "direction",
+                                                            "speed_kmh",
+                                                            "t_enter_s",
+                                                            "t_exit_s",
+                                                            "eta_overturning",
+                                                            "eta_sideslip",
+                                                            "eta_accident",
+                                                            "eta_comfort_centroid",
+                                                            "eta_comfort_driver",
+                                                            "t_peak_accident_s",
+                                                            "x_peak_accident_m",
+                                                            "lost_contact",
+                                                            "t_wheel_off_s",
+                                                            "side_off",
+                                                            "removed",
+                                                            "mass_kg"};
+const char *const sweep_deck_cols[6] = {"x_m",
+                                        "line",
+                                        "eta_ped_lateral_storm",
+                                        "eta_ped_vertical_storm",
+                                        "eta_ped_lateral_frequent",
+                                        "eta_ped_vertical_frequent"};
 
 /* The vehicles of an analysis, written when it is done: their strings
  * copied (a result's are valid only until the analysis ends). */
@@ -122,14 +142,24 @@ static int write_vehicles(const char *path, const vrow_buf *vb, const wvbi_study
   header(&w, sweep_vehicle_cols, SWEEP_VEHICLE_COLS);
   for (size_t i = 0; i < vb->n; i++) {
     const wvbi_vehicle_result *v = &vb->v[i];
-    if (v->name && v->name[0]) wvbi_io_csv_field_str(&w, v->name);
-    else wvbi_io_csv_field_long(&w, v->id);
+    if (v->name && v->name[0])
+      wvbi_io_csv_field_str(&w, v->name);
+    else
+      wvbi_io_csv_field_long(&w, v->id);
     wvbi_io_csv_field_str(&w, v->model);
     wvbi_io_csv_field_str(&w, v->vclass);
     wvbi_io_csv_field_long(&w, v->lane);
     wvbi_io_csv_field_str(&w, v->direction > 0 ? "forward" : "backward");
-    const double x[10] = {v->speed_kmh, v->t_enter, v->t_exit, v->eta_overturning, v->eta_sideslip, v->eta_accident,
-                          v->eta_comfort_centroid, v->eta_comfort_driver, v->t_peak, v->x_peak};
+    const double x[10] = {v->speed_kmh,
+                          v->t_enter,
+                          v->t_exit,
+                          v->eta_overturning,
+                          v->eta_sideslip,
+                          v->eta_accident,
+                          v->eta_comfort_centroid,
+                          v->eta_comfort_driver,
+                          v->t_peak,
+                          v->x_peak};
     for (int k = 0; k < 10; k++) wvbi_io_csv_field_double(&w, x[k]);
     wvbi_io_csv_field_long(&w, v->lost_contact);
     wvbi_io_csv_field_double(&w, v->t_wheel_off);
@@ -163,8 +193,8 @@ static int write_deck(const char *path, const wvbi_study *st, const double *deck
 
 /* The files of one analysis: its vehicles, its deck (details), then its peaks,
  * whose file marks the analysis as done. */
-static int write_analysis(const sweep_plan *p, size_t i, size_t r, const wvbi_study *st, const wvbi_analysis_result *res,
-                          const vrow_buf *vb, wvbi_error *err) {
+static int write_analysis(const sweep_plan *p, size_t i, size_t r, const wvbi_study *st,
+                          const wvbi_analysis_result *res, const vrow_buf *vb, wvbi_error *err) {
   char path[SWEEP_PATH + 64];
   sweep_path(p, i, r, ".vehicles.csv", path, sizeof path);
   int rc = write_vehicles(path, vb, st, err);
@@ -220,8 +250,12 @@ static void analyse(exec_ctx *c, size_t i, size_t r, wvbi_study *st, const wvbi_
   sweep_plan *p = c->p;
   char prefix[SWEEP_PATH + 300] = "";
   if (p->o->details) {
-    wvbi_results_set view = {.n_groups = p->n_groups, .groups = p->groups, .n_u = p->o->n_u, .u = p->o->u,
-                             .n_cases = p->n_cases, .cases = p->rcases};
+    wvbi_results_set view = {.n_groups = p->n_groups,
+                             .groups = p->groups,
+                             .n_u = p->o->n_u,
+                             .u = p->o->u,
+                             .n_cases = p->n_cases,
+                             .cases = p->rcases};
     char label[128];
     wvbi_results_case_label(&view, i, label, sizeof label);
     snprintf(prefix, sizeof prefix, "%s/histories/%s_r%zu_", p->o->out, label, r);
@@ -325,7 +359,8 @@ static void run_unit(exec_ctx *c, size_t k, size_t r, unit_inputs *pre) {
   size_t todo = 0;
   for (size_t i = 0; i < p->n_cases; i++) {
     if (p->cases[i].scn != k) continue;
-    if (pending(p, k, (size_t)-1, r, i)) todo++;
+    if (pending(p, k, (size_t)-1, r, i))
+      todo++;
     else {
 #pragma omp atomic
       c->done++;
@@ -509,7 +544,8 @@ static int replaying_studies(sweep_plan *p, wvbi_error *err) {
       if (!cp) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
       *cp = *sc->s; /* shallow: owned by sc->s; only the traffic source differs */
       cp->traffic.kind = WVBI_TRAFFIC_REPLAY;
-      cp->traffic.replay = sc->replay[sc->s->traffic.policy.active && p->o->u[iu] >= sc->s->traffic.policy.wind_threshold];
+      cp->traffic.replay =
+          sc->replay[sc->s->traffic.policy.active && p->o->u[iu] >= sc->s->traffic.policy.wind_threshold];
       sc->study[iu]->s = cp;
     }
   }
@@ -553,8 +589,12 @@ static int run_round(exec_ctx *c, size_t first, size_t n_rec, int threads, wvbi_
 static int targets_met(const sweep_plan *p, size_t n_rec, wvbi_error *err) {
   int met = 0;
   if (p->rank == 0) {
-    wvbi_results_set rs = {.n_groups = p->n_groups, .groups = p->groups, .n_u = p->o->n_u, .u = p->o->u,
-                           .n_cases = p->n_cases, .cases = p->rcases};
+    wvbi_results_set rs = {.n_groups = p->n_groups,
+                           .groups = p->groups,
+                           .n_u = p->o->n_u,
+                           .u = p->o->u,
+                           .n_cases = p->n_cases,
+                           .cases = p->rcases};
     if (sweep_load_peaks(p, n_rec, &rs, NULL, NULL, err) == WVBI_OK) met = wvbi_results_targets_met(&rs, n_rec);
     wvbi_results_set_free(&rs);
   }
@@ -594,11 +634,15 @@ int sweep_exec(sweep_plan *p, wvbi_sweep_report *rep, wvbi_error *err) {
   const wvbi_sweep_options *o = p->o;
   int threads = o->threads > 0 ? o->threads : 1;
 #ifndef _OPENMP
-  if (threads > 1 && !o->quiet && p->rank == 0) fprintf(stderr, "wvbi: built without OpenMP (WVBI_OPENMP=OFF): 1 thread\n");
+  if (threads > 1 && !o->quiet && p->rank == 0)
+    fprintf(stderr, "wvbi: built without OpenMP (WVBI_OPENMP=OFF): 1 thread\n");
   threads = 1;
 #endif
   unit_inputs pre = {0};
-  exec_ctx c = {.p = p, .t0 = wvbi_core_now(), .tty = p->rank == 0 && isatty(STDERR_FILENO), .pre = &pre,
+  exec_ctx c = {.p = p,
+                .t0 = wvbi_core_now(),
+                .tty = p->rank == 0 && isatty(STDERR_FILENO),
+                .pre = &pre,
                 .analysis_threads = analysis_threads(p, threads)};
   /* the studies first: a SUMO scenario's lanes come from its network through
    * libsumo, which serves one simulation at a time (make_studies) */
@@ -609,8 +653,10 @@ int sweep_exec(sweep_plan *p, wvbi_sweep_report *rep, wvbi_error *err) {
 #ifdef _OPENMP
 #pragma omp parallel num_threads(2)
     {
-      if (omp_get_thread_num() == 0) rc = record_traffic(p, err); /* the calling thread, as the lanes */
-      else inputs_ahead(p, 1, &pre);
+      if (omp_get_thread_num() == 0)
+        rc = record_traffic(p, err); /* the calling thread, as the lanes */
+      else
+        inputs_ahead(p, 1, &pre);
     }
 #endif
   } else if (!rc) {
@@ -643,7 +689,7 @@ int sweep_exec(sweep_plan *p, wvbi_sweep_report *rep, wvbi_error *err) {
     first = n_rec + 1;
     n_rec = n_rec + workers > o->records ? o->records : n_rec + workers;
   }
-  inputs_free(&pre); /* made ahead for a unit that had nothing left to do */
+  inputs_free(&pre);         /* made ahead for a unit that had nothing left to do */
   wvbi_core_large_release(); /* the wind records' blocks kept for reuse */
   if (rc) return rc;
   if (c.tty && !o->quiet) fprintf(stderr, "\n");

@@ -36,8 +36,10 @@ static int scenario_hash(const sweep_scn *sc, wvbi_hash *h, wvbi_error *err) {
     if (!rc && reg->models[i].aero_file[0]) rc = wvbi_core_hash_file(h, reg->models[i].aero_file, err);
   }
   char curves[4096];
-  if (s->assessment.pedestrian_curves[0]) snprintf(curves, sizeof curves, "%s", s->assessment.pedestrian_curves);
-  else snprintf(curves, sizeof curves, "%s/comfort/pedestrian.csv", wvbi_core_data_dir());
+  if (s->assessment.pedestrian_curves[0])
+    snprintf(curves, sizeof curves, "%s", s->assessment.pedestrian_curves);
+  else
+    snprintf(curves, sizeof curves, "%s/comfort/pedestrian.csv", wvbi_core_data_dir());
   if (!rc) rc = wvbi_core_hash_file(h, curves, err);
   if (!rc && strcmp(s->bridge.flutter, "flat-plate") != 0) rc = wvbi_core_hash_file(h, s->bridge.flutter, err);
   if (!rc && s->traffic.kind == WVBI_TRAFFIC_REPLAY) rc = wvbi_core_hash_file(h, s->traffic.replay, err);

@@ -59,7 +59,8 @@ static int lock_file(const char *out, sweep_lock *l, wvbi_error *err) {
     if (e == EACCES || e == EAGAIN)
       return wvbi_error_set(err, WVBI_EINPUT,
                             "%s is in use by process %ld (another run or sweep writes there): wait for it to end or "
-                            "choose another output folder", out, pid);
+                            "choose another output folder",
+                            out, pid);
     return wvbi_error_set(err, WVBI_EIO, "%s: cannot lock: %s", path, strerror(e));
   }
   char text[32];
@@ -86,7 +87,8 @@ int sweep_lock_take(const char *out, sweep_lock *l, wvbi_error *err) {
   if (*held_find(st.st_dev, st.st_ino))
     rc = wvbi_error_set(err, WVBI_EINPUT,
                         "%s is in use by this process (pid %ld): another thread's run or sweep writes there; wait for "
-                        "it to end or choose another output folder", out, (long)getpid());
+                        "it to end or choose another output folder",
+                        out, (long)getpid());
   else if (!(rc = lock_file(out, l, err))) {
     node->next = held;
     held = node;

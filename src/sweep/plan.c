@@ -55,8 +55,8 @@ static int distinct_files(const wvbi_sweep_options *o, wvbi_error *err) {
     for (size_t j = 0; j < k; j++) {
       struct stat b;
       if (!stat(o->scenarios[j], &b) && a.st_dev == b.st_dev && a.st_ino == b.st_ino)
-        return wvbi_error_set(err, WVBI_EINPUT, "sweep: the scenario %s is given twice (also as %s)",
-                              o->scenarios[k], o->scenarios[j]);
+        return wvbi_error_set(err, WVBI_EINPUT, "sweep: the scenario %s is given twice (also as %s)", o->scenarios[k],
+                              o->scenarios[j]);
     }
   }
   return WVBI_OK;
@@ -73,13 +73,13 @@ static int load_scenarios(const wvbi_sweep_options *o, sweep_plan *p, wvbi_error
     rc = wvbi_scenario_load(o->scenarios[k], &sc->s, err);
     for (size_t j = 0; !rc && j < k; j++)
       if (!strcmp(p->scns[j].s->name, sc->s->name))
-        rc = wvbi_scenario_error(
-            sc->s, err, WVBI_EINPUT, "name",
-            "'%s' is also the name of %s: the scenarios of a sweep need different names (their "
-            "rows in cases.csv would be told apart by nothing else)",
-            sc->s->name, p->scns[j].s->path);
+        rc = wvbi_scenario_error(sc->s, err, WVBI_EINPUT, "name",
+                                 "'%s' is also the name of %s: the scenarios of a sweep need different names (their "
+                                 "rows in cases.csv would be told apart by nothing else)",
+                                 sc->s->name, p->scns[j].s->path);
     /* a stop that came between two CalculiX solves: not one more */
-    if (!rc && o->stop && *o->stop) rc = wvbi_error_set(err, WVBI_EIO, "interrupted before the modes of %s", o->scenarios[k]);
+    if (!rc && o->stop && *o->stop)
+      rc = wvbi_error_set(err, WVBI_EIO, "interrupted before the modes of %s", o->scenarios[k]);
     if (!rc) rc = wvbi_adapt_modes(sc->s, &sc->m, err);
     if (rc) return rc;
     if (o->seed_given) sc->s->analysis.seed = o->seed;
@@ -121,10 +121,12 @@ static int make_cases(sweep_plan *p, wvbi_error *err) {
           wvbi_results_case *rc = &p->rcases[p->n_cases++];
           *cs = (sweep_case){.scn = k, .iu = iu, .opt = q, .V = sc->v[iv]};
           const sweep_opt *op = &sc->opt[q];
-          wvbi_core_snprintf(cs->label, sizeof cs->label, "%s_U%g_road%s_%s_rw%g%s%g", sc->s->name, o->u[iu],
-                             op->road, wvbi_scenario_correlation_name(op->corr), op->rw,
-                             sc->convoy ? "_V" : "_", cs->V);
-          *rc = (wvbi_results_case){.group = sc->group0 + q, .iu = iu, .V = cs->V, .seed = sc->s->analysis.seed,
+          wvbi_core_snprintf(cs->label, sizeof cs->label, "%s_U%g_road%s_%s_rw%g%s%g", sc->s->name, o->u[iu], op->road,
+                             wvbi_scenario_correlation_name(op->corr), op->rw, sc->convoy ? "_V" : "_", cs->V);
+          *rc = (wvbi_results_case){.group = sc->group0 + q,
+                                    .iu = iu,
+                                    .V = cs->V,
+                                    .seed = sc->s->analysis.seed,
                                     .auto_mask = sc->s->assessment.auto_mask,
                                     .target_w95 = sc->s->assessment.target_w95};
         }

@@ -18,9 +18,9 @@
 
 struct wvbi_sweep_request {
   wvbi_sweep_options o;
-  int run;                    /* mode run: one scenario, one U, with details */
+  int run; /* mode run: one scenario, one U, with details */
   int have_records;
-  char *owned[20];            /* copies of the scenario paths and the folder */
+  char *owned[20]; /* copies of the scenario paths and the folder */
   size_t n_owned;
   wvbi_sweep_report rep;
   int have_report;
@@ -56,9 +56,12 @@ static const char *own(wvbi_sweep_request *q, const char *v) {
 }
 
 static int boolean(const char *v, int *out) {
-  if (!strcasecmp(v, "1") || !strcasecmp(v, "true") || !strcasecmp(v, "yes") || !strcasecmp(v, "on") || !v[0]) *out = 1;
-  else if (!strcasecmp(v, "0") || !strcasecmp(v, "false") || !strcasecmp(v, "no") || !strcasecmp(v, "off")) *out = 0;
-  else return -1;
+  if (!strcasecmp(v, "1") || !strcasecmp(v, "true") || !strcasecmp(v, "yes") || !strcasecmp(v, "on") || !v[0])
+    *out = 1;
+  else if (!strcasecmp(v, "0") || !strcasecmp(v, "false") || !strcasecmp(v, "no") || !strcasecmp(v, "off"))
+    *out = 0;
+  else
+    return -1;
   return 0;
 }
 
@@ -98,8 +101,7 @@ static int set_list(const char *key, const char *v, double *x, size_t *n, size_t
   if (bad) return wvbi_error_set(err, WVBI_EINPUT, "%s: expected %s, found '%s'", key, what, v);
   size_t i = 0, j = 0;
   const int dup = wvbi_core_axis_distinct(x, *n, &i, &j);
-  if (dup == 1)
-    return wvbi_error_set(err, WVBI_EINPUT, "%s: the value %.17g is given twice in '%s'", key, x[i], v);
+  if (dup == 1) return wvbi_error_set(err, WVBI_EINPUT, "%s: the value %.17g is given twice in '%s'", key, x[i], v);
   if (dup == 2)
     return wvbi_error_set(err, WVBI_EINPUT,
                           "%s: the values %.17g and %.17g differ by less than %g relative: they would be "
@@ -109,8 +111,8 @@ static int set_list(const char *key, const char *v, double *x, size_t *n, size_t
 }
 
 /* An integer in [lo, hi], every digit of it (no sign games, no saturation). */
-static int set_number(const char *key, const char *v, unsigned long long lo, unsigned long long hi, unsigned long long *out,
-                      wvbi_error *err) {
+static int set_number(const char *key, const char *v, unsigned long long lo, unsigned long long hi,
+                      unsigned long long *out, wvbi_error *err) {
   unsigned long long x = 0;
   if (wvbi_core_parse_unsigned(v, hi, &x) || x < lo)
     return wvbi_error_set(err, WVBI_EINPUT, "%s: expected an integer in [%llu, %llu], found '%s'", key, lo, hi, v);
@@ -125,12 +127,11 @@ static int out_folder(const char *key, const char *v, wvbi_error *err) {
   char real[PATH_MAX];
   struct stat st;
   if (realpath(v, real) && !strcmp(real, "/"))
-    return wvbi_error_set(err, WVBI_EINPUT,
-                          "%s: expected a folder for the results, found '%s', the file system's root", key,
-                          v);
+    return wvbi_error_set(err, WVBI_EINPUT, "%s: expected a folder for the results, found '%s', the file system's root",
+                          key, v);
   if (!stat(v, &st) && !S_ISDIR(st.st_mode))
-    return wvbi_error_set(err, WVBI_EINPUT,
-                          "%s: expected a folder for the results, found '%s', an existing file", key, v);
+    return wvbi_error_set(err, WVBI_EINPUT, "%s: expected a folder for the results, found '%s', an existing file", key,
+                          v);
   return WVBI_OK;
 }
 
@@ -140,7 +141,8 @@ int wvbi_sweep_request_set(wvbi_sweep_request *q, const char *key, const char *v
   int b = 0, rc = WVBI_OK;
   if (!v) v = "";
   if (is(key, "mode")) {
-    if (strcmp(v, "run") && strcmp(v, "sweep")) return wvbi_error_set(err, WVBI_EINPUT, "%s: expected run or sweep, found '%s'", key, v);
+    if (strcmp(v, "run") && strcmp(v, "sweep"))
+      return wvbi_error_set(err, WVBI_EINPUT, "%s: expected run or sweep, found '%s'", key, v);
     q->run = !strcmp(v, "run");
     o->details = o->fresh = o->stop_on_failure = q->run;
     o->analysis_threads = q->run ? 2 : 1; /* a run's one worker and its spare core */
@@ -150,15 +152,15 @@ int wvbi_sweep_request_set(wvbi_sweep_request *q, const char *key, const char *v
       return wvbi_error_set(err, WVBI_EINPUT, "%s: at most 16 scenarios", key);
     o->n_scenarios++;
   } else if (is(key, "wind_speeds") || is(key, "wind_speed")) {
-    rc = set_list(key, v, o->u, &o->n_u, 64, 0, 0, 100, 0,
-                  "U or A:B:STEP or U1,U2,... in m/s (0 <= U <= 100)", err);
+    rc = set_list(key, v, o->u, &o->n_u, 64, 0, 0, 100, 0, "U or A:B:STEP or U1,U2,... in m/s (0 <= U <= 100)", err);
   } else if (is(key, "speeds_kmh") || is(key, "speed_kmh")) {
     rc = set_list(key, v, o->v, &o->n_v, 64, 0, 1, 300, 0, "V or A:B:STEP in km/h (0 < V <= 300)", err);
   } else if (is(key, "wheel_radius") || is(key, "wheel_radii")) {
     rc = set_list(key, v, o->rw, &o->n_rw, 8, 0, 0, 1.5, 1, "wheel radii in [0, 1.5) m", err);
   } else if (is(key, "roads")) {
     if (words(v, o->roads, &o->n_roads, 8, 0))
-      rc = wvbi_error_set(err, WVBI_EINPUT, "%s: expected at most 8 different ISO 8608 classes A..H or perfect, found '%s'", key, v);
+      rc = wvbi_error_set(err, WVBI_EINPUT,
+                          "%s: expected at most 8 different ISO 8608 classes A..H or perfect, found '%s'", key, v);
   } else if (is(key, "correlations")) {
     char w[3][16];
     size_t n = 0;
@@ -166,7 +168,9 @@ int wvbi_sweep_request_set(wvbi_sweep_request *q, const char *key, const char *v
       return wvbi_error_set(err, WVBI_EINPUT, "%s: expected isotropic, full or none, each once, found '%s'", key, v);
     o->n_corr = n;
     for (size_t i = 0; i < n; i++)
-      o->corr[i] = !strcmp(w[i], "full") ? WVBI_CORR_FULL : !strcmp(w[i], "none") ? WVBI_CORR_NONE : WVBI_CORR_ISOTROPIC;
+      o->corr[i] = !strcmp(w[i], "full")   ? WVBI_CORR_FULL
+                   : !strcmp(w[i], "none") ? WVBI_CORR_NONE
+                                           : WVBI_CORR_ISOTROPIC;
   } else if (is(key, "records")) {
     q->have_records = 1;
     o->records_auto = !strcmp(v, "auto");
@@ -188,22 +192,29 @@ int wvbi_sweep_request_set(wvbi_sweep_request *q, const char *key, const char *v
     const int bad = wvbi_core_parse_number_prefix(v, &m, &end); /* decimal: 0x10 is not 16 bytes */
     const double unit = !*end ? 1 : !strcmp(end, "K") ? 1e3 : !strcmp(end, "M") ? 1e6 : !strcmp(end, "G") ? 1e9 : -1;
     if (bad || unit < 0 || !(m > 0) || !isfinite(m * unit))
-      return wvbi_error_set(err, WVBI_EINPUT, "%s: expected a size in bytes, or with K, M or G (e.g. 2G), found '%s'", key, v);
+      return wvbi_error_set(err, WVBI_EINPUT, "%s: expected a size in bytes, or with K, M or G (e.g. 2G), found '%s'",
+                            key, v);
     o->max_memory = m * unit;
   } else if (is(key, "out")) {
     if (!(rc = out_folder(key, v, err)) && !(o->out = own(q, v)))
       rc = wvbi_error_set(err, WVBI_EINPUT, "%s: expected a folder", key);
-  } else if (is(key, "resume") || is(key, "fresh") || is(key, "details") || is(key, "stop_on_failure") || is(key, "quiet") ||
-             is(key, "setup_only")) {
+  } else if (is(key, "resume") || is(key, "fresh") || is(key, "details") || is(key, "stop_on_failure") ||
+             is(key, "quiet") || is(key, "setup_only")) {
     if (boolean(v, &b)) return wvbi_error_set(err, WVBI_EINPUT, "%s: expected true or false, found '%s'", key, v);
-    int *f = is(key, "resume") ? &o->resume : is(key, "fresh") ? &o->fresh : is(key, "details") ? &o->details
-             : is(key, "stop_on_failure") ? &o->stop_on_failure : is(key, "quiet") ? &o->quiet : &o->setup_only;
+    int *f = is(key, "resume")            ? &o->resume
+             : is(key, "fresh")           ? &o->fresh
+             : is(key, "details")         ? &o->details
+             : is(key, "stop_on_failure") ? &o->stop_on_failure
+             : is(key, "quiet")           ? &o->quiet
+                                          : &o->setup_only;
     *f = b;
   } else {
-    rc = wvbi_error_set(err, WVBI_EINPUT,
-                        "unknown option '%s': expected mode, scenario, wind_speeds, speeds_kmh, roads, correlations, "
-                        "wheel_radius, records, seed, threads, max_memory, out, resume, fresh, details, stop_on_failure, quiet "
-                        "or setup_only", key);
+    rc = wvbi_error_set(
+        err, WVBI_EINPUT,
+        "unknown option '%s': expected mode, scenario, wind_speeds, speeds_kmh, roads, correlations, "
+        "wheel_radius, records, seed, threads, max_memory, out, resume, fresh, details, stop_on_failure, quiet "
+        "or setup_only",
+        key);
   }
   return rc;
 }
@@ -211,7 +222,8 @@ int wvbi_sweep_request_set(wvbi_sweep_request *q, const char *key, const char *v
 /* wvbi run: one scenario at its own U, records and folder unless given. */
 static int run_defaults(wvbi_sweep_request *q, const wvbi_scenario *s, wvbi_error *err) {
   wvbi_sweep_options *o = &q->o;
-  if (o->n_scenarios != 1) return wvbi_error_set(err, WVBI_EINPUT, "run: expected one scenario, found %zu", o->n_scenarios);
+  if (o->n_scenarios != 1)
+    return wvbi_error_set(err, WVBI_EINPUT, "run: expected one scenario, found %zu", o->n_scenarios);
   if (s->traffic.kind == WVBI_TRAFFIC_NONE)
     return wvbi_scenario_error(s, err, WVBI_EINPUT, "traffic.kind", WVBI_STUDY_NO_TRAFFIC);
   if (o->n_u > 1) return wvbi_error_set(err, WVBI_EINPUT, "wind speed: wvbi run takes one U (a sweep takes several)");
@@ -229,11 +241,26 @@ static int run_defaults(wvbi_sweep_request *q, const wvbi_scenario *s, wvbi_erro
 
 /* wvbi sweep: axes not given come from the first scenario's sweep section. */
 static void sweep_defaults(wvbi_sweep_options *o, const wvbi_scenario *s) {
-  if (!o->n_u) { o->n_u = s->sweep.n_u; memcpy(o->u, s->sweep.u, sizeof o->u); }
-  if (!o->n_v) { o->n_v = s->sweep.n_v; memcpy(o->v, s->sweep.v, sizeof o->v); }
-  if (!o->n_rw) { o->n_rw = s->sweep.n_rw; memcpy(o->rw, s->sweep.rw, sizeof o->rw); }
-  if (!o->n_roads) { o->n_roads = s->sweep.n_roads; memcpy(o->roads, s->sweep.roads, sizeof o->roads); }
-  if (!o->n_corr) { o->n_corr = s->sweep.n_corr; memcpy(o->corr, s->sweep.corr, sizeof o->corr); }
+  if (!o->n_u) {
+    o->n_u = s->sweep.n_u;
+    memcpy(o->u, s->sweep.u, sizeof o->u);
+  }
+  if (!o->n_v) {
+    o->n_v = s->sweep.n_v;
+    memcpy(o->v, s->sweep.v, sizeof o->v);
+  }
+  if (!o->n_rw) {
+    o->n_rw = s->sweep.n_rw;
+    memcpy(o->rw, s->sweep.rw, sizeof o->rw);
+  }
+  if (!o->n_roads) {
+    o->n_roads = s->sweep.n_roads;
+    memcpy(o->roads, s->sweep.roads, sizeof o->roads);
+  }
+  if (!o->n_corr) {
+    o->n_corr = s->sweep.n_corr;
+    memcpy(o->corr, s->sweep.corr, sizeof o->corr);
+  }
 }
 
 int wvbi_sweep_request_prepare(wvbi_sweep_request *q, wvbi_error *err) {
@@ -250,9 +277,12 @@ int wvbi_sweep_request_prepare(wvbi_sweep_request *q, wvbi_error *err) {
       o->records = s->analysis.records;
     }
     if (o->records_auto) o->records = s->analysis.max_records;
-    if (!o->n_u) rc = wvbi_error_set(err, WVBI_EINPUT, "wind speeds are required (or the scenario's sweep.wind_speeds_ms)");
-    else if (!o->records) rc = wvbi_error_set(err, WVBI_EINPUT, "records are required");
-    else if (!o->out) rc = wvbi_error_set(err, WVBI_EINPUT, "an output folder is required");
+    if (!o->n_u)
+      rc = wvbi_error_set(err, WVBI_EINPUT, "wind speeds are required (or the scenario's sweep.wind_speeds_ms)");
+    else if (!o->records)
+      rc = wvbi_error_set(err, WVBI_EINPUT, "records are required");
+    else if (!o->out)
+      rc = wvbi_error_set(err, WVBI_EINPUT, "an output folder is required");
   }
   wvbi_scenario_free(s);
   return rc;

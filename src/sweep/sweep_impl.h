@@ -22,28 +22,28 @@ typedef struct sweep_opt {
 typedef struct sweep_scn {
   wvbi_scenario *s;
   wvbi_modes *m;
-  wvbi_study **study;          /* per U */
-  int convoy;                  /* the driving speed is a case axis */
+  wvbi_study **study; /* per U */
+  int convoy;         /* the driving speed is a case axis */
   size_t n_v;
-  double v[64];                /* its driving speeds [km/h] (convoy) */
+  double v[64]; /* its driving speeds [km/h] (convoy) */
   size_t n_opt;
-  sweep_opt opt[192];          /* roads x correlations x wheel radii */
-  size_t group0;               /* its first results group (one per option) */
-  char replay[2][SWEEP_PATH];  /* recorded SUMO traffic: policy off / on */
-  char report[256];            /* what the SUMO recording reported */
+  sweep_opt opt[192];         /* roads x correlations x wheel radii */
+  size_t group0;              /* its first results group (one per option) */
+  char replay[2][SWEEP_PATH]; /* recorded SUMO traffic: policy off / on */
+  char report[256];           /* what the SUMO recording reported */
 } sweep_scn;
 
 typedef struct sweep_case {
   size_t scn, iu, opt;
   double V;
-  char label[256];             /* readable: <scenario>_U20_roadA_isotropic_rw0_V100 */
-  char dir[SWEEP_PATH];        /* its analyses: <out>/cases/<label>_<content hash> (sweep_case_keys) */
+  char label[256];      /* readable: <scenario>_U20_roadA_isotropic_rw0_V100 */
+  char dir[SWEEP_PATH]; /* its analyses: <out>/cases/<label>_<content hash> (sweep_case_keys) */
 } sweep_case;
 
 /* lock.c: rank 0's hold on its output folder (one writer per folder). */
 typedef struct sweep_lock {
-  int held, fd;       /* fd: DIR/.wvbi-lock, locked while held */
-  dev_t dev;          /* the folder's, in this process's list of held folders */
+  int held, fd; /* fd: DIR/.wvbi-lock, locked while held */
+  dev_t dev;    /* the folder's, in this process's list of held folders */
   ino_t ino;
 } sweep_lock;
 
@@ -56,7 +56,7 @@ void sweep_lock_release(sweep_lock *l);
 
 typedef struct sweep_plan {
   const wvbi_sweep_options *o;
-  sweep_lock lock;             /* rank 0: o->out, from before anything is written there to the end */
+  sweep_lock lock; /* rank 0: o->out, from before anything is written there to the end */
   int rank, size;
   size_t n_scn;
   sweep_scn *scns;
@@ -64,9 +64,9 @@ typedef struct sweep_plan {
   sweep_case *cases;
   size_t n_groups;
   wvbi_results_group *groups;
-  wvbi_results_case *rcases;   /* the results' view of the cases */
-  double t_start;              /* wvbi_core_now() at the start */
-  double seconds[6];           /* total, wind factors, wind records, pavement, dynamics, assessment */
+  wvbi_results_case *rcases; /* the results' view of the cases */
+  double t_start;            /* wvbi_core_now() at the start */
+  double seconds[6];         /* total, wind factors, wind records, pavement, dynamics, assessment */
 } sweep_plan;
 
 /* plan.c: scenarios, axes, cases and their folders (rank 0 makes them). */
@@ -94,8 +94,8 @@ unsigned long long sweep_sum(const sweep_plan *p, unsigned long long v);
 
 /* aggregate.c: the peaks of the analyses on records 1..n into a results set
  * (rank 0), and every result file. */
-int sweep_load_peaks(const sweep_plan *p, size_t n, wvbi_results_set *rs, long *at_max_iter, size_t *analyses_at_max_iter,
-                     wvbi_error *err);
+int sweep_load_peaks(const sweep_plan *p, size_t n, wvbi_results_set *rs, long *at_max_iter,
+                     size_t *analyses_at_max_iter, wvbi_error *err);
 /* Records 1..n such that every case analysed (or failed) each of them. */
 size_t sweep_complete_records(const sweep_plan *p, size_t n);
 int sweep_write_results(sweep_plan *p, wvbi_sweep_report *rep, wvbi_error *err);

@@ -11,14 +11,14 @@
 
 typedef struct convoy {
   size_t n;
-  double spacing, speed;   /* [m], [m/s] */
+  double spacing, speed; /* [m], [m/s] */
   int dir, lane;
   double e;
-  double x_in, length;     /* entry end and road length */
+  double x_in, length; /* entry end and road length */
   const char *model;
-  char *vclass;            /* truck for truck* models, else the model's name (owned) */
-  double vehicle_length;   /* of the model [m] */
-  char **models;           /* per vehicle when the model has variants (else NULL; owned) */
+  char *vclass;          /* truck for truck* models, else the model's name (owned) */
+  double vehicle_length; /* of the model [m] */
+  char **models;         /* per vehicle when the model has variants (else NULL; owned) */
 } convoy;
 
 static long convoy_at(void *state, double t, wvbi_traffic_vehicle *out, size_t cap, wvbi_error *err) {
@@ -65,7 +65,8 @@ static const wvbi_traffic_ops convoy_ops = {"convoy", convoy_at, convoy_end, con
 int wvbi_traffic_convoy_create(const wvbi_scenario *s, double speed_kmh, wvbi_traffic_source *out, wvbi_error *err) {
   out->ops = NULL;
   out->state = NULL;
-  if (!(speed_kmh > 0)) return wvbi_error_set(err, WVBI_EINPUT, "convoy: expected a speed > 0 km/h, found %g", speed_kmh);
+  if (!(speed_kmh > 0))
+    return wvbi_error_set(err, WVBI_EINPUT, "convoy: expected a speed > 0 km/h, found %g", speed_kmh);
   convoy *c = calloc(1, sizeof *c);
   if (!c) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
   const wvbi_deck_geometry *g = &s->deck;
@@ -80,7 +81,10 @@ int wvbi_traffic_convoy_create(const wvbi_scenario *s, double speed_kmh, wvbi_tr
   c->model = s->traffic.convoy.model;
   wvbi_vehicle_model vm;
   int rc = wvbi_vehicle_model_load(c->model, &vm, err);
-  if (rc) { free(c); return rc; }
+  if (rc) {
+    free(c);
+    return rc;
+  }
   c->vehicle_length = vm.length;
   if (!(c->vclass = strdup(strncmp(vm.name, "truck", 5) == 0 ? "truck" : vm.name))) {
     free(c);
@@ -89,13 +93,19 @@ int wvbi_traffic_convoy_create(const wvbi_scenario *s, double speed_kmh, wvbi_tr
   if (vm.n_variants) {
     /* each vehicle its variant, drawn from (seed, its number): "<model>@<variant>" */
     c->models = calloc(c->n, sizeof *c->models);
-    if (!c->models) { convoy_free(c); return wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); }
+    if (!c->models) {
+      convoy_free(c);
+      return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+    }
     for (size_t i = 0; i < c->n; i++) {
       char id[32];
       snprintf(id, sizeof id, "%zu", i + 1);
       const int k = wvbi_vehicle_variant_pick(&vm, wvbi_vehicle_variant_uniform(s->analysis.seed, id));
       const size_t len = strlen(c->model) + strlen(vm.variants[k].name) + 2;
-      if (!(c->models[i] = malloc(len))) { convoy_free(c); return wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); }
+      if (!(c->models[i] = malloc(len))) {
+        convoy_free(c);
+        return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+      }
       snprintf(c->models[i], len, "%s@%s", c->model, vm.variants[k].name);
     }
   }
@@ -106,5 +116,8 @@ int wvbi_traffic_convoy_create(const wvbi_scenario *s, double speed_kmh, wvbi_tr
 
 void wvbi_traffic_source_free(wvbi_traffic_source *src) {
   if (src && src->ops) src->ops->free(src->state);
-  if (src) { src->ops = NULL; src->state = NULL; }
+  if (src) {
+    src->ops = NULL;
+    src->state = NULL;
+  }
 }

@@ -36,12 +36,15 @@ int wvbi_traffic_counts_read(const char *csv, wvbi_traffic_counts *out, wvbi_err
   long ci[4];
   for (int k = 0; k < 4; k++)
     if ((ci[k] = wvbi_io_csv_column(&t, cols[k])) < 0) {
-      rc = wvbi_error_set(err, WVBI_EINPUT, "%s:1: expected the columns hour,direction,class,vehicles (missing %s)", csv,
-                          cols[k]);
+      rc = wvbi_error_set(err, WVBI_EINPUT, "%s:1: expected the columns hour,direction,class,vehicles (missing %s)",
+                          csv, cols[k]);
       goto done;
     }
   out->rows = calloc(t.n_rows + 1, sizeof *out->rows);
-  if (!out->rows) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto done; }
+  if (!out->rows) {
+    rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+    goto done;
+  }
   for (size_t r = 0; r < t.n_rows; r++) {
     wvbi_traffic_count *c = &out->rows[out->n++];
     c->line = t.line[r];
@@ -51,22 +54,32 @@ int wvbi_traffic_counts_read(const char *csv, wvbi_traffic_counts *out, wvbi_err
       goto done;
     const char *dir = t.rows[r][ci[1]], *cls = t.rows[r][ci[2]];
     const char *bad = NULL;
-    if (!(h >= 0 && h <= 23 && h == floor(h))) bad = "hour: expected an hour of the day 0..23";
+    if (!(h >= 0 && h <= 23 && h == floor(h)))
+      bad = "hour: expected an hour of the day 0..23";
     else if (strcmp(dir, "forward") != 0 && strcmp(dir, "backward") != 0)
       bad = "direction: expected forward (towards A2) or backward";
-    else if (!cls[0]) bad = "class: expected a SUMO vehicle type id";
-    else if (!(v >= 0 && v == floor(v) && v < 1e7)) bad = "vehicles: expected a count >= 0";
+    else if (!cls[0])
+      bad = "class: expected a SUMO vehicle type id";
+    else if (!(v >= 0 && v == floor(v) && v < 1e7))
+      bad = "vehicles: expected a count >= 0";
     if (bad) {
       rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: %s, found %s", csv, t.line[r], bad,
-                          t.rows[r][ci[bad[0] == 'h' ? 0 : bad[0] == 'd' ? 1 : bad[0] == 'c' ? 2 : 3]]);
+                          t.rows[r][ci[bad[0] == 'h'   ? 0
+                                       : bad[0] == 'd' ? 1
+                                       : bad[0] == 'c' ? 2
+                                                       : 3]]);
       goto done;
     }
     c->hour = (int)h;
     c->direction = dir[0] == 'f' ? 1 : -1;
-    if (!(c->cls = strdup(cls))) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto done; }
+    if (!(c->cls = strdup(cls))) {
+      rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+      goto done;
+    }
     c->vehicles = (long)v;
     for (size_t q = 0; q + 1 < out->n; q++)
-      if (out->rows[q].hour == c->hour && out->rows[q].direction == c->direction && strcmp(out->rows[q].cls, cls) == 0) {
+      if (out->rows[q].hour == c->hour && out->rows[q].direction == c->direction &&
+          strcmp(out->rows[q].cls, cls) == 0) {
         rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: hour %d, %s, class %s: counted twice (first on line %zu)", csv,
                             t.line[r], c->hour, dir, cls, out->rows[q].line);
         goto done;
@@ -121,9 +134,16 @@ static char *xml_escaped(const char *s) {
   char *d = malloc(n), *q = d;
   if (!d) return NULL;
   for (const char *p = s; *p; p++) {
-    const char *e = *p == '&' ? "&amp;" : *p == '<' ? "&lt;" : *p == '>' ? "&gt;" : *p == '"' ? "&quot;" : *p == '\'' ? "&apos;" : NULL;
-    if (e) q += strlen(strcpy(q, e));
-    else *q++ = *p;
+    const char *e = *p == '&'    ? "&amp;"
+                    : *p == '<'  ? "&lt;"
+                    : *p == '>'  ? "&gt;"
+                    : *p == '"'  ? "&quot;"
+                    : *p == '\'' ? "&apos;"
+                                 : NULL;
+    if (e)
+      q += strlen(strcpy(q, e));
+    else
+      *q++ = *p;
   }
   *q = '\0';
   return d;
@@ -152,8 +172,14 @@ static int ends(const wvbi_traffic_net *net, char **sources, char **sinks, wvbi_
       for (const char *q = strstr(p, l->edge); q && !reached; q = strstr(q + 1, l->edge))
         reached = (q == p || q[-1] == ' ') && (q[k] == ' ' || q[k] == '\0');
     }
-    if (!reached) { strcat(*sources, (*sources)[0] ? " " : ""); strcat(*sources, l->edge); }
-    if (!has_next) { strcat(*sinks, (*sinks)[0] ? " " : ""); strcat(*sinks, l->edge); }
+    if (!reached) {
+      strcat(*sources, (*sources)[0] ? " " : "");
+      strcat(*sources, l->edge);
+    }
+    if (!has_next) {
+      strcat(*sinks, (*sinks)[0] ? " " : "");
+      strcat(*sinks, l->edge);
+    }
   }
   return WVBI_OK;
 }
@@ -196,16 +222,19 @@ static int counts_prepare(const wvbi_scenario *s, wvbi_traffic_counts *counts, w
       snprintf(list, sizeof list, "%s", *types);
       for (char *p = list; *p; p++)
         if (*p == '\n') *p = ' ';
-      rc = wvbi_error_set(err, WVBI_EINPUT,
-                          "%s: traffic.counts.file: %s:%zu: class '%s' has no vehicle type in the SUMO configuration %s "
-                          "(its types: %s)",
-                          s->path, k->file, c->line, c->cls, s->traffic.sumocfg, list);
+      rc =
+          wvbi_error_set(err, WVBI_EINPUT,
+                         "%s: traffic.counts.file: %s:%zu: class '%s' has no vehicle type in the SUMO configuration %s "
+                         "(its types: %s)",
+                         s->path, k->file, c->line, c->cls, s->traffic.sumocfg, list);
     }
     n_hour += c->hour == k->hour;
   }
   if (!rc && !n_hour)
-    rc = wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.counts.hour: %s has no counts for hour %d", s->path, k->file, k->hour);
-  if (!rc && !net->net_file[0]) rc = wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.sumocfg: SUMO names no net-file", s->path);
+    rc = wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.counts.hour: %s has no counts for hour %d", s->path, k->file,
+                        k->hour);
+  if (!rc && !net->net_file[0])
+    rc = wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.sumocfg: SUMO names no net-file", s->path);
   return rc;
 }
 
@@ -242,7 +271,12 @@ int wvbi_traffic_demand_build(const wvbi_scenario *s, const char *dir, char *rou
     snprintf(log, sizeof log, "%s/findAllRoutes.log", dir);
     const size_t ns = strlen(sources) + 1, nt = strlen(sinks) + 1;
     char *src = malloc(ns), *dst = malloc(nt);
-    if (!src || !dst) { free(src); free(dst); rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto done; }
+    if (!src || !dst) {
+      free(src);
+      free(dst);
+      rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+      goto done;
+    }
     join(src, ns, sources);
     join(dst, nt, sinks);
     char *argv[] = {"/usr/bin/python3", tool, "-n", net.net_file, "-s", src, "-t", dst, "-o", cand, NULL};
@@ -261,7 +295,8 @@ int wvbi_traffic_demand_build(const wvbi_scenario *s, const char *dir, char *rou
     const wvbi_traffic_count *c = &counts.rows[i];
     if (c->hour != k->hour) continue;
     int first = 1;
-    for (size_t j = 0; j < i; j++) first &= !(counts.rows[j].hour == k->hour && strcmp(counts.rows[j].cls, c->cls) == 0);
+    for (size_t j = 0; j < i; j++)
+      first &= !(counts.rows[j].hour == k->hour && strcmp(counts.rows[j].cls, c->cls) == 0);
     if (!first) continue;
     long nf = 0, nb = 0;
     for (size_t j = i; j < counts.n; j++)
@@ -272,11 +307,14 @@ int wvbi_traffic_demand_build(const wvbi_scenario *s, const char *dir, char *rou
     /* files named by the class (demand_<class>.rou.xml), or by its line in the counts when its id is no plain
      * file name */
     char tag[32];
-    const int plain = strlen(c->cls) <= 200 && strspn(c->cls, "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
-                                                              "0123456789_-.") == strlen(c->cls) && c->cls[0] != '.';
+    const int plain = strlen(c->cls) <= 200 &&
+                      strspn(c->cls, "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                                     "0123456789_-.") == strlen(c->cls) &&
+                      c->cls[0] != '.';
     snprintf(tag, sizeof tag, "line%zu", c->line);
     const char *name = plain ? c->cls : tag;
-    char *data = wvbi_core_format("%s/counts_%s.xml", dir, name), *out = wvbi_core_format("%s/demand_%s.rou.xml", dir, name);
+    char *data = wvbi_core_format("%s/counts_%s.xml", dir, name),
+         *out = wvbi_core_format("%s/demand_%s.rou.xml", dir, name);
     char *fwd = xml_escaped(s->axis.edges[0]), *bwd = xml_escaped(s->axis.reverse_edges[0]);
     char *text = fwd && bwd ? wvbi_core_format("<data>\n    <interval id=\"h%02d\" begin=\"0\" end=\"3600\">\n"
                                                "        <edge id=\"%s\" entered=\"%ld\"/>\n        <edge id=\"%s\" "
@@ -290,8 +328,25 @@ int wvbi_traffic_demand_build(const wvbi_scenario *s, const char *dir, char *rou
     snprintf(tool, sizeof tool, "%s/routeSampler.py", tools);
     if (!data || !out || !text || !attrs || !prefix) rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
     if (!rc) rc = write_file(data, text, err);
-    char *argv[] = {"/usr/bin/python3", tool, "-r", cand, "-d", data, "-o", out, "--prefix", prefix, "-a", attrs,
-                    "-s", seed, "-b", "0", "-e", "3600", NULL};
+    char *argv[] = {"/usr/bin/python3",
+                    tool,
+                    "-r",
+                    cand,
+                    "-d",
+                    data,
+                    "-o",
+                    out,
+                    "--prefix",
+                    prefix,
+                    "-a",
+                    attrs,
+                    "-s",
+                    seed,
+                    "-b",
+                    "0",
+                    "-e",
+                    "3600",
+                    NULL};
     if (!rc) rc = run_tool(argv, log, err);
     const size_t len = out ? strlen(out) : 0;
     if (!rc && used + len + 2 > n_routes) rc = wvbi_error_set(err, WVBI_EINPUT, "%s: too many route files", s->path);
@@ -313,7 +368,8 @@ int wvbi_traffic_demand_build(const wvbi_scenario *s, const char *dir, char *rou
   if (report && n_report)
     snprintf(report, n_report, "demand from %s, hour %d: %ld vehicles in %d classes (routeSampler)", k->file, k->hour,
              total, wrote);
-  if (!wrote) rc = wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.counts: no vehicle counted in hour %d", s->path, k->hour);
+  if (!wrote)
+    rc = wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.counts: no vehicle counted in hour %d", s->path, k->hour);
 done:
   free(types);
   free(sources);

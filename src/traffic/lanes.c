@@ -51,8 +51,11 @@ int wvbi_traffic_lanes(const wvbi_scenario *s, double *e, size_t cap, size_t *n,
           size_t k = 0;
           while (k < n_road && road[k] != r->all[a].v[i].e) k++;
           if (k < n_road) continue;
-          if (k == WVBI_MAX_ROAD_LANES) rc = wvbi_error_set(err, WVBI_EINPUT, "%s: more than %d lane positions", s->traffic.replay, WVBI_MAX_ROAD_LANES);
-          else road[n_road++] = r->all[a].v[i].e;
+          if (k == WVBI_MAX_ROAD_LANES)
+            rc = wvbi_error_set(err, WVBI_EINPUT, "%s: more than %d lane positions", s->traffic.replay,
+                                WVBI_MAX_ROAD_LANES);
+          else
+            road[n_road++] = r->all[a].v[i].e;
         }
     if (!rc) rc = canonical(s, road, n_road, e, cap, n, s->traffic.replay, err);
     wvbi_traffic_recording_release(r);

@@ -57,8 +57,10 @@ static int map_model(sumo_src *c, known *k, wvbi_error *err) {
         const char *variant = v >= 0 ? m->variants[v].name : NULL;
         const size_t len = strlen(name) + (variant ? strlen(variant) + 1 : 0) + 1;
         if (!(k->model = malloc(len))) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
-        if (variant) snprintf(k->model, len, "%s@%s", name, variant);
-        else snprintf(k->model, len, "%s", name);
+        if (variant)
+          snprintf(k->model, len, "%s@%s", name, variant);
+        else
+          snprintf(k->model, len, "%s", name);
         return 0;
       }
   return wvbi_error_set(err, WVBI_EINPUT,
@@ -132,8 +134,9 @@ static void record_snapshot(sumo_src *c, const snapshot *s) {
     for (int q = 0; q < 5; q++) wvbi_io_csv_field_double(w, x[q]);
     wvbi_io_csv_end_row(w);
     const char *f[N_COLS] = {"#", k->name, k->type, k->vclass, "#", "#", "#", "#", "#", "#", "#"};
-    const double num[N_COLS] = {written(s->t), 0, 0, 0, v->dir, v->lane, written(v->x), written(v->e),
-                                written(v->speed), written(v->length), written(v->lat)};
+    const double num[N_COLS] = {
+        written(s->t),  0, 0, 0, v->dir, v->lane, written(v->x), written(v->e), written(v->speed), written(v->length),
+        written(v->lat)};
     build_row(c, f, num);
   }
 }
@@ -145,8 +148,10 @@ static void build_offer(const wvbi_scenario *s, const char *csv, replay_build *b
   if (!b || b->failed) return;
   wvbi_recording *r = wvbi_traffic_replay_build_finish(b, NULL);
   wvbi_recording_key key;
-  if (r && wvbi_traffic_replay_key(s, csv, NULL, 0, &key, NULL) == WVBI_OK) wvbi_traffic_recording_offer(&key, r);
-  else wvbi_traffic_recording_free(r);
+  if (r && wvbi_traffic_replay_key(s, csv, NULL, 0, &key, NULL) == WVBI_OK)
+    wvbi_traffic_recording_offer(&key, r);
+  else
+    wvbi_traffic_recording_free(r);
 }
 
 /* ---- live ------------------------------------------------------------------- */
@@ -175,12 +180,14 @@ static int live_snapshot(sumo_src *c, snapshot *out, wvbi_error *err) {
       if (kn && kn->turned_away) continue;
       /* Operator policy: classes closed to the deck are turned away on the approach platform. */
       if (c->closing && (mv.direction > 0 ? mv.x < 0.0 : mv.x > m->road.length) && is_closed(c, st->vclass)) {
-        if (!kn && !(kn = wvbi_traffic_ids_lookup(&c->ids, st->id, 1))) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+        if (!kn && !(kn = wvbi_traffic_ids_lookup(&c->ids, st->id, 1)))
+          return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
         kn->turned_away = 1;
         c->api->remove(st->id, msg, sizeof msg);
         continue;
       }
-      snap_vehicle v = {kn ? kn->id : 0, -1, mv.direction, mv.lane, mv.x, mv.front, mv.e, st->speed, st->length, st->lat};
+      snap_vehicle v = {kn ? kn->id : 0, -1,   mv.direction, mv.lane,    mv.x,
+                        mv.front,        mv.e, st->speed,    st->length, st->lat};
       /* a new vehicle's names for its entry below (the others' are known) */
       if (wvbi_traffic_snapshot_push(out, &v) || (!kn && name_push(c, out->n - 1, st)))
         return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
@@ -206,7 +213,8 @@ int wvbi_traffic_snapshot_index(sumo_src *c, snapshot *cur, const snapshot *prev
     snap_vehicle *v = &cur->v[i];
     known *k = &c->ids.v[v->id - 1];
     if (k->seen == serial)
-      return wvbi_error_set(err, WVBI_EINPUT, "traffic: vehicle '%s' is twice on the road at t = %.17g s", k->name, cur->t);
+      return wvbi_error_set(err, WVBI_EINPUT, "traffic: vehicle '%s' is twice on the road at t = %.17g s", k->name,
+                            cur->t);
     if (!k->model) {
       int rc = map_model(c, k, err);
       if (rc) return rc;
@@ -275,7 +283,9 @@ static long sumo_at(void *state, double t, wvbi_traffic_vehicle *out, size_t cap
     const snap_vehicle *b = &c->cur.v[i];
     const snap_vehicle *a = b->prev >= 0 ? &c->prev.v[b->prev] : NULL;
     if (!a && t < c->cur.t - 1e-9) continue; /* appears at the snapshot's time */
-    if (k == cap) return wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.max_vehicles: more than %zu vehicles on the road", c->s->path, cap);
+    if (k == cap)
+      return wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.max_vehicles: more than %zu vehicles on the road",
+                            c->s->path, cap);
     const known *kn = &c->ids.v[b->id - 1];
     const double xa = a ? a->x : b->x, va = a ? a->speed : b->speed;
     /* lane changes take effect at the snapshot */
@@ -309,19 +319,23 @@ static void sumo_report(void *state, char *buf, size_t n) {
   double tt = 0;
   for (size_t i = 0; i < c->ids.n; i++) {
     const known *k = &c->ids.v[i];
-    if (k->turned_away) turned++;
-    else if (k->done && !k->removed) { served++; tt += k->last - k->first; }
-    else if (k->removed) removed++;
+    if (k->turned_away)
+      turned++;
+    else if (k->done && !k->removed) {
+      served++;
+      tt += k->last - k->first;
+    } else if (k->removed)
+      removed++;
   }
   int w = wvbi_core_snprintf(
       buf, n, /* the C locale: the manifest's bytes in any host */
       "vehicles served %zu, mean travel time over the road %.1f s, removed by SUMO %zu, turned away by the "
       "policy %zu; on the deck %.1f on average, %zu at most",
-      served, served ? tt / (double)served : 0.0, removed, turned,
-      c->n_snaps ? c->deck_sum / (double)c->n_snaps : 0.0, c->deck_max);
+      served, served ? tt / (double)served : 0.0, removed, turned, c->n_snaps ? c->deck_sum / (double)c->n_snaps : 0.0,
+      c->deck_max);
   if (c->api && w >= 0 && (size_t)w < n)
-    w += wvbi_core_snprintf(buf + w, n - (size_t)w, "; %.1f s in SUMO, %.2f s mapping", c->sumo_seconds,
-                            c->map_seconds);
+    w +=
+        wvbi_core_snprintf(buf + w, n - (size_t)w, "; %.1f s in SUMO, %.2f s mapping", c->sumo_seconds, c->map_seconds);
   if (c->demand_report[0] && w >= 0 && (size_t)w < n) snprintf(buf + w, n - (size_t)w, "; %s", c->demand_report);
 }
 
@@ -346,8 +360,8 @@ void wvbi_traffic_sumo_src_free(void *state) {
   free(c);
 }
 
-const wvbi_traffic_ops wvbi_traffic_sumo_src_ops = {"sumo", sumo_at, sumo_end, sumo_max, sumo_removed, sumo_report,
-                                                    wvbi_traffic_sumo_src_free};
+const wvbi_traffic_ops wvbi_traffic_sumo_src_ops = {
+    "sumo", sumo_at, sumo_end, sumo_max, sumo_removed, sumo_report, wvbi_traffic_sumo_src_free};
 
 sumo_src *wvbi_traffic_sumo_src_new(const wvbi_scenario *s) {
   sumo_src *c = calloc(1, sizeof *c);
@@ -357,23 +371,28 @@ sumo_src *wvbi_traffic_sumo_src_new(const wvbi_scenario *s) {
   c->max_veh = s->traffic.max_vehicles;
   c->t_end = s->analysis.duration > 0 ? s->analysis.duration : s->wind.duration;
   c->buf = malloc(c->max_veh * sizeof *c->buf);
-  if (!c->buf) { free(c); return NULL; }
+  if (!c->buf) {
+    free(c);
+    return NULL;
+  }
   return c;
 }
 
 /* A live source; with rec, every SUMO step is also recorded there, after
  * the line of its key (read from this SUMO: no second start). */
-static int sumo_create(const wvbi_scenario *s, double U, wvbi_csv_writer *rec, wvbi_traffic_source *out, wvbi_error *err) {
+static int sumo_create(const wvbi_scenario *s, double U, wvbi_csv_writer *rec, wvbi_traffic_source *out,
+                       wvbi_error *err) {
   out->ops = NULL;
   out->state = NULL;
   if (!s->traffic.sumocfg) return wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.sumocfg is required", s->path);
 #ifndef WVBI_SUMO
   (void)U;
   (void)rec;
-  return wvbi_error_set(err, WVBI_EINPUT,
-                        "%s: traffic.kind: sumo: this wvbi was built without SUMO (WVBI_SUMO=OFF); record the traffic with "
-                        "`wvbi traffic record` on a build with SUMO and use traffic.kind: replay",
-                        s->path);
+  return wvbi_error_set(
+      err, WVBI_EINPUT,
+      "%s: traffic.kind: sumo: this wvbi was built without SUMO (WVBI_SUMO=OFF); record the traffic with "
+      "`wvbi traffic record` on a build with SUMO and use traffic.kind: replay",
+      s->path);
 #else
   sumo_src *c = wvbi_traffic_sumo_src_new(s);
   if (!c) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
@@ -385,7 +404,8 @@ static int sumo_create(const wvbi_scenario *s, double U, wvbi_csv_writer *rec, w
     const char *tmp = getenv("TMPDIR");
     snprintf(c->demand_dir, sizeof c->demand_dir, "%s/wvbi-demand-XXXXXX", tmp && tmp[0] ? tmp : "/tmp");
     routes = malloc(16384);
-    if (!routes) rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+    if (!routes)
+      rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
     else if (!mkdtemp(c->demand_dir)) {
       rc = wvbi_error_set(err, WVBI_EIO, "%s: cannot make a folder for the demand", c->demand_dir);
       c->demand_dir[0] = '\0';
@@ -430,13 +450,16 @@ static int sumo_create(const wvbi_scenario *s, double U, wvbi_csv_writer *rec, w
     for (int k = 0; k < N_COLS; k++) wvbi_io_csv_field_str(rec, wvbi_traffic_record_cols[k]);
     wvbi_io_csv_end_row(rec);
     c->build = wvbi_traffic_replay_build_new(s, rec->path, NULL); /* none without memory: the replay reads the file */
-    c->build_line = 2; /* the key's line and the header */
+    c->build_line = 2;                                            /* the key's line and the header */
     /* the road's lanes first (the wheel lines of a replay): no time, id "lane" */
     for (size_t i = 0; i < c->map->n_road_lanes; i++) {
       for (int k = 0; k < N_COLS; k++)
-        if (k == 1) wvbi_io_csv_field_str(rec, "lane");
-        else if (k == 7) wvbi_io_csv_field_double(rec, c->map->road_e[i]);
-        else wvbi_io_csv_field_str(rec, "");
+        if (k == 1)
+          wvbi_io_csv_field_str(rec, "lane");
+        else if (k == 7)
+          wvbi_io_csv_field_double(rec, c->map->road_e[i]);
+        else
+          wvbi_io_csv_field_str(rec, "");
       wvbi_io_csv_end_row(rec);
       const char *f[N_COLS] = {"", "lane", "", "", "", "", "", "#", "", "", ""};
       const double num[N_COLS] = {[7] = written(c->map->road_e[i])};
@@ -487,8 +510,10 @@ int wvbi_traffic_record(const wvbi_scenario *s, double U, const char *csv, char 
   c->rec = NULL;
   replay_build *b = c->build;
   c->build = NULL;
-  if (!rc) rc = wvbi_io_csv_close(w, err);
-  else wvbi_io_csv_abort(w);
+  if (!rc)
+    rc = wvbi_io_csv_close(w, err);
+  else
+    wvbi_io_csv_abort(w);
   free(w);
   /* its replays (a run's, a sweep's) then read no file */
   if (!rc) build_offer(s, csv, b);

@@ -117,7 +117,11 @@ static void pl_nearest(const pline *l, double x, double y, double *fx, double *f
     double t = len2 > 0 ? ((x - l->p[i][0]) * dx + (y - l->p[i][1]) * dy) / len2 : 0;
     t = t < 0 ? 0 : t > 1 ? 1 : t;
     const double px = l->p[i][0] + t * dx, py = l->p[i][1] + t * dy, d = hypot(x - px, y - py);
-    if (d < best) { best = d; *fx = px; *fy = py; }
+    if (d < best) {
+      best = d;
+      *fx = px;
+      *fy = py;
+    }
   }
 }
 
@@ -161,10 +165,13 @@ static int axis_from_edges(const wvbi_scenario *s, const wvbi_traffic_net *net, 
     if (edge_centre(net, a->edges[i], &fwd)) rc = WVBI_ENOMEM;
   for (size_t i = 0; i < a->n_reverse_edges && !rc; i++)
     if (edge_centre(net, a->reverse_edges[i], &bwd)) rc = WVBI_ENOMEM;
-  if (rc) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto done; }
+  if (rc) {
+    rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+    goto done;
+  }
   if (fwd.n < 2) {
-    rc = wvbi_error_set(err, WVBI_EINPUT, "%s: bridge.axis.edges: the edges %s... give no axis (a single point)", s->path,
-                        a->edges[0]);
+    rc = wvbi_error_set(err, WVBI_EINPUT, "%s: bridge.axis.edges: the edges %s... give no axis (a single point)",
+                        s->path, a->edges[0]);
     goto done;
   }
   for (size_t i = 0; i < fwd.n; i++) {
@@ -175,7 +182,10 @@ static int axis_from_edges(const wvbi_scenario *s, const wvbi_traffic_net *net, 
       x = 0.5 * (x + bx);
       y = 0.5 * (y + by);
     }
-    if (pl_push(deck, x, y)) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto done; }
+    if (pl_push(deck, x, y)) {
+      rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+      goto done;
+    }
   }
 done:
   free(fwd.p);
@@ -189,7 +199,8 @@ static int road_build(const wvbi_scenario *s, const pline *deck, wvbi_traffic_ro
   const wvbi_scenario_axis *a = &s->axis;
   const double P = s->deck.platform_upstream, Q = s->deck.platform_downstream, L = s->deck.length;
   memset(r, 0, sizeof *r);
-  if (deck->n < 2) return wvbi_error_set(err, WVBI_EINPUT, "%s: bridge.axis: the deck axis has fewer than 2 points", s->path);
+  if (deck->n < 2)
+    return wvbi_error_set(err, WVBI_EINPUT, "%s: bridge.axis: the deck axis has fewer than 2 points", s->path);
   double alen = 0;
   for (size_t i = 0; i + 1 < deck->n; i++)
     alen += hypot(deck->p[i + 1][0] - deck->p[i][0], deck->p[i + 1][1] - deck->p[i][1]);
@@ -248,10 +259,11 @@ static int road_build(const wvbi_scenario *s, const pline *deck, wvbi_traffic_ro
       r->x[n++] = L + acc;
     }
     if (acc < Q - 1e-6)
-      return wvbi_error_set(err, WVBI_EINPUT,
-                            "%s: bridge.axis.downstream_m: the platform's axis is %.3f m long, shorter than the platform "
-                            "(bridge.deck.platform_downstream_m %g m)",
-                            s->path, acc, Q);
+      return wvbi_error_set(
+          err, WVBI_EINPUT,
+          "%s: bridge.axis.downstream_m: the platform's axis is %.3f m long, shorter than the platform "
+          "(bridge.deck.platform_downstream_m %g m)",
+          s->path, acc, Q);
   } else if (Q > 0) {
     const size_t k = deck->n - 1;
     const double dx = deck->p[k][0] - deck->p[k - 1][0], dy = deck->p[k][1] - deck->p[k - 1][1], d = hypot(dx, dy);
@@ -292,10 +304,10 @@ void wvbi_traffic_road_project(const wvbi_traffic_road *r, double px, double py,
     const wvbi_traffic_segment *g = &r->seg[i];
     const size_t k = g->ref_end ? i + 1 : i; /* reference point */
     const double rx = px - r->p[k][0], ry = py - r->p[k][1];
-    double d = g->ux * rx + g->uy * ry;      /* along, from the reference point */
+    double d = g->ux * rx + g->uy * ry; /* along, from the reference point */
     const double lo = g->ref_end ? -g->len : 0.0, hi = g->ref_end ? 0.0 : g->len;
     double dc = d;
-    if (i > 0 && dc < lo) dc = lo;           /* the road's first and last segments extend beyond its ends */
+    if (i > 0 && dc < lo) dc = lo; /* the road's first and last segments extend beyond its ends */
     if (i + 1 < ns && dc > hi) dc = hi;
     const double fx = rx - g->ux * dc, fy = ry - g->uy * dc, dist = fx * fx + fy * fy;
     if (dist < best) {
@@ -342,8 +354,10 @@ static void refine_ends(const wvbi_traffic_road *r, int member, const double in_
   double a[3] = {in_p[0], in_p[1], in_p[2]}, b[3] = {out_p[0], out_p[1], out_p[2]}, x = 0, e;
   for (int it = 0; it < 40; it++) {
     double m[3] = {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])};
-    if (sample_in(r, member, m, &x, &e)) memcpy(a, m, sizeof a);
-    else memcpy(b, m, sizeof b);
+    if (sample_in(r, member, m, &x, &e))
+      memcpy(a, m, sizeof a);
+    else
+      memcpy(b, m, sizeof b);
   }
   sample_in(r, member, a, &x, &e);
   out->x0 = fmin(out->x0, x);
@@ -374,7 +388,11 @@ static int map_lane(const wvbi_scenario *s, const wvbi_traffic_road *r, const wv
       const int in = sample_in(r, member, p, &x, &e);
       if (in) {
         const double w = seg / (double)m;
-        if (!any) { e_ref = e; out->x0 = out->x1 = x; out->e_min = out->e_max = e; }
+        if (!any) {
+          e_ref = e;
+          out->x0 = out->x1 = x;
+          out->e_min = out->e_max = e;
+        }
         any = 1;
         e_acc += w * (e - e_ref);
         w_sum += w;
@@ -431,7 +449,11 @@ static int road_lanes(wvbi_traffic_map *m, wvbi_error *err) {
   if (!e) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
   size_t k = 0;
   for (size_t i = 0; i < m->n_lanes; i++)
-    if (m->lanes[i].parallel) { e[2 * k] = m->lanes[i].e; e[2 * k + 1] = m->lanes[i].mapped_length; k++; }
+    if (m->lanes[i].parallel) {
+      e[2 * k] = m->lanes[i].e;
+      e[2 * k + 1] = m->lanes[i].mapped_length;
+      k++;
+    }
   qsort(e, k, 2 * sizeof *e, cmp_double);
   m->n_road_lanes = 0;
   for (size_t i = 0; i < k;) {
@@ -458,7 +480,10 @@ int wvbi_traffic_map_road_lane(const wvbi_traffic_map *m, double e) {
   int best = -1;
   double d = INFINITY;
   for (size_t i = 0; i < m->n_road_lanes; i++)
-    if (fabs(m->road_e[i] - e) < d) { d = fabs(m->road_e[i] - e); best = (int)i; }
+    if (fabs(m->road_e[i] - e) < d) {
+      d = fabs(m->road_e[i] - e);
+      best = (int)i;
+    }
   return best;
 }
 
@@ -489,7 +514,8 @@ void wvbi_traffic_map_free(wvbi_traffic_map *m) {
   free(m);
 }
 
-int wvbi_traffic_map_build(const wvbi_scenario *s, const wvbi_traffic_net *net, wvbi_traffic_map **out, wvbi_error *err) {
+int wvbi_traffic_map_build(const wvbi_scenario *s, const wvbi_traffic_net *net, wvbi_traffic_map **out,
+                           wvbi_error *err) {
   *out = NULL;
   const wvbi_scenario_axis *a = &s->axis;
   for (size_t i = 0; i < a->n_edges + a->n_reverse_edges; i++) {
@@ -510,16 +536,23 @@ int wvbi_traffic_map_build(const wvbi_scenario *s, const wvbi_traffic_net *net, 
     rc = axis_from_edges(s, net, &deck, err);
   } else {
     /* the shipped corridor's: A1 at the origin, the deck along +x */
-    if (pl_push(&deck, 0.0, 0.0) || pl_push(&deck, s->deck.length, 0.0)) rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+    if (pl_push(&deck, 0.0, 0.0) || pl_push(&deck, s->deck.length, 0.0))
+      rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
   }
   if (!rc) rc = road_build(s, &deck, &m->road, err);
   free(deck.p);
   if (rc) goto fail;
   m->lanes = calloc(net->n_lanes + 1, sizeof *m->lanes);
-  if (!m->lanes) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto fail; }
+  if (!m->lanes) {
+    rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+    goto fail;
+  }
   for (size_t i = 0; i < net->n_lanes; i++) {
     const int mapped = map_lane(s, &m->road, &net->lanes[i], &m->lanes[m->n_lanes]);
-    if (mapped < 0) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto fail; }
+    if (mapped < 0) {
+      rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+      goto fail;
+    }
     m->n_lanes += (size_t)mapped;
   }
   qsort(m->lanes, m->n_lanes, sizeof *m->lanes, cmp_lane);
@@ -536,15 +569,19 @@ int wvbi_traffic_map_build(const wvbi_scenario *s, const wvbi_traffic_net *net, 
   }
   if ((rc = road_lanes(m, err))) goto fail;
   if (!m->n_road_lanes) {
-    rc = wvbi_error_set(err, WVBI_EINPUT,
-                        "%s: bridge.axis: no lane on the road runs along the axis (its offset varying by less than %g m): "
-                        "give the axis more points",
-                        s->path, PARALLEL_TOL);
+    rc = wvbi_error_set(
+        err, WVBI_EINPUT,
+        "%s: bridge.axis: no lane on the road runs along the axis (its offset varying by less than %g m): "
+        "give the axis more points",
+        s->path, PARALLEL_TOL);
     goto fail;
   }
   /* the edges to ask SUMO for vehicles, each with its lanes (sorted by index) */
   m->edges = calloc(m->n_lanes + 1, sizeof *m->edges);
-  if (!m->edges) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto fail; }
+  if (!m->edges) {
+    rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+    goto fail;
+  }
   for (size_t i = 0; i < m->n_lanes; i++) {
     wvbi_traffic_map_edge *g = m->n_edges ? &m->edges[m->n_edges - 1] : NULL;
     if (!g || strcmp(g->id, m->lanes[i].edge) != 0) {

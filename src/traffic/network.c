@@ -42,8 +42,8 @@ int wvbi_traffic_sumo_start(const wvbi_scenario *s, const wvbi_sumo_api *api, co
                             wvbi_error *err) {
   char seed[32];
   snprintf(seed, sizeof seed, "%llu", (unsigned long long)(s->analysis.seed % 2147483647ull));
-  const char *argv[15] = {"sumo", "-c", s->traffic.sumocfg, "--seed", seed, "--no-step-log", "true", "--no-warnings", "true",
-                          "--duration-log.disable", "true"};
+  const char *argv[15] = {"sumo",          "-c",   s->traffic.sumocfg,       "--seed", seed, "--no-step-log", "true",
+                          "--no-warnings", "true", "--duration-log.disable", "true"};
   int argc = 11;
   if (routes) {
     argv[argc++] = "--route-files";
@@ -81,7 +81,10 @@ static void add_type(void *ctx, const char *id) {
   if (l->n + k + 1 > l->cap) {
     size_t cap = l->cap ? 2 * l->cap + k : 256 + k;
     char *t = realloc(l->text, cap);
-    if (!t) { l->oom = 1; return; }
+    if (!t) {
+      l->oom = 1;
+      return;
+    }
     l->text = t;
     l->cap = cap;
   }
@@ -97,7 +100,8 @@ int wvbi_traffic_net_load(const wvbi_scenario *s, wvbi_traffic_net *net, char **
   if (types) *types = NULL;
   if (!s->traffic.sumocfg) return wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.sumocfg is required", s->path);
 #ifndef WVBI_SUMO
-  return wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.sumocfg: this wvbi was built without SUMO (WVBI_SUMO=OFF)", s->path);
+  return wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.sumocfg: this wvbi was built without SUMO (WVBI_SUMO=OFF)",
+                        s->path);
 #else
   const wvbi_sumo_api *api = &wvbi_traffic_shim_libsumo;
   int rc = start_libsumo(s, 0, err);
@@ -106,10 +110,14 @@ int wvbi_traffic_net_load(const wvbi_scenario *s, wvbi_traffic_net *net, char **
   if (!rc && types) {
     type_list l = {0};
     char msg[512] = "";
-    if (api->vtypes(add_type, &l, msg, sizeof msg)) rc = wvbi_error_set(err, WVBI_EINPUT, "SUMO: %s", msg);
-    else if (l.oom) rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
-    if (rc) free(l.text);
-    else *types = l.text ? l.text : calloc(1, 1);
+    if (api->vtypes(add_type, &l, msg, sizeof msg))
+      rc = wvbi_error_set(err, WVBI_EINPUT, "SUMO: %s", msg);
+    else if (l.oom)
+      rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+    if (rc)
+      free(l.text);
+    else
+      *types = l.text ? l.text : calloc(1, 1);
   }
   wvbi_traffic_session_close(api);
   if (rc) wvbi_traffic_net_free(net);
@@ -127,7 +135,8 @@ int wvbi_traffic_sumo_check(const wvbi_scenario *s, wvbi_error *err) {
   const wvbi_sumo_api *api = &wvbi_traffic_shim_libsumo;
   wvbi_error e2 = {0};
   if (start_libsumo(s, 1, &e2)) {
-    /* SUMO's own words, after wvbi_traffic_sumo_start's "...: SUMO could not start CFG: " (its full text is on stderr) */
+    /* SUMO's own words, after wvbi_traffic_sumo_start's "...: SUMO could not start CFG: " (its full text is on stderr)
+     */
     const char *why = strstr(e2.msg, "SUMO could not start ");
     why = why ? why + strlen("SUMO could not start ") + strlen(s->traffic.sumocfg) + 2 : e2.msg;
     return wvbi_scenario_error(s, err, WVBI_EINPUT, "traffic.sumocfg",
@@ -173,8 +182,10 @@ static int hash_named_files(wvbi_hash *h, const wvbi_scenario *s, const wvbi_sum
   char *value = malloc(cap);
   if (!value) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
   int rc = WVBI_OK;
-  if (api->option(option, value, cap, msg, sizeof msg)) value[0] = '\0'; /* not an option of this SUMO: none */
-  else if (strlen(value) + 1 >= cap) rc = wvbi_error_set(err, WVBI_EINPUT, "%s: SUMO's %s: more than 1 MB of names", s->path, option);
+  if (api->option(option, value, cap, msg, sizeof msg))
+    value[0] = '\0'; /* not an option of this SUMO: none */
+  else if (strlen(value) + 1 >= cap)
+    rc = wvbi_error_set(err, WVBI_EINPUT, "%s: SUMO's %s: more than 1 MB of names", s->path, option);
   wvbi_core_hash_str(h, option);
   for (char *item = value, *next; !rc && item && *item; item = next) {
     next = strchr(item, ',');
@@ -203,8 +214,13 @@ int wvbi_traffic_recording_key_of_session(const wvbi_scenario *s, double U, cons
   wvbi_core_hash_bytes(&h, versions, sizeof versions);
   /* the scenario: its file, and what a caller may set beside it (a sweep's seed, the deck from the modes) */
   int rc = wvbi_core_hash_file(&h, s->path, err);
-  const double values[7] = {s->analysis.duration, s->analysis.dt, (double)s->traffic.max_vehicles, s->deck.length,
-                            s->deck.width, s->deck.platform_upstream, s->deck.platform_downstream};
+  const double values[7] = {s->analysis.duration,
+                            s->analysis.dt,
+                            (double)s->traffic.max_vehicles,
+                            s->deck.length,
+                            s->deck.width,
+                            s->deck.platform_upstream,
+                            s->deck.platform_downstream};
   wvbi_core_hash_bytes(&h, values, sizeof values);
   wvbi_core_hash_bytes(&h, &s->analysis.seed, sizeof s->analysis.seed);
   const int applied = s->traffic.policy.active && U >= s->traffic.policy.wind_threshold;
@@ -215,7 +231,8 @@ int wvbi_traffic_recording_key_of_session(const wvbi_scenario *s, double U, cons
   /* SUMO's configuration, the files it names as SUMO reads them, and SUMO's version (its tools' too) */
   if (!rc) rc = wvbi_core_hash_file(&h, s->traffic.sumocfg, err);
   char version[256] = "", msg[512] = "";
-  if (!rc && api->version(version, sizeof version, msg, sizeof msg)) rc = wvbi_error_set(err, WVBI_EINPUT, "SUMO: %s", msg);
+  if (!rc && api->version(version, sizeof version, msg, sizeof msg))
+    rc = wvbi_error_set(err, WVBI_EINPUT, "SUMO: %s", msg);
   wvbi_core_hash_str(&h, version);
   static const char *const named[3] = {"net-file", "additional-files", "route-files"};
   for (int k = 0; k < (s->counts.file ? 2 : 3) && !rc; k++) rc = hash_named_files(&h, s, api, named[k], err);
@@ -230,7 +247,8 @@ int wvbi_traffic_recording_key_make(const wvbi_scenario *s, double U, char hex[3
   if (!s->traffic.sumocfg) return wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.sumocfg is required", s->path);
 #ifndef WVBI_SUMO
   (void)U;
-  return wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.sumocfg: this wvbi was built without SUMO (WVBI_SUMO=OFF)", s->path);
+  return wvbi_error_set(err, WVBI_EINPUT, "%s: traffic.sumocfg: this wvbi was built without SUMO (WVBI_SUMO=OFF)",
+                        s->path);
 #else
   const wvbi_sumo_api *api = &wvbi_traffic_shim_libsumo;
   int rc = start_libsumo(s, 0, err);

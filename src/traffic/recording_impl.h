@@ -10,8 +10,8 @@
 #include "wvbi/traffic.h"
 
 typedef struct snap_vehicle {
-  long id;      /* known id (1-based) */
-  int prev;     /* index in the previous snapshot, -1 when new */
+  long id;  /* known id (1-based) */
+  int prev; /* index in the previous snapshot, -1 when new */
   int dir, lane;
   double x, front, e, speed, length, lat;
 } snap_vehicle;
@@ -35,29 +35,29 @@ const char *wvbi_traffic_names_add(name_pool *p, const char *s);
 void wvbi_traffic_names_free(name_pool *p);
 
 typedef struct known {
-  const char *name;            /* in a name pool: the recording's, or the live source's */
-  const char *type, *vclass;   /* NULL until its first row (replay) or step (live) */
+  const char *name;          /* in a name pool: the recording's, or the live source's */
+  const char *type, *vclass; /* NULL until its first row (replay) or step (live) */
   long id;
   char *model; /* "<model>[@<variant>]" (owned); NULL until mapped */
   double first, last;
   int removed, done, turned_away;
-  long seen;      /* serial of the last snapshot it was in */
-  int pos;        /* its index there */
-  int replayed;   /* replay: read before; its last row's time, x and speed follow */
+  long seen;    /* serial of the last snapshot it was in */
+  int pos;      /* its index there */
+  int replayed; /* replay: read before; its last row's time, x and speed follow */
   double last_t, last_x, last_v;
 } known;
 
 /* A recording as read: immutable once in the cache, read by any number of
  * replays (threads) at once. */
 typedef struct wvbi_recording {
-  snapshot *all;           /* the SUMO steps in time order */
+  snapshot *all; /* the SUMO steps in time order */
   size_t n_all;
-  known *ids;              /* the vehicles in the order of the file (id k + 1), as a replay starts them: */
-  size_t n_ids;            /* names, type and vClass; nothing mapped or seen */
-  name_pool names;         /* of ids */
-  size_t n_road_lanes;     /* the road's lanes (rows with id "lane"), 0 when the file lists none */
+  known *ids;          /* the vehicles in the order of the file (id k + 1), as a replay starts them: */
+  size_t n_ids;        /* names, type and vClass; nothing mapped or seen */
+  name_pool names;     /* of ids */
+  size_t n_road_lanes; /* the road's lanes (rows with id "lane"), 0 when the file lists none */
   double road_e[WVBI_MAX_ROAD_LANES];
-  size_t bytes;            /* of memory held */
+  size_t bytes; /* of memory held */
 } wvbi_recording;
 
 /* What a parsed recording depends on: the file's bytes (a 2 x 64-bit hash

@@ -11,8 +11,8 @@
 #include "traffic/sumo_impl.h"
 #include "wvbi/io.h"
 
-const char *const wvbi_traffic_record_cols[N_COLS] = {"t_s",  "id",  "type",     "vclass",   "direction", "lane",
-                                                      "x_m",  "e_m", "speed_ms", "length_m", "lat_m"};
+const char *const wvbi_traffic_record_cols[N_COLS] = {"t_s", "id",  "type",     "vclass",   "direction", "lane",
+                                                      "x_m", "e_m", "speed_ms", "length_m", "lat_m"};
 
 /* ---- recordings read ---------------------------------------------------------- */
 
@@ -88,8 +88,8 @@ static int replay_number(replay_build *b, const replay_row *row, int k, double *
     return WVBI_OK;
   }
   if (wvbi_io_csv_parse_double(s, v))
-    return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: column '%s': expected a decimal number, found '%s'",
-                          b->csv, row->line, wvbi_traffic_record_cols[k], s);
+    return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: column '%s': expected a decimal number, found '%s'", b->csv,
+                          row->line, wvbi_traffic_record_cols[k], s);
   if (strlen(s) < sizeof b->memo[k]) {
     strcpy(b->memo[k], s);
     b->memo_v[k] = *v;
@@ -109,8 +109,9 @@ static int replay_lane(replay_build *b, const replay_row *row, wvbi_error *err) 
   int rc = replay_number(b, row, 7, &e, err);
   if (rc) return rc;
   if (fabs(e) > b->half)
-    return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: e_m: expected an eccentricity within half the deck width, found %s",
-                          b->csv, row->line, row->f[7]);
+    return wvbi_error_set(err, WVBI_EINPUT,
+                          "%s:%zu: e_m: expected an eccentricity within half the deck width, found %s", b->csv,
+                          row->line, row->f[7]);
   if (r->n_road_lanes == WVBI_MAX_ROAD_LANES)
     return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: more than %d road lanes", b->csv, row->line, WVBI_MAX_ROAD_LANES);
   r->road_e[r->n_road_lanes++] = e;
@@ -137,16 +138,17 @@ static int replay_vehicle_check(replay_build *b, const replay_row *row, const kn
                      fabs(d[6]) <= b->half};
   for (int q = 0; q < 7; q++)
     if (!ok[q])
-      return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: %s: expected %s, found %s", b->csv, row->line, wvbi_traffic_record_cols[4 + q],
-                            expect[q], row->f[4 + q]);
+      return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: %s: expected %s, found %s", b->csv, row->line,
+                            wvbi_traffic_record_cols[4 + q], expect[q], row->f[4 + q]);
   if (r->n_road_lanes) {
     size_t q = 0;
     while (q < r->n_road_lanes && fabs(r->road_e[q] - d[3]) >= 1e-3) q++;
     if (q == r->n_road_lanes)
-      return wvbi_error_set(err, WVBI_EINPUT,
-                            "%s:%zu: e_m: expected the eccentricity of one of the road's lanes (the rows with id lane), "
-                            "found %s",
-                            b->csv, row->line, row->f[7]);
+      return wvbi_error_set(
+          err, WVBI_EINPUT,
+          "%s:%zu: e_m: expected the eccentricity of one of the road's lanes (the rows with id lane), "
+          "found %s",
+          b->csv, row->line, row->f[7]);
   }
   if (k->replayed) {
     /* the distance covered since its previous row: at most the faster of the two speeds over the time
@@ -173,14 +175,14 @@ int wvbi_traffic_replay_row_add(replay_build *b, const replay_row *row, wvbi_err
   int rc = replay_number(b, row, 0, &tt, err);
   if (rc) return rc;
   if (!(fabs(tt) <= REPLAY_MAX_T))
-    return wvbi_error_set(err, WVBI_EINPUT,
-                          "%s:%zu: t_s: expected a SUMO time in [-1e+06, 1e+06] s, found %s", b->csv,
+    return wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: t_s: expected a SUMO time in [-1e+06, 1e+06] s, found %s", b->csv,
                           row->line, row->f[0]);
   if (r->n_all && tt < r->all[r->n_all - 1].t)
-    return wvbi_error_set(err, WVBI_EINPUT,
-                          "%s:%zu: t_s: expected rows in the order of wvbi traffic record, time never going back; found "
-                          "t = %.17g s after t = %.17g s",
-                          b->csv, row->line, tt, r->all[r->n_all - 1].t);
+    return wvbi_error_set(
+        err, WVBI_EINPUT,
+        "%s:%zu: t_s: expected rows in the order of wvbi traffic record, time never going back; found "
+        "t = %.17g s after t = %.17g s",
+        b->csv, row->line, tt, r->all[r->n_all - 1].t);
   if (!r->n_all || r->all[r->n_all - 1].t != tt) {
     if (r->n_all == b->cap_all) {
       const size_t cap = b->cap_all ? 2 * b->cap_all : 1024;
@@ -209,11 +211,10 @@ int wvbi_traffic_replay_row_add(replay_build *b, const replay_row *row, wvbi_err
       return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
   } else if (strcmp(k->type, row->f[2]) != 0 || strcmp(k->vclass, row->f[3]) != 0) {
     /* a vehicle keeps its model from its first row: a change would be ignored */
-    return wvbi_error_set(
-        err, WVBI_EINPUT,
-        "%s:%zu: type: vehicle '%s' is of type '%s' (vClass %s) in its earlier rows, found type '%s' "
-        "(vClass %s): a vehicle keeps its type",
-        b->csv, row->line, id, k->type, k->vclass, row->f[2], row->f[3]);
+    return wvbi_error_set(err, WVBI_EINPUT,
+                          "%s:%zu: type: vehicle '%s' is of type '%s' (vClass %s) in its earlier rows, found type '%s' "
+                          "(vClass %s): a vehicle keeps its type",
+                          b->csv, row->line, id, k->type, k->vclass, row->f[2], row->f[3]);
   }
   double d[7];
   for (int q = 0; q < 7; q++)
@@ -290,9 +291,9 @@ static int replay_scan_row(void *ctx, size_t line, char **fields, size_t n) {
           b->csv, line);
     for (int k = 0; k < N_COLS && !b->failed; k++)
       if (b->ci[k] < 0)
-        b->failed = wvbi_error_set(b->err, WVBI_EINPUT,
-                                   "%s:%zu: expected the columns of wvbi traffic record (missing %s)", b->csv,
-                                   line, wvbi_traffic_record_cols[k]);
+        b->failed =
+            wvbi_error_set(b->err, WVBI_EINPUT, "%s:%zu: expected the columns of wvbi traffic record (missing %s)",
+                           b->csv, line, wvbi_traffic_record_cols[k]);
     return 0;
   }
   replay_row row = {.line = line};
@@ -333,8 +334,10 @@ int wvbi_traffic_replay_get(const wvbi_scenario *s, const char *csv, const wvbi_
   size_t len = 0;
   char *buf = wvbi_core_read_file(csv, &len, err);
   wvbi_recording *parsed = NULL;
-  if (!buf) rc = err && err->status ? err->status : WVBI_EINPUT;
-  else rc = replay_parse(s, csv, buf, len, &parsed, err);
+  if (!buf)
+    rc = err && err->status ? err->status : WVBI_EINPUT;
+  else
+    rc = replay_parse(s, csv, buf, len, &parsed, err);
   wvbi_recording_key read_key;
   if (buf) wvbi_traffic_replay_key(s, csv, buf, len, &read_key, NULL);
   if (!rc && memcmp(&read_key, &key, sizeof key) != 0) {
@@ -370,7 +373,10 @@ int wvbi_traffic_replay_create(const wvbi_scenario *s, const char *csv, wvbi_tra
   c->ids.n = c->ids.cap = r->n_ids;
   c->cur.t = r->all[0].t;
   for (size_t i = 0; i < r->all[0].n; i++)
-    if (wvbi_traffic_snapshot_push(&c->cur, &r->all[0].v[i])) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto fail; }
+    if (wvbi_traffic_snapshot_push(&c->cur, &r->all[0].v[i])) {
+      rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+      goto fail;
+    }
   c->next = 1;
   if ((rc = wvbi_traffic_snapshot_index(c, &c->cur, &c->prev, err))) goto fail;
   c->prev.t = c->cur.t;

@@ -22,7 +22,9 @@ typedef struct id_index {
   size_t mask;
 } id_index;
 
-static size_t id_home(const id_index *x, long id) { return (size_t)(((uint64_t)id * 0x9E3779B97F4A7C15ull) >> 17) & x->mask; }
+static size_t id_home(const id_index *x, long id) {
+  return (size_t)(((uint64_t)id * 0x9E3779B97F4A7C15ull) >> 17) & x->mask;
+}
 
 /* The position of id in the index, or of the empty place where it would go. */
 static size_t id_find(const id_index *x, const id_slot *map, long id) {
@@ -52,7 +54,7 @@ static int notify_exit(const wvbi_traffic_observer *obs, size_t n_obs, const wvb
 }
 
 int wvbi_traffic_run(wvbi_engine *e, const wvbi_traffic_source *src, wvbi_vehicle_registry *reg, double t_end,
-                    const wvbi_traffic_observer *obs, size_t n_obs, wvbi_error *err) {
+                     const wvbi_traffic_observer *obs, size_t n_obs, wvbi_error *err) {
   const size_t cap = wvbi_engine_capacity(e);
   wvbi_traffic_vehicle *buf = calloc(cap, sizeof *buf);
   id_slot *map = calloc(cap, sizeof *map);
@@ -60,13 +62,19 @@ int wvbi_traffic_run(wvbi_engine *e, const wvbi_traffic_source *src, wvbi_vehicl
   while (hcap < 4 * cap) hcap *= 2;
   id_index idx = {calloc(hcap, sizeof(long)), hcap - 1};
   int rc = WVBI_OK;
-  if (!buf || !map || !idx.h) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto done; }
+  if (!buf || !map || !idx.h) {
+    rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+    goto done;
+  }
   const double src_end = src ? src->ops->end_time(src->state) : t_end;
   if (src_end < t_end) t_end = src_end;
   while (wvbi_engine_time(e) < t_end - 1e-9) {
     const double t1 = wvbi_engine_time(e) + wvbi_engine_dt(e);
     long n = src ? src->ops->at(src->state, t1, buf, cap, err) : 0;
-    if (n < 0) { rc = (int)n; goto done; }
+    if (n < 0) {
+      rc = (int)n;
+      goto done;
+    }
     for (size_t k = 0; k < n_map; k++) map[k].seen = 0;
     for (long i = 0; i < n; i++) {
       const size_t pos = id_find(&idx, map, buf[i].id);
@@ -77,10 +85,19 @@ int wvbi_traffic_run(wvbi_engine *e, const wvbi_traffic_source *src, wvbi_vehicl
         continue;
       }
       const wvbi_vehicle_model *m = wvbi_vehicle_registry_get(reg, buf[i].model, err);
-      if (!m) { rc = WVBI_EINPUT; goto done; }
+      if (!m) {
+        rc = WVBI_EINPUT;
+        goto done;
+      }
       long slot = wvbi_engine_add_vehicle(e, m, buf[i].id, buf[i].e, buf[i].direction, buf[i].x, buf[i].speed, err);
-      if (slot < 0) { rc = (int)slot; goto done; }
-      if (n_map == cap) { rc = wvbi_error_set(err, WVBI_EINTERNAL, "traffic: more than %zu vehicles", cap); goto done; }
+      if (slot < 0) {
+        rc = (int)slot;
+        goto done;
+      }
+      if (n_map == cap) {
+        rc = wvbi_error_set(err, WVBI_EINTERNAL, "traffic: more than %zu vehicles", cap);
+        goto done;
+      }
       map[n_map++] = (id_slot){buf[i].id, slot, 1};
       idx.h[pos] = (long)n_map;
       for (size_t o = 0; o < n_obs; o++)
@@ -91,9 +108,15 @@ int wvbi_traffic_run(wvbi_engine *e, const wvbi_traffic_source *src, wvbi_vehicl
     }
     /* Vehicles that left the road (or the source). */
     for (size_t k = 0; k < n_map;) {
-      if (map[k].seen) { k++; continue; }
+      if (map[k].seen) {
+        k++;
+        continue;
+      }
       const int removed = src && src->ops->was_removed ? src->ops->was_removed(src->state, map[k].id) : 0;
-      if (notify_exit(obs, n_obs, e, map[k].slot, removed)) { rc = wvbi_error_set(err, WVBI_EIO, "an observer stopped the run"); goto done; }
+      if (notify_exit(obs, n_obs, e, map[k].slot, removed)) {
+        rc = wvbi_error_set(err, WVBI_EIO, "an observer stopped the run");
+        goto done;
+      }
       wvbi_engine_remove_vehicle(e, map[k].slot);
       id_delete(&idx, map, id_find(&idx, map, map[k].id));
       if (k != --n_map) {
@@ -109,7 +132,10 @@ int wvbi_traffic_run(wvbi_engine *e, const wvbi_traffic_source *src, wvbi_vehicl
       }
   }
   for (size_t k = 0; k < n_map; k++) {
-    if (notify_exit(obs, n_obs, e, map[k].slot, 0)) { rc = wvbi_error_set(err, WVBI_EIO, "an observer stopped the run"); goto done; }
+    if (notify_exit(obs, n_obs, e, map[k].slot, 0)) {
+      rc = wvbi_error_set(err, WVBI_EIO, "an observer stopped the run");
+      goto done;
+    }
     wvbi_engine_remove_vehicle(e, map[k].slot);
   }
 done:

@@ -48,15 +48,15 @@ typedef struct replay_build replay_build;
 
 /* A recording read row by row into r, with what the checks of its rows follow. */
 struct replay_build {
-  const char *csv;             /* the file, for the messages */
-  double half, x0, x1;         /* the scenario's road (replay_bounds) */
+  const char *csv;     /* the file, for the messages */
+  double half, x0, x1; /* the scenario's road (replay_bounds) */
   wvbi_recording *r;
   size_t cap_all;
-  id_table ids;                /* r's vehicles while they are read, by name */
-  long serial;                 /* of the last snapshot */
-  long ci[N_COLS];             /* scan: the file's column of each of wvbi_traffic_record_cols */
+  id_table ids;    /* r's vehicles while they are read, by name */
+  long serial;     /* of the last snapshot */
+  long ci[N_COLS]; /* scan: the file's column of each of wvbi_traffic_record_cols */
   int have_header;
-  int failed;                  /* the status of the first error in a row (in *err): no more rows */
+  int failed; /* the status of the first error in a row (in *err): no more rows */
   wvbi_error *err;
   /* scan: the last text of each number column and its value (a step's rows share t_s, most rows
      lat_m, many direction, lane, e_m and length_m: one strtod each saved) */
@@ -66,30 +66,32 @@ struct replay_build {
 
 typedef struct sumo_src {
   const wvbi_scenario *s;
-  const wvbi_sumo_api *api;  /* NULL when replaying */
+  const wvbi_sumo_api *api; /* NULL when replaying */
   int started;
-  wvbi_traffic_map *map;     /* live */
-  wvbi_csv_writer *rec;      /* recording (wvbi_traffic_record) */
-  replay_build *build;       /* recording: the rows written, read as a replay reads them */
-  size_t build_line;         /* the line of the file they are on */
+  wvbi_traffic_map *map;           /* live */
+  wvbi_csv_writer *rec;            /* recording (wvbi_traffic_record) */
+  replay_build *build;             /* recording: the rows written, read as a replay reads them */
+  size_t build_line;               /* the line of the file they are on */
   const wvbi_recording *recording; /* replay: shared, read only (recording.c) */
-  size_t next;               /* replay: the next of its snapshots */
+  size_t next;                     /* replay: the next of its snapshots */
   snapshot prev, cur;
-  long serial;               /* of cur */
+  long serial; /* of cur */
   double t_end;
   size_t max_veh;
-  id_table ids;              /* live: as SUMO's vehicles appear; replay: a copy of the recording's */
-  int closing;               /* the policy turns classes away */
+  id_table ids; /* live: as SUMO's vehicles appear; replay: a copy of the recording's */
+  int closing;  /* the policy turns classes away */
   wvbi_sumo_state *buf;
   wvbi_vehicle_registry *reg; /* the mapped models, for their variants */
-  name_pool pool;            /* live: the names of its vehicles */
-  struct { const char *id, *type, *vclass; } *names; /* of the live snapshot's new vehicles (the shim's) */
+  name_pool pool;             /* live: the names of its vehicles */
+  struct {
+    const char *id, *type, *vclass;
+  } * names; /* of the live snapshot's new vehicles (the shim's) */
   size_t cap_names;
-  char demand_dir[4200];     /* the counts' demand, removed with the source */
+  char demand_dir[4200]; /* the counts' demand, removed with the source */
   char demand_report[512];
-  double sumo_seconds;       /* time spent in SUMO */
-  double map_seconds;        /* time spent mapping vehicles onto the road */
-  double deck_sum;           /* vehicles on the deck, summed over snapshots */
+  double sumo_seconds; /* time spent in SUMO */
+  double map_seconds;  /* time spent mapping vehicles onto the road */
+  double deck_sum;     /* vehicles on the deck, summed over snapshots */
   size_t deck_max, n_snaps;
 } sumo_src;
 

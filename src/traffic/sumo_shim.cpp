@@ -145,8 +145,8 @@ int edge_vehicles(const char *edge, wvbi_sumo_state *out, int cap, char *err, si
       auto f = fixed_of.find(id);
       if (f == fixed_of.end())
         f = fixed_of
-                .emplace(id, fixed{ns::Vehicle::getTypeID(id), ns::Vehicle::getVehicleClass(id),
-                                   ns::Vehicle::getLength(id)})
+                .emplace(
+                    id, fixed{ns::Vehicle::getTypeID(id), ns::Vehicle::getVehicleClass(id), ns::Vehicle::getLength(id)})
                 .first;
       s.id = f->first.c_str();
       s.type = f->second.type.c_str();
@@ -287,11 +287,11 @@ void close_sim() {
   fixed_of.clear();
   try {
     ns::Simulation::close();
-  } catch (...) {
-  }
+  } catch (...) {}
 }
 
-}  // namespace
+} // namespace
 
-extern "C" const wvbi_sumo_api API_NAME = {BACKEND, start,  step_to, sim_time, delta,          edge_vehicles, set_edge_speed,
-                                           pose,    lanes,  option,  vtypes,   remove_vehicle, close_sim,     version};
+extern "C" const wvbi_sumo_api API_NAME = {BACKEND,       start,          step_to,   sim_time, delta,
+                                           edge_vehicles, set_edge_speed, pose,      lanes,    option,
+                                           vtypes,        remove_vehicle, close_sim, version};

@@ -17,12 +17,12 @@ typedef struct wvbi_sumo_state {
   const char *id;
   const char *type;
   const char *vclass;
-  int lane;          /* lane index on its edge */
-  double speed;      /* [m/s] */
-  double lat;        /* lateral offset from the lane centre [m] (0 unless the sublane model) */
-  double length;     /* [m] */
-  double xyz[3];     /* front bumper in the network's coordinates (getPosition3D) [m] */
-  double angle;      /* heading, degrees clockwise from north (getAngle) */
+  int lane;      /* lane index on its edge */
+  double speed;  /* [m/s] */
+  double lat;    /* lateral offset from the lane centre [m] (0 unless the sublane model) */
+  double length; /* [m] */
+  double xyz[3]; /* front bumper in the network's coordinates (getPosition3D) [m] */
+  double angle;  /* heading, degrees clockwise from north (getAngle) */
 } wvbi_sumo_state;
 
 /* One lane of the network with its shape and the edges its links lead to,

@@ -25,7 +25,8 @@ int wvbi_vehicle_aero_load(const char *csv, wvbi_vehicle_aero *a, wvbi_error *er
   for (size_t r = 0; r < t.n_rows; r++) {
     if ((rc = wvbi_io_csv_get_double(&t, r, (size_t)ci[0], &a->psi_deg[r], err))) goto done;
     if (a->psi_deg[r] < 0 || a->psi_deg[r] > 90 || (r > 0 && !(a->psi_deg[r] > a->psi_deg[r - 1]))) {
-      rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: psi_deg must increase within [0, 90], found %g", csv, t.line[r], a->psi_deg[r]);
+      rc = wvbi_error_set(err, WVBI_EINPUT, "%s:%zu: psi_deg must increase within [0, 90], found %g", csv, t.line[r],
+                          a->psi_deg[r]);
       goto done;
     }
     for (int k = 0; k < 6; k++)
@@ -40,7 +41,10 @@ done:
 static void coefficients(const wvbi_vehicle_aero *a, double psi, double c[6], size_t *seg) {
   double deg = fabs(psi) * 180.0 / M_PI;
   double drag_sign = 1.0;
-  if (deg > 90.0) { deg = 180.0 - deg; drag_sign = -1.0; } /* wind from behind */
+  if (deg > 90.0) {
+    deg = 180.0 - deg;
+    drag_sign = -1.0;
+  } /* wind from behind */
   /* the six coefficients at one angle: one search of the table, the
    * arithmetic of wvbi_core_interp_linear for each */
   const double *x = a->psi_deg;
@@ -58,7 +62,9 @@ static void coefficients(const wvbi_vehicle_aero *a, double psi, double c[6], si
   c[WVBI_AERO_D] *= drag_sign;
 }
 
-void wvbi_vehicle_aero_coefficients(const wvbi_vehicle_aero *a, double psi, double c[6]) { coefficients(a, psi, c, NULL); }
+void wvbi_vehicle_aero_coefficients(const wvbi_vehicle_aero *a, double psi, double c[6]) {
+  coefficients(a, psi, c, NULL);
+}
 
 double wvbi_vehicle_wind_load(const wvbi_vehicle_model *m, double rho, double u, double v, double V, int dir,
                               double *out) {
@@ -68,10 +74,10 @@ double wvbi_vehicle_wind_load(const wvbi_vehicle_model *m, double rho, double u,
 double wvbi_vehicle_wind_load_near(const wvbi_vehicle_model *m, double rho, double u, double v, double V, int dir,
                                    double *out, size_t *seg) {
   if (!m->has_aero) return 0.0;
-  const double head = V - dir * v;             /* relative air speed along the vehicle (Eq. 7) */
+  const double head = V - dir * v; /* relative air speed along the vehicle (Eq. 7) */
   const double vr2 = u * u + head * head;
   if (vr2 <= 0) return 0.0;
-  const double psi = atan2(fabs(u), head);    /* incidence (Eq. 8) */
+  const double psi = atan2(fabs(u), head); /* incidence (Eq. 8) */
   double c[6];
   coefficients(&m->aero, psi, c, seg);
   const double q = 0.5 * rho * vr2 * m->area; /* Eq. 6 */
@@ -86,4 +92,3 @@ double wvbi_vehicle_wind_load_near(const wvbi_vehicle_model *m, double rho, doub
   if (m->dof_pitch >= 0) out[m->dof_pitch] += q * m->ref_height * c[WVBI_AERO_P];
   return side;
 }
-

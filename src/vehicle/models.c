@@ -67,9 +67,10 @@ static const param_range *range_of(const char *key) {
 static int in_range(build_ctx *c, double v, const char *key) {
   const param_range *r = range_of(key);
   if (!isfinite(v) || (r && (v < r->lo || v > r->hi))) {
-    c->failed = r ? wvbi_error_set(c->err, WVBI_EINPUT, "%s: %s: expected a value in [%g, %g] (a physical range), found %g",
-                                   c->path, key, r->lo, r->hi, v)
-                  : wvbi_error_set(c->err, WVBI_EINPUT, "%s: %s: expected a finite value, found %g", c->path, key, v);
+    c->failed =
+        r ? wvbi_error_set(c->err, WVBI_EINPUT, "%s: %s: expected a value in [%g, %g] (a physical range), found %g",
+                           c->path, key, r->lo, r->hi, v)
+          : wvbi_error_set(c->err, WVBI_EINPUT, "%s: %s: expected a finite value, found %g", c->path, key, v);
     return 0;
   }
   return 1;
@@ -120,13 +121,18 @@ static int build_twelve(const void *params, const char *path, wvbi_vehicle_model
   build_ctx c = {p, path, err, 0};
   const double mb = need(&c, p->body_mass, "body_mass_kg", 0), Ip = need(&c, p->pitch_inertia, "pitch_inertia_kgm2", 0);
   const double Ir = need(&c, p->roll_inertia, "roll_inertia_kgm2", 0);
-  const double mwf = need(&c, p->front_wheel_mass, "front_wheel_mass_kg", 0), mwr = need(&c, p->rear_wheel_mass, "rear_wheel_mass_kg", 0);
+  const double mwf = need(&c, p->front_wheel_mass, "front_wheel_mass_kg", 0),
+               mwr = need(&c, p->rear_wheel_mass, "rear_wheel_mass_kg", 0);
   const double a1 = need(&c, p->front_axle, "front_axle_m", 0), a2 = need(&c, p->rear_axle, "rear_axle_m", 0);
-  const double b = need(&c, p->half_track, "half_track_m", 0), h1 = need(&c, p->suspension_height, "suspension_height_m", 1);
+  const double b = need(&c, p->half_track, "half_track_m", 0),
+               h1 = need(&c, p->suspension_height, "suspension_height_m", 1);
   (void)opt(&c, p->wheel_height, "wheel_height_m", 0.0); /* informative: checked, not used */
-  const double kuz = need(&c, p->k_uz, "upper_vertical_stiffness_n_m", 0), kuy = need(&c, p->k_uy, "upper_lateral_stiffness_n_m", 0);
-  const double cuf = need(&c, p->c_u_front, "front_upper_damping_ns_m", 1), cur = need(&c, p->c_u_rear, "rear_upper_damping_ns_m", 1);
-  const double klz = need(&c, p->k_lz, "tyre_vertical_stiffness_n_m", 0), kly = need(&c, p->k_ly, "tyre_lateral_stiffness_n_m", 0);
+  const double kuz = need(&c, p->k_uz, "upper_vertical_stiffness_n_m", 0),
+               kuy = need(&c, p->k_uy, "upper_lateral_stiffness_n_m", 0);
+  const double cuf = need(&c, p->c_u_front, "front_upper_damping_ns_m", 1),
+               cur = need(&c, p->c_u_rear, "rear_upper_damping_ns_m", 1);
+  const double klz = need(&c, p->k_lz, "tyre_vertical_stiffness_n_m", 0),
+               kly = need(&c, p->k_ly, "tyre_lateral_stiffness_n_m", 0);
   const double cl = need(&c, p->c_l, "tyre_damping_ns_m", 1);
   if (c.failed) return c.failed;
   common(&c, m);
@@ -148,8 +154,14 @@ static int build_twelve(const void *params, const char *path, wvbi_vehicle_model
   }
   const size_t n = 12;
   m->n_dof = n;
-  m->dof_y = 0; m->dof_z = 1; m->dof_roll = 2; m->dof_pitch = 3;
-  m->M[0] = mb_; m->M[1 + n] = mb_; m->M[2 + 2 * n] = Ir_; m->M[3 + 3 * n] = Ip_;
+  m->dof_y = 0;
+  m->dof_z = 1;
+  m->dof_roll = 2;
+  m->dof_pitch = 3;
+  m->M[0] = mb_;
+  m->M[1 + n] = mb_;
+  m->M[2 + 2 * n] = Ir_;
+  m->M[3 + 3 * n] = Ip_;
   const double xi[4] = {a1, a1, -a2, -a2}, eta[4] = {b, -b, b, -b}, mw[4] = {mwf, mwf, mwr, mwr};
   const double cu[4] = {cuf, cuf, cur, cur};
   const double axle_share[4] = {a2 / (a1 + a2), a2 / (a1 + a2), a1 / (a1 + a2), a1 / (a1 + a2)};
@@ -175,8 +187,8 @@ static int build_twelve(const void *params, const char *path, wvbi_vehicle_model
     m->C[iz + iz * n] += cl;
     m->K[iy + iy * n] += kly;
     m->C[iy + iy * n] += cl;
-    m->contact[w] = (wvbi_contact_def){xi[w], eta[w], eta[w] > 0, iz, klz, cl, iy, kly, cl,
-                                       (mb_ * axle_share[w] / 2.0 + mw[w]) * WVBI_G};
+    m->contact[w] = (wvbi_contact_def){xi[w], eta[w], eta[w] > 0, iz, klz,
+                                       cl,    iy,     kly,        cl, (mb_ * axle_share[w] / 2.0 + mw[w]) * WVBI_G};
   }
   m->half_track = b;
   return WVBI_OK;
@@ -191,7 +203,10 @@ static int build_quarter(const void *params, const char *path, wvbi_vehicle_mode
   common(&c, m);
   if (c.failed) return c.failed;
   m->n_dof = 1;
-  m->dof_y = -1; m->dof_z = 0; m->dof_roll = -1; m->dof_pitch = -1;
+  m->dof_y = -1;
+  m->dof_z = 0;
+  m->dof_roll = -1;
+  m->dof_pitch = -1;
   m->M[0] = mass;
   m->K[0] = k;
   m->C[0] = cc;
@@ -205,8 +220,10 @@ static int build_force(const void *params, const char *path, wvbi_vehicle_model 
   const wvbi_vehicle_params *p = params;
   build_ctx c = {p, path, err, 0};
   double force = 0.0;
-  if (p->force) force = need(&c, p->force, "force_n", 0);
-  else force = need(&c, p->mass, "mass_kg", 0) * WVBI_G;
+  if (p->force)
+    force = need(&c, p->force, "force_n", 0);
+  else
+    force = need(&c, p->mass, "mass_kg", 0) * WVBI_G;
   if (c.failed) return c.failed;
   common(&c, m);
   if (c.failed) return c.failed;
@@ -253,17 +270,22 @@ static int load_variants(const wvbi_vehicle_params *p, const char *path, wvbi_ve
     v->payload_size[2] = r->payload_depth_m ? *r->payload_depth_m : 0.0;
     v->area = r->reference_area_m2 ? *r->reference_area_m2 : 0.0;
     const char *bad = NULL;
-    if (!(v->probability > 0 && v->probability <= 1)) bad = "probability: expected a value in (0, 1]";
-    else if (!(v->payload >= 0 && v->payload <= 1e5)) bad = "payload_kg: expected a value in [0, 1e5]";
-    else if (!(fabs(v->payload_height) <= 5)) bad = "payload_height_m: expected a value in [-5, 5]";
-    else if (!(v->payload_size[0] >= 0 && v->payload_size[0] <= 30 && v->payload_size[1] >= 0 && v->payload_size[1] <= 5 &&
-               v->payload_size[2] >= 0 && v->payload_size[2] <= 5))
+    if (!(v->probability > 0 && v->probability <= 1))
+      bad = "probability: expected a value in (0, 1]";
+    else if (!(v->payload >= 0 && v->payload <= 1e5))
+      bad = "payload_kg: expected a value in [0, 1e5]";
+    else if (!(fabs(v->payload_height) <= 5))
+      bad = "payload_height_m: expected a value in [-5, 5]";
+    else if (!(v->payload_size[0] >= 0 && v->payload_size[0] <= 30 && v->payload_size[1] >= 0 &&
+               v->payload_size[1] <= 5 && v->payload_size[2] >= 0 && v->payload_size[2] <= 5))
       bad = "payload_length_m, payload_width_m, payload_depth_m: expected values in [0, 30], [0, 5], [0, 5]";
-    else if (r->reference_area_m2 && !(v->area > 0 && v->area <= 200)) bad = "reference_area_m2: expected a value in (0, 200]";
+    else if (r->reference_area_m2 && !(v->area > 0 && v->area <= 200))
+      bad = "reference_area_m2: expected a value in (0, 200]";
     if (bad) return wvbi_error_set(err, WVBI_EINPUT, "%s: variants[%u] (%s): %s", path, i, v->name, bad);
     for (unsigned j = 0; j < i; j++)
       if (strcmp(m->variants[j].name, v->name) == 0)
-        return wvbi_error_set(err, WVBI_EINPUT, "%s: variants[%u]: the name %s is taken by variants[%u]", path, i, v->name, j);
+        return wvbi_error_set(err, WVBI_EINPUT, "%s: variants[%u]: the name %s is taken by variants[%u]", path, i,
+                              v->name, j);
     sum += v->probability;
   }
   if (p->variants_count && fabs(sum - 1) > 1e-6)
@@ -295,14 +317,15 @@ int wvbi_vehicle_model_load(const char *name_or_path, wvbi_vehicle_model *m, wvb
   const char *at = strrchr(name_or_path, '@'), *slash = strrchr(name_or_path, '/');
   if (at && slash && at < slash) at = NULL;
   if (at && strlen(at + 1) >= sizeof want)
-    return wvbi_error_set(err, WVBI_EINPUT, "vehicle model %s: a variant's name has at most %zu characters", name_or_path,
-                          sizeof want - 1);
+    return wvbi_error_set(err, WVBI_EINPUT, "vehicle model %s: a variant's name has at most %zu characters",
+                          name_or_path, sizeof want - 1);
   if (at) snprintf(want, sizeof want, "%s", at + 1);
   const size_t len = at ? (size_t)(at - name_or_path) : strlen(name_or_path);
   const int is_file = len > 5 && strncmp(name_or_path + len - 5, ".yaml", 5) == 0;
   char path[sizeof m->file];
-  const int n = is_file ? snprintf(path, sizeof path, "%.*s", (int)len, name_or_path)
-                        : snprintf(path, sizeof path, "%s/vehicles/%.*s.yaml", wvbi_core_data_dir(), (int)len, name_or_path);
+  const int n =
+      is_file ? snprintf(path, sizeof path, "%.*s", (int)len, name_or_path)
+              : snprintf(path, sizeof path, "%s/vehicles/%.*s.yaml", wvbi_core_data_dir(), (int)len, name_or_path);
   if (n < 0 || (size_t)n >= sizeof path)
     return wvbi_error_set(err, WVBI_EINPUT, "vehicle model: a file path of at most %zu characters (PATH_MAX), found %d",
                           sizeof path - 1, n);
@@ -310,7 +333,8 @@ int wvbi_vehicle_model_load(const char *name_or_path, wvbi_vehicle_model *m, wvb
   const char *base = strrchr(path, '/');
   base = base ? base + 1 : path;
   if (strlen(base) - 5 > 255)
-    return wvbi_error_set(err, WVBI_EINPUT, "vehicle model %s: a file name of at most 255 characters (with .yaml)", path);
+    return wvbi_error_set(err, WVBI_EINPUT, "vehicle model %s: a file name of at most 255 characters (with .yaml)",
+                          path);
   snprintf(m->name, sizeof m->name, "%.*s", (int)(strlen(base) - 5), base);
   wvbi_vehicle_params *p = NULL;
   wvbi_io_yaml_keys *keys = NULL;
@@ -324,7 +348,8 @@ int wvbi_vehicle_model_load(const char *name_or_path, wvbi_vehicle_model *m, wvb
   for (size_t i = 0; i < sizeof topologies / sizeof topologies[0]; i++)
     if (strcmp(p->topology, topologies[i].name) == 0) t = &topologies[i];
   if (!t) {
-    rc = wvbi_error_set(err, WVBI_EINPUT, "%s: topology: expected twelve-dof, quarter-car or moving-force, found '%s'", path, p->topology);
+    rc = wvbi_error_set(err, WVBI_EINPUT, "%s: topology: expected twelve-dof, quarter-car or moving-force, found '%s'",
+                        path, p->topology);
     goto done;
   }
   snprintf(m->topology, sizeof m->topology, "%s", t->name);
@@ -343,8 +368,8 @@ int wvbi_vehicle_model_load(const char *name_or_path, wvbi_vehicle_model *m, wvb
     char full[sizeof m->name + sizeof want + 1];
     snprintf(full, sizeof full, "%s@%s", m->name, want);
     if (strlen(full) >= sizeof m->name) {
-      rc = wvbi_error_set(err, WVBI_EINPUT, "%s: vehicle model %s: name and variant longer than %zu characters", path, full,
-                          sizeof m->name - 1);
+      rc = wvbi_error_set(err, WVBI_EINPUT, "%s: vehicle model %s: name and variant longer than %zu characters", path,
+                          full, sizeof m->name - 1);
       goto done;
     }
     memcpy(m->name, full, strlen(full) + 1);

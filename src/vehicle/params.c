@@ -28,7 +28,8 @@ static const cyaml_schema_value_t variant_entry = {
 
 static const cyaml_schema_field_t param_fields[] = {
     CYAML_FIELD_STRING_PTR("topology", CYAML_FLAG_POINTER, wvbi_vehicle_params, topology, 1, 15),
-    CYAML_FIELD_STRING_PTR("description", CYAML_FLAG_OPTIONAL | CYAML_FLAG_POINTER, wvbi_vehicle_params, description, 0, 1000),
+    CYAML_FIELD_STRING_PTR("description", CYAML_FLAG_OPTIONAL | CYAML_FLAG_POINTER, wvbi_vehicle_params, description, 0,
+                           1000),
     CYAML_FIELD_STRING_PTR("aero", CYAML_FLAG_OPTIONAL | CYAML_FLAG_POINTER, wvbi_vehicle_params, aero, 1, 4096),
     F("body_mass_kg", body_mass),
     F("pitch_inertia_kgm2", pitch_inertia),
@@ -57,8 +58,8 @@ static const cyaml_schema_field_t param_fields[] = {
     F("driver_across_m", driver_across),
     F("wheel_radius_m", wheel_radius),
     F("length_m", length),
-    CYAML_FIELD_SEQUENCE("variants", CYAML_FLAG_OPTIONAL | CYAML_FLAG_POINTER, wvbi_vehicle_params, variants, &variant_entry,
-                         1, WVBI_VEHICLE_MAX_VARIANTS),
+    CYAML_FIELD_SEQUENCE("variants", CYAML_FLAG_OPTIONAL | CYAML_FLAG_POINTER, wvbi_vehicle_params, variants,
+                         &variant_entry, 1, WVBI_VEHICLE_MAX_VARIANTS),
     CYAML_FIELD_END};
 
 static const cyaml_schema_value_t param_schema = {
@@ -71,14 +72,16 @@ static void log_to_buffer(cyaml_log_t level, void *ctx, const char *fmt, va_list
   if (n < 900) vsnprintf(buf + n, 1000 - n, fmt, args);
 }
 
-int wvbi_vehicle_params_load(const char *path, wvbi_vehicle_params **out, wvbi_io_yaml_keys **keys,
-                             wvbi_error *err) {
+int wvbi_vehicle_params_load(const char *path, wvbi_vehicle_params **out, wvbi_io_yaml_keys **keys, wvbi_error *err) {
   *out = NULL;
   if (keys) *keys = NULL;
   if (access(path, R_OK) != 0) return wvbi_error_set(err, WVBI_EINPUT, "%s: vehicle file not found", path);
   char log[1000] = "";
-  cyaml_config_t cfg = {.log_fn = log_to_buffer, .log_ctx = log, .mem_fn = cyaml_mem,
-                        .log_level = CYAML_LOG_ERROR, .flags = CYAML_CFG_DEFAULT};
+  cyaml_config_t cfg = {.log_fn = log_to_buffer,
+                        .log_ctx = log,
+                        .mem_fn = cyaml_mem,
+                        .log_level = CYAML_LOG_ERROR,
+                        .flags = CYAML_CFG_DEFAULT};
   size_t len = 0;
   char *text = wvbi_io_yaml_read(path, "a vehicle file", &len, err);
   if (!text) return err ? err->status : WVBI_EINPUT;

@@ -13,8 +13,8 @@ const wvbi_vehicle_model *wvbi_vehicle_registry_get(wvbi_vehicle_registry *r, co
     return NULL;
   }
   if (strlen(name) >= sizeof r->ref[0]) {
-    wvbi_error_set(err, WVBI_EINPUT, "vehicle model: a name or path of at most %zu characters, found %zu", sizeof r->ref[0] - 1,
-                   strlen(name));
+    wvbi_error_set(err, WVBI_EINPUT, "vehicle model: a name or path of at most %zu characters, found %zu",
+                   sizeof r->ref[0] - 1, strlen(name));
     return NULL;
   }
   if (wvbi_vehicle_model_load(name, &r->models[r->n], err)) return NULL;

@@ -27,8 +27,7 @@ typedef struct wvbi_vehicle_params {
 /* Loads and checks a vehicle file against its schema (types, unknown keys,
  * finite numbers), errors at file:line:col: key. keys (may be NULL) receives
  * the positions of its keys for later errors (wvbi_io_yaml_keys_free). */
-int wvbi_vehicle_params_load(const char *path, wvbi_vehicle_params **out, wvbi_io_yaml_keys **keys,
-                             wvbi_error *err);
+int wvbi_vehicle_params_load(const char *path, wvbi_vehicle_params **out, wvbi_io_yaml_keys **keys, wvbi_error *err);
 void wvbi_vehicle_params_free(wvbi_vehicle_params *p);
 
 #endif

@@ -35,20 +35,20 @@
 #define FACTOR_DROP 1e-7 /* dense factor entries below this (diagonal ~1) are dropped */
 
 struct wvbi_wind_factors {
-  wvbi_wind_spec spec;  /* copy (owns x, y, z) */
-  size_t n_steps;       /* N = duration / dt */
-  size_t n_freq;        /* K: frequencies k = 1..K, n_k = k / (N dt) */
-  double *amp;          /* amp[c * K + k - 1] = sqrt(2 S_c(n_k) dn) */
-  int group[3];         /* factor set of each component */
+  wvbi_wind_spec spec; /* copy (owns x, y, z) */
+  size_t n_steps;      /* N = duration / dt */
+  size_t n_freq;       /* K: frequencies k = 1..K, n_k = k / (N dt) */
+  double *amp;         /* amp[c * K + k - 1] = sqrt(2 S_c(n_k) dn) */
+  int group[3];        /* factor set of each component */
   size_t n_groups;
-  int markov;           /* 1: closed-form factors of points on one line; 0: dense Cholesky */
-  double *r;            /* markov: r[(g * M + j) * K + k - 1] = exp(-a_k (x_j - x_{j-1})), 0 for j = 0 */
-  uint32_t *first;      /* dense: first[(g * K + k - 1) * M + j]: first column kept in row j */
-  uint64_t *offset;     /* dense: where row j's values start in vals */
+  int markov;       /* 1: closed-form factors of points on one line; 0: dense Cholesky */
+  double *r;        /* markov: r[(g * M + j) * K + k - 1] = exp(-a_k (x_j - x_{j-1})), 0 for j = 0 */
+  uint32_t *first;  /* dense: first[(g * K + k - 1) * M + j]: first column kept in row j */
+  uint64_t *offset; /* dense: where row j's values start in vals */
   float *vals;
   size_t n_vals, cap_vals;
   double max_jitter;
-  fftw_plan plan;       /* c2r of length N, executed with new arrays */
+  fftw_plan plan; /* c2r of length N, executed with new arrays */
 };
 
 double wvbi_wind_spectrum(int component, double n, double U, double sigma, double L) {
@@ -138,8 +138,7 @@ static int push_vals(wvbi_wind_factors *f, const double *row, size_t n) {
 /* Factorises R(a) = [exp(-a d_ij)] into lower rows for (g, k). Close points
  * make R nearly singular: a diagonal jitter of 1e-10, then x10 up to 1e-4, is
  * added until dpotrf succeeds (its largest value is reported). */
-static int factor_one(wvbi_wind_factors *f, size_t g, size_t k, double a, double *R, double *row,
-                      wvbi_error *err) {
+static int factor_one(wvbi_wind_factors *f, size_t g, size_t k, double a, double *R, double *row, wvbi_error *err) {
   const size_t M = f->spec.n_points, K = f->n_freq;
   double jitter = 0.0;
   lapack_int info;
@@ -188,7 +187,8 @@ static int check_spec(const wvbi_wind_spec *spec, wvbi_error *err) {
     if (!(spec->intensity[c] > 0) || !(spec->length[c] > 0) || !(spec->decay[c] > 0))
       return wvbi_error_set(err, WVBI_EINPUT, "wind: intensities, integral lengths and decay coefficients must be > 0");
   for (size_t j = 1; j < spec->n_points; j++)
-    if (!(spec->x[j] > spec->x[j - 1])) return wvbi_error_set(err, WVBI_EINPUT, "wind: points must be strictly increasing");
+    if (!(spec->x[j] > spec->x[j - 1]))
+      return wvbi_error_set(err, WVBI_EINPUT, "wind: points must be strictly increasing");
   for (size_t j = 0; j < spec->n_points; j++)
     if ((spec->y && !isfinite(spec->y[j])) || (spec->z && !isfinite(spec->z[j])))
       return wvbi_error_set(err, WVBI_EINPUT, "wind: point %zu: offsets y, z must be finite", j);
@@ -198,8 +198,10 @@ static int check_spec(const wvbi_wind_spec *spec, wvbi_error *err) {
 static double *copy_or_null(const double *src, size_t n, int *fail) {
   if (!src) return NULL;
   double *d = malloc(n * sizeof *d);
-  if (!d) *fail = 1;
-  else memcpy(d, src, n * sizeof *d);
+  if (!d)
+    *fail = 1;
+  else
+    memcpy(d, src, n * sizeof *d);
   return d;
 }
 
@@ -215,10 +217,16 @@ int wvbi_wind_factors_create(const wvbi_wind_spec *spec, wvbi_wind_factors **out
   f->spec.x = copy_or_null(spec->x, M, &nomem);
   f->spec.y = copy_or_null(spec->y, M, &nomem);
   f->spec.z = copy_or_null(spec->z, M, &nomem);
-  if (nomem) { rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory"); goto fail; }
+  if (nomem) {
+    rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+    goto fail;
+  }
   f->markov = !spec->dense && on_one_line(spec);
   f->n_steps = (size_t)llround(spec->duration / spec->dt);
-  if (f->n_steps < 4) { rc = wvbi_error_set(err, WVBI_EINPUT, "wind: duration must span several time steps"); goto fail; }
+  if (f->n_steps < 4) {
+    rc = wvbi_error_set(err, WVBI_EINPUT, "wind: duration must span several time steps");
+    goto fail;
+  }
   const double T = (double)f->n_steps * spec->dt, dn = 1.0 / T;
   f->n_freq = spec->U > 0 ? (size_t)floor(spec->cutoff_hz * T + 1e-9) : 0;
   if (f->n_freq > f->n_steps / 2 - 1) f->n_freq = f->n_steps / 2 - 1;
@@ -229,7 +237,10 @@ int wvbi_wind_factors_create(const wvbi_wind_spec *spec, wvbi_wind_factors **out
   for (int c = 0; c < 3; c++) {
     f->group[c] = (int)f->n_groups;
     for (int p = 0; p < c; p++)
-      if (spec->decay[p] == spec->decay[c]) { f->group[c] = f->group[p]; break; }
+      if (spec->decay[p] == spec->decay[c]) {
+        f->group[c] = f->group[p];
+        break;
+      }
     if (f->group[c] == (int)f->n_groups) a_unit[f->n_groups++] = spec->U > 0 ? spec->decay[c] * dn / spec->U : 0.0;
   }
   f->amp = calloc(3 * K + 1, sizeof *f->amp);
@@ -287,8 +298,8 @@ static void phasors(wvbi_rng_key key, int c, size_t m, size_t K, double *u, doub
 }
 
 /* One point's series from its spectral coefficients sum_m L_jm xi_m (z). */
-static void synth_point(const wvbi_wind_factors *f, const double *amp, const double complex *z,
-                        fftw_complex *spc, double *buf, float *dst) {
+static void synth_point(const wvbi_wind_factors *f, const double *amp, const double complex *z, fftw_complex *spc,
+                        double *buf, float *dst) {
   const size_t N = f->n_steps, K = f->n_freq;
   memset(spc, 0, (N / 2 + 1) * sizeof *spc);
   for (size_t k = 1; k <= K; k++) spc[k] = 0.5 * amp[k - 1] * z[k - 1]; /* c2r: sum_k A_k cos(2 pi k i / N + phi) */
@@ -329,8 +340,7 @@ static void synth_dense(const wvbi_wind_factors *f, wvbi_rng_key key, int c, dou
   }
 }
 
-int wvbi_wind_record_generate(const wvbi_wind_factors *f, uint64_t record, wvbi_wind_record **out,
-                              wvbi_error *err) {
+int wvbi_wind_record_generate(const wvbi_wind_factors *f, uint64_t record, wvbi_wind_record **out, wvbi_error *err) {
   *out = NULL;
   const size_t M = f->spec.n_points, N = f->n_steps, K = f->n_freq, nh = N / 2 + 1;
   wvbi_wind_record *r = calloc(1, sizeof *r);
@@ -363,16 +373,17 @@ int wvbi_wind_record_generate(const wvbi_wind_factors *f, uint64_t record, wvbi_
   uint64_t ubits;
   memcpy(&ubits, &f->spec.U, sizeof ubits);
   const wvbi_rng_key key = wvbi_core_rng_key_make(f->spec.seed, WVBI_RNG_WIND, record, ubits);
-  for (int c = 0; c < 3; c++)
-    (f->markov ? synth_markov : synth_dense)(f, key, c, u, xi, z, spc, buf, r->turb);
+  for (int c = 0; c < 3; c++) (f->markov ? synth_markov : synth_dense)(f, key, c, u, xi, z, spc, buf, r->turb);
 done:
   free(u);
   free(xi);
   free(z);
   fftw_free(spc);
   fftw_free(buf);
-  if (rc) wvbi_wind_record_free(r);
-  else *out = r;
+  if (rc)
+    wvbi_wind_record_free(r);
+  else
+    *out = r;
   return rc;
 }
 

@@ -32,7 +32,7 @@ SKIP = 77
 # The programs (and data files) the tests and the demo use, besides the compilers in the cache.
 PROGRAMS = ["sumo", "netconvert", "mpirun", "gnuplot", "/usr/bin/python3", "cmake", "ctest",
             "make", "pkg-config", "readelf", "cc", "/usr/bin/time", "awk", "sed", "grep", "cmp", "find", "mktemp", "timeout", "bash",
-            "ccx", "/usr/share/sumo/tools/routeSampler.py", "/usr/share/sumo/tools/findAllRoutes.py", "clang",
+            "ccx", "/usr/share/sumo/tools/routeSampler.py", "/usr/share/sumo/tools/findAllRoutes.py", "clang", "clang-format-14",
             # a decimal-comma locale made by the locale tests (test_core, python/tests) from these definitions
             "localedef", "/usr/share/i18n/locales/de_DE", "/usr/share/i18n/charmaps/UTF-8.gz"]
 

@@ -22,8 +22,8 @@ int LLVMFuzzerInitialize(int *argc, char ***argv) {
 
 static long accel_column(const wvbi_csv_table *t) {
   for (size_t c = 0; c < t->n_cols; c++)
-    if (!strncmp(t->header[c], "a_", 2) || !strncmp(t->header[c], "az", 2) ||
-        !strncmp(t->header[c], "ay", 2) || !strncmp(t->header[c], "acc", 3))
+    if (!strncmp(t->header[c], "a_", 2) || !strncmp(t->header[c], "az", 2) || !strncmp(t->header[c], "ay", 2) ||
+        !strncmp(t->header[c], "acc", 3))
       return (long)c;
   return -1;
 }
@@ -36,8 +36,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   fz_check_error(rc, &err);
   if (rc) return 0;
   for (size_t r = 0; r < t.n_rows; r++)
-    if (t.line[r] < 2 || (r > 0 && t.line[r] <= t.line[r - 1]))
-      fz_finding("csv: row %zu on line %zu", r, t.line[r]);
+    if (t.line[r] < 2 || (r > 0 && t.line[r] <= t.line[r - 1])) fz_finding("csv: row %zu on line %zu", r, t.line[r]);
   const long col = accel_column(&t), tc = wvbi_io_csv_column(&t, "t_s");
   double dt = 0.01, *a = NULL;
   if (col < 0 || t.n_rows < 16) goto done;

@@ -22,13 +22,12 @@ int LLVMFuzzerInitialize(int *argc, char ***argv) {
   fz_init();
   fz_short_deck_modes("f.csv", "s.csv");
   fz_copy("tests/fuzz/seeds/replay.csv", "r.csv");
-  static const char text[] =
-      "bridge:\n  model: import\n  import: {frequencies: f.csv, shapes: s.csv}\n"
-      "wind: {duration_s: 40}\n"
-      "traffic: {kind: replay, replay: r.csv, max_vehicles: 64}\n"
-      "vehicles:\n  - {match: passenger, model: car}\n  - {match: truck, model: truck12}\n"
-      "  - {match: bus, model: bus}\n  - {match: mixed_car, model: car}\n"
-      "analysis: {dt_s: 0.05, duration_s: 15}\n";
+  static const char text[] = "bridge:\n  model: import\n  import: {frequencies: f.csv, shapes: s.csv}\n"
+                             "wind: {duration_s: 40}\n"
+                             "traffic: {kind: replay, replay: r.csv, max_vehicles: 64}\n"
+                             "vehicles:\n  - {match: passenger, model: car}\n  - {match: truck, model: truck12}\n"
+                             "  - {match: bus, model: bus}\n  - {match: mixed_car, model: car}\n"
+                             "analysis: {dt_s: 0.05, duration_s: 15}\n";
   fz_write("replay.yaml", text, sizeof text - 1);
   wvbi_error err = {0};
   wvbi_modes *m = NULL;
@@ -74,8 +73,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
       const wvbi_traffic_vehicle *v = &buf[i];
       if (judge && (!isfinite(v->x) || !isfinite(v->speed) || !isfinite(v->e)))
         fz_finding("replay: vehicle %ld at t = %g: x %g, speed %g, e %g", v->id, t, v->x, v->speed, v->e);
-      if (v->direction != 1 && v->direction != -1)
-        fz_finding("replay: vehicle %ld: direction %d", v->id, v->direction);
+      if (v->direction != 1 && v->direction != -1) fz_finding("replay: vehicle %ld: direction %d", v->id, v->direction);
       (void)src.ops->was_removed(src.state, v->id);
     }
   }

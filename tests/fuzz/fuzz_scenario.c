@@ -37,11 +37,9 @@ static int cheap_deck(const wvbi_scenario *s) {
 /* Every message of a scenario that does not load names the file and the
  * line and column of the problem, the file alone only when it cannot be read. */
 static void check_positions(const char *path, const char *msg) {
-  for (const char *line = msg; *line;
-       line = strchr(line, '\n') ? strchr(line, '\n') + 1 : line + strlen(line)) {
+  for (const char *line = msg; *line; line = strchr(line, '\n') ? strchr(line, '\n') + 1 : line + strlen(line)) {
     const size_t n = strlen(path);
-    if (strncmp(line, path, n) != 0 || line[n] != ':')
-      fz_finding("scenario: a message not of its file: %s", msg);
+    if (strncmp(line, path, n) != 0 || line[n] != ':') fz_finding("scenario: a message not of its file: %s", msg);
     const char *rest = line + n + 1;
     if (*rest >= '0' && *rest <= '9') continue;
     if (!strncmp(rest, " larger than", 12) || !strncmp(rest, " more errors not shown", 22)) continue;

@@ -49,8 +49,7 @@ __attribute__((noreturn, format(printf, 1, 2))) static void fz_finding(const cha
 static inline void fz_init(void) {
   if (fz_dir[0]) return;
   const char *base = getenv("TMPDIR");
-  snprintf(fz_dir, sizeof fz_dir, "%s/wvbi_fuzz_XXXXXX",
-           base && base[0] && strlen(base) < 400 ? base : "/tmp");
+  snprintf(fz_dir, sizeof fz_dir, "%s/wvbi_fuzz_XXXXXX", base && base[0] && strlen(base) < 400 ? base : "/tmp");
   if (!mkdtemp(fz_dir)) fz_finding("cannot make a scratch folder %s", fz_dir);
   atexit(fz_cleanup);
   /* The data folder (vehicle files, comfort curves) of the source tree. */
@@ -91,8 +90,7 @@ static inline void fz_short_deck_modes(const char *fname, const char *sname) {
   wvbi_scenario *s = NULL;
   wvbi_modes *m = NULL;
   wvbi_error err = {0};
-  if (wvbi_scenario_load(WVBI_SOURCE_DIR "/tests/data/short-deck.yaml", &s, &err) ||
-      wvbi_adapt_modes(s, &m, &err))
+  if (wvbi_scenario_load(WVBI_SOURCE_DIR "/tests/data/short-deck.yaml", &s, &err) || wvbi_adapt_modes(s, &m, &err))
     fz_finding("fixture: %s", err.msg);
   char f[1024];
   snprintf(f, sizeof f, "%s", fz_path(fname));
@@ -116,8 +114,7 @@ static inline void fz_check_error(int rc, const wvbi_error *err) {
 static inline void fz_check_modes(const wvbi_modes *m) {
   if (m->n_nodes < 2 || m->n_modes < 1) fz_finding("modes: %zu nodes, %zu modes", m->n_nodes, m->n_modes);
   for (size_t i = 0; i < m->n_nodes; i++)
-    if (!isfinite(m->x[i]) || (i > 0 && !(m->x[i] > m->x[i - 1])))
-      fz_finding("modes: x[%zu] = %g", i, m->x[i]);
+    if (!isfinite(m->x[i]) || (i > 0 && !(m->x[i] > m->x[i - 1]))) fz_finding("modes: x[%zu] = %g", i, m->x[i]);
   for (size_t j = 0; j < m->n_modes; j++) {
     if (!(m->freq_hz[j] > 0) || !isfinite(m->freq_hz[j])) fz_finding("modes: f[%zu] = %g", j, m->freq_hz[j]);
     if (!(m->damping[j] >= 0 && m->damping[j] < 1)) fz_finding("modes: damping[%zu] = %g", j, m->damping[j]);

@@ -32,7 +32,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
    * loader, not here (absurd but finite physics is not a parser's finding). */
   double f[WVBI_VEHICLE_MAX_DOF], out[WVBI_VEHICLE_MAX_DOF] = {0};
   (void)wvbi_vehicle_frequencies(&m, f, &err);
-  for (double u = -30; u <= 30; u += 7.5)
-    (void)wvbi_vehicle_wind_load(&m, 1.25, u, 2.0, 25.0, 1, out);
+  for (double u = -30; u <= 30; u += 7.5) (void)wvbi_vehicle_wind_load(&m, 1.25, u, 2.0, 25.0, 1, out);
   return 0;
 }

@@ -98,7 +98,8 @@ static void test_wheel_lines(void **state) {
   wvbi_pavement_spec_free(&sp);
   /* a lane whose wheels leave the 30 m deck */
   const double off[1] = {14.5};
-  assert_int_equal(wvbi_adapt_surface_spec_lanes(s, "A", WVBI_CORR_ISOTROPIC, 0.0, off, 1, b, 1, &sp, &err), WVBI_EINPUT);
+  assert_int_equal(wvbi_adapt_surface_spec_lanes(s, "A", WVBI_CORR_ISOTROPIC, 0.0, off, 1, b, 1, &sp, &err),
+                   WVBI_EINPUT);
   assert_non_null(strstr(err.msg, "fall off the deck"));
   wvbi_scenario_free(s);
 }

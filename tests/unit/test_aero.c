@@ -61,7 +61,10 @@ static void test_rational_fit(void **state) {
     double H[4], A[4];
     t.K[j] = 0.05 * pow(60.0, (double)j / (double)(t.n - 1));
     wvbi_aero_rfa_flutter_derivatives(&truth, t.K[j], H, A);
-    for (int k = 0; k < 4; k++) { t.H[k][j] = H[k]; t.A[k][j] = A[k]; }
+    for (int k = 0; k < 4; k++) {
+      t.H[k][j] = H[k];
+      t.A[k][j] = A[k];
+    }
   }
   wvbi_deck_rfa fit;
   double res;

@@ -119,8 +119,8 @@ static void test_weighted_pair(void **state) {
 static void test_weighting_table(void **state) {
   (void)state;
   /* fc_exact, Wk, Wd from the table */
-  const double rows[][3] = {{0.5012, 0.4188, 0.8540}, {1.0, 0.4825, 1.0110}, {1.9953, 0.5308, 0.8913},
-                            {3.9811, 0.9648, 0.5143}, {7.9433, 1.0374, 0.2550}, {15.8489, 0.7743, 0.1266},
+  const double rows[][3] = {{0.5012, 0.4188, 0.8540},  {1.0, 0.4825, 1.0110},    {1.9953, 0.5308, 0.8913},
+                            {3.9811, 0.9648, 0.5143},  {7.9433, 1.0374, 0.2550}, {15.8489, 0.7743, 0.1266},
                             {31.6228, 0.4031, 0.0630}, {63.0957, 0.1857, 0.0295}};
   for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
     assert_rel(wvbi_assess_weighting('k', rows[i][0]), rows[i][1], 0.01);
@@ -204,14 +204,13 @@ static void test_truck_windward_lift_ratios(void **state) {
   wvbi_engine_init(e, 0.0, NULL, NULL);
   wvbi_vehicle_result res;
   memset(&res, 0, sizeof res);
-  wvbi_assess_config ac = {.friction = 0.9, .a_adm = 1.2, .dt = dt, .max_vehicles = 4,
-                           .on_vehicle = keep_result, .ctx = &res};
+  wvbi_assess_config ac = {
+      .friction = 0.9, .a_adm = 1.2, .dt = dt, .max_vehicles = 4, .on_vehicle = keep_result, .ctx = &res};
   wvbi_assess *as = NULL;
   assert_int_equal(wvbi_assess_create(&ac, &as, NULL), 0);
   wvbi_traffic_observer o = wvbi_assess_observer(as);
   long slot = wvbi_engine_add_vehicle(e, &tr, 1, 12.125, +1, 0.0, V, NULL);
-  wvbi_traffic_vehicle tv = {.id = 1, .model = "truck12", .vclass = "truck", .direction = 1, .e = 12.125,
-                             .speed = V};
+  wvbi_traffic_vehicle tv = {.id = 1, .model = "truck12", .vclass = "truck", .direction = 1, .e = 12.125, .speed = V};
   assert_int_equal(o.on_enter(o.ctx, e, slot, &tv), 0);
   double es_max = 0;
   const int steps = 200;
@@ -230,10 +229,10 @@ static void test_truck_windward_lift_ratios(void **state) {
   assert_int_equal(o.on_exit(o.ctx, e, slot, 0), 0);
   print_message("windward lift: overturning %.17g, side-slip %.6f (demand over the leeward capacity %.6f), "
                 "accident %.6f, lost_contact %d, side_off %d, %.2f s of %.2f s with a wheel off the road\n",
-                res.eta_overturning, res.eta_sideslip, es_max, res.eta_accident, res.lost_contact,
-                res.side_off, res.t_wheel_off, steps * dt);
-  const double vals[] = {res.eta_overturning, res.eta_sideslip, res.eta_accident, res.eta_comfort_centroid,
-                         res.eta_comfort_driver, res.t_peak, res.x_peak, res.t_wheel_off};
+                res.eta_overturning, res.eta_sideslip, es_max, res.eta_accident, res.lost_contact, res.side_off,
+                res.t_wheel_off, steps * dt);
+  const double vals[] = {res.eta_overturning,    res.eta_sideslip, res.eta_accident, res.eta_comfort_centroid,
+                         res.eta_comfort_driver, res.t_peak,       res.x_peak,       res.t_wheel_off};
   for (size_t k = 0; k < sizeof vals / sizeof vals[0]; k++) assert_true(isfinite(vals[k]));
   assert_true(res.eta_overturning == 1.0);
   assert_rel(res.eta_sideslip, es_max, 1e-12);
@@ -265,8 +264,16 @@ static void test_deck_from_modes(void **state) {
   assert_int_equal(wvbi_engine_create(&cfg, &e, NULL), 0);
   wvbi_engine_init(e, 0.0, NULL, &qd0);
   wvbi_ped_curves cv = {.n = 1, .fc = {1.0}, .vertical = {0.02}, .lateral = {0.01}};
-  wvbi_assess_config ac = {.friction = 0.9, .a_adm = 1.2, .dt = 0.01, .max_vehicles = 1, .max_steps = 20000,
-                           .modes = m, .curves = &cv, .factor = {2.0, 5.0}, .n_lines = 2, .line_e = {0.0, 18.5}};
+  wvbi_assess_config ac = {.friction = 0.9,
+                           .a_adm = 1.2,
+                           .dt = 0.01,
+                           .max_vehicles = 1,
+                           .max_steps = 20000,
+                           .modes = m,
+                           .curves = &cv,
+                           .factor = {2.0, 5.0},
+                           .n_lines = 2,
+                           .line_e = {0.0, 18.5}};
   wvbi_assess *as = NULL;
   assert_int_equal(wvbi_assess_create(&ac, &as, NULL), 0);
   wvbi_traffic_observer o = wvbi_assess_observer(as);
@@ -277,7 +284,8 @@ static void test_deck_from_modes(void **state) {
   double out[2 * 11 * 4];
   assert_int_equal(wvbi_assess_deck(as, out, NULL), 0);
   const size_t i = 5; /* midspan */
-  const double lat = 1e-4 * w * qd0 / sqrt(2.0), ver_c = 3e-4 * w * qd0 / sqrt(2.0), ver_e = (3e-4 + 18.5 * 2e-5) * w * qd0 / sqrt(2.0);
+  const double lat = 1e-4 * w * qd0 / sqrt(2.0), ver_c = 3e-4 * w * qd0 / sqrt(2.0),
+               ver_e = (3e-4 + 18.5 * 2e-5) * w * qd0 / sqrt(2.0);
   assert_rel(out[(0 * 11 + i) * 4 + 0], lat / (5.0 * 0.01), 0.02);   /* lateral, storm */
   assert_rel(out[(0 * 11 + i) * 4 + 1], ver_c / (5.0 * 0.02), 0.02); /* vertical centre, storm */
   assert_rel(out[(1 * 11 + i) * 4 + 3], ver_e / (2.0 * 0.02), 0.02); /* vertical edge, frequent */
@@ -384,8 +392,15 @@ static void test_deck_against_reference(void **state) {
     for (size_t j = 0; j < nm; j++) /* noise and a modal tone */
       qdd[j * N + i] = amp[j] * (uniform(&seed) + 0.3 * sin(2 * M_PI * m->freq_hz[j] * (double)i * dt));
   wvbi_ped_curves flat = {.n = 1, .fc = {1.0}, .vertical = {0.02}, .lateral = {0.01}};
-  wvbi_assess_config ac = {.friction = 0.9, .a_adm = 1.2, .dt = dt, .max_vehicles = 1, .max_steps = N,
-                           .modes = m, .curves = &flat, .factor = {factor[0], factor[1]}, .n_lines = nl};
+  wvbi_assess_config ac = {.friction = 0.9,
+                           .a_adm = 1.2,
+                           .dt = dt,
+                           .max_vehicles = 1,
+                           .max_steps = N,
+                           .modes = m,
+                           .curves = &flat,
+                           .factor = {factor[0], factor[1]},
+                           .n_lines = nl};
   memcpy(ac.line_e, line_e, sizeof line_e);
   wvbi_assess *as = NULL;
   assert_int_equal(wvbi_assess_create(&ac, &as, NULL), 0);
@@ -434,7 +449,6 @@ static void test_deck_against_reference(void **state) {
   free(ref);
 }
 
-
 /* Trips kept in the order on_vehicle gets them, and whether each came
  * during its own exit (on_exit of its vehicle running). */
 typedef struct trips {
@@ -482,7 +496,8 @@ static void drive_trips(wvbi_assess *as, trips *out) {
       if (slot[k] < 0 && next < 10 && s % 37 == 0) { /* a new trip of 150 + 40 next steps */
         slot[k] = wvbi_engine_add_vehicle(e, &tr, next, 12.125, +1, 0.0, V, NULL);
         assert_true(slot[k] >= 0);
-        wvbi_traffic_vehicle tv = {.id = next, .model = "truck12", .vclass = "truck", .direction = 1, .e = 12.125, .speed = V};
+        wvbi_traffic_vehicle tv = {
+            .id = next, .model = "truck12", .vclass = "truck", .direction = 1, .e = 12.125, .speed = V};
         assert_int_equal(o.on_enter(o.ctx, e, slot[k], &tv), 0);
         left[k] = 150 + 40 * next++;
       } else if (slot[k] >= 0 && --left[k] == 0) {
@@ -553,14 +568,10 @@ static void test_deferred_trips(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_weighted_sinusoid),
-      cmocka_unit_test(test_weighting_table),
-      cmocka_unit_test(test_weighted_workspace),
-      cmocka_unit_test(test_weighted_pair),
-      cmocka_unit_test(test_accident_ratios),
-      cmocka_unit_test(test_truck_windward_lift_ratios),
-      cmocka_unit_test(test_deck_from_modes),
-      cmocka_unit_test(test_deck_against_reference),
+      cmocka_unit_test(test_weighted_sinusoid),  cmocka_unit_test(test_weighting_table),
+      cmocka_unit_test(test_weighted_workspace), cmocka_unit_test(test_weighted_pair),
+      cmocka_unit_test(test_accident_ratios),    cmocka_unit_test(test_truck_windward_lift_ratios),
+      cmocka_unit_test(test_deck_from_modes),    cmocka_unit_test(test_deck_against_reference),
       cmocka_unit_test(test_deferred_trips),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -94,8 +94,7 @@ static long nth(const wvbi_modes *m, wvbi_mode_kind kind, int n) {
 
 static double max_abs(const wvbi_modes *m, size_t j, int c) {
   double v = 0;
-  for (size_t i = 0; i < m->n_nodes; i++)
-    v = fmax(v, fabs(m->phi[(j * m->n_nodes + i) * 3 + c]));
+  for (size_t i = 0; i < m->n_nodes; i++) v = fmax(v, fabs(m->phi[(j * m->n_nodes + i) * 3 + c]));
   return v;
 }
 
@@ -132,8 +131,7 @@ static void test_beam_frequencies(void **state) {
     assert_true(t >= 0);
     assert_rel(m->freq_hz[t], n / (2 * L_SPAN) * sqrt(gj / mass_moment()), 1e-3);
   }
-  for (size_t j = 0; j < m->n_modes; j++)
-    assert_near(m->damping[j], 0.005, 0);
+  for (size_t j = 0; j < m->n_modes; j++) assert_near(m->damping[j], 0.005, 0);
   wvbi_bridge_modes_free(m);
 }
 
@@ -157,8 +155,7 @@ static void test_beam_mass_normalisation(void **state) {
   double o_vv = 0, o_vt = 0;
   for (size_t i = 0; i < m->n_nodes; i++) {
     double w = (i == 0 || i == m->n_nodes - 1) ? DX / 2 : DX;
-    const double *a = m->phi + ((size_t)v1 * m->n_nodes + i) * 3,
-                 *b = m->phi + ((size_t)v2 * m->n_nodes + i) * 3,
+    const double *a = m->phi + ((size_t)v1 * m->n_nodes + i) * 3, *b = m->phi + ((size_t)v2 * m->n_nodes + i) * 3,
                  *c = m->phi + ((size_t)t1 * m->n_nodes + i) * 3;
     o_vv += w * mass() * a[1] * b[1];
     o_vt += w * (mass() * a[1] * c[1] + mass_moment() * a[2] * c[2]);
@@ -229,8 +226,7 @@ static void test_selection(void **state) {
   s.fmax_hz = 0;
   s.min_deck_share = 0.99; /* the lateral modes' rotary inertia is not deck p, h or alpha */
   m = import_ok(&s);
-  for (size_t j = 0; j < m->n_modes; j++)
-    assert_true(wvbi_bridge_ccx_deck_share(m, j, mass(), mass_moment()) >= 0.99);
+  for (size_t j = 0; j < m->n_modes; j++) assert_true(wvbi_bridge_ccx_deck_share(m, j, mass(), mass_moment()) >= 0.99);
   assert_int_equal(m->n_modes, 8); /* 5 vertical, 2 torsional, the 1st lateral (0.995) */
   wvbi_bridge_modes_free(m);
 }
@@ -311,8 +307,7 @@ static size_t line_of(const char *path, const char *text) {
   char *hit = strstr(buf, text);
   assert_non_null(hit);
   size_t n = 1;
-  for (char *p = buf; p < hit; p++)
-    n += *p == '\n';
+  for (char *p = buf; p < hit; p++) n += *p == '\n';
   free(buf);
   return n;
 }
@@ -358,8 +353,7 @@ static void test_truncated(void **state) {
   s = beam_spec();
   s.frd = path_in(test_tmpdir, "cut.frd");
   copy_lines(path_in(ccx_run(), "beam.frd"), s.frd,
-             line_of(path_in(ccx_run(), "beam.frd"), "    1PMODE                         4") + 20, NULL,
-             NULL);
+             line_of(path_in(ccx_run(), "beam.frd"), "    1PMODE                         4") + 20, NULL, NULL);
   expect_error(&s, "cut.frd", "mode 4: node");
 }
 
@@ -405,8 +399,7 @@ static void test_bad_inputs(void **state) {
   /* an .frd of another run */
   s = beam_spec();
   s.frd = path_in(test_tmpdir, "other.frd");
-  copy_lines(path_in(ccx_run(), "beam.frd"), s.frd, 0, "    1PGK                ",
-             "    1PGK                9");
+  copy_lines(path_in(ccx_run(), "beam.frd"), s.frd, 0, "    1PGK                ", "    1PGK                9");
   expect_error(&s, "other.frd", "not the same run");
 }
 

@@ -25,8 +25,15 @@
 static wvbi_restraint FX = {WVBI_RESTRAINT_FIXED, 0.0};
 
 static wvbi_fe_deck beam(wvbi_support *sup, size_t ns, double el) {
-  wvbi_fe_deck d = {.length = L_BEAM, .element_length = el, .mass = M_BEAM, .mass_moment = IM,
-                    .ei_vertical = EI_V, .ei_lateral = EI_L, .gj = GJ, .n_supports = ns, .supports = sup};
+  wvbi_fe_deck d = {.length = L_BEAM,
+                    .element_length = el,
+                    .mass = M_BEAM,
+                    .mass_moment = IM,
+                    .ei_vertical = EI_V,
+                    .ei_lateral = EI_L,
+                    .gj = GJ,
+                    .n_supports = ns,
+                    .supports = sup};
   return d;
 }
 
@@ -135,8 +142,7 @@ static void test_mass_normalisation(void **state) {
 
 /* A hand-made system of nf dofs (K, M column-major, copied). */
 static wvbi_fe_system small_system(size_t nf, const double *K, const double *M) {
-  wvbi_fe_system sys = {.nf = nf, .K = malloc(nf * nf * sizeof(double)),
-                        .M = malloc(nf * nf * sizeof(double))};
+  wvbi_fe_system sys = {.nf = nf, .K = malloc(nf * nf * sizeof(double)), .M = malloc(nf * nf * sizeof(double))};
   memcpy(sys.K, K, nf * nf * sizeof(double));
   memcpy(sys.M, M, nf * nf * sizeof(double));
   return sys;
@@ -145,8 +151,8 @@ static wvbi_fe_system small_system(size_t nf, const double *K, const double *M) 
 /* Largest |b - D D^T M b| / max|b| over the block vectors of each cluster of
  * dense eigenvalues (consecutive ones within 1e-6 relative): the block basis
  * spans the dense one; for a single mode, their difference after the sign. */
-static double subspace_residual(const wvbi_fe_system *sys, const double *w2, const double *Zd,
-                                const double *Zb, size_t n) {
+static double subspace_residual(const wvbi_fe_system *sys, const double *w2, const double *Zd, const double *Zb,
+                                size_t n) {
   const size_t nf = sys->nf;
   double *y = malloc(nf * sizeof *y), *r = malloc(nf * sizeof *r), worst = 0;
   for (size_t c0 = 0, c1; c0 < n; c0 = c1) {
@@ -230,8 +236,7 @@ static void test_components_merge(void **state) {
   assert_int_equal(wvbi_bridge_fe_system_eigen(&sys, 100.0, &w2, &Z, &n, NULL), 0);
   assert_int_equal(n, 3);
   /* det(K - l M) = 0 of the coupled pair: a l^2 + b l + c = 0. */
-  const double a = m00 * m22 - m02 * m02, b = -(k00 * m22 + k22 * m00 - 2 * k02 * m02),
-               c = k00 * k22 - k02 * k02;
+  const double a = m00 * m22 - m02 * m02, b = -(k00 * m22 + k22 * m00 - 2 * k02 * m02), c = k00 * k22 - k02 * k02;
   const double lo = (-b - sqrt(b * b - 4 * a * c)) / (2 * a), hi = c / (a * lo);
   assert_true(lo < k11 / m11 && k11 / m11 < hi);
   assert_rel(w2[0], lo, 1e-12);
@@ -341,7 +346,10 @@ static void test_queensferry_targets(void **state) {
   assert_rel(ft[0], 0.40, 0.10);
   double second = 0;
   for (size_t k = 1; k < nv; k++)
-    if (fv[k] > 1.3 * fv[0]) { second = fv[k]; break; }
+    if (fv[k] > 1.3 * fv[0]) {
+      second = fv[k];
+      break;
+    }
   assert_rel(second, 0.25, 0.10);
   assert_true(m->n_modes >= 40);
   assert_true(m->freq_hz[m->n_modes - 1] <= 2.7);
@@ -364,11 +372,11 @@ static void test_bad_deck(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_simply_supported),   cmocka_unit_test(test_cantilever),
-      cmocka_unit_test(test_torsion_fixed_fixed), cmocka_unit_test(test_mass_normalisation),
+      cmocka_unit_test(test_simply_supported),       cmocka_unit_test(test_cantilever),
+      cmocka_unit_test(test_torsion_fixed_fixed),    cmocka_unit_test(test_mass_normalisation),
       cmocka_unit_test(test_components_match_dense), cmocka_unit_test(test_components_merge),
-      cmocka_unit_test(test_components_ties),   cmocka_unit_test(test_one_component_is_dense),
-      cmocka_unit_test(test_queensferry_targets), cmocka_unit_test(test_bad_deck),
+      cmocka_unit_test(test_components_ties),        cmocka_unit_test(test_one_component_is_dense),
+      cmocka_unit_test(test_queensferry_targets),    cmocka_unit_test(test_bad_deck),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -135,11 +135,15 @@ static void test_import_errors(void **state) {
 
   expect_import_error(freq1, "x_m,p_1,h_1,alpha_1\n0,0,0,0\n0,1,1,1\n", "bs.csv:3: x_m must be strictly increasing");
   expect_import_error(freq1, "x_m,p_1,h_1\n0,0,0\n1,1,1\n", "expected 4 columns");
-  expect_import_error(freq1, "x_m,p_1,h_1,alpha_1\n0,0,0,0\n1,nan,1,1\n", "bs.csv:3: column 'p_1': expected a decimal number, found 'nan'");
+  expect_import_error(freq1, "x_m,p_1,h_1,alpha_1\n0,0,0,0\n1,nan,1,1\n",
+                      "bs.csv:3: column 'p_1': expected a decimal number, found 'nan'");
   expect_import_error(freq1, "x_m,p_1,h_1,alpha_1\n0,0,0,0\n1,1,1\n", "bs.csv:3: expected 4 fields");
-  expect_import_error("mode,frequency_hz\n1,-0.5\n", "x_m,p_1,h_1,alpha_1\n0,0,0,0\n1,1,1,1\n", "bf.csv:2: frequency_hz must be > 0");
-  expect_import_error("mode,frequency_hz,damping_ratio\n1,0.5,1.2\n", "x_m,p_1,h_1,alpha_1\n0,0,0,0\n1,1,1,1\n", "damping_ratio must be in [0, 1)");
-  expect_import_error("mode,freq\n1,0.5\n", "x_m,p_1,h_1,alpha_1\n0,0,0,0\n1,1,1,1\n", "bf.csv:1: expected columns mode,frequency_hz");
+  expect_import_error("mode,frequency_hz\n1,-0.5\n", "x_m,p_1,h_1,alpha_1\n0,0,0,0\n1,1,1,1\n",
+                      "bf.csv:2: frequency_hz must be > 0");
+  expect_import_error("mode,frequency_hz,damping_ratio\n1,0.5,1.2\n", "x_m,p_1,h_1,alpha_1\n0,0,0,0\n1,1,1,1\n",
+                      "damping_ratio must be in [0, 1)");
+  expect_import_error("mode,freq\n1,0.5\n", "x_m,p_1,h_1,alpha_1\n0,0,0,0\n1,1,1,1\n",
+                      "bf.csv:1: expected columns mode,frequency_hz");
   expect_import_error(freq1, "x_m,h_1,p_1,alpha_1\n0,0,0,0\n1,1,1,1\n", "column 2 must be p_1");
   expect_import_error(freq1, "x_m,p_1,h_1,alpha_1\n0,0,0,0\n", "at least 2 deck nodes");
   wvbi_error err;
@@ -157,9 +161,8 @@ static void test_classify(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_shape_at), cmocka_unit_test(test_select_and_cutoff),
-      cmocka_unit_test(test_round_trip), cmocka_unit_test(test_import_errors),
-      cmocka_unit_test(test_classify),
+      cmocka_unit_test(test_shape_at),      cmocka_unit_test(test_select_and_cutoff), cmocka_unit_test(test_round_trip),
+      cmocka_unit_test(test_import_errors), cmocka_unit_test(test_classify),
   };
   return cmocka_run_group_tests(tests, tmpdir_setup, tmpdir_teardown);
 }

@@ -8,13 +8,13 @@
 #include <locale.h>
 #include <pthread.h>
 #include <setjmp.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <time.h>
@@ -62,7 +62,8 @@ static void test_uniform(void **state) {
   assert_near(sum2 / n - (sum / n) * (sum / n), 1.0 / 12, 5 * 0.0745 / sqrt(n));
   assert_near(cross / n, 0.0, 5 * (1.0 / 12) / sqrt(n));
   /* Same key and counter: same number (pure function). */
-  assert_true(wvbi_core_rng_uniform(a, 12345, 3) == wvbi_core_rng_uniform(wvbi_core_rng_key_make(7, WVBI_RNG_PAVEMENT, 1, 0), 12345, 3));
+  assert_true(wvbi_core_rng_uniform(a, 12345, 3) ==
+              wvbi_core_rng_uniform(wvbi_core_rng_key_make(7, WVBI_RNG_PAVEMENT, 1, 0), 12345, 3));
 }
 
 /* A run of uniforms is wvbi_core_rng_uniform counter by counter, bit for bit,
@@ -140,7 +141,8 @@ static void test_dft_handle_reuse(void **state) {
     assert_int_equal(wvbi_core_dft_create(n, &d, NULL), 0);
     assert_int_equal(wvbi_core_dft_length(d), n);
     for (int pass = 0; pass < 3; pass++) {
-      for (size_t i = 0; i < 3 * n; i++) x[i] = wvbi_core_rng_uniform(wvbi_core_rng_key_make(2, 0, t, 0), i, (uint64_t)pass) - 0.5;
+      for (size_t i = 0; i < 3 * n; i++)
+        x[i] = wvbi_core_rng_uniform(wvbi_core_rng_key_make(2, 0, t, 0), i, (uint64_t)pass) - 0.5;
       assert_int_equal(wvbi_core_dft_r2c(n, 3, x, n, X, 2 * nh, NULL), 0);
       wvbi_core_dft_exec(d, 3, x, n, Y, 2 * nh);
       assert_memory_equal(X, Y, 3 * 2 * nh * sizeof *X);
@@ -179,7 +181,8 @@ static void test_digest(void **state) {
     for (size_t piece = 1; piece <= 40; piece += 3) {
       wvbi_digest d;
       wvbi_core_digest_init(&d);
-      for (size_t o = 0; o < lens[L]; o += piece) wvbi_core_digest_add(&d, b + o, lens[L] - o < piece ? lens[L] - o : piece);
+      for (size_t o = 0; o < lens[L]; o += piece)
+        wvbi_core_digest_add(&d, b + o, lens[L] - o < piece ? lens[L] - o : piece);
       wvbi_core_digest_final(&d, part);
       assert_memory_equal(whole, part, sizeof whole);
     }
@@ -358,8 +361,7 @@ static void test_parse_number(void **state) {
                                     "1,5",  "1_000", "e5",    "1e",    "1e+", "1.5.5"};
   for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
     double v = 1;
-    if (wvbi_core_parse_number(bad[i], &v) != -1 || v != 1)
-      fail_msg("'%s' read as a number (%.17g)", bad[i], v);
+    if (wvbi_core_parse_number(bad[i], &v) != -1 || v != 1) fail_msg("'%s' read as a number (%.17g)", bad[i], v);
   }
   static const char *const range[] = {"1e999", "-1e999", "1e-400", "1.8e308"};
   for (size_t i = 0; i < sizeof range / sizeof range[0]; i++) {
@@ -394,8 +396,7 @@ static void test_parse_integer(void **state) {
   assert_int_equal(wvbi_core_parse_integer("9223372036854775808", LLONG_MIN, LLONG_MAX, &v), -2);
   assert_int_equal(wvbi_core_parse_integer("11", -10, 10, &v), -2);
   assert_int_equal(wvbi_core_parse_integer("-1", 0, 10, &v), -2);
-  for (const char *const *s = (const char *const[]){"+5", "0x10", " 5", "5 ", "", "-", "5.0", "1e3", NULL};
-       *s; s++)
+  for (const char *const *s = (const char *const[]){"+5", "0x10", " 5", "5 ", "", "-", "5.0", "1e3", NULL}; *s; s++)
     if (wvbi_core_parse_integer(*s, -100, 10000, &v) != -1) fail_msg("'%s' read as an integer", *s);
   assert_int_equal(wvbi_core_parse_unsigned("18446744073709551615", ULLONG_MAX, &u), 0);
   assert_true(u == ULLONG_MAX);
@@ -415,8 +416,8 @@ static void test_parse_list(void **state) {
   assert_true(n == 2 && v[1] == 12.5);
   assert_int_equal(wvbi_core_parse_list("0:100:1", v, &n, 16), -2);
   /* strtod's and sscanf's hexadecimal (0:0x14:5 was 0:20:5), and what is no list */
-  for (const char *const *s = (const char *const[]){"0x10", "0:0x14:5", "10,0x14", "10,inf", "nan", "1e999",
-                                                    "0:10:5x", "0:10", "10,", ",10", "-1", "10;20", NULL};
+  for (const char *const *s = (const char *const[]){"0x10", "0:0x14:5", "10,0x14", "10,inf", "nan", "1e999", "0:10:5x",
+                                                    "0:10", "10,", ",10", "-1", "10;20", NULL};
        *s; s++)
     if (wvbi_core_parse_list(*s, v, &n, 16) != -1) fail_msg("'%s' read as a list", *s);
 }
@@ -424,11 +425,7 @@ static void test_parse_list(void **state) {
 /* A valid UTF-8 text: no character cut. */
 static int utf8_whole(const char *s) {
   for (const unsigned char *p = (const unsigned char *)s; *p;) {
-    const int k = *p < 0x80             ? 0
-                  : (*p & 0xe0) == 0xc0 ? 1
-                  : (*p & 0xf0) == 0xe0 ? 2
-                  : (*p & 0xf8) == 0xf0 ? 3
-                                        : -1;
+    const int k = *p < 0x80 ? 0 : (*p & 0xe0) == 0xc0 ? 1 : (*p & 0xf0) == 0xe0 ? 2 : (*p & 0xf8) == 0xf0 ? 3 : -1;
     if (k < 0) return 0;
     p++;
     for (int i = 0; i < k; i++, p++)
@@ -445,13 +442,11 @@ static void test_format_message(void **state) {
   char word[5001], buf[4096], expect[600];
   memset(word, 'a', sizeof word - 1);
   word[sizeof word - 1] = '\0';
-  for (int i = 0; i < 200; i++)
-    word[i] = (char)('A' + i % 26), word[4800 + i] = (char)('a' + i % 26);
+  for (int i = 0; i < 200; i++) word[i] = (char)('A' + i % 26), word[4800 + i] = (char)('a' + i % 26);
   /* the word is "PATH:": its last 200 bytes hold the ':' */
   snprintf(expect, sizeof expect, "%.200s...%s: cannot open: File name too long", word, word + 4801);
-  assert_int_equal(
-      wvbi_core_format_message(buf, sizeof buf, "%s: cannot open: %s", word, "File name too long"),
-      strlen(expect));
+  assert_int_equal(wvbi_core_format_message(buf, sizeof buf, "%s: cannot open: %s", word, "File name too long"),
+                   strlen(expect));
   assert_string_equal(buf, expect);
   /* 512 bytes stay whole */
   word[512] = '\0';
@@ -466,14 +461,12 @@ static void test_format_message(void **state) {
   assert_true(strlen(err.msg) < 500 && err.status == WVBI_EINPUT);
   /* UTF-8: two-byte characters are never cut */
   char wide[1201] = "";
-  for (int i = 0; i < 600; i++)
-    memcpy(wide + 2 * i, "\xc3\xa9", 2);
+  for (int i = 0; i < 600; i++) memcpy(wide + 2 * i, "\xc3\xa9", 2);
   wvbi_core_format_message(buf, sizeof buf, "%s!", wide);
   assert_true(utf8_whole(buf) && strstr(buf, "...") && buf[strlen(buf) - 1] == '!');
   /* too long for its buffer without a long word: the start and the end */
   char small[40];
-  wvbi_core_format_message(small, sizeof small, "%s",
-                           "one two three four five six seven eight nine ten eleven");
+  wvbi_core_format_message(small, sizeof small, "%s", "one two three four five six seven eight nine ten eleven");
   assert_string_equal(small, "one two three fou ... t nine ten eleven");
   assert_int_equal(strlen(small), sizeof small - 1);
 }
@@ -490,8 +483,10 @@ static void test_format_message(void **state) {
 #ifdef TEST_LSAN
 #include <sanitizer/lsan_interface.h>
 static void no_leak_check(int off) {
-  if (off) __lsan_disable();
-  else __lsan_enable();
+  if (off)
+    __lsan_disable();
+  else
+    __lsan_enable();
 }
 #else
 static void no_leak_check(int off) { (void)off; }
@@ -503,8 +498,8 @@ static void no_leak_check(int off) { (void)off; }
 static void test_c_locale(void **state) {
   (void)state;
   char cmd[512], buf[64];
-  snprintf(cmd, sizeof cmd, "localedef -i de_DE -f UTF-8 '%s/de_DE.UTF-8' > '%s/localedef.log' 2>&1",
-           test_tmpdir, test_tmpdir);
+  snprintf(cmd, sizeof cmd, "localedef -i de_DE -f UTF-8 '%s/de_DE.UTF-8' > '%s/localedef.log' 2>&1", test_tmpdir,
+           test_tmpdir);
   assert_int_equal(system(cmd), 0);
   assert_int_equal(setenv("LOCPATH", test_tmpdir, 1), 0);
   no_leak_check(1); /* glibc 2.36's newlocale keeps the 38-byte list it makes of LOCPATH */

@@ -65,7 +65,8 @@ static void test_moving_force_beam(void **state) {
     peak = fmax(peak, fabs(exact));
     worst = fmax(worst, fabs(sim - exact));
   }
-  print_message("moving force: peak midspan deflection %.4g m, worst error %.3f %% of the peak\n", peak, 100 * worst / peak);
+  print_message("moving force: peak midspan deflection %.4g m, worst error %.3f %% of the peak\n", peak,
+                100 * worst / peak);
   assert_true(worst < 0.01 * peak);
   wvbi_engine_free(e);
   wvbi_bridge_modes_free(m);
@@ -119,8 +120,7 @@ static void test_quarter_car_sine(void **state) {
  * over [0, ramp]: the vehicle enters from rest in static equilibrium and the
  * slow ramp leaves no transient worth the name (a transient could lift the
  * wheel below the steady-state threshold). */
-static wvbi_surface *ramped_sine_road(double A, double lambda, double ramp, double x1,
-                                      wvbi_surface_spec *sp) {
+static wvbi_surface *ramped_sine_road(double A, double lambda, double ramp, double x1, wvbi_surface_spec *sp) {
   memset(sp, 0, sizeof *sp);
   sp->n_lines = 1;
   sp->lines = calloc(1, sizeof *sp->lines);
@@ -146,9 +146,14 @@ static void truck_corner(wvbi_vehicle_model *m) {
   snprintf(m->name, sizeof m->name, "truck-corner");
   const double ms = 840, mu = 710, ks = 399e3, cs = 5.18e3, kt = 351e3, ct = 800;
   m->n_dof = 2;
-  m->M[0] = ms; m->M[3] = mu;
-  m->K[0] = ks; m->K[1] = m->K[2] = -ks; m->K[3] = ks + kt;
-  m->C[0] = cs; m->C[1] = m->C[2] = -cs; m->C[3] = cs + ct;
+  m->M[0] = ms;
+  m->M[3] = mu;
+  m->K[0] = ks;
+  m->K[1] = m->K[2] = -ks;
+  m->K[3] = ks + kt;
+  m->C[0] = cs;
+  m->C[1] = m->C[2] = -cs;
+  m->C[3] = cs + ct;
   m->n_contacts = 1;
   m->contact[0] = (wvbi_contact_def){0.0, 0.0, 1, 1, kt, ct, -1, 0.0, 0.0, (ms + mu) * WVBI_G};
   m->mass = ms + mu;
@@ -176,14 +181,14 @@ static double tyre_load_per_amplitude(const wvbi_vehicle_model *m, double w) {
 }
 
 typedef struct hop_stats {
-  double amp;          /* steady state: (max - min) / 2 of F_z [N] */
-  double fz_min;       /* smallest F_z of the whole run [N] */
-  int lost;            /* the engine's lost_contact */
-  int landings;        /* in the window */
+  double amp;              /* steady state: (max - min) / 2 of F_z [N] */
+  double fz_min;           /* smallest F_z of the whole run [N] */
+  int lost;                /* the engine's lost_contact */
+  int landings;            /* in the window */
   double gap_min, gap_max; /* shortest and longest time between landings in the window [s] */
-  double flight_err;   /* worst |sum_i (M qdd)_i + W| / W at the end of a step off the road */
-  double t_off;        /* time off the road in the window [s] */
-  double f_landing;    /* largest F_z at the end of a landing step [N] */
+  double flight_err;       /* worst |sum_i (M qdd)_i + W| / W at the end of a step off the road */
+  double t_off;            /* time off the road in the window [s] */
+  double f_landing;        /* largest F_z at the end of a landing step [N] */
 } hop_stats;
 
 /* Drives m at V over the ramped road; the window is 40 forcing periods after
@@ -256,9 +261,9 @@ static void hop_check(const wvbi_vehicle_model *m, double f, double lambda, doub
                 "(%+.3f %%), min F_z %.1f N, no lift-off %d; 1.03 A*: min F_z %.3g N, %d landings in 40 "
                 "periods (%.4f-%.4f s, period %.4f s), %.1f %% of the time off the road, landing force up to "
                 "%.1f N, free fall to %.1e\n",
-                what, f, Astar, below.amp, 0.97 * W, 100 * (below.amp / (0.97 * W) - 1), below.fz_min,
-                !below.lost, above.fz_min, above.landings, above.gap_min, above.gap_max, 1 / f,
-                100 * above.t_off / (40 / f), above.f_landing, above.flight_err);
+                what, f, Astar, below.amp, 0.97 * W, 100 * (below.amp / (0.97 * W) - 1), below.fz_min, !below.lost,
+                above.fz_min, above.landings, above.gap_min, above.gap_max, 1 / f, 100 * above.t_off / (40 / f),
+                above.f_landing, above.flight_err);
   /* just below: on the road throughout, the linear response */
   assert_false(below.lost);
   assert_true(below.fz_min > 0);
@@ -344,7 +349,10 @@ static void test_truck_steady_crosswind(void **state) {
   for (int c = 0; c < 4; c++) {
     fy += v->Fy[c];
     assert_rel(v->Fy[c], -FS / 4, 0.005);
-    if (tr.contact[c].leeward) lee += v->Fz[c]; else win += v->Fz[c];
+    if (tr.contact[c].leeward)
+      lee += v->Fz[c];
+    else
+      win += v->Fz[c];
   }
   assert_rel(fy, -FS, 0.005);
   assert_rel(lee, W / 2 - FL / 2 + Mover / (2 * b), 0.005);
@@ -410,7 +418,7 @@ static void test_truck_windward_lift(void **state) {
     worst_z = fmax(worst_z, fabs(mz - (fz - W + FL)) / W);
     worst_y = fmax(worst_y, fabs(my - (fy + FS)) / W);
     assert_int_equal(v->lifted, windward);
-    const double roll = v->q[tr.dof_roll]; /* leeward side down: roll < 0 */
+    const double roll = v->q[tr.dof_roll];            /* leeward side down: roll < 0 */
     if (s > 100 && !(roll < roll_prev)) rolls_on = 0; /* after the entry transient: rolling over */
     roll_prev = roll;
   }
@@ -520,7 +528,8 @@ static void test_coupling_tolerance(void **state) {
   truck_crossing(1e-6, 0, steps, &loose);
   truck_crossing(0.0, 1, steps, &one);
   const double dq_def = crossing_diff(ref.q, def.q, steps * 5), df_def = crossing_diff(ref.fz, def.fz, steps * 4);
-  const double dq_loose = crossing_diff(ref.q, loose.q, steps * 5), df_loose = crossing_diff(ref.fz, loose.fz, steps * 4);
+  const double dq_loose = crossing_diff(ref.q, loose.q, steps * 5),
+               df_loose = crossing_diff(ref.fz, loose.fz, steps * 4);
   print_message("coupling: tol 1e-14 %.2f iterations/step; tol 1e-10 %.2f, bridge %.2e, tyres %.2e; tol 1e-6 %.2f, "
                 "bridge %.2e, tyres %.2e; max_iter 1: %ld of %zu steps at max_iter\n",
                 ref.iters, def.iters, dq_def, df_def, loose.iters, dq_loose, df_loose, one.unconverged, steps);
@@ -626,10 +635,9 @@ int main(void) {
       cmocka_unit_test(test_moving_force_beam),   cmocka_unit_test(test_quarter_car_sine),
       cmocka_unit_test(test_quarter_car_liftoff), cmocka_unit_test(test_truck_corner_liftoff),
       cmocka_unit_test(test_truck_at_rest),       cmocka_unit_test(test_truck_steady_crosswind),
-      cmocka_unit_test(test_truck_windward_lift),
-      cmocka_unit_test(test_energy_conservation), cmocka_unit_test(test_truck_frequencies),
-      cmocka_unit_test(test_coupling_tolerance),  cmocka_unit_test(test_absurd_acceleration),
-      cmocka_unit_test(test_unstable_deck),
+      cmocka_unit_test(test_truck_windward_lift), cmocka_unit_test(test_energy_conservation),
+      cmocka_unit_test(test_truck_frequencies),   cmocka_unit_test(test_coupling_tolerance),
+      cmocka_unit_test(test_absurd_acceleration), cmocka_unit_test(test_unstable_deck),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -15,8 +15,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <cmocka.h> /* after setjmp.h, stdarg.h and stddef.h */
 #include <cyaml/cyaml.h>
+#include <cmocka.h> /* after setjmp.h, stdarg.h and stddef.h */
 
 #include "io/io_impl.h"
 #include "test_util.h"
@@ -45,8 +45,7 @@ static void check(double v, int digits) {
   const size_t n = wvbi_io_format_double(got, v, digits);
   snprintf(want, sizeof want, "%.*g", digits, v);
   if (strcmp(got, want) != 0 || n != strlen(want))
-    fail_msg("%a (%.17g) with %d digits: formatted '%s' (length %zu), snprintf '%s'", v, v, digits, got, n,
-             want);
+    fail_msg("%a (%.17g) with %d digits: formatted '%s' (length %zu), snprintf '%s'", v, v, digits, got, n, want);
 }
 
 static void check_all_digits(double v) {
@@ -118,8 +117,7 @@ static void test_whole_range(void **state) {
     if (((b >> 52) & 0x7ff) == 0x7ff) continue; /* inf, NaN */
     check(from_bits(b), 1 + (int)(splitmix(&s) % 17));
   }
-  for (long i = 0; i < 2000; i++)
-    check_all_digits(from_bits(splitmix(&s) & ((1ull << 52) - 1))); /* subnormal */
+  for (long i = 0; i < 2000; i++) check_all_digits(from_bits(splitmix(&s) & ((1ull << 52) - 1))); /* subnormal */
 }
 
 /* The ends of every binade, the ends of the integer path, powers of ten. */
@@ -169,8 +167,7 @@ static void test_decade_carry(void **state) {
   for (int p = 1; p <= 17; p++)
     for (int x = -8; x <= 17; x++) {
       char lit[40] = "9.";
-      for (int i = 1; i < p; i++)
-        strcat(lit, "9");
+      for (int i = 1; i < p; i++) strcat(lit, "9");
       char tail[8];
       snprintf(tail, sizeof tail, "5e%d", x);
       strcat(lit, tail);
@@ -186,10 +183,8 @@ static void test_decade_carry(void **state) {
 static void test_ties(void **state) {
   (void)state;
   for (int j = 1; j <= 20; j++)
-    for (long m = 1; m < 512; m += 2)
-      check_all_digits(ldexp((double)m, -j));
-  for (long m = 1; m < 100000; m += 37)
-    check_all_digits((double)m * 5);
+    for (long m = 1; m < 512; m += 2) check_all_digits(ldexp((double)m, -j));
+  for (long m = 1; m < 100000; m += 37) check_all_digits((double)m * 5);
   check_all_digits(0.5);
   check_all_digits(2.5);
   check_all_digits(0.125);
@@ -200,13 +195,11 @@ static void test_long(void **state) {
   const long special[] = {0, 1, -1, 9, 10, -10, 99, 100, LONG_MAX, LONG_MIN, LONG_MIN + 1, INT_MAX, INT_MIN};
   uint64_t s = 5;
   for (size_t i = 0; i < sizeof special / sizeof special[0] + 10000; i++) {
-    const long v =
-        i < sizeof special / sizeof special[0] ? special[i] : (long)(splitmix(&s) >> (splitmix(&s) % 64));
+    const long v = i < sizeof special / sizeof special[0] ? special[i] : (long)(splitmix(&s) >> (splitmix(&s) % 64));
     char got[WVBI_IO_NUMBER_LEN], want[32];
     const size_t n = wvbi_io_format_long(got, v);
     snprintf(want, sizeof want, "%ld", v);
-    if (strcmp(got, want) != 0 || n != strlen(want))
-      fail_msg("%ld: formatted '%s', snprintf '%s'", v, got, want);
+    if (strcmp(got, want) != 0 || n != strlen(want)) fail_msg("%ld: formatted '%s', snprintf '%s'", v, got, want);
   }
 }
 
@@ -253,8 +246,10 @@ static void test_writer(void **state) {
 /* A CSV field's number: decimal (wvbi_core_parse_number), blanks around it as strtod allowed them. */
 static void test_parse_field(void **state) {
   (void)state;
-  static const struct { const char *s; double v; } ok[] = {{"1.5", 1.5}, {" 1.5", 1.5}, {"\t-2e3 ", -2e3},
-                                                          {"1.5\r", 1.5}, {"+.25", 0.25}};
+  static const struct {
+    const char *s;
+    double v;
+  } ok[] = {{"1.5", 1.5}, {" 1.5", 1.5}, {"\t-2e3 ", -2e3}, {"1.5\r", 1.5}, {"+.25", 0.25}};
   for (size_t i = 0; i < sizeof ok / sizeof ok[0]; i++) {
     double v = 0;
     assert_int_equal(wvbi_io_csv_parse_double(ok[i].s, &v), 0);
@@ -362,11 +357,9 @@ static void test_yaml_load(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_known),          cmocka_unit_test(test_fast_random),
-      cmocka_unit_test(test_whole_range),    cmocka_unit_test(test_edges),
-      cmocka_unit_test(test_decade_carry),   cmocka_unit_test(test_ties),
-      cmocka_unit_test(test_long),           cmocka_unit_test(test_writer),
-      cmocka_unit_test(test_parse_field),    cmocka_unit_test(test_yaml_positions),
-      cmocka_unit_test(test_yaml_errors),    cmocka_unit_test(test_yaml_load)};
+      cmocka_unit_test(test_known),          cmocka_unit_test(test_fast_random),  cmocka_unit_test(test_whole_range),
+      cmocka_unit_test(test_edges),          cmocka_unit_test(test_decade_carry), cmocka_unit_test(test_ties),
+      cmocka_unit_test(test_long),           cmocka_unit_test(test_writer),       cmocka_unit_test(test_parse_field),
+      cmocka_unit_test(test_yaml_positions), cmocka_unit_test(test_yaml_errors),  cmocka_unit_test(test_yaml_load)};
   return cmocka_run_group_tests(tests, tmpdir_setup, tmpdir_teardown);
 }

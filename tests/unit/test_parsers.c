@@ -41,9 +41,7 @@ static const char *write_bytes(const char *name, const char *data, size_t n) {
   return path;
 }
 
-static const char *write_text(const char *name, const char *text) {
-  return write_bytes(name, text, strlen(text));
-}
+static const char *write_text(const char *name, const char *text) { return write_bytes(name, text, strlen(text)); }
 
 /* "@" in a needle stands for path. */
 static void expect_msg(const wvbi_error *err, const char *path, const char *needle) {
@@ -90,11 +88,9 @@ static char *nested(const char *open, const char *close, size_t d, size_t *n) {
   assert_non_null(t);
   memcpy(t, head, nh);
   size_t k = nh;
-  for (size_t i = 0; i < d; i++, k += no)
-    memcpy(t + k, open, no);
+  for (size_t i = 0; i < d; i++, k += no) memcpy(t + k, open, no);
   t[k++] = '1';
-  for (size_t i = 0; i < d; i++, k += nc)
-    memcpy(t + k, close, nc);
+  for (size_t i = 0; i < d; i++, k += nc) memcpy(t + k, close, nc);
   t[k++] = '\n';
   t[k] = '\0';
   *n = k;
@@ -124,8 +120,7 @@ static void test_yaml_nesting_limit(void **state) {
   /* block nesting in a vehicle file: line 66 opens the 65th mapping */
   char *v = malloc(70 * 160);
   size_t k = 0;
-  for (int i = 0; i < 70; i++)
-    k += (size_t)sprintf(v + k, "%*sk%d:\n", 2 * i, "", i);
+  for (int i = 0; i < 70; i++) k += (size_t)sprintf(v + k, "%*sk%d:\n", 2 * i, "", i);
   k += (size_t)sprintf(v + k, "%*s1\n", 140, "");
   expect_vehicle_error(v, k, "@:65:129: nested deeper than 64 levels, the limit of a vehicle file");
   free(v);
@@ -174,10 +169,9 @@ static void test_integer_range(void **state) {
   expect_text_error(
       "bridge:\n  model: queensferry-like\nanalysis:\n  max_records: 4294967296\n",
       "@:4:16: analysis.max_records: expected a non-negative integer up to 4294967295, found '4294967296'");
-  expect_text_error(
-      "bridge:\n  model: queensferry-like\noutput:\n  vehicle_history: [3, 9223372036854775808]\n",
-      "@:4:24: output.vehicle_history[1]: expected an integer from -9223372036854775808 to "
-      "9223372036854775807, found '9223372036854775808'");
+  expect_text_error("bridge:\n  model: queensferry-like\noutput:\n  vehicle_history: [3, 9223372036854775808]\n",
+                    "@:4:24: output.vehicle_history[1]: expected an integer from -9223372036854775808 to "
+                    "9223372036854775807, found '9223372036854775808'");
   expect_text_error("bridge:\n  model: queensferry-like\nanalysis:\n  seed: 010\n",
                     "@:4:9: analysis.seed: expected a decimal integer, found '010' (with a leading zero YAML "
                     "reads it as octal)");
@@ -202,12 +196,9 @@ static void test_named_files(void **state) {
   write_bytes("f1.csv", "mode,frequency_hz\n1,0.5\n", 24);
   char want[700];
   snprintf(want, sizeof want, "found none at %s (No such file or directory)", tmp_path("nothere.csv"));
-  expect_text_error("bridge:\n  model: import\n  import:\n    frequencies: nothere.csv\n    shapes: f1.csv\n",
-                    want);
-  snprintf(want, sizeof want, "@:5:13: bridge.import.shapes: expected a readable file, found a folder at %s",
-           dir);
-  expect_text_error(
-      "bridge:\n  model: import\n  import:\n    frequencies: f1.csv\n    shapes: shapes-folder\n", want);
+  expect_text_error("bridge:\n  model: import\n  import:\n    frequencies: nothere.csv\n    shapes: f1.csv\n", want);
+  snprintf(want, sizeof want, "@:5:13: bridge.import.shapes: expected a readable file, found a folder at %s", dir);
+  expect_text_error("bridge:\n  model: import\n  import:\n    frequencies: f1.csv\n    shapes: shapes-folder\n", want);
 }
 
 /* The modal pair given as bytes (NULs allowed); returns the import's status. */
@@ -243,13 +234,12 @@ static void test_csv_reader(void **state) {
   assert_near(m->x[1], 10.0, 0);
   wvbi_bridge_modes_free(m);
   /* CR, CRLF and LF line ends count lines alike */
-  assert_int_equal(
-      import_pair(PAIR("mode,frequency_hz\r1,0.5\r", "x_m,p_1,h_1,alpha_1\r0,0,0,0\r0,1,1,1\r"), &m, &err),
-      WVBI_EINPUT);
+  assert_int_equal(import_pair(PAIR("mode,frequency_hz\r1,0.5\r", "x_m,p_1,h_1,alpha_1\r0,0,0,0\r0,1,1,1\r"), &m, &err),
+                   WVBI_EINPUT);
   expect_msg(&err, tmp_path("bs.csv"), "@:3: x_m must be strictly increasing");
   assert_int_equal(
-      import_pair(PAIR("mode,frequency_hz\r\n1,0.5\r\n", "x_m,p_1,h_1,alpha_1\r\n0,0,0,0\r\n\r\n0,1,1,1\r\n"),
-                  &m, &err),
+      import_pair(PAIR("mode,frequency_hz\r\n1,0.5\r\n", "x_m,p_1,h_1,alpha_1\r\n0,0,0,0\r\n\r\n0,1,1,1\r\n"), &m,
+                  &err),
       WVBI_EINPUT);
   expect_msg(&err, tmp_path("bs.csv"), "@:4: x_m must be strictly increasing");
   /* a folder */
@@ -280,9 +270,8 @@ static void test_shapes_plausible(void **state) {
                    WVBI_EINPUT);
   expect_msg(&err, tmp_path("bs.csv"), "@: mode 2 (p_2, h_2, alpha_2) is zero at every node");
   /* the largest values a real deck gives are far below the bound */
-  if (import_pair(
-          PAIR(f2, "x_m,p_1,h_1,alpha_1,p_2,h_2,alpha_2\n0,0,0,0,0,0,0\n10,-0.999,0.5,0.3,0,0,1e-9\n"), &m,
-          &err))
+  if (import_pair(PAIR(f2, "x_m,p_1,h_1,alpha_1,p_2,h_2,alpha_2\n0,0,0,0,0,0,0\n10,-0.999,0.5,0.3,0,0,1e-9\n"), &m,
+                  &err))
     fail_msg("%s", err.msg);
   wvbi_bridge_modes_free(m);
 }
@@ -293,8 +282,8 @@ static void test_replay_lane(void **state) {
   static const char head_r[] = "t_s,id,type,vclass,direction,lane,x_m,e_m,speed_ms,length_m,lat_m\n"
                                ",lane,,,,,,-8.475,,,\n,lane,,,,,,-4.825,,,\n,lane,,,,,,4.825,,,\n,lane,,,,,,8.475,,,\n";
   char text[1024];
-  snprintf(text, sizeof text, "%s0,a,car,passenger,1,0,4.7,8.475,32.5,4.6,0\n1,a,car,passenger,1,1e300,37.2,8.475,32.5,4.6,0\n",
-           head_r);
+  snprintf(text, sizeof text,
+           "%s0,a,car,passenger,1,0,4.7,8.475,32.5,4.6,0\n1,a,car,passenger,1,1e300,37.2,8.475,32.5,4.6,0\n", head_r);
   const char *r = write_bytes("r.csv", text, strlen(text));
   char rpath[300];
   snprintf(rpath, sizeof rpath, "%s", r);
@@ -317,13 +306,11 @@ static void test_replay_lane(void **state) {
 /* A speed of 1e6 m/s and a vehicle jumping 500 m in one step were replayed, exit 0 and absurd ratios. */
 static void test_replay_speed_position(void **state) {
   (void)state;
-  static const char head_r[] =
-      "t_s,id,type,vclass,direction,lane,x_m,e_m,speed_ms,length_m,lat_m\n"
-      ",lane,,,,,,-8.475,,,\n,lane,,,,,,-4.825,,,\n,lane,,,,,,4.825,,,\n,lane,,,,,,8.475,,,\n";
-  const char *sp =
-      write_text("replay.yaml", "bridge:\n  model: queensferry-like\n  deck: {lanes_per_direction: 2}\n"
-                                "traffic: {kind: replay, replay: r.csv}\n"
-                                "vehicles:\n  - {match: passenger, model: car}\n");
+  static const char head_r[] = "t_s,id,type,vclass,direction,lane,x_m,e_m,speed_ms,length_m,lat_m\n"
+                               ",lane,,,,,,-8.475,,,\n,lane,,,,,,-4.825,,,\n,lane,,,,,,4.825,,,\n,lane,,,,,,8.475,,,\n";
+  const char *sp = write_text("replay.yaml", "bridge:\n  model: queensferry-like\n  deck: {lanes_per_direction: 2}\n"
+                                             "traffic: {kind: replay, replay: r.csv}\n"
+                                             "vehicles:\n  - {match: passenger, model: car}\n");
   wvbi_scenario *s = NULL;
   wvbi_error err = {0};
   if (wvbi_scenario_load(sp, &s, &err)) fail_msg("%s", err.msg);
@@ -380,8 +367,7 @@ static void test_many_errors(void **state) {
   char *t = malloc(k0 + n * ke + 1);
   assert_non_null(t);
   memcpy(t, fe, k0);
-  for (size_t i = 0; i < n; i++)
-    memcpy(t + k0 + i * ke, entry, ke);
+  for (size_t i = 0; i < n; i++) memcpy(t + k0 + i * ke, entry, ke);
   const double t0 = wvbi_core_now();
   expect_scenario_error(t, k0 + n * ke,
                         "@:11:24: bridge.fe.supports[0].x_m: expected a position on the deck [0, 100] m");
@@ -429,8 +415,7 @@ static void test_messages_one_line(void **state) {
 static void test_weighted_rms_time_step(void **state) {
   (void)state;
   double a[20], aw = -1.0;
-  for (int i = 0; i < 20; i++)
-    a[i] = 0.1 * (i % 5);
+  for (int i = 0; i < 20; i++) a[i] = 0.1 * (i % 5);
   assert_int_equal(wvbi_assess_weighted_rms(a, 20, 1e300, 'k', &aw, NULL), WVBI_OK);
   assert_near(aw, 0.0, 0); /* no band below its Nyquist frequency */
   wvbi_error err = {0};

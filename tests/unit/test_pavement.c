@@ -74,7 +74,10 @@ static void welch_add(welch *W, const float *x, const float *y, size_t n) {
   const double scale = 2.0 * W->dr / w2; /* one-sided density per cycles/m */
   for (size_t s0 = 0; s0 + W->ns <= n; s0 += W->ns / 2) {
     double mx = 0, my = 0;
-    for (size_t i = 0; i < W->ns; i++) { mx += x[s0 + i]; my += y[s0 + i]; }
+    for (size_t i = 0; i < W->ns; i++) {
+      mx += x[s0 + i];
+      my += y[s0 + i];
+    }
     mx /= (double)W->ns;
     my /= (double)W->ns;
     for (size_t i = 0; i < W->ns; i++) {
@@ -136,15 +139,23 @@ static void check_psd(double gd0, const char *road) {
       target += wvbi_pavement_psd(gd0, 0.1, 2.0, (double)k * dn);
     }
     worst = fmax(worst, fabs(est / target - 1));
-    if (fabs(est / target - 1) > 0.10) fail_msg("G_d(n0) = %g: band %g-%g cycles/m: PSD %g, target %g (%+.1f %%)", gd0, lo, 2 * lo, est, target, 100 * (est / target - 1));
+    if (fabs(est / target - 1) > 0.10)
+      fail_msg("G_d(n0) = %g: band %g-%g cycles/m: PSD %g, target %g (%+.1f %%)", gd0, lo, 2 * lo, est, target,
+               100 * (est / target - 1));
   }
   print_message("G_d(n0) = %g m^3: worst octave band %.1f %% off the ISO 8608 PSD\n", gd0, 100 * worst);
   welch_free(&W);
   wvbi_pavement_spec_free(&sp);
 }
 
-static void test_psd_class_a(void **state) { (void)state; check_psd(16e-6, "A"); }
-static void test_psd_class_b(void **state) { (void)state; check_psd(64e-6, "B"); }
+static void test_psd_class_a(void **state) {
+  (void)state;
+  check_psd(16e-6, "A");
+}
+static void test_psd_class_b(void **state) {
+  (void)state;
+  check_psd(64e-6, "B");
+}
 
 /* Magnitude-squared coherence of the two lines 2.2 m apart vs gamma^2, in
  * third-octave bands 0.02-2 cycles/m, averaged over records: within 0.05. */
@@ -194,7 +205,8 @@ static void test_coherence(void **state) {
       est = creal(sxy * conj(sxy)) / (sxx * syy);
       target /= (double)cnt;
       worst = fmax(worst, fabs(est - target));
-      if (fabs(est - target) > 0.05) fail_msg("option %d, band %.3f-%.3f: coherence %.3f, target %.3f", o, lo, hi, est, target);
+      if (fabs(est - target) > 0.05)
+        fail_msg("option %d, band %.3f-%.3f: coherence %.3f, target %.3f", o, lo, hi, est, target);
     }
     print_message("correlation option %d: worst coherence error %.3f (0.02-2 cycles/m)\n", o, worst);
     welch_free(&W);
@@ -207,7 +219,8 @@ static void test_gamma_and_bessel(void **state) {
   (void)state;
   assert_near(wvbi_pavement_gamma(0.0, 2.0), 1.0, 0);
   /* Closed form x K1(x) (A&S polynomials) against the integral K_1. */
-  for (double x = 0.013; x < 25; x *= 1.37) assert_near(wvbi_pavement_gamma(x, 2.0), x * wvbi_pavement_bessel_k(1.0, x), 3e-7);
+  for (double x = 0.013; x < 25; x *= 1.37)
+    assert_near(wvbi_pavement_gamma(x, 2.0), x * wvbi_pavement_bessel_k(1.0, x), 3e-7);
   /* K_{1/2}(x) = sqrt(pi / 2x) e^-x: gamma = e^-x for w = 1. */
   for (double x = 0.05; x < 20; x *= 1.9) assert_near(wvbi_pavement_gamma(x, 1.0), exp(-x), 1e-9);
   /* Known value K_0(1) = 0.42102443824070834, K_1(2.5) = 0.07389081634774707 */
@@ -238,8 +251,14 @@ static void test_joints(void **state) {
   size_t nd = 0, np = 0;
   for (size_t i = 0; i < s->n_points; i++) {
     const double x = s->x0 + (double)i * s->dr;
-    if (x > 5 && x < 2638) { mdeck += s->r[i]; nd++; }
-    if (x < -5) { mplat += s->r[i]; np++; }
+    if (x > 5 && x < 2638) {
+      mdeck += s->r[i];
+      nd++;
+    }
+    if (x < -5) {
+      mplat += s->r[i];
+      np++;
+    }
   }
   assert_near(mdeck / nd - mplat / np, 0.012, 0.008);
   wvbi_pavement_surface_free(s);
@@ -287,10 +306,19 @@ static void test_disk_filter(void **state) {
   welch_add(&F, fa, fa, nn);
   const double dn = 1.0 / ((double)W.ns * sp.dr);
   double raw = 0, filt = 0, raw_low = 0, filt_low = 0;
-  for (size_t k = (size_t)(1.0 / R / dn); (double)k * dn < 10.0; k++) { raw += W.sxx[k]; filt += F.sxx[k]; }
-  for (size_t k = (size_t)(0.05 / dn); (double)k * dn < 0.1; k++) { raw_low += W.sxx[k]; filt_low += F.sxx[k]; }
+  for (size_t k = (size_t)(1.0 / R / dn); (double)k * dn < 10.0; k++) {
+    raw += W.sxx[k];
+    filt += F.sxx[k];
+  }
+  for (size_t k = (size_t)(0.05 / dn); (double)k * dn < 0.1; k++) {
+    raw_low += W.sxx[k];
+    filt_low += F.sxx[k];
+  }
   double raw_hi = 0, filt_hi = 0;
-  for (size_t k = (size_t)(10.0 / dn); (double)k * dn < 30.0; k++) { raw_hi += W.sxx[k]; filt_hi += F.sxx[k]; }
+  for (size_t k = (size_t)(10.0 / dn); (double)k * dn < 30.0; k++) {
+    raw_hi += W.sxx[k];
+    filt_hi += F.sxx[k];
+  }
   /* Short waves are bridged, the more the shorter (docs/reference.md §10: the rim
    * follows the profile where its curvature is below 1/R, so on a class B road
    * the effect is a few per cent, as the paper's §5.3 finds). */
@@ -298,7 +326,7 @@ static void test_disk_filter(void **state) {
                 filt / raw, filt_hi / raw_hi, filt_low / raw_low);
   if (!(filt / raw < 0.99 && filt_hi / raw_hi < filt / raw))
     fail_msg("filtered/raw PSD: %g above 1/R, %g in 10-30 cycles/m", filt / raw, filt_hi / raw_hi);
-  assert_near(filt_low / raw_low, 1.0, 0.05);       /* long waves pass */
+  assert_near(filt_low / raw_low, 1.0, 0.05); /* long waves pass */
   welch_free(&W);
   welch_free(&F);
   wvbi_pavement_surface_free(s);
@@ -310,7 +338,11 @@ static double correlation(const float *a, const float *b, size_t n, int differen
   size_t m = 0;
   for (size_t i = differenced ? 1 : 0; i < n; i++, m++) {
     double x = differenced ? (double)a[i] - a[i - 1] : a[i], y = differenced ? (double)b[i] - b[i - 1] : b[i];
-    sa += x; sb += y; saa += x * x; sbb += y * y; sab += x * y;
+    sa += x;
+    sb += y;
+    saa += x * x;
+    sbb += y * y;
+    sab += x * y;
   }
   double ca = saa - sa * sa / m, cb = sbb - sb * sb / m, cab = sab - sa * sb / m;
   return cab / sqrt(ca * cb);

@@ -348,8 +348,8 @@ static void test_one_simulation_at_a_time(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_cached_as_parsed), cmocka_unit_test(test_rewritten_file),
-      cmocka_unit_test(test_errors_not_cached), cmocka_unit_test(test_threads),
+      cmocka_unit_test(test_cached_as_parsed),   cmocka_unit_test(test_rewritten_file),
+      cmocka_unit_test(test_errors_not_cached),  cmocka_unit_test(test_threads),
 #ifdef WVBI_SUMO
       cmocka_unit_test(test_recorded_as_parsed), cmocka_unit_test(test_one_simulation_at_a_time),
 #endif

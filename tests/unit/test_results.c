@@ -26,8 +26,12 @@ static wvbi_results_case cases[3];
 
 static void make_set(wvbi_results_set *rs) {
   for (size_t i = 0; i < 3; i++)
-    cases[i] = (wvbi_results_case){.group = 0, .iu = 0, .V = 60.0 + 20.0 * (double)i, .seed = 7,
-                                   .auto_mask = 1u << WVBI_RATIO_ACCIDENT, .target_w95 = 0.1};
+    cases[i] = (wvbi_results_case){.group = 0,
+                                   .iu = 0,
+                                   .V = 60.0 + 20.0 * (double)i,
+                                   .seed = 7,
+                                   .auto_mask = 1u << WVBI_RATIO_ACCIDENT,
+                                   .target_w95 = 0.1};
   *rs = (wvbi_results_set){.n_groups = 1, .groups = &group, .n_u = 1, .u = U, .n_cases = 3, .cases = cases};
   assert_int_equal(wvbi_results_set_alloc(rs, 4, NULL), WVBI_OK);
   for (size_t i = 0; i < 3; i++)

@@ -31,8 +31,10 @@ static void expect_error(const char *text, const char *needle) {
   const char *path = write_scenario("bad.yaml", text);
   char want[512];
   const char *at = strchr(needle, '@');
-  if (at) snprintf(want, sizeof want, "%.*s%s%s", (int)(at - needle), needle, path, at + 1);
-  else snprintf(want, sizeof want, "%s", needle);
+  if (at)
+    snprintf(want, sizeof want, "%.*s%s%s", (int)(at - needle), needle, path, at + 1);
+  else
+    snprintf(want, sizeof want, "%s", needle);
   wvbi_scenario *s = (wvbi_scenario *)0x1;
   wvbi_error err = {0};
   assert_int_equal(wvbi_scenario_load(path, &s, &err), WVBI_EINPUT);
@@ -84,8 +86,8 @@ static void test_import_relative_paths(void **state) {
   (void)state;
   write_scenario("f.csv", "mode,frequency_hz\n1,0.75\n");
   write_scenario("s.csv", "x_m,p_1,h_1,alpha_1\n0,0,0,0\n100,0,0.01,0\n200,0,0,0\n");
-  const char *path = write_scenario("imp.yaml",
-                                    "bridge:\n  model: import\n  import:\n    frequencies: f.csv\n    shapes: s.csv\n");
+  const char *path =
+      write_scenario("imp.yaml", "bridge:\n  model: import\n  import:\n    frequencies: f.csv\n    shapes: s.csv\n");
   wvbi_scenario *s = NULL;
   wvbi_error err = {0};
   if (wvbi_scenario_load(path, &s, &err)) fail_msg("%s", err.msg);
@@ -101,10 +103,12 @@ static void test_import_relative_paths(void **state) {
 static void test_syntax_and_schema_errors(void **state) {
   (void)state;
   expect_error("bridge:\n  model: [fe\n", "@:3:1: malformed YAML");
-  expect_error("bridge:\n  model: queensferry-like\n  colour: red\n", "@:3:3: bridge.colour: unknown key (expected one of: model,");
+  expect_error("bridge:\n  model: queensferry-like\n  colour: red\n",
+               "@:3:3: bridge.colour: unknown key (expected one of: model,");
   expect_error("bridge:\n  model: queensferry-like\n  damping_ratio: abc\n",
                "@:3:18: bridge.damping_ratio: expected a decimal number, found 'abc'");
-  expect_error("bridge:\n  model: suspension\n", "@:2:10: bridge.model: expected one of queensferry-like, fe, import, ccx, found 'suspension'");
+  expect_error("bridge:\n  model: suspension\n",
+               "@:2:10: bridge.model: expected one of queensferry-like, fe, import, ccx, found 'suspension'");
   expect_error("wind:\n  mean_speed_ms: 20\n", "@:1:1: bridge: required key is missing");
   expect_error("bridge: 3\n", "@:1:9: bridge: expected a mapping of keys, found '3'");
   expect_error("bridge:\n  model: queensferry-like\n  deck:\n    lanes_per_direction: -2\n",
@@ -128,16 +132,20 @@ static void test_value_errors(void **state) {
                "    ei_vertical_nm2: 1\n    ei_lateral_nm2: 1\n    gj_nm2: 1\n    supports: []\n",
                "bridge.fe.supports: expected a list of at least 1 entries, found 0");
   expect_error("bridge:\n  model: fe\n  fe:\n    length_m: 100\n    mass_kg_m: -5\n    mass_moment_kgm2_m: 1\n"
-               "    ei_vertical_nm2: 1\n    ei_lateral_nm2: 1\n    gj_nm2: 1\n    supports:\n      - {name: A1, x_m: 0, vertical: fixed}\n"
+               "    ei_vertical_nm2: 1\n    ei_lateral_nm2: 1\n    gj_nm2: 1\n    supports:\n      - {name: A1, x_m: "
+               "0, vertical: fixed}\n"
                "      - {name: A2, x_m: 120, vertical: stiff}\n",
                "@:5:16: bridge.fe.mass_kg_m: expected a value in [1, 1e+06] kg/m (a physical range), found -5");
   expect_error("bridge:\n  model: fe\n  fe:\n    length_m: 100\n    mass_kg_m: 5\n    mass_moment_kgm2_m: 1\n"
-               "    ei_vertical_nm2: 1\n    ei_lateral_nm2: 1\n    gj_nm2: 1\n    supports:\n      - {name: A1, x_m: 0, vertical: fixed}\n"
+               "    ei_vertical_nm2: 1\n    ei_lateral_nm2: 1\n    gj_nm2: 1\n    supports:\n      - {name: A1, x_m: "
+               "0, vertical: fixed}\n"
                "      - {name: A2, x_m: 120, vertical: stiff}\n",
                "@:12:25: bridge.fe.supports[1].x_m: expected a position on the deck [0, 100] m, found 120");
-  expect_error("bridge:\n  model: fe\n  fe:\n    length_m: 100\n    mass_kg_m: 5\n    mass_moment_kgm2_m: 1\n"
-               "    ei_vertical_nm2: 1\n    ei_lateral_nm2: 1\n    gj_nm2: 1\n    supports:\n      - {name: A1, x_m: 0, vertical: stiff}\n",
-               "@:11:38: bridge.fe.supports[0].vertical: expected fixed, free or a spring stiffness > 0, found 'stiff'");
+  expect_error(
+      "bridge:\n  model: fe\n  fe:\n    length_m: 100\n    mass_kg_m: 5\n    mass_moment_kgm2_m: 1\n"
+      "    ei_vertical_nm2: 1\n    ei_lateral_nm2: 1\n    gj_nm2: 1\n    supports:\n      - {name: A1, x_m: 0, "
+      "vertical: stiff}\n",
+      "@:11:38: bridge.fe.supports[0].vertical: expected fixed, free or a spring stiffness > 0, found 'stiff'");
   expect_error("bridge:\n  model: queensferry-like\npavement:\n  dr_m: 0.05\n",
                "@:4:9: pavement.dr_m: expected a spacing <= 1/(2 nN) = 0.0166667 m");
   expect_error("bridge:\n  model: queensferry-like\npavement:\n  n1_cycles_m: 40\n",
@@ -157,7 +165,7 @@ static void test_value_errors(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_default_scenario), cmocka_unit_test(test_defaults),
+      cmocka_unit_test(test_default_scenario),      cmocka_unit_test(test_defaults),
       cmocka_unit_test(test_import_relative_paths), cmocka_unit_test(test_syntax_and_schema_errors),
       cmocka_unit_test(test_value_errors),
   };

@@ -65,7 +65,8 @@ static void test_w95_sizes(void **state) {
   assert_int_equal(wvbi_results_set_alloc(&rs, n, NULL), 0);
   wvbi_rng_key key = wvbi_core_rng_key_make(5, 7, 0, 0);
   for (size_t r = 1; r <= n; r++)
-    for (int k = 0; k < WVBI_N_RATIOS; k++) wvbi_results_peak(&rs, 0, r)[k] = 0.5 + 0.1 * wvbi_core_rng_uniform(key, r, (uint64_t)k);
+    for (int k = 0; k < WVBI_N_RATIOS; k++)
+      wvbi_results_peak(&rs, 0, r)[k] = 0.5 + 0.1 * wvbi_core_rng_uniform(key, r, (uint64_t)k);
   wvbi_error err = {0};
   assert_int_equal(wvbi_results_write_tables(&rs, n, test_tmpdir, &err), 0);
   char path[128];
@@ -79,8 +80,10 @@ static void test_w95_sizes(void **state) {
     if (strcmp(t.rows[r][cr], t.rows[0][cr]) != 0) continue; /* one ratio */
     const size_t q = (size_t)strtoul(t.rows[r][cn], NULL, 10);
     assert_true(q > prev);
-    if (q <= 100) below++;
-    else assert_true((double)q <= ceil(1.05 * (double)prev) || q == n);
+    if (q <= 100)
+      below++;
+    else
+      assert_true((double)q <= ceil(1.05 * (double)prev) || q == n);
     prev = last = q;
     rows++;
   }

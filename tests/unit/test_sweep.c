@@ -48,15 +48,21 @@ static void test_lists_and_ranges(void **state) {
   assert_true(o->setup_only);
   /* refused, naming the key and the value */
   static const char *const bad[][3] = {
-      {"wind_speeds", "101", "wind_speeds"},   {"wind_speeds", "10,10", "wind_speeds"},
-      {"speeds_kmh", "0", "speeds_kmh"},       {"records", "0", "records"},
-      {"threads", "0", "threads"},             {"roads", "A,Z", "roads"},
-      {"correlations", "full,full", "full"},   {"resume", "maybe", "maybe"},
-      {"out", "/", "root"},                    {"no_such_key", "1", "unknown option 'no_such_key'"},
+      {"wind_speeds", "101", "wind_speeds"},
+      {"wind_speeds", "10,10", "wind_speeds"},
+      {"speeds_kmh", "0", "speeds_kmh"},
+      {"records", "0", "records"},
+      {"threads", "0", "threads"},
+      {"roads", "A,Z", "roads"},
+      {"correlations", "full,full", "full"},
+      {"resume", "maybe", "maybe"},
+      {"out", "/", "root"},
+      {"no_such_key", "1", "unknown option 'no_such_key'"},
   };
   for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
     if (set(q, bad[i][0], bad[i][1], &err) != WVBI_EINPUT) fail_msg("%s = %s accepted", bad[i][0], bad[i][1]);
-    if (!strstr(err.msg, bad[i][2])) fail_msg("%s = %s: '%s' does not name %s", bad[i][0], bad[i][1], err.msg, bad[i][2]);
+    if (!strstr(err.msg, bad[i][2]))
+      fail_msg("%s = %s: '%s' does not name %s", bad[i][0], bad[i][1], err.msg, bad[i][2]);
   }
   char file[128];
   snprintf(file, sizeof file, "%s/a-file", test_tmpdir);

@@ -301,7 +301,8 @@ static void expect_replay_error(const char *rows, const char *needle) {
   snprintf(text, sizeof text, "%s%s", rec_header, rows);
   const char *csv = write_file("rec.csv", text);
   char yaml[512];
-  snprintf(yaml, sizeof yaml, "traffic:\n  kind: replay\n  replay: %s\nvehicles:\n  - {match: truck, model: truck12}\n", csv);
+  snprintf(yaml, sizeof yaml, "traffic:\n  kind: replay\n  replay: %s\nvehicles:\n  - {match: truck, model: truck12}\n",
+           csv);
   wvbi_scenario *s = scenario("", yaml);
   wvbi_traffic_source src;
   wvbi_error err = {0};
@@ -323,18 +324,26 @@ static void test_replay_errors(void **state) {
                       "3: t_s: expected rows in the order");
   expect_replay_error("0.1,a,truck,truck,1,0,-333,12.125,25,13.45,0\n0.1,a,truck,truck,1,0,-330,12.125,25,13.45,0\n",
                       "3: id: vehicle 'a' is a second time in the step at t = 0.10000000000000001 s");
-  expect_replay_error("0.1,a,truck,truck,0,0,-333,12.125,25,13.45,0\n", "2: direction: expected 1 (towards A2) or -1, found 0");
-  expect_replay_error("0.1,a,truck,truck,1,0.5,-333,12.125,25,13.45,0\n", "2: lane: expected a lane index, an integer in [0, 999], found 0.5");
-  expect_replay_error("0.1,a,truck,truck,1,0,-400,12.125,25,13.45,0\n", "2: x_m: expected a position on this scenario's road");
-  expect_replay_error("0.1,a,truck,truck,1,0,-333,21,25,13.45,0\n", "2: e_m: expected an eccentricity within half the deck width");
-  expect_replay_error("0.1,a,truck,truck,1,0,-333,12.125,nan,13.45,0\n", "2: column 'speed_ms': expected a decimal number, found 'nan'");
-  expect_replay_error("0.1,a,truck,truck,1,0,-333,12.125,25,0,0\n", "2: length_m: expected a vehicle length in [0.1, 60] m, found 0");
+  expect_replay_error("0.1,a,truck,truck,0,0,-333,12.125,25,13.45,0\n",
+                      "2: direction: expected 1 (towards A2) or -1, found 0");
+  expect_replay_error("0.1,a,truck,truck,1,0.5,-333,12.125,25,13.45,0\n",
+                      "2: lane: expected a lane index, an integer in [0, 999], found 0.5");
+  expect_replay_error("0.1,a,truck,truck,1,0,-400,12.125,25,13.45,0\n",
+                      "2: x_m: expected a position on this scenario's road");
+  expect_replay_error("0.1,a,truck,truck,1,0,-333,21,25,13.45,0\n",
+                      "2: e_m: expected an eccentricity within half the deck width");
+  expect_replay_error("0.1,a,truck,truck,1,0,-333,12.125,nan,13.45,0\n",
+                      "2: column 'speed_ms': expected a decimal number, found 'nan'");
+  expect_replay_error("0.1,a,truck,truck,1,0,-333,12.125,25,0,0\n",
+                      "2: length_m: expected a vehicle length in [0.1, 60] m, found 0");
   expect_replay_error(",lane,,,,,,12.125,,,\n0.1,a,truck,truck,1,0,-333,8.475,25,13.45,0\n",
                       "3: e_m: expected the eccentricity of one of the road's lanes");
-  expect_replay_error("0.1,a,truck,truck,1,0,-333,12.125,25,13.45,0\n,lane,,,,,,12.125,,,\n", "3: t_s: expected a time");
+  expect_replay_error("0.1,a,truck,truck,1,0,-333,12.125,25,13.45,0\n,lane,,,,,,12.125,,,\n",
+                      "3: t_s: expected a time");
   /* the earlier, network-bound format */
   char text[512];
-  snprintf(text, sizeof text, "t_s,id,type,vclass,edge,lane,pos_m,speed_ms,lat_m,length_m\n0,a,truck,truck,west_f,0,6.7,25,0,13.45\n");
+  snprintf(text, sizeof text,
+           "t_s,id,type,vclass,edge,lane,pos_m,speed_ms,lat_m,length_m\n0,a,truck,truck,west_f,0,6.7,25,0,13.45\n");
   const char *csv = write_file("old.csv", text);
   char yaml[512];
   snprintf(yaml, sizeof yaml, "traffic:\n  kind: replay\n  replay: %s\n", csv);
@@ -352,10 +361,11 @@ static void test_replay_errors(void **state) {
 static void test_replay_lanes(void **state) {
   (void)state;
   char text[4096];
-  snprintf(text, sizeof text,
-           "%s,lane,,,,,,-12.125,,,\n,lane,,,,,,-4.825,,,\n,lane,,,,,,4.825,,,\n,lane,,,,,,15.775,,,\n,lane,,,,,,12.125,,,\n"
-           "0.1,a,truck,truck,1,0,-333,12.125,25,13.45,0\n0.2,a,truck,truck,1,0,-330.5,12.125,25,13.45,0\n",
-           rec_header);
+  snprintf(
+      text, sizeof text,
+      "%s,lane,,,,,,-12.125,,,\n,lane,,,,,,-4.825,,,\n,lane,,,,,,4.825,,,\n,lane,,,,,,15.775,,,\n,lane,,,,,,12.125,,,\n"
+      "0.1,a,truck,truck,1,0,-333,12.125,25,13.45,0\n0.2,a,truck,truck,1,0,-330.5,12.125,25,13.45,0\n",
+      rec_header);
   const char *csv = write_file("lanes.csv", text);
   char yaml[512];
   snprintf(yaml, sizeof yaml, "traffic:\n  kind: replay\n  replay: %s\n", csv);
@@ -467,7 +477,8 @@ static void test_surface_on_lanes(void **state) {
     assert_true(wvbi_pavement_spec_find_line(&sp, m->road_e[i] + b) >= 0);
   }
   /* pairs: across the 4.2 m lane's neighbour, from the partial lane to the far kerb lane */
-  const double pairs[3][2] = {{ef[2] + b, ef[1] - b}, {ef[0] + 3.3 - b, ef[1] + b}, {ef[0] + 3.3 + b, -(3.0 + 1.825 + 7.3) - b}};
+  const double pairs[3][2] = {
+      {ef[2] + b, ef[1] - b}, {ef[0] + 3.3 - b, ef[1] + b}, {ef[0] + 3.3 + b, -(3.0 + 1.825 + 7.3) - b}};
   coh c[3];
   for (int p = 0; p < 3; p++) coh_init(&c[p], 16384);
   for (uint64_t rec = 1; rec <= 4; rec++) {
@@ -475,7 +486,8 @@ static void test_surface_on_lanes(void **state) {
     assert_int_equal(wvbi_pavement_surface_generate(&sp, rec, &sf, &err), 0);
     const size_t i0 = (size_t)(340.0 / sp.dr), n = (size_t)(2643.0 / sp.dr);
     for (int p = 0; p < 3; p++) {
-      const long la = wvbi_pavement_spec_find_line(&sp, pairs[p][0]), lb = wvbi_pavement_spec_find_line(&sp, pairs[p][1]);
+      const long la = wvbi_pavement_spec_find_line(&sp, pairs[p][0]),
+                 lb = wvbi_pavement_spec_find_line(&sp, pairs[p][1]);
       assert_true(la >= 0 && lb >= 0);
       coh_add(&c[p], sf->r + (size_t)la * sf->n_points + i0, sf->r + (size_t)lb * sf->n_points + i0, n);
     }
@@ -503,9 +515,11 @@ static void test_surface_on_lanes(void **state) {
       worst = fmax(worst, fabs(est - target));
       const double sd = sqrt(2.0 * target * (1 - target) * (1 - target) / (0.9 * segs * (double)cnt));
       if (fabs(est - target) > 4 * sd + 0.01)
-        fail_msg("lines %.3f m apart, band %.3f-%.3f: coherence %.3f, target %.3f (sd %.3f)", dy, lo, hi, est, target, sd);
+        fail_msg("lines %.3f m apart, band %.3f-%.3f: coherence %.3f, target %.3f (sd %.3f)", dy, lo, hi, est, target,
+                 sd);
     }
-    print_message("wheel lines %.3f m apart on the mapped lanes: worst coherence error %.3f (0.02-2 cycles/m)\n", dy, worst);
+    print_message("wheel lines %.3f m apart on the mapped lanes: worst coherence error %.3f (0.02-2 cycles/m)\n", dy,
+                  worst);
     coh_free(&c[p]);
   }
   wvbi_pavement_spec_free(&sp);

@@ -28,19 +28,18 @@ __attribute__((unused)) static int tmpdir_teardown(void **state) {
 }
 
 /* |a - b| <= tol, with both values in the failure message. */
-#define assert_near(a, b, tol)                                                            \
-  do {                                                                                    \
-    double a_ = (a), b_ = (b), t_ = (tol);                                                \
-    if (!(fabs(a_ - b_) <= t_))                                                           \
-      fail_msg("%s = %.17g, expected %s = %.17g within %g", #a, a_, #b, b_, t_);          \
+#define assert_near(a, b, tol)                                                                                         \
+  do {                                                                                                                 \
+    double a_ = (a), b_ = (b), t_ = (tol);                                                                             \
+    if (!(fabs(a_ - b_) <= t_)) fail_msg("%s = %.17g, expected %s = %.17g within %g", #a, a_, #b, b_, t_);             \
   } while (0)
 
 /* |a/b - 1| <= rel. */
-#define assert_rel(a, b, rel)                                                             \
-  do {                                                                                    \
-    double a_ = (a), b_ = (b), r_ = (rel);                                                \
-    if (!(fabs(a_ / b_ - 1.0) <= r_))                                                     \
-      fail_msg("%s = %.10g, expected %s = %.10g within %g %%", #a, a_, #b, b_, 100 * r_); \
+#define assert_rel(a, b, rel)                                                                                          \
+  do {                                                                                                                 \
+    double a_ = (a), b_ = (b), r_ = (rel);                                                                             \
+    if (!(fabs(a_ / b_ - 1.0) <= r_))                                                                                  \
+      fail_msg("%s = %.10g, expected %s = %.10g within %g %%", #a, a_, #b, b_, 100 * r_);                              \
   } while (0)
 
 #endif

@@ -49,7 +49,8 @@ static void test_distribution(void **state) {
     s2 += v[k].mass * v[k].mass;
   }
   const double sm = s / (double)n, ssd = sqrt((s2 - s * s / (double)n) / (double)(n - 1));
-  print_message("drawn masses of %zu trucks: mean %.0f kg (distribution %.0f), sd %.0f kg (%.0f)\n", n, sm, mean, ssd, sd);
+  print_message("drawn masses of %zu trucks: mean %.0f kg (distribution %.0f), sd %.0f kg (%.0f)\n", n, sm, mean, ssd,
+                sd);
   assert_rel(sm, mean, 0.03);
   assert_rel(ssd, sd, 0.03);
   for (size_t k = 0; k < base.n_variants; k++)
@@ -73,7 +74,8 @@ static void test_payload_model(void **state) {
   (void)state;
   wvbi_vehicle_model e, f;
   wvbi_error err = {0};
-  if (wvbi_vehicle_model_load("truck12-payload@empty", &e, &err) || wvbi_vehicle_model_load("truck12-payload@full", &f, &err))
+  if (wvbi_vehicle_model_load("truck12-payload@empty", &e, &err) ||
+      wvbi_vehicle_model_load("truck12-payload@full", &f, &err))
     fail_msg("%s", err.msg);
   const double mb = 4480, mp = 10500, hp = 1.0, D = mp * hp / (mb + mp);
   assert_near(f.mass - e.mass, mp, 1e-9);
@@ -122,13 +124,15 @@ static const char *write_file(const char *name, const char *text) {
 
 static void expect_error(const char *variants, const char *topology, const char *suffix, const char *needle) {
   char text[4096];
-  snprintf(text, sizeof text,
-           "topology: %s\nbody_mass_kg: 4480\npitch_inertia_kgm2: 5516\nroll_inertia_kgm2: 337.25\nfront_wheel_mass_kg: 800\n"
-           "rear_wheel_mass_kg: 710\nfront_axle_m: 3.0\nrear_axle_m: 5.0\nhalf_track_m: 1.1\nsuspension_height_m: 0.75\n"
-           "upper_vertical_stiffness_n_m: 399.0e3\nupper_lateral_stiffness_n_m: 299.0e3\nfront_upper_damping_ns_m: 23.21e3\n"
-           "rear_upper_damping_ns_m: 5.18e3\ntyre_vertical_stiffness_n_m: 351.0e3\ntyre_lateral_stiffness_n_m: 121.0e3\n"
-           "tyre_damping_ns_m: 0.8e3\nmass_kg: 500\nstiffness_n_m: 2e5\ndamping_ns_m: 1e3\nvariants:\n%s",
-           topology, variants);
+  snprintf(
+      text, sizeof text,
+      "topology: %s\nbody_mass_kg: 4480\npitch_inertia_kgm2: 5516\nroll_inertia_kgm2: 337.25\nfront_wheel_mass_kg: "
+      "800\n"
+      "rear_wheel_mass_kg: 710\nfront_axle_m: 3.0\nrear_axle_m: 5.0\nhalf_track_m: 1.1\nsuspension_height_m: 0.75\n"
+      "upper_vertical_stiffness_n_m: 399.0e3\nupper_lateral_stiffness_n_m: 299.0e3\nfront_upper_damping_ns_m: 23.21e3\n"
+      "rear_upper_damping_ns_m: 5.18e3\ntyre_vertical_stiffness_n_m: 351.0e3\ntyre_lateral_stiffness_n_m: 121.0e3\n"
+      "tyre_damping_ns_m: 0.8e3\nmass_kg: 500\nstiffness_n_m: 2e5\ndamping_ns_m: 1e3\nvariants:\n%s",
+      topology, variants);
   char name[320];
   snprintf(name, sizeof name, "%s%s", write_file("v.yaml", text), suffix);
   wvbi_vehicle_model m;
@@ -146,9 +150,12 @@ static void test_variant_errors(void **state) {
                "variants[1]: the name a is taken by variants[0]");
   expect_error("  - {name: a, probability: 0}\n  - {name: b, probability: 1}\n", "twelve-dof", "",
                "variants[0] (a): probability: expected a value in (0, 1]");
-  expect_error("  - {name: a, probability: 1, payload_kg: -5}\n", "twelve-dof", "", "variants[0] (a): payload_kg: expected");
-  expect_error("  - {name: a, probability: 1, payload_depth_m: 9}\n", "twelve-dof", "", "payload_depth_m: expected values");
-  expect_error("  - {name: a, probability: 1, reference_area_m2: 0}\n", "twelve-dof", "", "reference_area_m2: expected a value in (0, 200]");
+  expect_error("  - {name: a, probability: 1, payload_kg: -5}\n", "twelve-dof", "",
+               "variants[0] (a): payload_kg: expected");
+  expect_error("  - {name: a, probability: 1, payload_depth_m: 9}\n", "twelve-dof", "",
+               "payload_depth_m: expected values");
+  expect_error("  - {name: a, probability: 1, reference_area_m2: 0}\n", "twelve-dof", "",
+               "reference_area_m2: expected a value in (0, 200]");
   expect_error(two, "twelve-dof", "@heavy", "no variant 'heavy'");
   expect_error(two, "quarter-car", "", "variants: only twelve-dof vehicles carry a payload");
 }

@@ -25,7 +25,11 @@ static wvbi_wind_spec make_spec(double U) {
   memset(&sp, 0, sizeof sp);
   sp.U = U;
   const double In[3] = {0.11, 0.08, 0.06}, Ln[3] = {108, 54, 30}, Cn[3] = {10, 6.5, 6.5};
-  for (int c = 0; c < 3; c++) { sp.intensity[c] = In[c]; sp.length[c] = Ln[c]; sp.decay[c] = Cn[c]; }
+  for (int c = 0; c < 3; c++) {
+    sp.intensity[c] = In[c];
+    sp.length[c] = Ln[c];
+    sp.decay[c] = Cn[c];
+  }
   sp.duration = 600.0;
   sp.dt = 0.01;
   sp.cutoff_hz = 5.0;
@@ -60,7 +64,9 @@ static int teardown(void **state) {
   return 0;
 }
 
-static const float *series(const wvbi_wind_record *r, int c, size_t j) { return r->turb + ((size_t)c * r->n_points + j) * r->n_steps; }
+static const float *series(const wvbi_wind_record *r, int c, size_t j) {
+  return r->turb + ((size_t)c * r->n_points + j) * r->n_steps;
+}
 
 /* Largest |a - b| over a record relative to the std of a, worst component. */
 static double record_diff(const wvbi_wind_record *a, const wvbi_wind_record *b) {
@@ -69,7 +75,10 @@ static double record_diff(const wvbi_wind_record *a, const wvbi_wind_record *b) 
   for (int c = 0; c < 3; c++) {
     const float *p = series(a, c, 0), *q = series(b, c, 0);
     double s2 = 0, dmax = 0;
-    for (size_t i = 0; i < n; i++) { s2 += (double)p[i] * p[i]; dmax = fmax(dmax, fabs((double)p[i] - q[i])); }
+    for (size_t i = 0; i < n; i++) {
+      s2 += (double)p[i] * p[i];
+      dmax = fmax(dmax, fabs((double)p[i] - q[i]));
+    }
     worst = fmax(worst, dmax / sqrt(s2 / n));
   }
   return worst;
@@ -88,12 +97,18 @@ static double check_mean_and_sigma(const wvbi_wind_record *rec, const double In[
     size_t n = 0;
     for (size_t j = 0; j < rec->n_points; j++) {
       const float *f = series(rec, c, j);
-      for (size_t i = 0; i < rec->n_steps; i++) { s1 += f[i]; s2 += (double)f[i] * f[i]; n++; }
+      for (size_t i = 0; i < rec->n_steps; i++) {
+        s1 += f[i];
+        s2 += (double)f[i] * f[i];
+        n++;
+      }
     }
     const double mean = s1 / n, sigma = sqrt(s2 / n - mean * mean), target = In[c] * rec->U;
-    if (!(fabs(mean) <= 1e-5 * sigma)) fail_msg("%s component %d: mean %g, expected 0 within 1e-5 sigma", label, c, mean);
+    if (!(fabs(mean) <= 1e-5 * sigma))
+      fail_msg("%s component %d: mean %g, expected 0 within 1e-5 sigma", label, c, mean);
     worst = fmax(worst, fabs(sigma / target - 1));
-    if (!(fabs(sigma / target - 1) <= 0.10)) fail_msg("%s component %d: sigma %.3f, target %.3f", label, c, sigma, target);
+    if (!(fabs(sigma / target - 1) <= 0.10))
+      fail_msg("%s component %d: sigma %.3f, target %.3f", label, c, sigma, target);
   }
   return worst;
 }
@@ -108,18 +123,26 @@ typedef struct welch {
   double dt, df, w2, *w, *bx;
   fftw_complex *fx;
   fftw_plan plan;
-  double complex *X;        /* X[j * kmax + k] of the current segment */
+  double complex *X;         /* X[j * kmax + k] of the current segment */
   double *S, *Sa, *Sb, *Sab; /* S[k]; Sa[q * kmax + k] ... */
 } welch;
 
 static void welch_init(welch *W, size_t ns, double dt, double f_hi, size_t M, size_t nclass, const size_t *psd_pts,
                        size_t npsd) {
   memset(W, 0, sizeof *W);
-  W->ns = ns; W->dt = dt; W->df = 1.0 / ((double)ns * dt); W->M = M; W->nclass = nclass;
-  W->psd_pts = psd_pts; W->npsd = npsd;
+  W->ns = ns;
+  W->dt = dt;
+  W->df = 1.0 / ((double)ns * dt);
+  W->M = M;
+  W->nclass = nclass;
+  W->psd_pts = psd_pts;
+  W->npsd = npsd;
   W->kmax = (size_t)(f_hi / W->df);
   W->w = malloc(ns * sizeof *W->w);
-  for (size_t i = 0; i < ns; i++) { W->w[i] = 0.5 - 0.5 * cos(2 * M_PI * (double)i / (double)ns); W->w2 += W->w[i] * W->w[i]; }
+  for (size_t i = 0; i < ns; i++) {
+    W->w[i] = 0.5 - 0.5 * cos(2 * M_PI * (double)i / (double)ns);
+    W->w2 += W->w[i] * W->w[i];
+  }
   W->bx = fftw_malloc(ns * sizeof *W->bx);
   W->fx = fftw_malloc((ns / 2 + 1) * sizeof *W->fx);
   W->plan = fftw_plan_dft_r2c_1d((int)ns, W->bx, W->fx, FFTW_ESTIMATE);
@@ -134,7 +157,12 @@ static void welch_free(welch *W) {
   fftw_destroy_plan(W->plan);
   fftw_free(W->bx);
   fftw_free(W->fx);
-  free(W->w); free(W->X); free(W->S); free(W->Sa); free(W->Sb); free(W->Sab);
+  free(W->w);
+  free(W->X);
+  free(W->S);
+  free(W->Sa);
+  free(W->Sb);
+  free(W->Sab);
 }
 
 static void welch_add(welch *W, const wvbi_wind_record *r, int c, const wvbi_wind_spec *sp, pair_class_fn class_of) {
@@ -177,7 +205,8 @@ static double psd_worst(const welch *W, int c, double U, double sigma, double L,
       tgt += wvbi_wind_spectrum(c, (double)k * W->df, U, sigma, L);
     }
     worst = fmax(worst, fabs(est / tgt - 1));
-    if (!(fabs(est / tgt - 1) <= tol)) fail_msg("component %d band %g-%g Hz: PSD %g, target %g", c, lo, 2 * lo, est, tgt);
+    if (!(fabs(est / tgt - 1) <= tol))
+      fail_msg("component %d band %g-%g Hz: PSD %g, target %g", c, lo, 2 * lo, est, tgt);
   }
   return worst;
 }
@@ -245,7 +274,8 @@ static void check_targets(const wvbi_wind_factors *f, wvbi_wind_record *const *g
     const double wp = psd_worst(&W[c], c, U0, In[c] * U0, Ln[c], 1.0, 0.25);
     double wc = 0;
     for (int q = 0; q < 2; q++) wc = fmax(wc, coh_worst(&W[c], q, sep[q], Cn[c], U0, 0.1));
-    print_message("%s component %d: worst PSD band error %.1f %%, worst coherence error %.3f\n", label, c, 100 * wp, wc);
+    print_message("%s component %d: worst PSD band error %.1f %%, worst coherence error %.3f\n", label, c, 100 * wp,
+                  wc);
     welch_free(&W[c]);
   }
 }
@@ -391,7 +421,10 @@ static void test_points_off_the_line(void **state) {
   }
   wvbi_wind_factors_free(f);
   /* The same offset everywhere: on a line. */
-  for (size_t j = 0; j < M; j++) { sp.y[j] = 24.0; sp.z[j] = -3.5; }
+  for (size_t j = 0; j < M; j++) {
+    sp.y[j] = 24.0;
+    sp.z[j] = -3.5;
+  }
   wvbi_wind_spec line = sp;
   line.y = line.z = NULL;
   wvbi_wind_factors *fo = NULL, *fl = NULL;
@@ -413,7 +446,9 @@ static double corr_increments(const float *a, const float *b, size_t n) {
   double sab = 0, saa = 0, sbb = 0;
   for (size_t i = 1; i < n; i++) {
     double x = (double)a[i] - a[i - 1], y = (double)b[i] - b[i - 1];
-    sab += x * y; saa += x * x; sbb += y * y;
+    sab += x * y;
+    saa += x * x;
+    sbb += y * y;
   }
   return sab / sqrt(saa * sbb);
 }
@@ -462,7 +497,10 @@ static void test_still_air_and_close_points(void **state) {
    * bit for bit; the point 5 m away differs. */
   sp.U = 30.0;
   sp.n_points = 4;
-  sp.x[0] = 0.0; sp.x[1] = 1e-300; sp.x[2] = 2e-300; sp.x[3] = 5.0;
+  sp.x[0] = 0.0;
+  sp.x[1] = 1e-300;
+  sp.x[2] = 2e-300;
+  sp.x[3] = 5.0;
   sp.duration = 120;
   assert_int_equal(wvbi_wind_factors_create(&sp, &f, NULL), 0);
   assert_int_equal(wvbi_wind_record_generate(f, 1, &r, NULL), 0);
