@@ -332,12 +332,7 @@ int sweep_write_results(sweep_plan *p, wvbi_sweep_report *rep, wvbi_error *err) 
   if (n == 0) return wvbi_error_set(err, WVBI_EIO, "stopped before the first record finished: nothing written");
   remove_results(p->o->out);
   rep->n_records = n;
-  wvbi_results_set rs = {.n_groups = p->n_groups,
-                         .groups = p->groups,
-                         .n_u = p->o->n_u,
-                         .u = p->o->u,
-                         .n_cases = p->n_cases,
-                         .cases = p->rcases};
+  wvbi_results_set rs = sweep_plan_results(p);
   size_t n_lines = 0;
   int comparison = 0;
   int rc = sweep_load_peaks(p, n, &rs, &rep->steps_at_max_iter, &rep->analyses_at_max_iter, err);

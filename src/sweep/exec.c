@@ -250,12 +250,7 @@ static void analyse(exec_ctx *c, size_t i, size_t r, wvbi_study *st, const wvbi_
   sweep_plan *p = c->p;
   char prefix[SWEEP_PATH + 300] = "";
   if (p->o->details) {
-    wvbi_results_set view = {.n_groups = p->n_groups,
-                             .groups = p->groups,
-                             .n_u = p->o->n_u,
-                             .u = p->o->u,
-                             .n_cases = p->n_cases,
-                             .cases = p->rcases};
+    wvbi_results_set view = sweep_plan_results(p);
     char label[128];
     wvbi_results_case_label(&view, i, label, sizeof label);
     snprintf(prefix, sizeof prefix, "%s/histories/%s_r%zu_", p->o->out, label, r);
@@ -589,12 +584,7 @@ static int run_round(exec_ctx *c, size_t first, size_t n_rec, int threads, wvbi_
 static int targets_met(const sweep_plan *p, size_t n_rec, wvbi_error *err) {
   int met = 0;
   if (p->rank == 0) {
-    wvbi_results_set rs = {.n_groups = p->n_groups,
-                           .groups = p->groups,
-                           .n_u = p->o->n_u,
-                           .u = p->o->u,
-                           .n_cases = p->n_cases,
-                           .cases = p->rcases};
+    wvbi_results_set rs = sweep_plan_results(p);
     if (sweep_load_peaks(p, n_rec, &rs, NULL, NULL, err) == WVBI_OK) met = wvbi_results_targets_met(&rs, n_rec);
     wvbi_results_set_free(&rs);
   }

@@ -204,6 +204,15 @@ int sweep_plan_make(const wvbi_sweep_options *o, sweep_plan *p, wvbi_error *err)
   return rc;
 }
 
+wvbi_results_set sweep_plan_results(const sweep_plan *p) {
+  return (wvbi_results_set){.n_groups = p->n_groups,
+                            .groups = p->groups,
+                            .n_u = p->o->n_u,
+                            .u = p->o->u,
+                            .n_cases = p->n_cases,
+                            .cases = p->rcases};
+}
+
 void sweep_plan_free(sweep_plan *p) {
   for (size_t k = 0; p->scns && k < p->n_scn; k++) {
     sweep_scn *sc = &p->scns[k];

@@ -72,6 +72,9 @@ typedef struct sweep_plan {
 /* plan.c: scenarios, axes, cases and their folders (rank 0 makes them). */
 int sweep_plan_make(const wvbi_sweep_options *o, sweep_plan *p, wvbi_error *err);
 void sweep_plan_free(sweep_plan *p);
+/* The plan's groups, wind speeds and cases as a results set, without peaks
+ * (wvbi_results_set_alloc gives it its own). */
+wvbi_results_set sweep_plan_results(const sweep_plan *p);
 /* Path of an analysis file of case i on record r: r0001<suffix>. */
 void sweep_path(const sweep_plan *p, size_t i, size_t r, const char *suffix, char *buf, size_t n);
 int sweep_exists(const char *path);
