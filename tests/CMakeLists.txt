@@ -53,6 +53,9 @@ add_test(NAME cli_baselines COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_baselin
 set_tests_properties(cli_baselines PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME cli_long_ids COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_long_ids.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_long_ids PROPERTIES LABELS cli TIMEOUT 300)
+# SUMO's clock: a sumocfg's begin, traffic.warmup_s, an empty window (issue 28, item 7).
+add_test(NAME cli_clock COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_clock.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_clock PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME cli_stale COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_stale.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_stale PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME cli_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_check.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})

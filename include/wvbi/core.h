@@ -25,7 +25,8 @@
   X(WVBI_ENOMEM, -2, "out of memory")                                                                                  \
   X(WVBI_EIO, -3, "input/output error")                                                                                \
   X(WVBI_ENUMERIC, -4, "numerical failure")                                                                            \
-  X(WVBI_EINTERNAL, -5, "internal error")
+  X(WVBI_EINTERNAL, -5, "internal error")                                                                              \
+  X(WVBI_EEMPTY, -6, "no traffic in the analysis window")
 
 enum wvbi_status {
 #define WVBI_X_ENUM(name, code, text) name = code,

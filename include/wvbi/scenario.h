@@ -180,6 +180,7 @@ typedef struct wvbi_scenario {
     char *replay;        /* replay: resolved path */
     size_t max_vehicles; /* Most vehicles on the road at once (sumo, replay). Default: 512. */
     int sumo_port;       /* 0: libsumo in process; > 0: attach to sumo(-gui) on this port (libtraci). */
+    double warmup;       /* sumo: SUMO runs this long from its begin before the analysis starts [s]. Default: 0. */
     struct {
       int active;             /* a policy is given */
       double wind_threshold;  /* applies when the mean wind U >= this [m/s]. Default: 0 */

@@ -538,6 +538,8 @@ static void resolve_traffic(resolve_ctx *c, const raw_traffic *t) {
   if (t->sumo_port) s->traffic.sumo_port = (int)*t->sumo_port;
   need(c, s->traffic.sumo_port >= 0 && s->traffic.sumo_port < 65536, "traffic.sumo_port",
        "expected a port 1..65535, found %d", s->traffic.sumo_port);
+  s->traffic.warmup = GET(t->warmup_s, 0.0);
+  in(c, s->traffic.warmup, "traffic.warmup_s", 0, 0, 86400, "s");
   if (t->policy) {
     s->traffic.policy.active = 1;
     s->traffic.policy.wind_threshold = GET(t->policy->wind_threshold_ms, 0.0);

@@ -128,6 +128,7 @@ typedef struct raw_traffic {
   char *replay;
   unsigned *max_vehicles;
   unsigned *sumo_port;
+  double *warmup_s;
   raw_policy *policy;
   raw_counts *counts;
 } raw_traffic;

@@ -189,6 +189,7 @@ static const cyaml_schema_field_t traffic_fields[] = {
     CYAML_FIELD_STRING_PTR("replay", OPT, raw_traffic, replay, 1, 4096),
     CYAML_FIELD_UINT_PTR("max_vehicles", OPTP, raw_traffic, max_vehicles),
     CYAML_FIELD_UINT_PTR("sumo_port", OPTP, raw_traffic, sumo_port),
+    CYAML_FIELD_FLOAT_PTR("warmup_s", OPTP, raw_traffic, warmup_s),
     CYAML_FIELD_MAPPING_PTR("policy", OPTP, raw_traffic, policy, policy_fields),
     CYAML_FIELD_MAPPING_PTR("counts", OPTP, raw_traffic, counts, counts_fields),
     CYAML_FIELD_END};

@@ -393,6 +393,14 @@ int wvbi_study_analyse(wvbi_study *st, const wvbi_record *rec, double speed_kmh,
   if (t_dynamics < 0) t_dynamics = wvbi_core_now();
   out->seconds[0] = t_dynamics - t0;
   if (rc) goto done;
+  if (out->n_vehicles == 0 && (s->traffic.kind == WVBI_TRAFFIC_SUMO || s->traffic.kind == WVBI_TRAFFIC_REPLAY)) {
+    /* no vehicle is not "ratios of 0": the window is empty (a sumocfg's begin, a short window, a closed road) */
+    rc = wvbi_error_set(err, WVBI_EEMPTY,
+                        "%s: no vehicle was on the modelled road in the analysis window (%g s from SUMO's begin + "
+                        "traffic.warmup_s): an empty window has no vehicle ratios",
+                        s->path, t_end);
+    goto done;
+  }
   out->steps_at_max_iter = wvbi_engine_unconverged_steps(e, NULL);
   if (src.ops->report) src.ops->report(src.state, out->traffic_report, sizeof out->traffic_report);
   out->duration = t_end;

@@ -159,12 +159,53 @@ static void build_offer(const wvbi_scenario *s, const char *csv, replay_build *b
 /* SUMO's vehicles on the road into snapshot `out`. Vehicles new to the run
  * are numbered in the order of the snapshot, after those the policy turns
  * away in it. */
+/* Operator policy: classes closed to the deck are turned away on the approach
+ * platform. 1 when st (mapped as mv, known as *kn or not yet) was, 0 when
+ * not, -1 out of memory. */
+static int turn_away(sumo_src *c, const wvbi_sumo_state *st, const wvbi_traffic_mapped *mv, known **kn) {
+  if (!c->closing || !(mv->direction > 0 ? mv->x < 0.0 : mv->x > c->map->road.length) || !is_closed(c, st->vclass))
+    return 0;
+  if (!*kn && !(*kn = wvbi_traffic_ids_lookup(&c->ids, st->id, 1))) return -1;
+  (*kn)->turned_away = 1;
+  char msg[512] = "";
+  c->api->remove(st->id, msg, sizeof msg);
+  return 1;
+}
+
+/* SUMO run from its begin for traffic.warmup_s, one step at a time with the
+ * policy in force, before the analysis's first snapshot; c->t0, the SUMO
+ * time of the analysis's 0, is then its begin + the warm-up. */
+static int warm_up(sumo_src *c, wvbi_error *err) {
+  const double begin = c->api->time(), until = begin + c->s->traffic.warmup;
+  char msg[512] = "";
+  while (c->api->time() < until - 1e-9) {
+    const double t0 = wvbi_core_now();
+    const int step = c->api->step_to(0.0, msg, sizeof msg);
+    c->sumo_seconds += wvbi_core_now() - t0;
+    if (step) return wvbi_error_set(err, WVBI_EINPUT, "SUMO: %s", msg);
+    for (size_t g = 0; c->closing && g < c->map->n_edges; g++) {
+      const int n = c->api->edge_vehicles(c->map->edges[g].id, c->buf, (int)c->max_veh, msg, sizeof msg);
+      if (n < 0) return wvbi_error_set(err, WVBI_EINPUT, "SUMO: %s", msg);
+      for (int i = 0; i < n; i++) {
+        wvbi_traffic_mapped mv;
+        if (!wvbi_traffic_map_vehicle(c->map, g, c->buf[i].lane, c->buf[i].xyz, c->buf[i].angle, c->buf[i].length, &mv))
+          continue;
+        known *kn = wvbi_traffic_ids_lookup(&c->ids, c->buf[i].id, 0);
+        if ((!kn || !kn->turned_away) && turn_away(c, &c->buf[i], &mv, &kn) < 0)
+          return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+      }
+    }
+  }
+  c->t0 = c->api->time();
+  return WVBI_OK;
+}
+
 static int live_snapshot(sumo_src *c, snapshot *out, wvbi_error *err) {
   char msg[512] = "";
   out->n = 0;
   /* After a step to time t SUMO reports the positions of time t - dt (it
    * moves vehicles, then inserts new ones, then advances the clock). */
-  out->t = c->api->time() - c->api->delta();
+  out->t = c->api->time() - c->api->delta() - c->t0; /* the analysis's clock: 0 at SUMO's begin + warm-up */
   const wvbi_traffic_map *m = c->map;
   for (size_t g = 0; g < m->n_edges; g++) {
     const double t0 = wvbi_core_now();
@@ -178,14 +219,9 @@ static int live_snapshot(sumo_src *c, snapshot *out, wvbi_error *err) {
       if (!wvbi_traffic_map_vehicle(m, g, st->lane, st->xyz, st->angle, st->length, &mv)) continue;
       known *kn = wvbi_traffic_ids_lookup(&c->ids, st->id, 0);
       if (kn && kn->turned_away) continue;
-      /* Operator policy: classes closed to the deck are turned away on the approach platform. */
-      if (c->closing && (mv.direction > 0 ? mv.x < 0.0 : mv.x > m->road.length) && is_closed(c, st->vclass)) {
-        if (!kn && !(kn = wvbi_traffic_ids_lookup(&c->ids, st->id, 1)))
-          return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
-        kn->turned_away = 1;
-        c->api->remove(st->id, msg, sizeof msg);
-        continue;
-      }
+      const int away = turn_away(c, st, &mv, &kn);
+      if (away < 0) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+      if (away) continue;
       snap_vehicle v = {kn ? kn->id : 0, -1,   mv.direction, mv.lane,    mv.x,
                         mv.front,        mv.e, st->speed,    st->length, st->lat};
       /* a new vehicle's names for its entry below (the others' are known) */
@@ -466,6 +502,7 @@ static int sumo_create(const wvbi_scenario *s, double U, wvbi_csv_writer *rec, w
       build_row(c, f, num);
     }
   }
+  if (!rc) rc = warm_up(c, err);
   if (!rc) rc = live_snapshot(c, &c->cur, err);
   if (!rc) rc = wvbi_traffic_snapshot_index(c, &c->cur, &c->prev, err);
   if (rc) {

@@ -77,6 +77,7 @@ typedef struct sumo_src {
   snapshot prev, cur;
   long serial; /* of cur */
   double t_end;
+  double t0; /* live: SUMO's time at the analysis's 0 (its begin + traffic.warmup_s) */
   size_t max_veh;
   id_table ids; /* live: as SUMO's vehicles appear; replay: a copy of the recording's */
   int closing;  /* the policy turns classes away */
