@@ -56,6 +56,9 @@ set_tests_properties(cli_long_ids PROPERTIES LABELS cli TIMEOUT 300)
 # SUMO's clock: a sumocfg's begin, traffic.warmup_s, an empty window (issue 28, item 7).
 add_test(NAME cli_clock COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_clock.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_clock PROPERTIES LABELS cli TIMEOUT 300)
+# Nonsense axes refused by check and run (issue 28, item 8).
+add_test(NAME cli_axis COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_axis.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_axis PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME cli_stale COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_stale.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_stale PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME cli_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_check.sh $<TARGET_FILE:wvbi> ${PROJECT_SOURCE_DIR})

@@ -101,9 +101,10 @@ typedef struct wvbi_scenario_axis {
   char *edges[WVBI_MAX_AXIS_EDGES]; /* (owned; SUMO ids, any length) */
   size_t n_reverse_edges;           /* Edges that carry the deck towards A1. */
   char *reverse_edges[WVBI_MAX_AXIS_EDGES];
-  int has_z;          /* 1: z_m given */
-  double z;           /* Deck and platform level in the network's z [m]. */
-  double z_tolerance; /* Vehicles farther from it are on another road [m]. Default: 2.5. */
+  int has_z;              /* 1: z_m given */
+  double z;               /* Deck and platform level in the network's z [m]. */
+  double z_tolerance;     /* Vehicles farther from it are on another road [m]. Default: 2.5. */
+  double scale_tolerance; /* |deck length / axis length - 1| accepted (x along the axis is scaled). Default: 0.02. */
 } wvbi_scenario_axis;
 
 /* traffic.counts: the SUMO demand built from hourly counts per direction and

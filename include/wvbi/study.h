@@ -62,7 +62,7 @@ WVBI_API size_t wvbi_study_check_speeds(const wvbi_scenario *s, double *v, size_
  * its bridge finds, written to out as text (the axis and the road, the road
  * lanes against the deck's cross-section, every lane on the road) with the
  * warnings (beyond the deck, crossing or merging, off the wheel lines of the
- * road surface a study makes, gaps, listed edges off the road), their number
+ * road surface a study makes, gaps), their number
  * in *n_warnings; with plot_dir, also plot_dir/network.png. */
 WVBI_API int wvbi_study_inspect(wvbi_scenario *s, FILE *out, const char *plot_dir, size_t *n_warnings, wvbi_error *err);
 

@@ -158,6 +158,7 @@ typedef struct wvbi_traffic_lane {
   double e, e_min, e_max; /* mean, least and largest offset from the axis on the road [m] */
   double width;           /* [m] */
   double mapped_length;   /* of it on the road [m] */
+  double oblique_length;  /* of that, more than 30 degrees off the axis [m] */
 } wvbi_traffic_lane;
 
 typedef struct wvbi_traffic_map_edge {

@@ -321,6 +321,7 @@ static void resolve_axis(resolve_ctx *c, const raw_axis *r) {
   wvbi_scenario_axis *a = &c->s->axis;
   memset(a, 0, sizeof *a);
   a->z_tolerance = 2.5;
+  a->scale_tolerance = 0.02;
   if (!r) return;
   a->n_points = resolve_polyline(c, r->points_m, r->points_m_count, "points_m", a->points);
   a->n_upstream = resolve_polyline(c, r->upstream_m, r->upstream_m_count, "upstream_m", a->upstream);
@@ -349,6 +350,9 @@ static void resolve_axis(resolve_ctx *c, const raw_axis *r) {
   need(c, isfinite(a->z), "bridge.axis.z_m", "expected a finite level, found %g", a->z);
   need(c, a->z_tolerance > 0 && isfinite(a->z_tolerance), "bridge.axis.z_tolerance_m",
        "expected a tolerance > 0 m, found %g", a->z_tolerance);
+  a->scale_tolerance = GET(r->scale_tolerance, 0.02);
+  need(c, a->scale_tolerance > 0 && a->scale_tolerance <= 0.5, "bridge.axis.scale_tolerance",
+       "expected a fraction of the deck's length in (0, 0.5], found %g", a->scale_tolerance);
 }
 
 static void resolve_bridge(resolve_ctx *c, const raw_bridge *b) {

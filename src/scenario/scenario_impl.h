@@ -68,7 +68,7 @@ typedef struct raw_axis {
   unsigned edges_count;
   char **reverse_edges;
   unsigned reverse_edges_count;
-  double *z_m, *z_tolerance_m;
+  double *z_m, *z_tolerance_m, *scale_tolerance;
 } raw_axis;
 
 typedef struct raw_bridge {

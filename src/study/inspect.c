@@ -2,9 +2,10 @@
  * study would make it (wvbi traffic inspect; docs/traffic.md, "wvbi
  * traffic inspect"): the axis and the road, the road lanes against the deck's
  * cross-section, every lane on the road, and the warnings (beyond the deck,
- * crossing or merging, off the road surface's wheel lines, gaps, listed edges
- * off the road). The road surface is the study's own: these lanes and the
- * half tracks of the mapped models (wvbi_vehicle_registry_half_tracks). */
+ * crossing or merging, off the road surface's wheel lines, gaps; a listed
+ * edge off the deck is the map's error). The road surface is the study's
+ * own: these lanes and the half tracks of the mapped models
+ * (wvbi_vehicle_registry_half_tracks). */
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -251,12 +252,6 @@ int wvbi_study_inspect(wvbi_scenario *s, FILE *out, const char *plot_dir, size_t
     goto done;
   lane_warnings(&rp, map, &sp, b, nb);
   if ((rc = gaps(map, 1, &rp, err)) || (rc = gaps(map, -1, &rp, err))) goto done;
-  for (size_t i = 0; i < s->axis.n_edges + s->axis.n_reverse_edges; i++) {
-    const char *id = i < s->axis.n_edges ? s->axis.edges[i] : s->axis.reverse_edges[i - s->axis.n_edges];
-    int on = 0;
-    for (size_t k = 0; k < map->n_edges; k++) on |= strcmp(map->edges[k].id, id) == 0 && map->edges[k].on_deck;
-    if (!on) warn(&rp, "bridge.axis lists edge %s, but none of its lanes lies on the deck", id);
-  }
   fprintf(out, "%zu warning%s\n", rp.n_warn, rp.n_warn == 1 ? "" : "s");
   if (plot_dir) {
     if ((rc = plot_network(plot_dir, s, &net, map, err))) goto done;

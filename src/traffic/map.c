@@ -25,6 +25,9 @@
 #define MERGE_TOL 0.10
 /* Samples along a lane shape at most this far apart [m]. */
 #define SAMPLE_STEP 2.0
+/* A listed edge whose lanes run more than 30 degrees off the axis over more
+ * than half their length on the road is not along the deck. */
+#define OBLIQUE_COS 0.8660254037844386
 
 /* ---- the network's lanes ---------------------------------------------------- */
 
@@ -286,6 +289,12 @@ static int road_build(const wvbi_scenario *s, const pline *deck, wvbi_traffic_ro
   r->x_end = L + Q;
   r->length = L;
   r->axis_length = alen;
+  if (fabs(L / alen - 1.0) > a->scale_tolerance)
+    return wvbi_error_set(err, WVBI_EINPUT,
+                          "%s: bridge.axis: the axis is %.1f m long in the network and the deck %.1f m: x along it "
+                          "would be scaled by %.4f, outside 1 +- %g (bridge.axis.scale_tolerance): an axis across "
+                          "other roads, or another deck",
+                          s->path, alen, L, L / alen, a->scale_tolerance);
   r->half_width = 0.5 * s->deck.width;
   r->has_z = a->has_z;
   r->z = a->z;
@@ -400,7 +409,11 @@ static int map_lane(const wvbi_scenario *s, const wvbi_traffic_road *r, const wv
         out->x1 = fmax(out->x1, x);
         out->e_min = fmin(out->e_min, e);
         out->e_max = fmax(out->e_max, e);
-        if (prev_in) dx_sum += x - prev_x;
+        if (prev_in) {
+          dx_sum += x - prev_x;
+          /* more than 30 degrees off the axis: less than cos 30 of the path along it (x scaled by < 2 %) */
+          if (fabs(x - prev_x) < OBLIQUE_COS * w) out->oblique_length += w;
+        }
       }
       if (have_prev && in != prev_in && any) refine_ends(r, member, in ? p : prev_p, in ? prev_p : p, out);
       prev_in = in;
@@ -514,6 +527,44 @@ void wvbi_traffic_map_free(wvbi_traffic_map *m) {
   free(m);
 }
 
+/* Each edge bridge.axis lists lies on the deck, along the axis, in its
+ * direction (edges towards A2, reverse_edges towards A1): else the axis, or
+ * the list, is not the deck's. */
+static int listed_edges_check(const wvbi_scenario *s, const wvbi_traffic_map *m, wvbi_error *err) {
+  const wvbi_scenario_axis *a = &s->axis;
+  for (size_t i = 0; i < a->n_edges + a->n_reverse_edges; i++) {
+    const int fwd = i < a->n_edges;
+    const char *id = fwd ? a->edges[i] : a->reverse_edges[i - a->n_edges];
+    const char *key = fwd ? "edges" : "reverse_edges";
+    const size_t k = fwd ? i : i - a->n_edges;
+    double len = 0, oblique = 0;
+    int on_deck = 0, against = 0;
+    for (size_t l = 0; l < m->n_lanes; l++) {
+      const wvbi_traffic_lane *ln = &m->lanes[l];
+      if (strcmp(ln->edge, id) != 0) continue;
+      on_deck |= ln->on_deck;
+      len += ln->mapped_length;
+      oblique += ln->oblique_length;
+      against |= ln->direction == (fwd ? -1 : 1);
+    }
+    if (!on_deck)
+      return wvbi_error_set(err, WVBI_EINPUT,
+                            "%s: bridge.axis.%s[%zu]: edge '%s' has no lane on the deck (within %g m of the axis%s)",
+                            s->path, key, k, id, m->road.half_width, m->road.has_z ? ", at the deck level z_m" : "");
+    if (oblique > 0.5 * len)
+      return wvbi_error_set(err, WVBI_EINPUT,
+                            "%s: bridge.axis.%s[%zu]: edge '%s' runs more than 30 degrees off the axis over %.1f of "
+                            "its %.1f m on the road: it is not along the deck",
+                            s->path, key, k, id, oblique, len);
+    if (against)
+      return wvbi_error_set(err, WVBI_EINPUT,
+                            "%s: bridge.axis.%s[%zu]: edge '%s' runs towards %s, against the list it is in (edges "
+                            "carry the deck towards A2, reverse_edges towards A1)",
+                            s->path, key, k, id, fwd ? "A1" : "A2");
+  }
+  return WVBI_OK;
+}
+
 int wvbi_traffic_map_build(const wvbi_scenario *s, const wvbi_traffic_net *net, wvbi_traffic_map **out,
                            wvbi_error *err) {
   *out = NULL;
@@ -596,6 +647,7 @@ int wvbi_traffic_map_build(const wvbi_scenario *s, const wvbi_traffic_net *net, 
     const double at = g->direction > 0 ? m->lanes[i].x0 : -m->lanes[i].x1;
     if (g->n == 1 || at < g->at) g->at = at;
   }
+  if ((rc = listed_edges_check(s, m, err))) goto fail;
   /* SUMO is asked edge by edge in driving order, towards A2 first: vehicles
    * are numbered in the order they are met */
   qsort(m->edges, m->n_edges, sizeof *m->edges, cmp_edge);

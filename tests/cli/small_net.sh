@@ -25,7 +25,7 @@ small_net() {
     [ -n "$two" ] && printf '<edge id="%s_b" from="%s" to="%s" numLanes="2" speed="25"/>\n' "$ex" "$e" "$b" "$deck" "$b" "$a" "$app" "$a" "$w"
     printf '</edges>\n'
   } > "$d/n.edg.xml"
-  netconvert --node-files "$d/n.nod.xml" --edge-files "$d/n.edg.xml" -o "$d/n.net.xml" --no-turnarounds true > "$d/netconvert.log" 2>&1 \
+  netconvert --node-files "$d/n.nod.xml" --edge-files "$d/n.edg.xml" -o "$d/n.net.xml" --no-turnarounds true --offset.disable-normalization true > "$d/netconvert.log" 2>&1 \
     || { echo "FAIL: netconvert ($d)"; tail -3 "$d/netconvert.log"; fail=1; }
   local vtype
   vtype=$(printf '<vType id="%s" vClass="passenger" length="4.5" maxSpeed="25" sigma="0"/>' "$type")
