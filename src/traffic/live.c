@@ -172,6 +172,7 @@ static int turn_away(sumo_src *c, const wvbi_sumo_state *st, const wvbi_traffic_
   return 1;
 }
 
+#ifdef WVBI_SUMO
 /* SUMO run from its begin for traffic.warmup_s, one step at a time with the
  * policy in force, before the analysis's first snapshot; c->t0, the SUMO
  * time of the analysis's 0, is then its begin + the warm-up. */
@@ -199,6 +200,7 @@ static int warm_up(sumo_src *c, wvbi_error *err) {
   c->t0 = c->api->time();
   return WVBI_OK;
 }
+#endif
 
 static int live_snapshot(sumo_src *c, snapshot *out, wvbi_error *err) {
   char msg[512] = "";
