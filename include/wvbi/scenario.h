@@ -105,6 +105,8 @@ typedef struct wvbi_scenario_axis {
   double z;               /* Deck and platform level in the network's z [m]. */
   double z_tolerance;     /* Vehicles farther from it are on another road [m]. Default: 2.5. */
   double scale_tolerance; /* |deck length / axis length - 1| accepted (x along the axis is scaled). Default: 0.02. */
+  double half_width;      /* A network lane is on the road within this of the axis [m]. 0 (default): half the deck's
+                             width; the deck's width itself is its aerodynamic one. */
 } wvbi_scenario_axis;
 
 /* traffic.counts: the SUMO demand built from hourly counts per direction and

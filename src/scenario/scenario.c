@@ -353,6 +353,8 @@ static void resolve_axis(resolve_ctx *c, const raw_axis *r) {
   a->scale_tolerance = GET(r->scale_tolerance, 0.02);
   need(c, a->scale_tolerance > 0 && a->scale_tolerance <= 0.5, "bridge.axis.scale_tolerance",
        "expected a fraction of the deck's length in (0, 0.5], found %g", a->scale_tolerance);
+  a->half_width = GET(r->half_width_m, 0.0); /* 0: half the deck's width, checked with the deck */
+  if (r->half_width_m) in(c, a->half_width, "bridge.axis.half_width_m", 0, 1, 1000, "m");
 }
 
 static void resolve_bridge(resolve_ctx *c, const raw_bridge *b) {

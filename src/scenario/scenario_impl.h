@@ -68,7 +68,7 @@ typedef struct raw_axis {
   unsigned edges_count;
   char **reverse_edges;
   unsigned reverse_edges_count;
-  double *z_m, *z_tolerance_m, *scale_tolerance;
+  double *z_m, *z_tolerance_m, *scale_tolerance, *half_width_m;
 } raw_axis;
 
 typedef struct raw_bridge {

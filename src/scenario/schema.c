@@ -102,6 +102,7 @@ static const cyaml_schema_field_t axis_fields[] = {
     CYAML_FIELD_FLOAT_PTR("z_m", OPTP, raw_axis, z_m),
     CYAML_FIELD_FLOAT_PTR("z_tolerance_m", OPTP, raw_axis, z_tolerance_m),
     CYAML_FIELD_FLOAT_PTR("scale_tolerance", OPTP, raw_axis, scale_tolerance),
+    CYAML_FIELD_FLOAT_PTR("half_width_m", OPTP, raw_axis, half_width_m),
     CYAML_FIELD_END};
 
 static const cyaml_strval_t model_strings[] = {{"queensferry-like", WVBI_BRIDGE_QUEENSFERRY},

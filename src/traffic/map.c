@@ -295,7 +295,12 @@ static int road_build(const wvbi_scenario *s, const pline *deck, wvbi_traffic_ro
                           "would be scaled by %.4f, outside 1 +- %g (bridge.axis.scale_tolerance): an axis across "
                           "other roads, or another deck",
                           s->path, alen, L, L / alen, a->scale_tolerance);
-  r->half_width = 0.5 * s->deck.width;
+  if (a->half_width > 0.5 * s->deck.width + 1e-9)
+    return wvbi_error_set(err, WVBI_EINPUT,
+                          "%s: bridge.axis.half_width_m: expected at most half the deck's width (%g m of "
+                          "bridge.deck.width_m %g m), found %g m",
+                          s->path, 0.5 * s->deck.width, s->deck.width, a->half_width);
+  r->half_width = a->half_width > 0 ? a->half_width : 0.5 * s->deck.width; /* the mapping's, not the wind's */
   r->has_z = a->has_z;
   r->z = a->z;
   r->z_tolerance = a->z_tolerance;

@@ -6,7 +6,8 @@
 #   1 +- 0.02), and the same accepted with bridge.axis.scale_tolerance: 0.1;
 # - a listed edge with no lane on the deck (the approach, x = -200 to 0 m);
 # - a listed edge across the deck at 90 degrees (a road passing under it);
-# - the carriageways listed the wrong way round (edges against reverse_edges).
+# - the carriageways listed the wrong way round (edges against reverse_edges);
+# - bridge.axis.half_width_m narrows the mapping, not the deck.
 #   usage: test_axis.sh WVBI SOURCE_DIR
 set -u
 wvbi=$(readlink -f "$1"); src=$(cd "$2" && pwd)
@@ -46,5 +47,27 @@ case_ reversed 's|edges: \[deck\]|edges: [deck_b]|; s|reverse_edges: \[deck_b\]|
 mkdir -p "$tmp/wide" && cp "$tmp/a"/n.net.xml "$tmp/a"/t.add.xml "$tmp/a"/r.rou.xml.gz "$tmp/a"/c.sumocfg "$tmp/wide/"
 sed 's|points_m: \[\[0, 0\], \[300, 0\]\]|points_m: [[0, 0], [330, 0]]\n    scale_tolerance: 0.1|' "$tmp/a/s.yaml" > "$tmp/wide/s.yaml"
 (cd "$tmp/wide" && "$wvbi" check s.yaml > check.log 2>&1) || { echo "FAIL: scale_tolerance 0.1: $(tail -3 "$tmp/wide/check.log")"; fail=1; }
+# the mapping's half-width apart from the deck's width (issue 28, item 5): a
+# road beside the 30 m deck whose lane lies 14.4 m off the axis gets wheel
+# lines off the deck; bridge.axis.half_width_m: 12 keeps it off the road
+# while the deck stays 30 m wide (its wind forces); wider than the deck is refused
+small_net "$tmp/side" 0 two-way
+sed -i 's|</nodes>|<node id="s1" x="-200" y="16"/><node id="s2" x="500" y="16"/></nodes>|' "$tmp/side/n.nod.xml"
+sed -i 's|</edges>|<edge id="side" from="s1" to="s2" numLanes="1" speed="14"/></edges>|' "$tmp/side/n.edg.xml"
+(cd "$tmp/side" && netconvert --node-files n.nod.xml --edge-files n.edg.xml -o n.net.xml --no-turnarounds true \
+  --offset.disable-normalization true > nc.log 2>&1) || { echo "FAIL: netconvert (side): $(tail -2 "$tmp/side/nc.log")"; fail=1; }
+out=$(cd "$tmp/side" && "$wvbi" check s.yaml 2>&1); rc=$?
+[ $rc -eq 2 ] && grep -q "wheel lines e +14.4 +- 0.75 m fall off the deck" <<< "$out" \
+  || { echo "FAIL: a road beside the deck: check exit $rc: $out"; fail=1; }
+sed 's|    edges: \[deck\]|    edges: [deck]\n    half_width_m: 12|' "$tmp/side/s.yaml" > "$tmp/side/s12.yaml"
+out=$(cd "$tmp/side" && "$wvbi" check s12.yaml 2>&1); rc=$?
+[ $rc -eq 0 ] && grep -q "30.0 m wide" <<< "$out" || { echo "FAIL: half_width_m 12: check exit $rc: $out"; fail=1; }
+(cd "$tmp/side" && "$wvbi" traffic inspect s12.yaml > inspect.log 2>&1) && ! grep -q "^side_0 " "$tmp/side/inspect.log" \
+  && grep -q "12.00 m either side of the axis" "$tmp/side/inspect.log" \
+  || { echo "FAIL: half_width_m 12: inspect: $(head -4 "$tmp/side/inspect.log")"; fail=1; }
+sed 's|    edges: \[deck\]|    edges: [deck]\n    half_width_m: 16|' "$tmp/side/s.yaml" > "$tmp/side/s16.yaml"
+out=$(cd "$tmp/side" && "$wvbi" check s16.yaml 2>&1); rc=$?
+[ $rc -eq 2 ] && grep -q "bridge.axis.half_width_m: expected at most half the deck's width (15 m" <<< "$out" \
+  || { echo "FAIL: half_width_m 16: check exit $rc: $out"; fail=1; }
 [ $fail -eq 0 ] && echo "axis: ok"
 exit $fail
