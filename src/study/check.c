@@ -148,6 +148,48 @@ static int check_sumocfg(const wvbi_scenario *s, wvbi_error *err) {
   return rc;
 }
 
+/* A SUMO scenario's road lane whose wheel lines fall off the deck: the SUMO
+ * lanes it was made of, at bridge.axis with its line and column (err holds
+ * the pavement's words, replaced when the lanes are found). */
+static int off_deck_lanes(const wvbi_study *st, wvbi_error *err) {
+  const wvbi_scenario *s = st->s;
+  double b[WVBI_VEHICLE_MAX_MODELS];
+  const size_t nb = wvbi_vehicle_registry_half_tracks(&st->reg, b);
+  double bmax = 0;
+  for (size_t q = 0; q < nb; q++) bmax = fmax(bmax, b[q]);
+  size_t at = st->n_lanes;
+  for (size_t i = 0; i < st->n_lanes && at == st->n_lanes; i++)
+    if (fabs(st->lane_e[i]) + bmax > 0.5 * s->deck.width) at = i;
+  if (at == st->n_lanes) return WVBI_EINPUT;
+  wvbi_traffic_net net = {0};
+  wvbi_traffic_map *map = NULL;
+  wvbi_error e = {0};
+  char lanes[1024] = "";
+  size_t n = 0, shown = 0;
+  if (!wvbi_traffic_net_load(s, &net, NULL, &e) && !wvbi_traffic_map_build(s, &net, &map, &e)) {
+    const int road = wvbi_traffic_map_road_lane(map, st->lane_e[at]);
+    for (size_t l = 0; l < map->n_lanes; l++) {
+      const wvbi_traffic_lane *ln = &map->lanes[l];
+      if (ln->road_lane != road || !ln->parallel) continue;
+      const size_t k = strlen(lanes);
+      if (shown < 4 && k + strlen(ln->id) + strlen(ln->edge) + 16 < sizeof lanes) {
+        snprintf(lanes + k, sizeof lanes - k, "%s%s (edge %s)", shown ? ", " : "", ln->id, ln->edge);
+        shown++;
+      }
+      n++;
+    }
+  }
+  wvbi_traffic_map_free(map);
+  wvbi_traffic_net_free(&net);
+  if (!n) return WVBI_EINPUT;
+  return wvbi_scenario_error(s, err, WVBI_EINPUT, "bridge.axis",
+                             "the road lane at e = %+.3f m, from SUMO lane%s %s%s, has wheel lines (+-%.3f m about it) "
+                             "beyond half the deck's width (%g m): a road, a footway or a junction beside the deck? "
+                             "Keep it off with bridge.axis.half_width_m, or list the deck's edges in bridge.axis.edges",
+                             st->lane_e[at], n == 1 ? "" : "s", lanes, n > shown ? ", ..." : "", bmax,
+                             0.5 * s->deck.width);
+}
+
 size_t wvbi_study_check_speeds(const wvbi_scenario *s, double *v, size_t cap) {
   size_t n = 0;
   for (size_t i = 0; i < s->analysis.n_speeds && n < cap; i++) v[n++] = s->analysis.speeds_kmh[i];
@@ -189,6 +231,8 @@ int wvbi_study_check(const wvbi_scenario *s, const wvbi_modes *m, const double *
   if (!rc && !(rc = wvbi_study_surface_spec(st, s->pavement.road, s->pavement.correlation, s->pavement.wheel_radius,
                                             &sp, err)))
     wvbi_pavement_spec_free(&sp);
+  else if (rc == WVBI_EINPUT && s->traffic.kind == WVBI_TRAFFIC_SUMO)
+    rc = off_deck_lanes(st, err); /* which SUMO lanes, and the key */
   for (size_t i = 0; !rc && i < s->output.n_deck_history; i++)
     if (!(s->output.deck_history[i] >= 0 && s->output.deck_history[i] <= s->deck.length)) {
       char key[64];

@@ -57,7 +57,7 @@ sed -i 's|</edges>|<edge id="side" from="s1" to="s2" numLanes="1" speed="14"/></
 (cd "$tmp/side" && netconvert --node-files n.nod.xml --edge-files n.edg.xml -o n.net.xml --no-turnarounds true \
   --offset.disable-normalization true > nc.log 2>&1) || { echo "FAIL: netconvert (side): $(tail -2 "$tmp/side/nc.log")"; fail=1; }
 out=$(cd "$tmp/side" && "$wvbi" check s.yaml 2>&1); rc=$?
-[ $rc -eq 2 ] && grep -q "wheel lines e +14.4 +- 0.75 m fall off the deck" <<< "$out" \
+[ $rc -eq 2 ] && grep -q "s.yaml:5:5: bridge.axis: the road lane at e = +14.400 m, from SUMO lane side_0 (edge side), has wheel lines" <<< "$out" \
   || { echo "FAIL: a road beside the deck: check exit $rc: $out"; fail=1; }
 sed 's|    edges: \[deck\]|    edges: [deck]\n    half_width_m: 12|' "$tmp/side/s.yaml" > "$tmp/side/s12.yaml"
 out=$(cd "$tmp/side" && "$wvbi" check s12.yaml 2>&1); rc=$?
