@@ -92,49 +92,142 @@ static void write_shape(FILE *f, const wvbi_traffic_net_lane *l) {
   fputc('\n', f);
 }
 
-/* DIR/network.dat and network.gp (data/gnuplot/network.gp), and network.png by gnuplot. */
+/* The network point of the road's axis at deck x (linear between its points). */
+static void road_point(const wvbi_traffic_road *r, double x, double *px, double *py) {
+  size_t i = 0;
+  while (i + 2 < r->n && r->x[i + 1] < x) i++;
+  const double span = r->x[i + 1] - r->x[i], t = span > 0 ? (x - r->x[i]) / span : 0.0;
+  *px = r->p[i][0] + t * (r->p[i + 1][0] - r->p[i][0]);
+  *py = r->p[i][1] + t * (r->p[i + 1][1] - r->p[i][1]);
+}
+
+/* The j-th point of lane l's shape sampled every 5 m at most: 1, or 0 past its end. */
+static int sample(const wvbi_traffic_net_lane *l, size_t j, double q[2]) {
+  for (size_t i = 0; i + 1 < l->n; i++) {
+    const double *a = &l->xyz[3 * i], *b = &l->xyz[3 * i + 3];
+    const size_t m = (size_t)ceil(hypot(b[0] - a[0], b[1] - a[1]) / 5.0) + 1;
+    if (j < m) {
+      const double t = (double)j / (double)m;
+      q[0] = a[0] + t * (b[0] - a[0]);
+      q[1] = a[1] + t * (b[1] - a[1]);
+      return 1;
+    }
+    j -= m;
+  }
+  if (j > 0 || l->n == 0) return 0;
+  q[0] = l->xyz[3 * (l->n - 1)];
+  q[1] = l->xyz[3 * (l->n - 1) + 1];
+  return 1;
+}
+
+/* The plot's group of network lane l: 1 on the platforms, 2 on the deck, 3
+ * beside or below the road (near it, not on it: another level, a road or a
+ * footway the mapping left out), 0 elsewhere. */
+static int lane_group(const wvbi_traffic_net_lane *l, const wvbi_traffic_map *m) {
+  for (size_t k = 0; k < m->n_lanes; k++)
+    if (strcmp(m->lanes[k].id, l->id) == 0) /* meeting the road at one point: drawn as any other lane */
+      return m->lanes[k].x1 - m->lanes[k].x0 < 1e-6 ? 0 : m->lanes[k].on_deck ? 2 : 1;
+  const wvbi_traffic_road *r = &m->road;
+  double q[2];
+  for (size_t j = 0; sample(l, j, q); j++) {
+    double x, e, ux, uy;
+    wvbi_traffic_road_project(r, q[0], q[1], &x, &e, &ux, &uy);
+    if (x >= r->x_start && x <= r->x_end && fabs(e) <= r->half_width + 10.0) return 3;
+  }
+  return 0;
+}
+
+/* DIR/network.dat and network.gp (data/gnuplot/network.gp), and network.png by
+ * gnuplot: the modelled road and what lies around it, zoomed to the road
+ * with a margin; the abutments and the deck's supports marked. */
 static int plot_network(const char *dir, const wvbi_scenario *s, const wvbi_traffic_net *net, const wvbi_traffic_map *m,
                         wvbi_error *err) {
   int rc = wvbi_core_mkdir_p(dir, err);
   if (rc) return rc;
+  const wvbi_traffic_road *r = &m->road;
+  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+  for (size_t i = 0; i < r->n; i++)
+    for (int k = 0; k < 2; k++) lo[k] = fmin(lo[k], r->p[i][k]), hi[k] = fmax(hi[k], r->p[i][k]);
+  const double margin = fmax(100.0, 0.2 * fmax(hi[0] - lo[0], hi[1] - lo[1])) + r->half_width;
   char path[4200];
   snprintf(path, sizeof path, "%s/network.dat", dir);
   FILE *f = fopen(path, "w");
   if (!f) return wvbi_error_set(err, WVBI_EIO, "%s: cannot write", path);
-  fprintf(f, "# lanes not on the road, on the platforms, on the deck; the road's axis; A1 and A2\n");
-  for (int group = 0; group < 3; group++) {
+  fprintf(f, "# lanes near the road, on the platforms, on the deck, beside or below it; the axis; A1, A2; supports\n");
+  static const char *const titles[4] = {"other lanes", "on the platforms", "on the deck",
+                                        "beside or below (not on it)"};
+  size_t count[4] = {0, 0, 0, 0};
+  for (int group = 0; group < 4; group++) {
     for (size_t i = 0; i < net->n_lanes; i++) {
       const wvbi_traffic_net_lane *l = &net->lanes[i];
-      int g = 0;
-      for (size_t k = 0; k < m->n_lanes; k++)
-        if (strcmp(m->lanes[k].id, l->id) == 0 && m->lanes[k].x1 - m->lanes[k].x0 >= 1e-6)
-          g = m->lanes[k].on_deck ? 2 : 1;
-      if (g == group) write_shape(f, l);
+      if (lane_group(l, m) != group) continue;
+      int near = group > 0;
+      double q[2];
+      for (size_t j = 0; !near && sample(l, j, q); j++)
+        near = q[0] >= lo[0] - margin && q[0] <= hi[0] + margin && q[1] >= lo[1] - margin && q[1] <= hi[1] + margin;
+      if (!near) continue;
+      write_shape(f, l);
+      count[group]++;
     }
+    if (!count[group]) fputs("nan nan\n", f); /* an empty block still counts as one */
     fputs("\n\n", f);
   }
-  for (size_t i = 0; i < m->road.n; i++) wvbi_core_fprintf(f, "%.4f %.4f\n", m->road.p[i][0], m->road.p[i][1]);
+  for (size_t i = 0; i < r->n; i++) wvbi_core_fprintf(f, "%.4f %.4f\n", r->p[i][0], r->p[i][1]);
   fputs("\n\n", f);
-  wvbi_core_fprintf(f, "%.4f %.4f A1\n%.4f %.4f A2\n", m->road.p[m->road.i_a1][0], m->road.p[m->road.i_a1][1],
-                    m->road.p[m->road.i_a2][0], m->road.p[m->road.i_a2][1]);
+  wvbi_core_fprintf(f, "%.4f %.4f A1\n%.4f %.4f A2\n\n\n", r->p[r->i_a1][0], r->p[r->i_a1][1], r->p[r->i_a2][0],
+                    r->p[r->i_a2][1]);
+  wvbi_fe_deck deck;
+  size_t n_supports = 0;
+  if (wvbi_adapt_fe_deck(s, &deck, NULL) == WVBI_OK) { /* a beam-line deck: its supports (not for imported modes) */
+    for (size_t i = 0; i < deck.n_supports; i++) {
+      if (deck.supports[i].x <= 1e-6 || deck.supports[i].x >= r->length - 1e-6) continue; /* A1, A2: labelled */
+      double px, py;
+      road_point(r, deck.supports[i].x, &px, &py);
+      wvbi_core_fprintf(f, "%.4f %.4f %s\n", px, py, deck.supports[i].name);
+      n_supports++;
+    }
+    wvbi_adapt_fe_deck_free(&deck);
+  }
+  if (!n_supports) fputs("nan nan -\n", f);
   if (fclose(f)) return wvbi_error_set(err, WVBI_EIO, "%s: write failed", path);
+  /* the plot command: the groups that have lanes (gnuplot warns of an empty one) */
+  static const char *const styles[4] = {"lc rgb '#c8c8c8' lw 1", "lc rgb '#1f5fbf' lw 2", "lc rgb '#d62728' lw 2",
+                                        "lc rgb '#ff9f1c' lw 1.5"};
+  char plot[2048] = "plot ";
+  for (int g = 0; g < 4; g++)
+    if (count[g]) {
+      const size_t k = strlen(plot);
+      snprintf(plot + k, sizeof plot - k, "'network.dat' index %d using 1:2 with lines %s title '%s', \\\n     ", g,
+               styles[g], titles[g]);
+    }
+  const size_t k = strlen(plot);
+  snprintf(plot + k, sizeof plot - k,
+           "'network.dat' index 4 using 1:2 with lines lc rgb 'black' lw 1 dt 2 title 'axis (platforms, deck)', \\\n"
+           "     '' index 5 using 1:2:3 with labels point pt 7 ps 1.2 offset 1,1 notitle%s",
+           n_supports ? ", \\\n     '' index 6 using 1:2:3 with labels point pt 5 ps 1 lc rgb '#444444' offset 1,-1 "
+                        "title 'supports'"
+                      : "");
+  char range[256];
+  wvbi_core_snprintf(range, sizeof range, "set xrange [%.1f:%.1f]\nset yrange [%.1f:%.1f]", lo[0] - margin,
+                     hi[0] + margin, lo[1] - margin, hi[1] + margin);
   snprintf(path, sizeof path, "%s/gnuplot/network.gp", wvbi_core_data_dir());
   size_t len = 0;
   char *tpl = wvbi_core_read_file(path, &len, err);
   if (!tpl) return WVBI_EIO;
   char title[512];
   snprintf(title, sizeof title, "%s: %s", s->name, s->traffic.sumocfg);
-  const char *at = strstr(tpl, "@TITLE@");
-  char *out = malloc(len + strlen(title) + 1);
-  if (!out) {
-    free(tpl);
-    return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+  const char *const keys[3] = {"@TITLE@", "@RANGE@", "@PLOT@"}, *const values[3] = {title, range, plot};
+  char *out = tpl;
+  for (int q = 0; q < 3 && out; q++) {
+    const char *at = strstr(out, keys[q]);
+    if (!at) continue;
+    const size_t n = strlen(out) - strlen(keys[q]) + strlen(values[q]) + 1;
+    char *next = malloc(n);
+    if (next) snprintf(next, n, "%.*s%s%s", (int)(at - out), out, values[q], at + strlen(keys[q]));
+    free(out);
+    out = next;
   }
-  if (at)
-    snprintf(out, len + strlen(title) + 1, "%.*s%s%s", (int)(at - tpl), tpl, title, at + 7);
-  else
-    snprintf(out, len + 1, "%s", tpl);
-  free(tpl);
+  if (!out) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
   snprintf(path, sizeof path, "%s/network.gp", dir);
   rc = wvbi_io_write_text(path, out, err);
   free(out);

@@ -65,6 +65,13 @@ out=$(cd "$tmp/side" && "$wvbi" check s12.yaml 2>&1); rc=$?
 (cd "$tmp/side" && "$wvbi" traffic inspect s12.yaml > inspect.log 2>&1) && ! grep -q "^side_0 " "$tmp/side/inspect.log" \
   && grep -q "12.00 m either side of the axis" "$tmp/side/inspect.log" \
   || { echo "FAIL: half_width_m 12: inspect: $(head -4 "$tmp/side/inspect.log")"; fail=1; }
+# inspect --plot zooms to the road (700 m of road and platforms: x from -162 to 462 m) and draws the
+# left-out road beside the deck in a group of its own (issue 28, item 9), without gnuplot's warnings
+out=$(cd "$tmp/side" && "$wvbi" traffic inspect s12.yaml --plot plot 2>&1); rc=$?
+{ [ $rc -eq 0 ] && grep -q "set xrange \[-162.0:462.0\]" "$tmp/side/plot/network.gp" &&
+  grep -q "index 3 using 1:2 with lines .* title 'beside or below (not on it)'" "$tmp/side/plot/network.gp" &&
+  grep -q "^-200.0000 14.4000" "$tmp/side/plot/network.dat" && ! grep -q "network.gp\" line" <<< "$out" && [ -s "$tmp/side/plot/network.png" ]; } \
+  || { echo "FAIL: inspect --plot: exit $rc: $out"; fail=1; }
 sed 's|    edges: \[deck\]|    edges: [deck]\n    half_width_m: 16|' "$tmp/side/s.yaml" > "$tmp/side/s16.yaml"
 out=$(cd "$tmp/side" && "$wvbi" check s16.yaml 2>&1); rc=$?
 [ $rc -eq 2 ] && grep -q "bridge.axis.half_width_m: expected at most half the deck's width (15 m" <<< "$out" \
