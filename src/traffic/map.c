@@ -10,6 +10,7 @@
  * first and last segments extend beyond the road's ends so that vehicles
  * arriving from an approach map outside it. */
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -85,6 +86,59 @@ static int net_has_edge(const wvbi_traffic_net *net, const char *edge) {
   for (size_t i = 0; i < net->n_lanes; i++)
     if (strcmp(net->lanes[i].edge, edge) == 0) return 1;
   return 0;
+}
+
+/* Levenshtein distance of a and b, or cap when it is at least cap (rows of at
+ * most 256 characters: longer ids are compared on their first 256). */
+static size_t edit_distance(const char *a, const char *b, size_t cap) {
+  size_t row[257];
+  const size_t na = strnlen(a, 256), nb = strnlen(b, 256);
+  if ((na > nb ? na - nb : nb - na) >= cap) return cap;
+  for (size_t j = 0; j <= nb; j++) row[j] = j;
+  for (size_t i = 1; i <= na; i++) {
+    size_t diag = row[0], best = row[0] = i;
+    for (size_t j = 1; j <= nb; j++) {
+      const size_t up = row[j];
+      const size_t v = a[i - 1] == b[j - 1] ? diag
+                                            : 1 + (diag < up ? (diag < row[j - 1] ? diag : row[j - 1])
+                                                             : (up < row[j - 1] ? up : row[j - 1]));
+      diag = up;
+      row[j] = v;
+      if (v < best) best = v;
+    }
+    if (best >= cap) return cap;
+  }
+  return row[nb] < cap ? row[nb] : cap;
+}
+
+/* " (did you mean 'x', 'y'?)": the network's edges closest to a mistyped id,
+ * at most 3 and within a third of its length; "" when none is. */
+static void suggest_edges(const wvbi_traffic_net *net, const char *id, char *out, size_t n) {
+  const char *best[3] = {NULL, NULL, NULL};
+  size_t d[3] = {SIZE_MAX, SIZE_MAX, SIZE_MAX};
+  const size_t cap = strlen(id) / 3 + 1;
+  for (size_t i = 0; i < net->n_lanes; i++) {
+    const char *e = net->lanes[i].edge;
+    if (i > 0 && strcmp(e, net->lanes[i - 1].edge) == 0) continue; /* an edge's lanes come together */
+    int seen = 0;
+    for (int k = 0; k < 3; k++) seen |= best[k] && strcmp(best[k], e) == 0;
+    if (seen) continue;
+    const size_t v = edit_distance(id, e, cap + 1);
+    if (v > cap) continue;
+    for (int k = 0; k < 3; k++)
+      if (v < d[k]) {
+        for (int q = 2; q > k; q--) best[q] = best[q - 1], d[q] = d[q - 1];
+        best[k] = e;
+        d[k] = v;
+        break;
+      }
+  }
+  out[0] = '\0';
+  for (int k = 0; k < 3 && best[k]; k++) {
+    const size_t len = strlen(out);
+    snprintf(out + len, n - len, "%s'%s'", k ? ", " : " (did you mean ", best[k]);
+  }
+  if (best[0] && strlen(out) + 3 < n) strcat(out, "?)");
 }
 
 /* ---- the road polyline ------------------------------------------------------ */
@@ -577,9 +631,12 @@ int wvbi_traffic_map_build(const wvbi_scenario *s, const wvbi_traffic_net *net, 
   for (size_t i = 0; i < a->n_edges + a->n_reverse_edges; i++) {
     const int fwd = i < a->n_edges;
     const char *id = fwd ? a->edges[i] : a->reverse_edges[i - a->n_edges];
-    if (!net_has_edge(net, id))
-      return wvbi_error_set(err, WVBI_EINPUT, "%s: bridge.axis.%s[%zu]: the network has no edge '%s'", s->path,
-                            fwd ? "edges" : "reverse_edges", fwd ? i : i - a->n_edges, id);
+    if (!net_has_edge(net, id)) {
+      char hint[1024];
+      suggest_edges(net, id, hint, sizeof hint);
+      return wvbi_error_set(err, WVBI_EINPUT, "%s: bridge.axis.%s[%zu]: the network has no edge '%s'%s", s->path,
+                            fwd ? "edges" : "reverse_edges", fwd ? i : i - a->n_edges, id, hint);
+    }
   }
   wvbi_traffic_map *m = calloc(1, sizeof *m);
   if (!m) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");

@@ -7,6 +7,7 @@
 # - a listed edge with no lane on the deck (the approach, x = -200 to 0 m);
 # - a listed edge across the deck at 90 degrees (a road passing under it);
 # - the carriageways listed the wrong way round (edges against reverse_edges);
+# - a mistyped edge id, with the network's closest ids (edit distance);
 # - bridge.axis.half_width_m narrows the mapping, not the deck.
 #   usage: test_axis.sh WVBI SOURCE_DIR
 set -u
@@ -43,6 +44,7 @@ case_ off_deck 's|edges: \[deck\]|edges: [deck, app]|' "bridge.axis.edges\[1\]: 
 case_ across 's|edges: \[deck\]|edges: [deck, under]|' "bridge.axis.edges\[1\]: edge 'under' runs more than 30 degrees off the axis"
 case_ reversed 's|edges: \[deck\]|edges: [deck_b]|; s|reverse_edges: \[deck_b\]|reverse_edges: [deck]|' \
   "bridge.axis.edges\[0\]: edge 'deck_b' runs towards A1, against the list it is in"
+case_ mistyped 's|edges: \[deck\]|edges: [dekc]|' "bridge.axis.edges\[0\]: the network has no edge 'dekc' (did you mean 'deck'?)"
 # the scale accepted when the user says so
 mkdir -p "$tmp/wide" && cp "$tmp/a"/n.net.xml "$tmp/a"/t.add.xml "$tmp/a"/r.rou.xml.gz "$tmp/a"/c.sumocfg "$tmp/wide/"
 sed 's|points_m: \[\[0, 0\], \[300, 0\]\]|points_m: [[0, 0], [330, 0]]\n    scale_tolerance: 0.1|' "$tmp/a/s.yaml" > "$tmp/wide/s.yaml"
