@@ -83,6 +83,7 @@ WVBI_API int wvbi_core_snprintf(char *buf, size_t n, const char *fmt, ...) __att
 WVBI_API int wvbi_core_vsnprintf(char *buf, size_t n, const char *fmt, va_list ap)
     __attribute__((format(printf, 3, 0)));
 WVBI_API int wvbi_core_fprintf(FILE *f, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+WVBI_API int wvbi_core_vfprintf(FILE *f, const char *fmt, va_list ap) __attribute__((format(printf, 2, 0)));
 /* fn(ctx) with the calling thread in the C locale: around a library that
  * reads numbers in the thread's locale (libcyaml's strtod). Returns fn's. */
 WVBI_API int wvbi_core_in_c_locale(int (*fn)(void *ctx), void *ctx);

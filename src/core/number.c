@@ -146,14 +146,19 @@ int wvbi_core_snprintf(char *buf, size_t n, const char *fmt, ...) {
   return r;
 }
 
-int wvbi_core_fprintf(FILE *f, const char *fmt, ...) {
+int wvbi_core_vfprintf(FILE *f, const char *fmt, va_list ap) {
   const locale_t c = c_get();
   const locale_t old = c ? uselocale(c) : (locale_t)0;
+  const int r = vfprintf(f, fmt, ap);
+  if (c) uselocale(old);
+  return r;
+}
+
+int wvbi_core_fprintf(FILE *f, const char *fmt, ...) {
   va_list ap;
   va_start(ap, fmt);
-  const int r = vfprintf(f, fmt, ap);
+  const int r = wvbi_core_vfprintf(f, fmt, ap);
   va_end(ap);
-  if (c) uselocale(old);
   return r;
 }
 

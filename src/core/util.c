@@ -229,12 +229,12 @@ const char *wvbi_version(void) { return WVBI_VERSION; }
 char *wvbi_core_format(const char *fmt, ...) {
   va_list ap;
   va_start(ap, fmt);
-  const int n = vsnprintf(NULL, 0, fmt, ap);
+  const int n = wvbi_core_vsnprintf(NULL, 0, fmt, ap); /* numbers in the C locale */
   va_end(ap);
   char *s = n >= 0 ? malloc((size_t)n + 1) : NULL;
   if (!s) return NULL;
   va_start(ap, fmt);
-  vsnprintf(s, (size_t)n + 1, fmt, ap);
+  wvbi_core_vsnprintf(s, (size_t)n + 1, fmt, ap);
   va_end(ap);
   return s;
 }

@@ -26,15 +26,11 @@ typedef struct report {
 
 static void warn(report *r, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 static void warn(report *r, const char *fmt, ...) {
-  va_list ap, aq;
+  va_list ap;
   va_start(ap, fmt);
-  va_copy(aq, ap);
-  const int n = wvbi_core_vsnprintf(NULL, 0, fmt, ap); /* ids of any length: the whole line */
-  char *line = n >= 0 ? malloc((size_t)n + 1) : NULL;
-  if (line) wvbi_core_vsnprintf(line, (size_t)n + 1, fmt, aq);
-  fprintf(r->out, "warning: %s\n", line ? line : fmt);
-  free(line);
-  va_end(aq);
+  fputs("warning: ", r->out);
+  wvbi_core_vfprintf(r->out, fmt, ap); /* ids of any length: the whole line */
+  fputc('\n', r->out);
   va_end(ap);
   r->n_warn++;
 }
@@ -156,22 +152,32 @@ static int plot_network(const char *dir, const wvbi_scenario *s, const wvbi_traf
   fprintf(f, "# lanes near the road, on the platforms, on the deck, beside or below it; the axis; A1, A2; supports\n");
   static const char *const titles[4] = {"other lanes", "on the platforms", "on the deck",
                                         "beside or below (not on it)"};
+  /* each lane's group once (-1: far from the road, not drawn), then the groups' blocks */
+  int *group = malloc((net->n_lanes + 1) * sizeof *group);
+  if (!group) {
+    fclose(f);
+    return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+  }
+  for (size_t i = 0; i < net->n_lanes; i++) {
+    const wvbi_traffic_net_lane *l = &net->lanes[i];
+    group[i] = lane_group(l, m);
+    int near = group[i] > 0;
+    double q[2];
+    for (size_t j = 0; !near && sample(l, j, q); j++)
+      near = q[0] >= lo[0] - margin && q[0] <= hi[0] + margin && q[1] >= lo[1] - margin && q[1] <= hi[1] + margin;
+    if (!near) group[i] = -1;
+  }
   size_t count[4] = {0, 0, 0, 0};
-  for (int group = 0; group < 4; group++) {
-    for (size_t i = 0; i < net->n_lanes; i++) {
-      const wvbi_traffic_net_lane *l = &net->lanes[i];
-      if (lane_group(l, m) != group) continue;
-      int near = group > 0;
-      double q[2];
-      for (size_t j = 0; !near && sample(l, j, q); j++)
-        near = q[0] >= lo[0] - margin && q[0] <= hi[0] + margin && q[1] >= lo[1] - margin && q[1] <= hi[1] + margin;
-      if (!near) continue;
-      write_shape(f, l);
-      count[group]++;
-    }
-    if (!count[group]) fputs("nan nan\n", f); /* an empty block still counts as one */
+  for (int g = 0; g < 4; g++) {
+    for (size_t i = 0; i < net->n_lanes; i++)
+      if (group[i] == g) {
+        write_shape(f, &net->lanes[i]);
+        count[g]++;
+      }
+    if (!count[g]) fputs("nan nan\n", f); /* an empty block still counts as one */
     fputs("\n\n", f);
   }
+  free(group);
   for (size_t i = 0; i < r->n; i++) wvbi_core_fprintf(f, "%.4f %.4f\n", r->p[i][0], r->p[i][1]);
   fputs("\n\n", f);
   wvbi_core_fprintf(f, "%.4f %.4f A1\n%.4f %.4f A2\n\n\n", r->p[r->i_a1][0], r->p[r->i_a1][1], r->p[r->i_a2][0],

@@ -156,9 +156,6 @@ static void build_offer(const wvbi_scenario *s, const char *csv, replay_build *b
 
 /* ---- live ------------------------------------------------------------------- */
 
-/* SUMO's vehicles on the road into snapshot `out`. Vehicles new to the run
- * are numbered in the order of the snapshot, after those the policy turns
- * away in it. */
 /* Operator policy: classes closed to the deck are turned away on the approach
  * platform. 1 when st (mapped as mv, known as *kn or not yet) was, 0 when
  * not, -1 out of memory. */
@@ -172,12 +169,33 @@ static int turn_away(sumo_src *c, const wvbi_sumo_state *st, const wvbi_traffic_
   return 1;
 }
 
+/* SUMO's vehicles on edge g of the map into c->buf: their number, or
+ * WVBI_EINPUT with err set (SUMO's words). */
+static int edge_vehicles(sumo_src *c, size_t g, int *n, wvbi_error *err) {
+  char msg[512] = "";
+  const double t0 = wvbi_core_now();
+  *n = c->api->edge_vehicles(c->map->edges[g].id, c->buf, (int)c->max_veh, msg, sizeof msg);
+  c->sumo_seconds += wvbi_core_now() - t0;
+  return *n < 0 ? wvbi_error_set(err, WVBI_EINPUT, "SUMO: %s", msg) : WVBI_OK;
+}
+
+/* Vehicle st of edge g on the road: mapped into *mv, known as *kn (NULL for
+ * a new one). 1 when it is on the road, 0 when not (off it, or turned away
+ * by the policy now or before), -1 out of memory. */
+static int on_road(sumo_src *c, size_t g, const wvbi_sumo_state *st, wvbi_traffic_mapped *mv, known **kn) {
+  if (!wvbi_traffic_map_vehicle(c->map, g, st->lane, st->xyz, st->angle, st->length, mv)) return 0;
+  *kn = wvbi_traffic_ids_lookup(&c->ids, st->id, 0);
+  if (*kn && (*kn)->turned_away) return 0;
+  const int away = turn_away(c, st, mv, kn);
+  return away < 0 ? -1 : !away;
+}
+
 #ifdef WVBI_SUMO
 /* SUMO run from its begin for traffic.warmup_s, one step at a time with the
  * policy in force, before the analysis's first snapshot; c->t0, the SUMO
  * time of the analysis's 0, is then its begin + the warm-up. */
 static int warm_up(sumo_src *c, wvbi_error *err) {
-  const double begin = c->api->time(), until = begin + c->s->traffic.warmup;
+  const double until = c->api->time() + c->s->traffic.warmup;
   char msg[512] = "";
   while (c->api->time() < until - 1e-9) {
     const double t0 = wvbi_core_now();
@@ -185,16 +203,13 @@ static int warm_up(sumo_src *c, wvbi_error *err) {
     c->sumo_seconds += wvbi_core_now() - t0;
     if (step) return wvbi_error_set(err, WVBI_EINPUT, "SUMO: %s", msg);
     for (size_t g = 0; c->closing && g < c->map->n_edges; g++) {
-      const int n = c->api->edge_vehicles(c->map->edges[g].id, c->buf, (int)c->max_veh, msg, sizeof msg);
-      if (n < 0) return wvbi_error_set(err, WVBI_EINPUT, "SUMO: %s", msg);
-      for (int i = 0; i < n; i++) {
+      int n, rc = edge_vehicles(c, g, &n, err);
+      for (int i = 0; !rc && i < n; i++) {
         wvbi_traffic_mapped mv;
-        if (!wvbi_traffic_map_vehicle(c->map, g, c->buf[i].lane, c->buf[i].xyz, c->buf[i].angle, c->buf[i].length, &mv))
-          continue;
-        known *kn = wvbi_traffic_ids_lookup(&c->ids, c->buf[i].id, 0);
-        if ((!kn || !kn->turned_away) && turn_away(c, &c->buf[i], &mv, &kn) < 0)
-          return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+        known *kn;
+        if (on_road(c, g, &c->buf[i], &mv, &kn) < 0) rc = wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
       }
+      if (rc) return rc;
     }
   }
   c->t0 = c->api->time();
@@ -202,28 +217,25 @@ static int warm_up(sumo_src *c, wvbi_error *err) {
 }
 #endif
 
+/* SUMO's vehicles on the road into snapshot `out`. Vehicles new to the run
+ * are numbered in the order of the snapshot, after those the policy turns
+ * away in it. */
 static int live_snapshot(sumo_src *c, snapshot *out, wvbi_error *err) {
-  char msg[512] = "";
   out->n = 0;
   /* After a step to time t SUMO reports the positions of time t - dt (it
    * moves vehicles, then inserts new ones, then advances the clock). */
   out->t = c->api->time() - c->api->delta() - c->t0; /* the analysis's clock: 0 at SUMO's begin + warm-up */
-  const wvbi_traffic_map *m = c->map;
-  for (size_t g = 0; g < m->n_edges; g++) {
-    const double t0 = wvbi_core_now();
-    int n = c->api->edge_vehicles(m->edges[g].id, c->buf, (int)c->max_veh, msg, sizeof msg);
+  for (size_t g = 0; g < c->map->n_edges; g++) {
+    int n, rc = edge_vehicles(c, g, &n, err);
+    if (rc) return rc;
     const double t1 = wvbi_core_now();
-    c->sumo_seconds += t1 - t0;
-    if (n < 0) return wvbi_error_set(err, WVBI_EINPUT, "SUMO: %s", msg);
     for (int i = 0; i < n; i++) {
       const wvbi_sumo_state *st = &c->buf[i];
       wvbi_traffic_mapped mv;
-      if (!wvbi_traffic_map_vehicle(m, g, st->lane, st->xyz, st->angle, st->length, &mv)) continue;
-      known *kn = wvbi_traffic_ids_lookup(&c->ids, st->id, 0);
-      if (kn && kn->turned_away) continue;
-      const int away = turn_away(c, st, &mv, &kn);
-      if (away < 0) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
-      if (away) continue;
+      known *kn;
+      const int on = on_road(c, g, st, &mv, &kn);
+      if (on < 0) return wvbi_error_set(err, WVBI_ENOMEM, "out of memory");
+      if (!on) continue;
       snap_vehicle v = {kn ? kn->id : 0, -1,   mv.direction, mv.lane,    mv.x,
                         mv.front,        mv.e, st->speed,    st->length, st->lat};
       /* a new vehicle's names for its entry below (the others' are known) */
