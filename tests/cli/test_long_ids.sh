@@ -70,7 +70,7 @@ for n in 64 250; do
 done
 
 # a vehicle file named by a path of 4096 characters: refused at the documented limit (PATH_MAX), the key named
-sed "s|model: car}|model: $(pad /tmp/v 4091).yaml}|" "$tmp/n0/replay.yaml" > "$tmp/n0/vf4096.yaml"
+sed "s|model: car}|model: $(pad "$tmp/v" 4091).yaml}|" "$tmp/n0/replay.yaml" > "$tmp/n0/vf4096.yaml"
 out=$("$wvbi" check "$tmp/n0/vf4096.yaml" 2>&1); rc=$?
 check "[ $rc -eq 2 ] && grep -q 'vehicles\[0\].model: expected a text of at most 4095 characters' <<< \"\$out\"" \
   "a vehicle file path of 4096 characters: exit $rc, $(tail -c 300 <<< "$out")"

@@ -4,12 +4,12 @@
 <configuration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
-        <node-files value="/tmp/wvbi-fuzz-fwu49dqk/small-net/n.nod.xml"/>
-        <edge-files value="/tmp/wvbi-fuzz-fwu49dqk/small-net/n.edg.xml"/>
+        <node-files value="n.nod.xml"/>
+        <edge-files value="n.edg.xml"/>
     </input>
 
     <output>
-        <output-file value="/tmp/wvbi-fuzz-fwu49dqk/small-net/n.net.xml"/>
+        <output-file value="n.net.xml"/>
     </output>
 
     <junctions>
